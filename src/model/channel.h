@@ -1,0 +1,54 @@
+#pragma once
+// One control channel of the suspension along a suspension axis ξ_i, paper (1.1), (1.4), (2.2).
+//
+//   V(p) = k0 + k1 v(p) = k0 (P + κG)/P,   κ = k1/k0,   T0 = sqrt(M/k0)
+//   W(p) = p² V / (p² + V/M) = k0 T0² p² (P + κG) / [(1 + T0²p²)P + κG]      (1.4), (2.2)
+//
+// W is the closed-loop transfer function from the unbalance e to the suspension force
+// (F = −Mg − W(p)e). An optional gain factor g multiplies W (gain-only anisotropy of §4:
+// W_i = (1 + δ_i) W_1 with g = 1 + δ_i). Units: k0 in N/m, M in kg, W in N/m.
+
+#include <complex>
+
+#include "model/polynomial.h"
+#include "model/regulator.h"
+
+namespace gyrophase {
+
+struct ChannelParameters {
+  double k0 = 1.0;      // passive stiffness
+  double kappa = 100.0; // k1/k0
+  double gain = 1.0;    // multiplies W (gain-only anisotropy, §4); > 0
+  RegulatorParameters regulator;
+};
+
+// The closed loop W(p) = gain · numerator(p) / characteristic(p) of one channel.
+class Channel {
+ public:
+  Channel(const ChannelParameters& parameters, double mass);
+
+  const ChannelParameters& Parameters() const { return parameters_; }
+  const Regulator& Regulation() const { return regulator_; }
+  double T0() const { return t0_; }
+
+  // k0 T0² p² (P + κG), without the gain.
+  const Polynomial& Numerator() const { return numerator_; }
+  // (1 + T0² p²) P + κG: its roots are the closed-loop poles.
+  const Polynomial& Characteristic() const { return characteristic_; }
+
+  std::complex<double> V(std::complex<double> p) const;
+  std::complex<double> W(std::complex<double> p) const;
+  std::complex<double> W(double omega) const { return W(std::complex<double>(0.0, omega)); }
+
+  // Same closed-loop dynamics (numerator and characteristic polynomials), gains aside.
+  bool SameDynamics(const Channel& other) const;
+
+ private:
+  ChannelParameters parameters_;
+  Regulator regulator_;
+  double t0_;
+  Polynomial numerator_;
+  Polynomial characteristic_;
+};
+
+}  // namespace gyrophase

@@ -1,0 +1,37 @@
+#pragma once
+// Certified isolation of the real roots of a real polynomial (CGAL's Algebraic_kernel_d_1,
+// Descartes' method over exact integers). Each double coefficient is converted exactly to a
+// rational, so the roots found are exactly those of the polynomial as given; no grid scan and
+// no tolerance decides how many there are. This is the only translation unit that includes
+// CGAL: its headers are slow to compile.
+
+#include <vector>
+
+#include "model/polynomial.h"
+
+namespace gyrophase {
+
+struct RealRoot {
+  double value = 0.0;  // the root, refined to full double precision (round-to-nearest of an
+                       // isolating interval of relative width 2^-64)
+  double lower = 0.0;  // an isolating interval [lower, upper] (rounded outward)
+  double upper = 0.0;
+  int multiplicity = 1;
+};
+
+struct RealRootIsolation {
+  std::vector<RealRoot> roots;  // ascending
+  // Exact sign (-1, 0, +1) of the polynomial on the open intervals between consecutive roots:
+  // interval_signs[0] on (-inf, r0), interval_signs[i] on (r_{i-1}, r_i), the last on (r_k, inf).
+  std::vector<int> interval_signs;
+};
+
+// Throws std::invalid_argument for the zero polynomial (every x is a root) and for
+// non-finite coefficients.
+RealRootIsolation IsolateRealRoots(const Polynomial& p);
+
+// Only the roots in the open interval (lo, hi), with the signs between them as above
+// (interval_signs[0] on (lo, r0), the last on (r_k, hi)).
+RealRootIsolation IsolateRealRoots(const Polynomial& p, double lo, double hi);
+
+}  // namespace gyrophase
