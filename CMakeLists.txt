@@ -14,6 +14,7 @@ option(GYROPHASE_BUILD_BENCHMARKS "Build the Google Benchmark suites" ON)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(GyrophaseDependencies)
+include(GyrophaseEmbed)
 
 # Warnings are an INTERFACE target, never global flags.
 add_library(gyrophase_warnings INTERFACE)

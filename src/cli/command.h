@@ -1,0 +1,20 @@
+#pragma once
+// How a subcommand plugs into the gyrophase executable.
+//
+// Each subcommand lives in src/cli/<name>_command.cpp and defines one Register function that
+// adds a CLI11 subcommand with its options and a callback. The callback does the work and
+// reports problems by throwing:
+//   gyrophase::InputError (or a CLI11 parse error)  -> message on stderr, exit status 2
+//   any other std::exception                         -> "internal error: ..." , exit status 1
+// Output files are written with io/atomic_output.h, so that a failure leaves no partial file.
+
+#include <CLI/CLI.hpp>
+
+namespace gyrophase::cli {
+
+void RegisterSpinupCommand(CLI::App& app);
+void RegisterPortraitCommand(CLI::App& app);
+void RegisterOrbitCommand(CLI::App& app);
+void RegisterSimulateCommand(CLI::App& app);
+
+}  // namespace gyrophase::cli

@@ -1,0 +1,86 @@
+#include "spinup/spinup_analysis.h"
+
+#include <limits>
+
+#include "model/real_roots.h"
+#include "spinup/closed_forms.h"
+
+namespace gyrophase {
+
+std::string_view ToString(SpeedStability s) {
+  switch (s) {
+    case SpeedStability::kStable: return "stable";
+    case SpeedStability::kUnstable: return "unstable";
+    case SpeedStability::kSemiStable: return "semi-stable (degenerate double zero)";
+  }
+  return "?";
+}
+
+std::string_view ToString(TorqueEffect e) {
+  switch (e) {
+    case TorqueEffect::kSpinUp: return "spin-up";
+    case TorqueEffect::kBraking: return "braking";
+    case TorqueEffect::kNone: return "none";
+  }
+  return "?";
+}
+
+std::vector<const StationarySpeed*> SpinUpAnalysis::StableSpeeds() const {
+  std::vector<const StationarySpeed*> stable;
+  for (const auto& s : speeds)
+    if (s.stable) stable.push_back(&s);
+  return stable;
+}
+
+namespace {
+
+// Im N1 < 0 spins up (L' > 0), Im N1 > 0 brakes.
+TorqueEffect EffectOfSign(int sign_of_im_n1) {
+  return sign_of_im_n1 < 0 ? TorqueEffect::kSpinUp
+         : sign_of_im_n1 > 0 ? TorqueEffect::kBraking
+                             : TorqueEffect::kNone;
+}
+
+}  // namespace
+
+SpinUpAnalysis AnalyzeSpinUp(const Suspension& suspension, const SpinUpOptions& options) {
+  SpinUpAnalysis a;
+  a.options = options;
+  a.isotropic = suspension.IsIsotropic();
+  for (int i = 0; i < 3; ++i) a.closed_loop[static_cast<size_t>(i)] = AnalyzeClosedLoop(suspension.Axis(i));
+  a.torque = MakeSpinTorque(suspension, options.rho, options.sigma);
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  if (a.torque.numerator.IsZero()) {
+    a.torque_vanishes = true;
+    a.bands.push_back({0.0, kInf, TorqueEffect::kNone});
+    return a;
+  }
+  // Ω = 0 is always a zero (W ∝ p²); only the positive zeros are stationary speeds.
+  const RealRootIsolation iso = IsolateRealRoots(a.torque.numerator.FactorOutOrigin().second);
+  size_t first = 0;
+  while (first < iso.roots.size() && iso.roots[first].value <= 0.0) ++first;
+  double from = 0.0;
+  for (size_t i = first; i < iso.roots.size(); ++i) {
+    const RealRoot& r = iso.roots[i];
+    // FactorOutOrigin removed Ω^k; its sign for Ω > 0 is +, so the interval signs hold as is.
+    const int below = iso.interval_signs[i], above = iso.interval_signs[i + 1];
+    StationarySpeed s;
+    s.omega = r.value;
+    s.lower = r.lower;
+    s.upper = r.upper;
+    s.multiplicity = r.multiplicity;
+    s.stability = below == above ? SpeedStability::kSemiStable
+                  : below < 0    ? SpeedStability::kStable
+                                 : SpeedStability::kUnstable;
+    s.stable = s.stability == SpeedStability::kStable;
+    s.slope = r.multiplicity == 1 ? a.torque.SlopeAtZero(r.value) : 0.0;
+    a.speeds.push_back(s);
+    a.bands.push_back({from, r.value, EffectOfSign(below)});
+    from = r.value;
+  }
+  a.bands.push_back({from, kInf, EffectOfSign(iso.interval_signs.back())});
+  if (a.isotropic) a.closed_forms = ClosedFormSpeeds(suspension.Axis(0).Parameters().regulator);
+  return a;
+}
+
+}  // namespace gyrophase
