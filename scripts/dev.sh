@@ -12,7 +12,7 @@ cmake --preset release >/dev/null
 cmake --build --preset release
 
 case "$mode" in
-  run)  ./build/release/src/cli/gyrophase "${@:2}" ;;
+  run)  ./build/release/src/cli/gyrophase "${@:2:-spinup}" ;;
   test) ctest --preset release "${@:2}" ;;
   *)    echo "usage: scripts/dev.sh run|test [args...]" >&2; exit 2 ;;
 esac

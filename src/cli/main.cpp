@@ -1,0 +1,36 @@
+// gyrophase: the command-line entry point. Thin glue: every subcommand lives in its own
+// <name>_command.cpp (see command.h for the contract and the exit statuses).
+
+#include <iostream>
+
+#include "cli/command.h"
+#include "model/error.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "gyrophase: angular motion of an unbalanced rotor in a non-contact gyroscope suspension\n"
+      "(Linkov & Urman 1985). Without SCENE every command uses the built-in default scene."};
+  app.set_version_flag("--version", std::string("gyrophase ") + GYROPHASE_VERSION);
+  app.require_subcommand(1);
+  app.fallthrough(false);
+  gyrophase::cli::RegisterSpinupCommand(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return 2;
+  } catch (const gyrophase::InputError& e) {
+    std::cerr << "gyrophase: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "gyrophase: internal error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,80 @@
+// gyrophase spinup [SCENE] [--json FILE|-]: the spin-up analysis of a scene (paper §2, §4).
+
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <sstream>
+
+#include "cli/command.h"
+#include "io/atomic_output.h"
+#include "io/scene_file.h"
+#include "io/spinup_json.h"
+#include "spinup/resolve_spin.h"
+
+namespace gyrophase::cli {
+namespace {
+
+struct SpinupArguments {
+  std::optional<std::string> scene;
+  std::optional<std::string> json;
+};
+
+std::string Report(const Scene& scene, const SpinUpAnalysis& a) {
+  std::ostringstream out;
+  out << std::setprecision(10);
+  out << "Spin-up analysis of scene '" << scene.name << "' ("
+      << (a.isotropic ? "isotropic" : "anisotropic") << " suspension), L at rho = "
+      << a.options.rho << " rad, sigma = " << a.options.sigma << " rad\n\n";
+  out << "Closed loop (poles of (1 + T0²p²)P + κG):\n";
+  const char* axes[] = {"x", "y", "z"};
+  for (size_t i = 0; i < 3; ++i) {
+    const auto& s = a.closed_loop[i];
+    out << "  " << axes[i] << ": " << ToString(s.verdict) << ", margin (largest Re) "
+        << std::setprecision(6) << s.margin << " 1/s, " << s.poles.size() << " poles\n"
+        << std::setprecision(10);
+  }
+  out << "\nStationary speeds (positive zeros of Im N1(jΩ), certified isolation):\n";
+  if (a.torque_vanishes) out << "  none: Im N1(jΩ) vanishes identically (no spin torque)\n";
+  else if (a.speeds.empty()) out << "  none: Im N1(jΩ) keeps one sign for all Ω > 0\n";
+  for (const auto& s : a.speeds) {
+    out << "  Ω = " << std::setprecision(16) << s.omega << std::setprecision(10) << " rad/s  "
+        << ToString(s.stability);
+    if (s.multiplicity > 1) out << " (multiplicity " << s.multiplicity << ")";
+    out << "\n";
+  }
+  out << "\nBands:\n";
+  for (const auto& b : a.bands) {
+    out << "  " << std::setw(12) << b.from << " .. ";
+    if (std::isinf(b.to)) out << std::setw(12) << "inf";
+    else out << std::setw(12) << b.to;
+    out << " rad/s  " << ToString(b.effect) << "\n";
+  }
+  if (!a.closed_forms.empty()) {
+    out << "\nClosed forms of the paper (corrected, physics.md §2):\n";
+    for (const auto& c : a.closed_forms)
+      out << "  " << c.formula << ": Ω " << (c.approximate ? "≈ " : "= ") << c.omega << " rad/s\n";
+  }
+  return out.str();
+}
+
+}  // namespace
+
+void RegisterSpinupCommand(CLI::App& app) {
+  auto args = std::make_shared<SpinupArguments>();
+  CLI::App* cmd = app.add_subcommand(
+      "spinup", "Spin-up analysis: closed-loop stability per axis, stationary speeds and their "
+                "stability, spin-up and braking bands.");
+  cmd->add_option("scene", args->scene, "Scene file (TOML); default: the built-in scene");
+  cmd->add_option("--json", args->json, "Write the analysis as JSON to FILE ('-': stdout)");
+  cmd->callback([args] {
+    const Scene scene = LoadScene(args->scene);
+    const Suspension suspension = MakeSuspension(scene);
+    const SpinUpAnalysis analysis = AnalyzeSpinUp(suspension, {scene.spin.rho, scene.spin.sigma});
+    if (args->json) WriteTextOutput(*args->json, ToJson(analysis).dump(2) + "\n");
+    if (args->json != "-") std::cout << Report(scene, analysis);
+  });
+}
+
+}  // namespace gyrophase::cli
