@@ -1,18 +1,21 @@
 #!/usr/bin/env bash
 # The README's two commands:
-#   scripts/dev.sh run    set up, build (release preset), run the main job on the default scene
-#   scripts/dev.sh test   set up, build (release preset), run the whole test suite with ctest
+#   scripts/dev.sh run [ARGS]   set up, build (release preset), run gyrophase ARGS
+#                               (default: the main job on the built-in default scene)
+#   scripts/dev.sh test [ARGS]  set up, build (release preset), run the whole suite with ctest
 set -euo pipefail
-here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-cd "$here"
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
 mode=${1:-run}
+[ $# -gt 0 ] && shift
+case "$mode" in run|test) ;; *) echo "usage: scripts/dev.sh run|test [args...]" >&2; exit 2 ;; esac
+
 bash scripts/setup.sh
 cmake --preset release >/dev/null
 cmake --build --preset release
 
-case "$mode" in
-  run)  ./build/release/src/cli/gyrophase "${@:2:-spinup}" ;;
-  test) ctest --preset release "${@:2}" ;;
-  *)    echo "usage: scripts/dev.sh run|test [args...]" >&2; exit 2 ;;
-esac
+if [ "$mode" = run ]; then
+  [ $# -gt 0 ] || set -- spinup
+  exec ./build/release/src/cli/gyrophase "$@"
+fi
+exec ctest --preset release "$@"
