@@ -1,0 +1,119 @@
+#include "model/channel.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "model/error.h"
+#include "model/regulator.h"
+#include "model/stability.h"
+#include "model/suspension.h"
+
+namespace gyrophase {
+namespace {
+
+using cd = std::complex<double>;
+
+TEST(Regulator, StaticRegulatorMatchesItsDefinition) {
+  RegulatorParameters r;  // static, τ = 0.2, T = 0.05, T1 = 0, ε = 0.05
+  r.T1 = 0.03;
+  const Regulator v = MakeRegulator(r);
+  for (cd p : {cd(0.0, 3.0), cd(-1.0, 7.0), cd(2.0, -0.5)}) {
+    const cd direct = (1.0 + r.tau * p) * (1.0 + r.T1 * p) /
+                      ((1.0 + r.eps * r.tau * p) * (1.0 + r.eps * r.T1 * p) * (1.0 + r.T * p));
+    EXPECT_LT(std::abs(v.G(p) / v.P(p) - direct), 1e-14 * std::abs(direct));  // a few ulps
+  }
+}
+
+TEST(Regulator, FilterFollowsPaper212) {
+  RegulatorParameters r;
+  r.filter = SelectiveFilter{10.0, 0.02, 0.1};
+  RegulatorParameters plain = r;
+  plain.filter.reset();
+  const Regulator v = MakeRegulator(r), v0 = MakeRegulator(plain);
+  for (cd p : {cd(0.0, 50.0), cd(-3.0, 20.0)}) {
+    const cd phi = p * 0.02 / (1.0 + p * 0.02 / 10.0 + p * p * 0.02 * 0.02);  // Φ1/Φ2
+    const cd g = v0.G(p) / v0.P(p);
+    const cd direct = g / (1.0 + 0.1 * g * phi);  // v0 = GΦ2/(PΦ2 + n0GΦ1) = v/(1 + n0 v Φ1/Φ2)
+    EXPECT_LT(std::abs(v.G(p) / v.P(p) - direct), 1e-13 * std::abs(direct));
+  }
+}
+
+TEST(Regulator, RejectsImproperRational) {
+  RegulatorParameters r;
+  r.kind = RegulatorKind::kRational;
+  r.numerator = {1.0, 1.0, 1.0};
+  r.denominator = {1.0, 1.0};
+  EXPECT_THROW(MakeRegulator(r), InputError);
+}
+
+TEST(Channel, ClosedLoopIsP2VOverP2PlusVOverM) {
+  ChannelParameters c;
+  c.regulator.kind = RegulatorKind::kAstatic;
+  c.k0 = 2.5;
+  const double mass = 0.7;
+  const Channel ch(c, mass);
+  for (cd p : {cd(0.0, 12.0), cd(-0.4, 3.0)}) {
+    const cd v = ch.V(p);
+    const cd direct = p * p * v / (p * p + v / mass);  // paper (1.4)
+    EXPECT_LT(std::abs(ch.W(p) - direct), 1e-13 * std::abs(direct));
+  }
+}
+
+// Routh–Hurwitz: all roots in the open left half-plane iff the first column of the Routh array
+// is positive (for a positive leading coefficient) — an oracle independent of the eigenvalues.
+bool RouthHurwitzStable(const Polynomial& p) {
+  const int n = p.Degree();
+  std::vector<std::vector<double>> rows(static_cast<size_t>(n) + 1);
+  for (int k = n, i = 0; k >= 0; --k, ++i) rows[static_cast<size_t>(i % 2)].push_back(p.Coefficient(k));
+  const double sign = p.Coefficient(n) > 0 ? 1.0 : -1.0;
+  for (size_t r = 2; r <= static_cast<size_t>(n); ++r) {
+    const auto &a = rows[r - 2], &b = rows[r - 1];
+    if (b.empty() || b[0] == 0.0) return false;
+    for (size_t j = 0; j + 1 < a.size(); ++j)
+      rows[r].push_back((b[0] * a[j + 1] - a[0] * (j + 1 < b.size() ? b[j + 1] : 0.0)) / b[0]);
+  }
+  for (size_t r = 0; r <= static_cast<size_t>(n); ++r)
+    if (rows[r].empty() || sign * rows[r][0] <= 0) return false;
+  return true;
+}
+
+TEST(ClosedLoop, StabilityAgreesWithRouthHurwitzOverAFilterSweep) {
+  int unstable = 0;
+  for (double n0 : {0.0, 0.05, 0.1, 0.3, 1.0, 3.0, 10.0, 30.0, 100.0}) {
+    ChannelParameters c;
+    c.regulator.filter = SelectiveFilter{10.0, 0.02, n0};
+    const Channel ch(c, 1.0);
+    const ClosedLoopStability s = AnalyzeClosedLoop(ch);
+    EXPECT_EQ(s.stable, RouthHurwitzStable(ch.Characteristic())) << "n0 = " << n0;
+    unstable += !s.stable;
+  }
+  EXPECT_GT(unstable, 0) << "a too-strong filter feedback must destabilise the loop";
+}
+
+TEST(ClosedLoop, PassiveChannelIsMarginal) {
+  ChannelParameters c;
+  c.regulator.kind = RegulatorKind::kPassive;
+  const ClosedLoopStability s = AnalyzeClosedLoop(Channel(c, 1.0));
+  EXPECT_EQ(s.verdict, StabilityVerdict::kMarginal);  // poles ±j/T0: an undamped oscillator
+  EXPECT_FALSE(s.stable);
+}
+
+TEST(Suspension, N1WeightsSumToOneAndIsotropicN1IsW0) {
+  std::array<ChannelParameters, 3> axes{};
+  const Suspension s(axes, 1.0);
+  EXPECT_TRUE(s.IsIsotropic());
+  for (double rho : {0.0, 0.4, 1.3, 3.0})
+    for (double sigma : {0.0, 0.7, 2.0}) {
+      const auto w = N1Weights(rho, sigma);
+      EXPECT_NEAR(w[0] + w[1] + w[2], 1.0, 1e-15);
+      const InertialCoefficients n = s.N(40.0, rho, sigma);
+      const cd w0 = s.Axis(0).W(40.0);
+      EXPECT_LT(std::abs(n.N1 - w0), 1e-14 * std::abs(w0));
+      EXPECT_LT(std::abs(n.N2), 1e-14 * std::abs(w0));
+      EXPECT_EQ(n.N3, cd(0.0));
+    }
+}
+
+}  // namespace
+}  // namespace gyrophase
