@@ -11,6 +11,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(GYROPHASE_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(GYROPHASE_BUILD_BENCHMARKS "Build the Google Benchmark suites" ON)
+set(GYROPHASE_SKIP_MODULES "" CACHE STRING "Modules (src/ folder names) to leave out of a partial build")
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(GyrophaseDependencies)

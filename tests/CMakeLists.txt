@@ -8,7 +8,7 @@ function(gyrophase_add_test name)
 endfunction()
 
 foreach(module model spinup portrait dynamics io figure render regress cli)
-  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt")
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt" AND NOT module IN_LIST GYROPHASE_SKIP_MODULES)
     add_subdirectory(${module})
   endif()
 endforeach()

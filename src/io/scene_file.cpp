@@ -37,6 +37,11 @@ std::string Render(const toml::node& node) {
     s << '"' << str->get() << '"';
   else if (node.is_table())
     s << "(a table)";
+  else if (const auto* array = node.as_array()) {
+    s << "[";
+    for (size_t i = 0; i < array->size(); ++i) s << (i ? ", " : "") << Render(*array->get(i));
+    s << "]";
+  }
   else
     node.visit([&](auto&& v) { s << v; });
   return s.str();

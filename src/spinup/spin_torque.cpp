@@ -1,5 +1,7 @@
 #include "spinup/spin_torque.h"
 
+#include <cmath>
+
 namespace gyrophase {
 
 double SpinTorque::Denominator(double omega) const {
@@ -29,11 +31,17 @@ SpinTorque MakeSpinTorque(const Suspension& suspension, double rho, double sigma
     weight[c] += w;
   }
   SpinTorque torque;
-  std::vector<Polynomial> im_cross;  // Im(Num Den̄) on the imaginary axis
+  // Im(Num Den̄) = −k0 κ T0⁴ Ω⁴ Im(PḠ) (physics.md §2): the identical cancellation of the
+  // |P|² and κ²|G|² terms is done algebraically, so no rounding residue can leave spurious
+  // coefficients (and spurious roots) behind.
+  std::vector<Polynomial> im_cross;
   for (const Channel* ch : dynamics) {
-    const auto [nr, ni] = ch->Numerator().OnImaginaryAxis();
+    const auto [pr, pi] = ch->Regulation().P.OnImaginaryAxis();
+    const auto [gr, gi] = ch->Regulation().G.OnImaginaryAxis();
+    const auto& c = ch->Parameters();
+    const double t04 = std::pow(ch->T0(), 4);
+    im_cross.push_back(Polynomial::Monomial(-c.k0 * c.kappa * t04, 4) * (pi * gr - pr * gi));
     const auto [dr, di] = ch->Characteristic().OnImaginaryAxis();
-    im_cross.push_back(ni * dr - nr * di);
     torque.denominators.push_back(dr * dr + di * di);
   }
   for (size_t c = 0; c < dynamics.size(); ++c) {
