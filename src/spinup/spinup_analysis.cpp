@@ -1,5 +1,6 @@
 #include "spinup/spinup_analysis.h"
 
+#include <cmath>
 #include <limits>
 
 #include "model/real_roots.h"
@@ -41,6 +42,31 @@ TorqueEffect EffectOfSign(int sign_of_im_n1) {
                              : TorqueEffect::kNone;
 }
 
+// The positive roots of p, with the signs of p between them on (0, inf). Im N1(jΩ) is odd in
+// Ω (physics.md §2: Im PḠ is odd, |Den|² even), so with the origin factored out p is even:
+// p(Ω) = q(Ω²) exactly (its odd coefficients are exact zeros), and isolating the roots of q
+// halves the degree.
+RealRootIsolation PositiveRoots(const Polynomial& p) {
+  const auto& c = p.Coefficients();
+  bool even = true;
+  for (size_t k = 1; k < c.size(); k += 2) even = even && c[k] == 0.0;
+  RealRootIsolation iso;
+  if (even) {
+    std::vector<double> q;
+    for (size_t k = 0; k < c.size(); k += 2) q.push_back(c[k]);
+    const RealRootIsolation in_u = IsolateRealRoots(Polynomial(q), 0.0, std::numeric_limits<double>::max());
+    iso.interval_signs = in_u.interval_signs;
+    for (RealRoot r : in_u.roots) {
+      r.value = std::sqrt(r.value);
+      r.lower = std::nextafter(std::sqrt(r.lower), 0.0);  // outward after the rounded sqrt
+      r.upper = std::nextafter(std::sqrt(r.upper), std::numeric_limits<double>::infinity());
+      iso.roots.push_back(r);
+    }
+    return iso;
+  }
+  return IsolateRealRoots(p, 0.0, std::numeric_limits<double>::max());
+}
+
 }  // namespace
 
 SpinUpAnalysis AnalyzeSpinUp(const Suspension& suspension, const SpinUpOptions& options) {
@@ -56,9 +82,8 @@ SpinUpAnalysis AnalyzeSpinUp(const Suspension& suspension, const SpinUpOptions& 
     return a;
   }
   // Ω = 0 is always a zero (W ∝ p²); only the positive zeros are stationary speeds.
-  const RealRootIsolation iso = IsolateRealRoots(a.torque.numerator.FactorOutOrigin().second);
-  size_t first = 0;
-  while (first < iso.roots.size() && iso.roots[first].value <= 0.0) ++first;
+  const RealRootIsolation iso = PositiveRoots(a.torque.numerator.FactorOutOrigin().second);
+  const size_t first = 0;
   double from = 0.0;
   for (size_t i = first; i < iso.roots.size(); ++i) {
     const RealRoot& r = iso.roots[i];

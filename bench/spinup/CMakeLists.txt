@@ -1,0 +1,2 @@
+add_executable(bench_spinup spinup_bench.cpp)
+target_link_libraries(bench_spinup PRIVATE gyrophase_spinup benchmark::benchmark_main gyrophase_warnings)
