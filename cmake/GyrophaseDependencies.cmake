@@ -54,3 +54,12 @@ add_library(gyrophase_cgal INTERFACE)
 target_link_libraries(gyrophase_cgal INTERFACE CGAL::CGAL ${MPFI_LIBRARIES})
 target_include_directories(gyrophase_cgal SYSTEM INTERFACE ${MPFI_INCLUDE_DIR})
 target_compile_definitions(gyrophase_cgal INTERFACE CGAL_USE_MPFI)
+
+# Video (animations): FFmpeg's libavcodec/libavformat/libavfilter/libswscale.
+pkg_check_modules(FFmpeg QUIET IMPORTED_TARGET libavcodec libavformat libavfilter libavutil libswscale)
+gyrophase_require(FFmpeg_FOUND "FFmpeg's libraries"
+                  "libavcodec-dev libavformat-dev libavfilter-dev libavutil-dev libswscale-dev")
+
+# SHA-256 of canonical pixels (image-hash regression testing).
+find_package(OpenSSL 3 QUIET)
+gyrophase_require(OpenSSL_FOUND "OpenSSL 3 (libcrypto)" libssl-dev)

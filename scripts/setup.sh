@@ -10,7 +10,8 @@ packages=(
   libosmesa6-dev libegl-dev libgl1-mesa-dri libgl-dev libpng-dev libfreetype-dev fonts-dejavu-core
   libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libavcodec-dev libavformat-dev libavutil-dev libswscale-dev
+  libavcodec-dev libavformat-dev libavutil-dev libswscale-dev libavfilter-dev
+  libssl-dev chromium
 )
 
 missing=()
