@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 
 namespace gyrophase {
 namespace {
@@ -112,6 +113,23 @@ INSTANTIATE_TEST_SUITE_P(
 
 TEST(SceneFile, MissingFileIsAnInputError) {
   EXPECT_THROW(LoadScene(std::string("/nonexistent/scene.toml")), SceneError);
+}
+
+}  // namespace
+}  // namespace gyrophase
+
+namespace gyrophase {
+namespace {
+
+TEST(SceneFile, EveryShippedSceneParses) {
+  int count = 0;
+  for (const auto& entry :
+       std::filesystem::directory_iterator(std::string(GYROPHASE_SOURCE_DIR) + "/assets/scenes")) {
+    if (entry.path().extension() != ".toml") continue;
+    EXPECT_NO_THROW(LoadScene(entry.path().string())) << entry.path();
+    ++count;
+  }
+  EXPECT_GE(count, 5);
 }
 
 }  // namespace
