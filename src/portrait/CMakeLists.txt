@@ -1,0 +1,19 @@
+# The phase portrait on the kinetic-moment sphere (physics.md §4): the energy U2, its
+# equilibria (secular equation, CGAL root isolation through gyrophase_model), separatrices,
+# the Reeb graph of orbit families, and closed orbits with their periods and σ drift.
+add_library(gyrophase_portrait STATIC
+  energy.cpp
+  equilibria.cpp
+  level_set.cpp
+  taylor_flow.cpp
+  orbit.cpp
+  sides.cpp
+  separatrix.cpp
+  reeb_graph.cpp
+  orbit_family.cpp
+  portrait.cpp
+  scene_energy.cpp)
+target_include_directories(gyrophase_portrait PUBLIC ${PROJECT_SOURCE_DIR}/src)
+# The coefficients of U2 from a scene need the spin-up analysis ("stationary" Ω).
+target_link_libraries(gyrophase_portrait PUBLIC gyrophase_model gyrophase_spinup Eigen3::Eigen
+                                         PRIVATE gyrophase_warnings)

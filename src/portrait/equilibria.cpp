@@ -1,0 +1,337 @@
+#include "portrait/equilibria.h"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+#include "model/error.h"
+#include "model/polynomial.h"
+#include "model/real_roots.h"
+
+namespace gyrophase {
+namespace {
+
+constexpr double kEps = std::numeric_limits<double>::epsilon();
+
+// Q − c·I = s·V diag(t) Vᵀ and b = 2s·Vβ: the secular problem in the shifted, scaled variable
+// t = (λ − c)/s, where t_i and β_i are O(1). Clusters of equal t_i are rotated so that β is
+// concentrated on the cluster's first index (the others get β = 0 exactly).
+struct SecularProblem {
+  double c = 0.0, s = 1.0;
+  Eigen::Matrix3d V;
+  Eigen::Vector3d t, beta;
+  int cluster[3] = {0, 1, 2};  // index of the first member of each index's cluster
+};
+
+SecularProblem MakeSecularProblem(const Energy& energy) {
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(energy.Q);
+  SecularProblem p;
+  const Eigen::Vector3d q = solver.eigenvalues();
+  p.V = solver.eigenvectors();
+  p.c = q.mean();
+  p.s = 0.5 * std::max(q.maxCoeff() - q.minCoeff(), energy.b.norm());
+  if (!(p.s > 0.0)) {
+    throw InputError(
+        "portrait: U2 is constant on the sphere (spherical rotor, no gravity or suspension "
+        "term): every direction is an equilibrium");
+  }
+  p.t = (q.array() - p.c) / p.s;
+  // Eigenvalues of Q are accurate to a few ulps of ‖Q‖; closer than that they are equal.
+  const double equal = 64.0 * kEps * (1.0 + std::abs(p.c) / p.s + p.t.cwiseAbs().maxCoeff());
+  for (int i = 1; i < 3; ++i) {
+    if (p.t[i] - p.t[p.cluster[i - 1]] <= equal)
+      p.cluster[i] = p.cluster[i - 1];
+    else
+      p.cluster[i] = i;
+  }
+  Eigen::Vector3d beta = p.V.transpose() * energy.b / (2.0 * p.s);
+  for (int first = 0; first < 3; ++first) {
+    std::vector<int> members;
+    for (int i = 0; i < 3; ++i)
+      if (p.cluster[i] == first) members.push_back(i);
+    if (members.size() < 2) continue;
+    double mean = 0.0;
+    for (int i : members) mean += p.t[i] / static_cast<double>(members.size());
+    for (int i : members) p.t[i] = mean;
+    // Householder-free rotation: the new first vector is V·β̂ within the cluster, the rest an
+    // orthonormal completion of the cluster's span.
+    Eigen::MatrixXd span(3, members.size());
+    Eigen::VectorXd coefficients(members.size());
+    for (size_t j = 0; j < members.size(); ++j) {
+      span.col(static_cast<Eigen::Index>(j)) = p.V.col(members[j]);
+      coefficients[static_cast<Eigen::Index>(j)] = beta[members[j]];
+    }
+    const double norm = coefficients.norm();
+    if (norm == 0.0) continue;
+    Eigen::MatrixXd basis(3, members.size());
+    basis.col(0) = span * coefficients / norm;
+    for (Eigen::Index j = 1; j < static_cast<Eigen::Index>(members.size()); ++j) {
+      Eigen::Vector3d v = span.col(j);
+      for (Eigen::Index k = 0; k < j; ++k) v -= basis.col(k).dot(v) * basis.col(k);
+      if (v.norm() < 0.5) {  // span.col(j) nearly along an earlier vector: use another column
+        v = span.col(0);
+        for (Eigen::Index k = 0; k < j; ++k) v -= basis.col(k).dot(v) * basis.col(k);
+      }
+      basis.col(j) = v.normalized();
+    }
+    for (size_t j = 0; j < members.size(); ++j) {
+      p.V.col(members[j]) = basis.col(static_cast<Eigen::Index>(j));
+      beta[members[j]] = j == 0 ? norm : 0.0;
+    }
+  }
+  p.beta = beta;
+  return p;
+}
+
+// Π_{i∈S} (t_i − t)² − Σ_{i∈S} β_i² Π_{k∈S, k≠i} (t_k − t)² over the index set S.
+Polynomial SecularPolynomial(const SecularProblem& p, const std::vector<int>& indices) {
+  Polynomial product({1.0});
+  for (int i : indices) {
+    const Polynomial factor({p.t[i], -1.0});
+    product = product * factor * factor;
+  }
+  Polynomial result = product;
+  for (int i : indices) {
+    Polynomial others({p.beta[i] * p.beta[i]});
+    for (int k : indices) {
+      if (k == i) continue;
+      const Polynomial factor({p.t[k], -1.0});
+      others = others * factor * factor;
+    }
+    result = result - others;
+  }
+  return result;
+}
+
+struct Candidate {
+  Eigen::Vector3d m;  // in the eigenbasis
+  double t;
+};
+
+// Newton on F(n, λ) = [(2(Q − λI)n + b)/(2s); (1 − nᵀn)/2]. Returns false if it did not converge.
+bool Polish(const Energy& energy, const SecularProblem& p, const EquilibriumOptions& options,
+            Eigen::Vector3d& n, double& lambda, double& residual) {
+  const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
+  auto F = [&](const Eigen::Vector3d& x, double l) {
+    Eigen::Vector4d f;
+    f.head<3>() = (2.0 * (energy.Q - l * I) * x + energy.b) / (2.0 * p.s);
+    f[3] = 0.5 * (1.0 - x.squaredNorm());
+    return f;
+  };
+  Eigen::Vector4d f = F(n, lambda);
+  for (int iteration = 0; iteration < options.max_newton_iterations; ++iteration) {
+    Eigen::Matrix4d J = Eigen::Matrix4d::Zero();
+    J.topLeftCorner<3, 3>() = (energy.Q - lambda * I) / p.s;
+    J.topRightCorner<3, 1>() = -n / p.s;
+    J.bottomLeftCorner<1, 3>() = -n.transpose();
+    const Eigen::Vector4d step = J.fullPivLu().solve(-f);
+    if (!step.allFinite()) break;
+    n += step.head<3>();
+    lambda += step[3];
+    f = F(n, lambda);
+    if (step.head<3>().norm() <= options.newton_step_tolerance &&
+        std::abs(step[3]) <= options.newton_step_tolerance * p.s * (1.0 + std::abs(p.c) / p.s))
+      break;
+  }
+  n.normalize();
+  residual = F(n, lambda).head<3>().norm();
+  // Converged: the residual is at the rounding level of ‖Q‖ (relative to the scale s).
+  return std::isfinite(residual) &&
+         residual <= 1e-10 * (1.0 + std::abs(p.c) / p.s + energy.b.norm() / p.s);
+}
+
+std::vector<Candidate> PolynomialCandidates(const SecularProblem& p, const std::vector<int>& S,
+                                            int& roots_found) {
+  std::vector<Candidate> candidates;
+  if (S.empty()) return candidates;
+  const Polynomial secular = SecularPolynomial(p, S);
+  if (secular.IsZero()) return candidates;
+  const RealRootIsolation isolation = IsolateRealRoots(secular);
+  roots_found += static_cast<int>(isolation.roots.size());
+  for (const RealRoot& root : isolation.roots) {
+    Candidate candidate{Eigen::Vector3d::Zero(), root.value};
+    for (int k : S) candidate.m[k] = -p.beta[k] / (p.t[k] - root.value);
+    if (!candidate.m.allFinite() || candidate.m.norm() == 0.0) continue;
+    candidate.m.normalize();
+    candidates.push_back(candidate);
+  }
+  return candidates;
+}
+
+Eigen::Vector3d AnyPerpendicular(const Eigen::Vector3d& n) {
+  const Eigen::Vector3d seed =
+      std::abs(n.x()) < 0.6 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+  return (seed - seed.dot(n) * n).normalized();
+}
+
+}  // namespace
+
+const char* ToString(EquilibriumType type) {
+  switch (type) {
+    case EquilibriumType::kMinimum:
+      return "min";
+    case EquilibriumType::kMaximum:
+      return "max";
+    case EquilibriumType::kSaddle:
+      return "saddle";
+  }
+  return "?";
+}
+
+Eigen::Vector3d EquilibriumCircle::Point(double angle) const {
+  const Eigen::Vector3d u = AnyPerpendicular(axis);
+  const Eigen::Vector3d v = axis.cross(u);
+  const double radius = std::sqrt(std::max(0.0, 1.0 - height * height));
+  return height * axis + radius * (std::cos(angle) * u + std::sin(angle) * v);
+}
+
+void TangentHessian(const Energy& energy, const Eigen::Vector3d& n, double lambda,
+                    Eigen::Vector2d& curvature, Eigen::Vector3d tangent[2]) {
+  const Eigen::Vector3d u = AnyPerpendicular(n);
+  const Eigen::Vector3d v = n.cross(u);
+  const Eigen::Matrix3d H = 2.0 * (energy.Q - lambda * Eigen::Matrix3d::Identity());
+  Eigen::Matrix2d h;
+  h << u.dot(H * u), u.dot(H * v), v.dot(H * u), v.dot(H * v);
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> solver(h);
+  curvature = solver.eigenvalues();
+  for (int j = 0; j < 2; ++j) {
+    const Eigen::Vector2d e = solver.eigenvectors().col(j);
+    tangent[j] = (e[0] * u + e[1] * v).normalized();
+  }
+}
+
+EquilibriumSet FindEquilibria(const Energy& energy, const EquilibriumOptions& options) {
+  const SecularProblem p = MakeSecularProblem(energy);
+  EquilibriumSet result;
+
+  std::vector<int> all = {0, 1, 2}, regular;
+  std::vector<bool> hard(3, false);
+  for (int i = 0; i < 3; ++i) {
+    hard[static_cast<size_t>(i)] = std::abs(p.beta[i]) <= options.hard_case_threshold;
+    if (!hard[static_cast<size_t>(i)]) regular.push_back(i);
+  }
+  result.hard_case_indices = 3 - static_cast<int>(regular.size());
+
+  // Candidates: the roots of the full secular polynomial and, when some index is hard, of the
+  // polynomial without the hard indices (their b̃ is neglected; Newton restores it).
+  std::vector<Candidate> candidates = PolynomialCandidates(p, all, result.secular_roots);
+  if (regular.size() < 3) {
+    std::vector<Candidate> reduced = PolynomialCandidates(p, regular, result.secular_roots);
+    candidates.insert(candidates.end(), reduced.begin(), reduced.end());
+  }
+  // The hard case λ = q_i; a cluster whose b̃ vanishes exactly is a circle of equilibria.
+  for (int i = 0; i < 3; ++i) {
+    if (!hard[static_cast<size_t>(i)]) continue;
+    Eigen::Vector3d m = Eigen::Vector3d::Zero();
+    bool feasible = true;
+    int cluster_size = 0;
+    bool exact_cluster = true;
+    for (int k = 0; k < 3; ++k) {
+      if (p.cluster[k] == p.cluster[i]) {
+        ++cluster_size;
+        if (k != i && p.beta[k] != 0.0) feasible = false;
+        exact_cluster = exact_cluster && std::abs(p.beta[k]) <= 4.0 * kEps;
+        continue;
+      }
+      m[k] = -p.beta[k] / (p.t[k] - p.t[i]);
+    }
+    const double r2 = 1.0 - m.squaredNorm();
+    if (!feasible || !std::isfinite(r2)) continue;
+    if (cluster_size >= 2 && exact_cluster) {
+      if (cluster_size == 3 || i != p.cluster[i] || r2 <= 0.0) continue;
+      // A circle: the other (non-cluster) index carries m; the cluster's span is the circle.
+      int k_axis = 0;
+      while (p.cluster[k_axis] == p.cluster[i]) ++k_axis;
+      EquilibriumCircle circle;
+      circle.axis = p.V.col(k_axis);
+      circle.height = m[k_axis];
+      circle.lambda = p.c + p.s * p.t[i];
+      const Eigen::Vector3d point = circle.Point(0.0);
+      circle.U = energy.U(point);
+      Eigen::Vector2d curvature;
+      Eigen::Vector3d tangent[2];
+      TangentHessian(energy, point, circle.lambda, curvature, tangent);
+      circle.curvature =
+          std::abs(curvature[0]) > std::abs(curvature[1]) ? curvature[0] : curvature[1];
+      circle.type = circle.curvature > 0.0 ? EquilibriumType::kMinimum : EquilibriumType::kMaximum;
+      result.circles.push_back(circle);
+      continue;
+    }
+    if (r2 < -1e-6) continue;
+    for (double sign : {1.0, -1.0}) {
+      Candidate candidate{m, p.t[i]};
+      candidate.m[i] = sign * std::sqrt(std::max(r2, 0.0));
+      candidate.m.normalize();
+      candidates.push_back(candidate);
+    }
+  }
+
+  // Polish, merge, type.
+  const double scale = energy.Scale();
+  for (const Candidate& candidate : candidates) {
+    Eigen::Vector3d n = p.V * candidate.m;
+    double lambda = p.c + p.s * candidate.t;
+    double residual = 0.0;
+    if (!Polish(energy, p, options, n, lambda, residual)) continue;
+    bool on_circle = false;
+    for (const EquilibriumCircle& circle : result.circles)
+      on_circle = on_circle || std::abs(n.dot(circle.axis) - circle.height) <= 1e-8;
+    if (on_circle) continue;
+    auto same = std::find_if(
+        result.equilibria.begin(), result.equilibria.end(),
+        [&](const Equilibrium& e) { return (e.n - n).norm() <= options.merge_distance; });
+    if (same != result.equilibria.end()) {
+      if (residual < same->residual) {
+        same->n = n;
+        same->lambda = lambda;
+        same->residual = residual;
+      }
+      continue;
+    }
+    Equilibrium e;
+    e.n = n;
+    e.lambda = lambda;
+    e.residual = residual;
+    result.equilibria.push_back(e);
+  }
+  for (Equilibrium& e : result.equilibria) {
+    e.U = energy.U(e.n);
+    TangentHessian(energy, e.n, e.lambda, e.curvature, e.tangent);
+    if (std::min(std::abs(e.curvature[0]), std::abs(e.curvature[1])) <=
+        options.degeneracy_tolerance * scale) {
+      std::ostringstream message;
+      message.precision(17);
+      message << "portrait: degenerate equilibrium at n = (" << e.n.x() << ", " << e.n.y() << ", "
+              << e.n.z() << "), U = " << e.U << ": the tangent Hessian has eigenvalues "
+              << e.curvature[0] << ", " << e.curvature[1]
+              << " (the coefficients are at a bifurcation of the portrait)";
+      throw InputError(message.str());
+    }
+    if (e.curvature[0] > 0.0)
+      e.type = EquilibriumType::kMinimum;
+    else if (e.curvature[1] < 0.0)
+      e.type = EquilibriumType::kMaximum;
+    else
+      e.type = EquilibriumType::kSaddle;
+    (IsCentre(e.type) ? result.centres : result.saddles) += 1;
+    result.max_residual = std::max(result.max_residual, e.residual * 2.0 * p.s / scale);
+  }
+  std::sort(result.equilibria.begin(), result.equilibria.end(),
+            [](const Equilibrium& a, const Equilibrium& b) {
+              if (a.U != b.U) return a.U < b.U;
+              return std::lexicographical_compare(a.n.data(), a.n.data() + 3, b.n.data(),
+                                                  b.n.data() + 3);
+            });
+  if (result.centres - result.saddles != 2) {
+    std::ostringstream message;
+    message << "portrait: Euler check failed: " << result.centres << " centres and "
+            << result.saddles << " saddles (#centres − #saddles must be 2)";
+    throw std::logic_error(message.str());
+  }
+  return result;
+}
+
+}  // namespace gyrophase

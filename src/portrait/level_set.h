@@ -1,0 +1,35 @@
+#pragma once
+// Geometry of the level curves U2(n) = U on the unit sphere (physics.md §4: the intersection of
+// the sphere (3.2) with the quadric (3.1)), shared by the orbit and separatrix tracers.
+
+#include <Eigen/Core>
+
+#include "portrait/energy.h"
+
+namespace gyrophase {
+
+// ∇U2 projected onto the tangent plane at n: G = ∇U − (n·∇U) n.
+Eigen::Vector3d TangentGradient(const Energy& energy, const Eigen::Vector3d& n);
+
+// The unit tangent of the level curve through n in the direction of the flow, n × G / |n × G|.
+Eigen::Vector3d LevelTangent(const Energy& energy, const Eigen::Vector3d& n);
+
+// Curvature (in R³) of the level curve through n: sqrt(1 + κ_g²), with the geodesic curvature
+// κ_g = |tᵀ(2Q)t − n·∇U| / |G| (t the unit tangent). Infinite at an equilibrium.
+double LevelCurvature(const Energy& energy, const Eigen::Vector3d& n);
+
+// Newton onto both surfaces |n| = 1 and U2(n) = U from a nearby point p (corrections along the
+// tangent gradient, renormalising each time). The result lies on the sphere to rounding and on
+// the quadric to a few ulps of U; p must be near the level (a fraction of the distance to the
+// nearest equilibrium), or the result may lie on a neighbouring branch.
+Eigen::Vector3d ProjectOntoLevel(const Energy& energy, const Eigen::Vector3d& p, double U);
+
+// The gradient line dn/dU = G/|G|² from `start` (|n| = 1, not an equilibrium) to the level U:
+// a point on that level reached without crossing any other orbit twice. RK4 in U with steps
+// limited to `max_step` (radians) and to a quarter of the distance from `start`'s equilibrium
+// `origin` (pass start itself when there is none), then ProjectOntoLevel.
+Eigen::Vector3d GradientLineToLevel(const Energy& energy, const Eigen::Vector3d& start,
+                                    const Eigen::Vector3d& origin, double U,
+                                    double max_step = 0.05);
+
+}  // namespace gyrophase

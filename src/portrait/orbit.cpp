@@ -1,0 +1,136 @@
+#include "portrait/orbit.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "model/error.h"
+#include "portrait/level_set.h"
+#include "portrait/taylor_flow.h"
+
+namespace gyrophase {
+namespace {
+
+// The root of g(τ) = w·(n(τ) − n0) in [lo, hi] where g(lo) < 0 <= g(hi): Newton, safeguarded
+// by bisection.
+double SectionCrossing(const TaylorFlow& flow, const Eigen::Vector3d& w, const Eigen::Vector3d& n0,
+                       double lo, double hi) {
+  auto g = [&](double tau) { return w.dot(flow.Position(tau) - n0); };
+  double tau = hi;
+  for (int iteration = 0; iteration < 60; ++iteration) {
+    const double value = g(tau);
+    if (value < 0.0)
+      lo = tau;
+    else
+      hi = tau;
+    double next = tau - value / w.dot(flow.Derivative(tau));
+    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+    if (std::abs(next - tau) <= 1e-16 * std::max(1.0, std::abs(tau))) return next;
+    tau = next;
+    if (hi - lo <= 1e-17 * std::max(1.0, std::abs(hi))) return tau;
+  }
+  return tau;
+}
+
+void Record(ClosedOrbit& orbit, const Eigen::Vector3d& n, const Eigen::Vector3d& d) {
+  const double h = n.dot(d);
+  orbit.h_min = std::min(orbit.h_min, h);
+  orbit.h_max = std::max(orbit.h_max, h);
+  orbit.n_min = orbit.n_min.cwiseMin(n);
+  orbit.n_max = orbit.n_max.cwiseMax(n);
+}
+
+}  // namespace
+
+Eigen::Vector3d NormalizedStartPoint(const Eigen::Vector3d& start) {
+  const double length = start.norm();
+  if (!std::isfinite(length) || length == 0.0) {
+    std::ostringstream message;
+    message << "orbit: the start point (" << start.x() << ", " << start.y() << ", " << start.z()
+            << ") has " << (length == 0.0 ? "zero" : "non-finite") << " length";
+    throw InputError(message.str());
+  }
+  return start / length;
+}
+
+ClosedOrbit TraceClosedOrbit(const Energy& energy, const Eigen::Vector3d& start,
+                             const OrbitOptions& options) {
+  const Eigen::Vector3d n0 = NormalizedStartPoint(start);
+  const Eigen::Vector3d v0 = energy.Velocity(n0);
+  if (v0.norm() <= 1e-12 * energy.Scale() / energy.L) {
+    std::ostringstream message;
+    message.precision(17);
+    message << "orbit: the start point (" << n0.x() << ", " << n0.y() << ", " << n0.z()
+            << ") is an equilibrium (|n'| = " << v0.norm() << "): it has no orbit";
+    throw InputError(message.str());
+  }
+  const Eigen::Vector3d w = v0.normalized();  // normal of the Poincaré section
+
+  ClosedOrbit orbit;
+  orbit.U = energy.U(n0);
+  orbit.h_min = orbit.h_max = n0.dot(energy.d);
+  orbit.n_min = orbit.n_max = n0;
+  orbit.points.push_back(n0);
+
+  TaylorFlow flow;
+  Eigen::Vector3d n = n0;
+  double time = 0.0, h_integral = 0.0, reach = 0.0;
+  double g_previous = 0.0;
+  bool armed = false;  // the orbit has been behind the section (g < 0)
+  for (int step = 0; step < options.max_steps; ++step) {
+    flow.Expand(energy, n);
+    const double speed = energy.Velocity(n).norm();
+    // At most ~0.5 rad per step, so that at most one section crossing hides between samples.
+    const double tau = std::min(flow.StepSize(options.step_tolerance), 0.5 / speed);
+    const double spacing =
+        std::min(options.max_point_spacing, options.max_point_turn / LevelCurvature(energy, n));
+    const int samples = std::max(1, static_cast<int>(std::ceil(speed * tau / spacing)));
+    double tau_previous = 0.0;
+    for (int j = 1; j <= samples; ++j) {
+      const double tau_j = tau * j / samples;
+      const Eigen::Vector3d p = flow.Position(tau_j);
+      const double g = w.dot(p - n0);
+      reach = std::max(reach, (p - n0).norm());
+      // The return: an upward crossing near n0 (other crossings of the plane by the same orbit
+      // are a good fraction of its size away).
+      const double tau_cross = armed && g_previous < 0.0 && g >= 0.0
+                                   ? SectionCrossing(flow, w, n0, tau_previous, tau_j)
+                                   : -1.0;
+      const Eigen::Vector3d closing = flow.Position(std::max(tau_cross, 0.0));
+      if (tau_cross >= 0.0 && (closing - n0).norm() <= std::min(1e-6, 1e-3 * reach)) {
+        orbit.period = time + tau_cross;
+        h_integral += flow.IntegralOf(energy.d, tau_cross);
+        orbit.mean_h = h_integral / orbit.period;
+        orbit.mean_sigma_rate = energy.SigmaRate(orbit.mean_h);
+        orbit.closing_error = (closing - n0).norm();
+        orbit.points.push_back(ProjectOntoLevel(energy, closing, orbit.U));
+        orbit.h_changes_sign = orbit.h_min < 0.0 && orbit.h_max > 0.0;
+        orbit.steps = step + 1;
+        if (!options.keep_points) orbit.points.clear();
+        return orbit;
+      }
+      armed = armed || g < 0.0;
+      g_previous = g;
+      tau_previous = tau_j;
+      if (j < samples) {
+        const Eigen::Vector3d q = ProjectOntoLevel(energy, p, orbit.U);
+        Record(orbit, q, energy.d);
+        orbit.points.push_back(q);
+      }
+    }
+    h_integral += flow.IntegralOf(energy.d, tau);
+    time += tau;
+    n = ProjectOntoLevel(energy, flow.Position(tau), orbit.U);
+    Record(orbit, n, energy.d);
+    orbit.points.push_back(n);
+  }
+  std::ostringstream message;
+  message.precision(17);
+  message << "orbit: the level curve U = " << orbit.U << " through (" << n0.x() << ", " << n0.y()
+          << ", " << n0.z() << ") did not close within " << options.max_steps << " steps";
+  throw std::runtime_error(message.str());
+}
+
+}  // namespace gyrophase

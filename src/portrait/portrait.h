@@ -1,0 +1,43 @@
+#pragma once
+// The phase portrait of the body motion on the kinetic-moment sphere at a stationary speed
+// (physics.md §4, the paper's section 3 and Fig. 2): equilibria, separatrices, the Reeb graph
+// of orbit families, and representative orbits of every family, ready for a figure.
+//
+//   Portrait p = TracePortrait(MakeEnergy(coefficients), PortraitOptions{});
+
+#include <vector>
+
+#include "portrait/energy.h"
+#include "portrait/equilibria.h"
+#include "portrait/orbit.h"
+#include "portrait/orbit_family.h"
+#include "portrait/reeb_graph.h"
+#include "portrait/separatrix.h"
+
+namespace gyrophase {
+
+struct PortraitOptions {
+  // Representative orbits per family, at the levels U_min + (k + ½)(U_max − U_min)/count.
+  int orbits_per_family = 8;
+  // If not empty, orbits at exactly these levels instead, in every family whose open level
+  // interval holds them; a level outside [min U2, max U2] is an InputError.
+  std::vector<double> levels;
+  EquilibriumOptions equilibria;
+  SeparatrixOptions separatrices;
+  OrbitOptions orbits;
+};
+
+struct Portrait {
+  Energy energy;
+  EquilibriumSet equilibria;
+  std::vector<Separatrix> separatrices;
+  ReebGraph reeb_graph;
+  std::vector<Orbit> orbits;  // by family, then by level
+};
+
+// Throws InputError for invalid options (orbits_per_family < 0, non-finite or out-of-range
+// levels) and for degenerate portraits (see FindEquilibria); std::logic_error / runtime_error
+// for internal failures.
+Portrait TracePortrait(const Energy& energy, const PortraitOptions& options = {});
+
+}  // namespace gyrophase

@@ -1,0 +1,37 @@
+#pragma once
+// The Taylor series of the flow n' = (1/L) n × (2Qn + b) (physics.md §3–§4) about a point, to a
+// fixed high order: the time integrator of the orbit tracer. The right side is quadratic, so the
+// coefficients follow from Cauchy products:
+//
+//   n(t0 + τ) = Σ_k a_k τ^k,   (k+1) a_{k+1} = (1/L) Σ_{j=0..k} a_j × (2Q a_{k−j} + δ_{k−j,0} b).
+//
+// The series gives dense output, its derivative, and exact quadratures of linear functionals
+// (∫ d·n dt for ⟨h⟩). Step sizes follow Jorba & Zou (2005): the radius of convergence is
+// estimated from the last two coefficients.
+
+#include <Eigen/Core>
+#include <array>
+
+#include "portrait/energy.h"
+
+namespace gyrophase {
+
+class TaylorFlow {
+ public:
+  static constexpr int kOrder = 24;
+
+  // Expands the flow of `energy` about n.
+  void Expand(const Energy& energy, const Eigen::Vector3d& n);
+
+  Eigen::Vector3d Position(double tau) const;
+  Eigen::Vector3d Derivative(double tau) const;
+  // ∫_0^tau w·n(t0 + s) ds.
+  double IntegralOf(const Eigen::Vector3d& w, double tau) const;
+  // The step whose truncation term is about `tolerance` relative to |n|: ρ·tolerance^(1/p).
+  double StepSize(double tolerance) const;
+
+ private:
+  std::array<Eigen::Vector3d, kOrder + 1> a_;
+};
+
+}  // namespace gyrophase
