@@ -63,3 +63,4 @@ gyrophase_require(FFmpeg_FOUND "FFmpeg's libraries"
 # SHA-256 of canonical pixels (image-hash regression testing).
 find_package(OpenSSL 3 QUIET)
 gyrophase_require(OpenSSL_FOUND "OpenSSL 3 (libcrypto)" libssl-dev)
+find_package(Threads REQUIRED)
