@@ -25,8 +25,8 @@ std::string Report(const Scene& scene, const SpinUpAnalysis& a) {
   std::ostringstream out;
   out << std::setprecision(10);
   out << "Spin-up analysis of scene '" << scene.name << "' ("
-      << (a.isotropic ? "isotropic" : "anisotropic") << " suspension), L at rho = "
-      << a.options.rho << " rad, sigma = " << a.options.sigma << " rad\n\n";
+      << (a.isotropic ? "isotropic" : "anisotropic") << " suspension), L at rho = " << a.options.rho
+      << " rad, sigma = " << a.options.sigma << " rad\n\n";
   out << "Closed loop (poles of (1 + T0²p²)P + κG):\n";
   const char* axes[] = {"x", "y", "z"};
   for (size_t i = 0; i < 3; ++i) {
@@ -36,8 +36,10 @@ std::string Report(const Scene& scene, const SpinUpAnalysis& a) {
         << std::setprecision(10);
   }
   out << "\nStationary speeds (positive zeros of Im N1(jΩ), certified isolation):\n";
-  if (a.torque_vanishes) out << "  none: Im N1(jΩ) vanishes identically (no spin torque)\n";
-  else if (a.speeds.empty()) out << "  none: Im N1(jΩ) keeps one sign for all Ω > 0\n";
+  if (a.torque_vanishes)
+    out << "  none: Im N1(jΩ) vanishes identically (no spin torque)\n";
+  else if (a.speeds.empty())
+    out << "  none: Im N1(jΩ) keeps one sign for all Ω > 0\n";
   for (const auto& s : a.speeds) {
     out << "  Ω = " << std::setprecision(16) << s.omega << std::setprecision(10) << " rad/s  "
         << ToString(s.stability);
@@ -47,8 +49,10 @@ std::string Report(const Scene& scene, const SpinUpAnalysis& a) {
   out << "\nBands:\n";
   for (const auto& b : a.bands) {
     out << "  " << std::setw(12) << b.from << " .. ";
-    if (std::isinf(b.to)) out << std::setw(12) << "inf";
-    else out << std::setw(12) << b.to;
+    if (std::isinf(b.to))
+      out << std::setw(12) << "inf";
+    else
+      out << std::setw(12) << b.to;
     out << " rad/s  " << ToString(b.effect) << "\n";
   }
   if (!a.closed_forms.empty()) {
@@ -64,8 +68,9 @@ std::string Report(const Scene& scene, const SpinUpAnalysis& a) {
 void RegisterSpinupCommand(CLI::App& app) {
   auto args = std::make_shared<SpinupArguments>();
   CLI::App* cmd = app.add_subcommand(
-      "spinup", "Spin-up analysis: closed-loop stability per axis, stationary speeds and their "
-                "stability, spin-up and braking bands.");
+      "spinup",
+      "Spin-up analysis: closed-loop stability per axis, stationary speeds and their "
+      "stability, spin-up and braking bands.");
   cmd->add_option("scene", args->scene, "Scene file (TOML); default: the built-in scene");
   cmd->add_option("--json", args->json, "Write the analysis as JSON to FILE ('-': stdout)");
   cmd->callback([args] {

@@ -26,7 +26,8 @@ AtomicFile::AtomicFile(std::string target) : target_(std::move(target)) {
   if (access(dir.c_str(), W_OK) != 0)
     throw InputError("output '" + target_ + "': directory '" + dir.string() +
                      "' is not writable (" + std::strerror(errno) + ")");
-  temporary_ = (dir / ("." + path.filename().string() + ".tmp-" + std::to_string(getpid()))).string();
+  temporary_ =
+      (dir / ("." + path.filename().string() + ".tmp-" + std::to_string(getpid()))).string();
 }
 
 AtomicFile::~AtomicFile() {

@@ -1,12 +1,13 @@
 #include "io/scene_file.h"
 
+#include <toml++/toml.h>
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <functional>
 #include <numbers>
 #include <sstream>
-#include <toml++/toml.h>
 #include <vector>
 
 #include "embedded/gyrophase_scenes.h"
@@ -41,8 +42,7 @@ std::string Render(const toml::node& node) {
     s << "[";
     for (size_t i = 0; i < array->size(); ++i) s << (i ? ", " : "") << Render(*array->get(i));
     s << "]";
-  }
-  else
+  } else
     node.visit([&](auto&& v) { s << v; });
   return s.str();
 }
@@ -99,8 +99,8 @@ class Table {
     return v;
   }
 
-  std::optional<std::vector<double>> Numbers(std::string_view key, size_t min_size,
-                                             size_t max_size, const std::string& allowed) const {
+  std::optional<std::vector<double>> Numbers(std::string_view key, size_t min_size, size_t max_size,
+                                             const std::string& allowed) const {
     const toml::node* node = Find(key);
     if (!node) return std::nullopt;
     const toml::array* array = node->as_array();
@@ -123,7 +123,8 @@ class Table {
     const auto v = Numbers(key, 3, 3, "three finite numbers, not all zero");
     if (!v) return std::nullopt;
     const Eigen::Vector3d d((*v)[0], (*v)[1], (*v)[2]);
-    if (d.norm() == 0.0) Fail(key, "a zero vector has no direction", "three finite numbers, not all zero");
+    if (d.norm() == 0.0)
+      Fail(key, "a zero vector has no direction", "three finite numbers, not all zero");
     return d.normalized();
   }
 
@@ -138,8 +139,8 @@ class Table {
     const toml::node* node = Find(key);
     if (!node) return std::nullopt;
     if (!node->is_table()) Fail(key, "expected a table", "a table");
-    return Table(*node->as_table(), name_.empty() ? std::string(key) : name_ + "." + std::string(key),
-                 file_);
+    return Table(*node->as_table(),
+                 name_.empty() ? std::string(key) : name_ + "." + std::string(key), file_);
   }
 
  private:
@@ -159,14 +160,21 @@ void ReadRotor(const Table& t, RotorParameters& r) {
       "three principal moments A, B, C > 0 (kg·m²), each at most the sum of the other two";
   if (auto v = t.Numbers("inertia", 3, 3, inertia_allowed)) {
     const double a = (*v)[0], b = (*v)[1], c = (*v)[2];
-    if (!(a > 0 && b > 0 && c > 0)) t.Fail("inertia", "non-positive principal moment", inertia_allowed);
-    if (a + b < c) t.Fail("inertia", "the moments violate the triangle inequality (A + B >= C)", inertia_allowed);
-    if (b + c < a) t.Fail("inertia", "the moments violate the triangle inequality (B + C >= A)", inertia_allowed);
-    if (a + c < b) t.Fail("inertia", "the moments violate the triangle inequality (A + C >= B)", inertia_allowed);
+    if (!(a > 0 && b > 0 && c > 0))
+      t.Fail("inertia", "non-positive principal moment", inertia_allowed);
+    if (a + b < c)
+      t.Fail("inertia", "the moments violate the triangle inequality (A + B >= C)",
+             inertia_allowed);
+    if (b + c < a)
+      t.Fail("inertia", "the moments violate the triangle inequality (B + C >= A)",
+             inertia_allowed);
+    if (a + c < b)
+      t.Fail("inertia", "the moments violate the triangle inequality (A + C >= B)",
+             inertia_allowed);
     r.inertia = {a, b, c};
   }
-  r.mean_inertia = t.Number("mean_inertia", kPositive, "a number > 0 (kg·m²)")
-                       .value_or(r.inertia.sum() / 3.0);
+  r.mean_inertia =
+      t.Number("mean_inertia", kPositive, "a number > 0 (kg·m²)").value_or(r.inertia.sum() / 3.0);
   r.mass = t.Number("mass", kPositive, "a number > 0 (kg)").value_or(r.mass);
   r.unbalance = t.Number("unbalance", kNonNegative, "a number >= 0 (m)").value_or(r.unbalance);
   r.gravity = t.Number("gravity", kNonNegative, "a number >= 0 (m/s²)").value_or(r.gravity);
@@ -186,7 +194,8 @@ void ReadSpin(const Table& t, SpinParameters& s) {
   const std::string omega_allowed = "a number > 0 (rad/s) or \"stationary\"";
   if (const toml::node* node = t.Find("omega")) {
     if (node->is_string()) {
-      if (node->value<std::string>() != "stationary") t.Fail("omega", "unknown word", omega_allowed);
+      if (node->value<std::string>() != "stationary")
+        t.Fail("omega", "unknown word", omega_allowed);
       s.omega.reset();
     } else {
       s.omega = t.Number("omega", kPositive, omega_allowed);
@@ -196,15 +205,17 @@ void ReadSpin(const Table& t, SpinParameters& s) {
   if (s.omega_near && s.omega)
     t.Fail("omega_near", "omega_near only applies to omega = \"stationary\"",
            "omega_near together with omega = \"stationary\"");
-  if (auto rho = t.Number("rho_deg", [](double v) { return v >= 0 && v <= 180; },
-                          "a number in [0, 180] (degrees)"))
+  if (auto rho = t.Number(
+          "rho_deg", [](double v) { return v >= 0 && v <= 180; }, "a number in [0, 180] (degrees)"))
     s.rho = *rho * kDegree;
-  if (auto sigma = t.Number("sigma_deg", kAny, "a finite number (degrees)")) s.sigma = *sigma * kDegree;
+  if (auto sigma = t.Number("sigma_deg", kAny, "a finite number (degrees)"))
+    s.sigma = *sigma * kDegree;
   if (auto n = t.Direction("n")) s.n = *n;
 }
 
-const std::vector<std::string_view> kChannelKeys = {
-    "k0", "kappa", "gain", "regulator", "tau", "T", "T1", "eps", "T3", "numerator", "denominator", "filter"};
+const std::vector<std::string_view> kChannelKeys = {"k0",  "kappa",     "gain",        "regulator",
+                                                    "tau", "T",         "T1",          "eps",
+                                                    "T3",  "numerator", "denominator", "filter"};
 
 void ReadFilter(const Table& t, SelectiveFilter& f) {
   t.CheckKeys({"Q", "T4", "n0"});
@@ -221,16 +232,23 @@ void ReadChannel(const Table& t, ChannelParameters& c) {
   RegulatorParameters& r = c.regulator;
   const std::string kinds = "\"passive\", \"static\", \"astatic\" or \"rational\"";
   if (auto kind = t.String("regulator", kinds)) {
-    if (*kind == "passive") r.kind = RegulatorKind::kPassive;
-    else if (*kind == "static") r.kind = RegulatorKind::kStatic;
-    else if (*kind == "astatic") r.kind = RegulatorKind::kAstatic;
-    else if (*kind == "rational") r.kind = RegulatorKind::kRational;
-    else t.Fail("regulator", "unknown regulator", kinds);
+    if (*kind == "passive")
+      r.kind = RegulatorKind::kPassive;
+    else if (*kind == "static")
+      r.kind = RegulatorKind::kStatic;
+    else if (*kind == "astatic")
+      r.kind = RegulatorKind::kAstatic;
+    else if (*kind == "rational")
+      r.kind = RegulatorKind::kRational;
+    else
+      t.Fail("regulator", "unknown regulator", kinds);
   }
   r.tau = t.Number("tau", kNonNegative, "a number >= 0 (s)").value_or(r.tau);
   r.T = t.Number("T", kNonNegative, "a number >= 0 (s)").value_or(r.T);
   r.T1 = t.Number("T1", kNonNegative, "a number >= 0 (s)").value_or(r.T1);
-  r.eps = t.Number("eps", [](double v) { return v > 0 && v < 1; }, "a number in (0, 1)").value_or(r.eps);
+  r.eps = t.Number(
+               "eps", [](double v) { return v > 0 && v < 1; }, "a number in (0, 1)")
+              .value_or(r.eps);
   r.T3 = t.Number("T3", kPositive, "a number > 0 (s)").value_or(r.T3);
   const std::string coefficients = "1 to 16 finite coefficients in ascending powers of p";
   if (auto v = t.Numbers("numerator", 1, 16, coefficients)) r.numerator = *v;
@@ -296,8 +314,10 @@ Scene ParseScene(std::string_view text, const std::string& source_name) {
       top.Fail(key.source(), key.str(), Render(node), "a top-level key outside any table",
                "the tables [rotor], [spin], [suspension], [portrait]");
   top.CheckKeys({"rotor", "spin", "suspension", "portrait"});
-  if (auto t = top.Subtable("rotor")) ReadRotor(*t, scene.rotor);
-  else scene.rotor.mean_inertia = scene.rotor.inertia.sum() / 3.0;
+  if (auto t = top.Subtable("rotor"))
+    ReadRotor(*t, scene.rotor);
+  else
+    scene.rotor.mean_inertia = scene.rotor.inertia.sum() / 3.0;
   if (auto t = top.Subtable("spin")) ReadSpin(*t, scene.spin);
   if (auto t = top.Subtable("suspension")) ReadSuspension(*t, scene.suspension);
   if (auto t = top.Subtable("portrait")) ReadPortrait(*t, scene.portrait);

@@ -32,7 +32,8 @@ nlohmann::json ToJson(const SpinUpAnalysis& a) {
                      {"effect", std::string(ToString(b.effect))}});
   json closed_forms = json::array();
   for (const auto& c : a.closed_forms)
-    closed_forms.push_back({{"formula", c.formula}, {"omega", c.omega}, {"approximate", c.approximate}});
+    closed_forms.push_back(
+        {{"formula", c.formula}, {"omega", c.omega}, {"approximate", c.approximate}});
   return {{"rho", a.options.rho},
           {"sigma", a.options.sigma},
           {"isotropic", a.isotropic},

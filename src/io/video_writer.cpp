@@ -44,8 +44,8 @@ class Encoder {
     const bool gif = o.format == VideoFormat::kGif;
     Check(avformat_alloc_output_context2(&format_, nullptr, gif ? "gif" : "mp4", path.c_str()),
           "allocating the output context");
-    const AVCodec* codec = gif ? avcodec_find_encoder(AV_CODEC_ID_GIF)
-                               : avcodec_find_encoder_by_name("libx264");
+    const AVCodec* codec =
+        gif ? avcodec_find_encoder(AV_CODEC_ID_GIF) : avcodec_find_encoder_by_name("libx264");
     if (!codec)
       throw std::runtime_error(std::string("FFmpeg has no ") + (gif ? "GIF" : "libx264") +
                                " encoder (Debian package libavcodec59 provides both)");
@@ -83,11 +83,10 @@ class Encoder {
       BuildPaletteGraph();
     } else {
       yuv_ = AllocateFrame(AV_PIX_FMT_YUV420P);
-      scaler_ = CheckNotNull(sws_getContext(o.width, o.height, AV_PIX_FMT_RGBA, o.width, o.height,
-                                            AV_PIX_FMT_YUV420P, SWS_BICUBIC | SWS_ACCURATE_RND |
-                                                                    SWS_BITEXACT,
-                                            nullptr, nullptr, nullptr),
-                             "sws_getContext");
+      scaler_ = CheckNotNull(
+          sws_getContext(o.width, o.height, AV_PIX_FMT_RGBA, o.width, o.height, AV_PIX_FMT_YUV420P,
+                         SWS_BICUBIC | SWS_ACCURATE_RND | SWS_BITEXACT, nullptr, nullptr, nullptr),
+          "sws_getContext");
       const int* bt709 = sws_getCoefficients(SWS_CS_ITU709);
       sws_setColorspaceDetails(scaler_, bt709, 1, bt709, 0, 0, 1 << 16, 1 << 16);
     }
@@ -112,12 +111,14 @@ class Encoder {
     input_->pts = next_pts_++;
     if (graph_) {
       // palettegen emits its palette only at the end of the stream: frames wait in the graph.
-      Check(av_buffersrc_add_frame_flags(source_, input_, AV_BUFFERSRC_FLAG_KEEP_REF), "feeding the palette filter");
+      Check(av_buffersrc_add_frame_flags(source_, input_, AV_BUFFERSRC_FLAG_KEEP_REF),
+            "feeding the palette filter");
       DrainGraph();
       return;
     }
     Check(av_frame_make_writable(yuv_), "av_frame_make_writable");
-    sws_scale(scaler_, input_->data, input_->linesize, 0, options_.height, yuv_->data, yuv_->linesize);
+    sws_scale(scaler_, input_->data, input_->linesize, 0, options_.height, yuv_->data,
+              yuv_->linesize);
     yuv_->pts = input_->pts;
     Check(avcodec_send_frame(codec_, yuv_), "encoding a frame");
     DrainEncoder();
@@ -147,8 +148,8 @@ class Encoder {
   void BuildPaletteGraph() {
     graph_ = CheckNotNull(avfilter_graph_alloc(), "avfilter_graph_alloc");
     const std::string args = "video_size=" + std::to_string(options_.width) + "x" +
-                             std::to_string(options_.height) + ":pix_fmt=" +
-                             std::to_string(AV_PIX_FMT_RGBA) + ":time_base=1/" +
+                             std::to_string(options_.height) +
+                             ":pix_fmt=" + std::to_string(AV_PIX_FMT_RGBA) + ":time_base=1/" +
                              std::to_string(options_.fps) + ":pixel_aspect=1/1";
     Check(avfilter_graph_create_filter(&source_, avfilter_get_by_name("buffer"), "in", args.c_str(),
                                        nullptr, graph_),
@@ -274,7 +275,8 @@ struct VideoWriter::Impl {
 };
 
 VideoWriter::VideoWriter(const std::string& target, const VideoOptions& o) {
-  if (o.fps <= 0) throw InputError("video: fps = " + std::to_string(o.fps) + " is not allowed; allowed: fps > 0");
+  if (o.fps <= 0)
+    throw InputError("video: fps = " + std::to_string(o.fps) + " is not allowed; allowed: fps > 0");
   if (o.width <= 0 || o.height <= 0)
     throw InputError("video: size " + std::to_string(o.width) + "x" + std::to_string(o.height) +
                      " is not allowed; allowed: width, height > 0");

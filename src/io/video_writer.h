@@ -20,10 +20,10 @@ enum class VideoFormat { kMp4, kGif };
 
 struct VideoOptions {
   VideoFormat format = VideoFormat::kMp4;
-  int width = 0;   // pixels; MP4 needs even dimensions (yuv420p)
+  int width = 0;  // pixels; MP4 needs even dimensions (yuv420p)
   int height = 0;
-  int fps = 30;    // frames per second, > 0
-  int crf = 18;    // H.264 constant rate factor (0 lossless .. 51); 18 is visually lossless
+  int fps = 30;  // frames per second, > 0
+  int crf = 18;  // H.264 constant rate factor (0 lossless .. 51); 18 is visually lossless
 };
 
 class VideoWriter {

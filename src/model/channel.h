@@ -16,9 +16,9 @@
 namespace gyrophase {
 
 struct ChannelParameters {
-  double k0 = 1.0;      // passive stiffness
-  double kappa = 100.0; // k1/k0
-  double gain = 1.0;    // multiplies W (gain-only anisotropy, §4); > 0
+  double k0 = 1.0;       // passive stiffness
+  double kappa = 100.0;  // k1/k0
+  double gain = 1.0;     // multiplies W (gain-only anisotropy, §4); > 0
   RegulatorParameters regulator;
 };
 

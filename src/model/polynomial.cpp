@@ -48,10 +48,18 @@ std::pair<Polynomial, Polynomial> Polynomial::OnImaginaryAxis() const {
   for (size_t k = 0; k < coefficients_.size(); ++k) {
     const double c = coefficients_[k];
     switch (k % 4) {
-      case 0: re[k] = c; break;
-      case 1: im[k] = c; break;
-      case 2: re[k] = -c; break;
-      default: im[k] = -c; break;
+      case 0:
+        re[k] = c;
+        break;
+      case 1:
+        im[k] = c;
+        break;
+      case 2:
+        re[k] = -c;
+        break;
+      default:
+        im[k] = -c;
+        break;
     }
   }
   return {Polynomial(std::move(re)), Polynomial(std::move(im))};
@@ -73,7 +81,8 @@ std::vector<std::complex<double>> Polynomial::Roots() const {
   // Companion matrix of the monic polynomial; Eigen balances before the QR iteration.
   Eigen::MatrixXd companion = Eigen::MatrixXd::Zero(n, n);
   const double lead = rest.coefficients_.back();
-  for (int i = 0; i < n; ++i) companion(0, i) = -rest.coefficients_[static_cast<size_t>(n - 1 - i)] / lead;
+  for (int i = 0; i < n; ++i)
+    companion(0, i) = -rest.coefficients_[static_cast<size_t>(n - 1 - i)] / lead;
   for (int i = 1; i < n; ++i) companion(i, i - 1) = 1.0;
   const Eigen::VectorXcd eig = companion.eigenvalues();
   for (int i = 0; i < n; ++i) roots.push_back(eig[i]);
@@ -85,7 +94,8 @@ std::vector<std::complex<double>> Polynomial::Roots() const {
 
 Polynomial operator+(const Polynomial& a, const Polynomial& b) {
   std::vector<double> c(std::max(a.coefficients_.size(), b.coefficients_.size()), 0.0);
-  for (size_t k = 0; k < c.size(); ++k) c[k] = a.Coefficient(static_cast<int>(k)) + b.Coefficient(static_cast<int>(k));
+  for (size_t k = 0; k < c.size(); ++k)
+    c[k] = a.Coefficient(static_cast<int>(k)) + b.Coefficient(static_cast<int>(k));
   return Polynomial(std::move(c));
 }
 

@@ -72,19 +72,21 @@ RealRootIsolation Isolate(const Polynomial& p, const double* lo, const double* h
 
   // A rational strictly inside each gap, where the sign is evaluated exactly.
   const auto bound_between = kernel.bound_between_1_object();
-  const Bound left = lo ? Bound(*lo) : (kept.empty() ? Bound(0) : Bound(CGAL::to_interval(kept.front()).first) - 1);
-  const Bound right = hi ? Bound(*hi) : (kept.empty() ? Bound(0) : Bound(CGAL::to_interval(kept.back()).second) + 1);
+  const Bound left =
+      lo ? Bound(*lo)
+         : (kept.empty() ? Bound(0) : Bound(CGAL::to_interval(kept.front()).first) - 1);
+  const Bound right =
+      hi ? Bound(*hi)
+         : (kept.empty() ? Bound(0) : Bound(CGAL::to_interval(kept.back()).second) + 1);
   auto sign_in_gap = [&](size_t i) -> int {
     if (kept.empty()) {
       if (lo && hi) return SignAt(kernel, exact, (left + right) / 2);
       return SignAt(kernel, exact, lo ? left + 1 : (hi ? right - 1 : Bound(0)));
     }
     if (i == 0)
-      return SignAt(kernel, exact,
-                    lo ? bound_between(Algebraic(left), kept.front()) : left);
+      return SignAt(kernel, exact, lo ? bound_between(Algebraic(left), kept.front()) : left);
     if (i == kept.size())
-      return SignAt(kernel, exact,
-                    hi ? bound_between(kept.back(), Algebraic(right)) : right);
+      return SignAt(kernel, exact, hi ? bound_between(kept.back(), Algebraic(right)) : right);
     return SignAt(kernel, exact, bound_between(kept[i - 1], kept[i]));
   };
   for (size_t i = 0; i <= kept.size(); ++i) result.interval_signs.push_back(sign_in_gap(i));

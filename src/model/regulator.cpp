@@ -8,10 +8,14 @@ namespace gyrophase {
 
 std::string_view ToString(RegulatorKind kind) {
   switch (kind) {
-    case RegulatorKind::kPassive: return "passive";
-    case RegulatorKind::kStatic: return "static";
-    case RegulatorKind::kAstatic: return "astatic";
-    case RegulatorKind::kRational: return "rational";
+    case RegulatorKind::kPassive:
+      return "passive";
+    case RegulatorKind::kStatic:
+      return "static";
+    case RegulatorKind::kAstatic:
+      return "astatic";
+    case RegulatorKind::kRational:
+      return "rational";
   }
   return "?";
 }
@@ -58,9 +62,9 @@ Regulator MakeRegulator(const RegulatorParameters& r) {
   if (r.filter) {
     const SelectiveFilter& f = *r.filter;
     Check(f.Q > 0 && f.T4 > 0 && f.n0 >= 0, "filter needs Q > 0, T4 > 0, n0 >= 0");
-    const Polynomial phi1({0.0, f.T4});                       // Φ1 = pT4
-    const Polynomial phi2({1.0, f.T4 / f.Q, f.T4 * f.T4});    // Φ2 = 1 + pT4/Q + p²T4²
-    v = {v.G * phi2, v.P * phi2 + f.n0 * (v.G * phi1)};       // (2.12)
+    const Polynomial phi1({0.0, f.T4});                     // Φ1 = pT4
+    const Polynomial phi2({1.0, f.T4 / f.Q, f.T4 * f.T4});  // Φ2 = 1 + pT4/Q + p²T4²
+    v = {v.G * phi2, v.P * phi2 + f.n0 * (v.G * phi1)};     // (2.12)
   }
   return v;
 }

@@ -24,18 +24,18 @@ enum class RegulatorKind { kPassive, kStatic, kAstatic, kRational };
 std::string_view ToString(RegulatorKind kind);
 
 struct SelectiveFilter {
-  double Q = 10.0;    // quality factor
-  double T4 = 0.02;   // s, 1/T4 is the tuning frequency
-  double n0 = 0.1;    // feedback level
+  double Q = 10.0;   // quality factor
+  double T4 = 0.02;  // s, 1/T4 is the tuning frequency
+  double n0 = 0.1;   // feedback level
 };
 
 struct RegulatorParameters {
   RegulatorKind kind = RegulatorKind::kStatic;
-  double tau = 0.2;   // s, first lead stage
-  double T = 0.05;    // s, actuator
-  double T1 = 0.0;    // s, second lead stage (0: absent)
-  double eps = 0.05;  // lead-stage quality, 0 < ε < 1
-  double T3 = 5.0;    // s, integrator (astatic only)
+  double tau = 0.2;                      // s, first lead stage
+  double T = 0.05;                       // s, actuator
+  double T1 = 0.0;                       // s, second lead stage (0: absent)
+  double eps = 0.05;                     // lead-stage quality, 0 < ε < 1
+  double T3 = 5.0;                       // s, integrator (astatic only)
   std::vector<double> numerator{1.0};    // rational only, ascending powers
   std::vector<double> denominator{1.0};  // rational only, ascending powers
   std::optional<SelectiveFilter> filter;

@@ -14,12 +14,12 @@
 namespace gyrophase {
 
 struct RotorParameters {
-  Eigen::Vector3d inertia{1.0, 1.05, 1.1};  // A, B, C about body axes x, y, z, kg·m²
-  double mean_inertia = 1.05;               // I0, kg·m²; spin Ω = L / I0
-  double mass = 1.0;                        // M, kg
-  double unbalance = 0.01;                  // e = |e|, m
+  Eigen::Vector3d inertia{1.0, 1.05, 1.1};             // A, B, C about body axes x, y, z, kg·m²
+  double mean_inertia = 1.05;                          // I0, kg·m²; spin Ω = L / I0
+  double mass = 1.0;                                   // M, kg
+  double unbalance = 0.01;                             // e = |e|, m
   Eigen::Vector3d unbalance_direction{0.0, 1.0, 0.0};  // d, unit vector in body axes
-  double gravity = 9.80665;                 // g, m/s²
+  double gravity = 9.80665;                            // g, m/s²
 };
 
 struct SpinParameters {

@@ -7,9 +7,12 @@ namespace gyrophase {
 
 std::string_view ToString(StabilityVerdict verdict) {
   switch (verdict) {
-    case StabilityVerdict::kStable: return "stable";
-    case StabilityVerdict::kMarginal: return "marginally stable";
-    case StabilityVerdict::kUnstable: return "unstable";
+    case StabilityVerdict::kStable:
+      return "stable";
+    case StabilityVerdict::kMarginal:
+      return "marginally stable";
+    case StabilityVerdict::kUnstable:
+      return "unstable";
   }
   return "?";
 }

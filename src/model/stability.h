@@ -21,9 +21,9 @@ std::string_view ToString(StabilityVerdict verdict);
 
 struct ClosedLoopStability {
   StabilityVerdict verdict = StabilityVerdict::kStable;
-  bool stable = false;                       // verdict == kStable
-  std::vector<std::complex<double>> poles;   // 1/s, sorted by decreasing real part
-  double margin = 0.0;                       // largest real part of a pole, 1/s
+  bool stable = false;                      // verdict == kStable
+  std::vector<std::complex<double>> poles;  // 1/s, sorted by decreasing real part
+  double margin = 0.0;                      // largest real part of a pole, 1/s
 };
 
 // A pole counts as on the imaginary axis when |Re| <= 64 ε |pole| (the backward error of the

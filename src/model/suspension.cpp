@@ -11,7 +11,8 @@ std::array<double, 3> N1Weights(double rho, double sigma) {
 }
 
 Suspension::Suspension(const std::array<ChannelParameters, 3>& axes, double mass)
-    : mass_(mass), channels_{Channel(axes[0], mass), Channel(axes[1], mass), Channel(axes[2], mass)} {}
+    : mass_(mass),
+      channels_{Channel(axes[0], mass), Channel(axes[1], mass), Channel(axes[2], mass)} {}
 
 bool Suspension::IsIsotropic() const {
   for (int i = 1; i < 3; ++i)

@@ -24,15 +24,16 @@ double ResolveSpinSpeed(const Scene& scene, const SpinUpAnalysis& analysis) {
     std::ostringstream msg;
     msg.precision(10);
     msg << scene.name << ": [spin] omega = \"stationary\", but the suspension has no stable "
-        << "stationary speed at rho = " << analysis.options.rho << " rad, sigma = "
-        << analysis.options.sigma << " rad; ";
+        << "stationary speed at rho = " << analysis.options.rho
+        << " rad, sigma = " << analysis.options.sigma << " rad; ";
     if (analysis.torque_vanishes)
       msg << "Im N1(jΩ) vanishes identically (no spin torque at all)";
     else if (analysis.speeds.empty())
       msg << "Im N1(jΩ) has no positive zero";
     else {
       msg << "stationary speeds found:";
-      for (const auto& s : analysis.speeds) msg << " " << s.omega << " rad/s (" << ToString(s.stability) << ")";
+      for (const auto& s : analysis.speeds)
+        msg << " " << s.omega << " rad/s (" << ToString(s.stability) << ")";
     }
     msg << "; allowed: a positive number, or \"stationary\" with a regulator that has a stable "
            "stationary speed (e.g. a selective filter, [suspension.filter])";

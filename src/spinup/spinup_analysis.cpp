@@ -10,18 +10,24 @@ namespace gyrophase {
 
 std::string_view ToString(SpeedStability s) {
   switch (s) {
-    case SpeedStability::kStable: return "stable";
-    case SpeedStability::kUnstable: return "unstable";
-    case SpeedStability::kSemiStable: return "semi-stable (degenerate double zero)";
+    case SpeedStability::kStable:
+      return "stable";
+    case SpeedStability::kUnstable:
+      return "unstable";
+    case SpeedStability::kSemiStable:
+      return "semi-stable (degenerate double zero)";
   }
   return "?";
 }
 
 std::string_view ToString(TorqueEffect e) {
   switch (e) {
-    case TorqueEffect::kSpinUp: return "spin-up";
-    case TorqueEffect::kBraking: return "braking";
-    case TorqueEffect::kNone: return "none";
+    case TorqueEffect::kSpinUp:
+      return "spin-up";
+    case TorqueEffect::kBraking:
+      return "braking";
+    case TorqueEffect::kNone:
+      return "none";
   }
   return "?";
 }
@@ -37,7 +43,7 @@ namespace {
 
 // Im N1 < 0 spins up (L' > 0), Im N1 > 0 brakes.
 TorqueEffect EffectOfSign(int sign_of_im_n1) {
-  return sign_of_im_n1 < 0 ? TorqueEffect::kSpinUp
+  return sign_of_im_n1 < 0   ? TorqueEffect::kSpinUp
          : sign_of_im_n1 > 0 ? TorqueEffect::kBraking
                              : TorqueEffect::kNone;
 }
@@ -54,7 +60,8 @@ RealRootIsolation PositiveRoots(const Polynomial& p) {
   if (even) {
     std::vector<double> q;
     for (size_t k = 0; k < c.size(); k += 2) q.push_back(c[k]);
-    const RealRootIsolation in_u = IsolateRealRoots(Polynomial(q), 0.0, std::numeric_limits<double>::max());
+    const RealRootIsolation in_u =
+        IsolateRealRoots(Polynomial(q), 0.0, std::numeric_limits<double>::max());
     iso.interval_signs = in_u.interval_signs;
     for (RealRoot r : in_u.roots) {
       r.value = std::sqrt(r.value);
@@ -73,7 +80,8 @@ SpinUpAnalysis AnalyzeSpinUp(const Suspension& suspension, const SpinUpOptions& 
   SpinUpAnalysis a;
   a.options = options;
   a.isotropic = suspension.IsIsotropic();
-  for (int i = 0; i < 3; ++i) a.closed_loop[static_cast<size_t>(i)] = AnalyzeClosedLoop(suspension.Axis(i));
+  for (int i = 0; i < 3; ++i)
+    a.closed_loop[static_cast<size_t>(i)] = AnalyzeClosedLoop(suspension.Axis(i));
   a.torque = MakeSpinTorque(suspension, options.rho, options.sigma);
   constexpr double kInf = std::numeric_limits<double>::infinity();
   if (a.torque.numerator.IsZero()) {

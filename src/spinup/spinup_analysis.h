@@ -31,12 +31,12 @@ enum class SpeedStability {
 std::string_view ToString(SpeedStability s);
 
 struct StationarySpeed {
-  double omega = 0.0;             // rad/s, to full double precision
-  double lower = 0.0, upper = 0.0;// certified isolating interval, rad/s
-  int multiplicity = 1;           // > 1: a degenerate (multiple) zero
+  double omega = 0.0;               // rad/s, to full double precision
+  double lower = 0.0, upper = 0.0;  // certified isolating interval, rad/s
+  int multiplicity = 1;             // > 1: a degenerate (multiple) zero
   SpeedStability stability = SpeedStability::kUnstable;
-  bool stable = false;            // stability == kStable
-  double slope = 0.0;             // d Im N1/dΩ at the zero, N/m per rad/s (0 when multiple)
+  bool stable = false;  // stability == kStable
+  double slope = 0.0;   // d Im N1/dΩ at the zero, N/m per rad/s (0 when multiple)
 };
 
 enum class TorqueEffect { kSpinUp, kBraking, kNone };
@@ -61,8 +61,8 @@ struct SpinUpAnalysis {
   std::array<ClosedLoopStability, 3> closed_loop;  // axes ξ1, ξ2, ξ3
   SpinTorque torque;
   bool torque_vanishes = false;  // Im N1 ≡ 0 (e.g. a passive suspension): no spin-up at all
-  std::vector<StationarySpeed> speeds;  // ascending
-  std::vector<SpeedBand> bands;         // cover (0, inf)
+  std::vector<StationarySpeed> speeds;        // ascending
+  std::vector<SpeedBand> bands;               // cover (0, inf)
   std::vector<ClosedFormSpeed> closed_forms;  // isotropic suspensions only
 
   std::vector<const StationarySpeed*> StableSpeeds() const;

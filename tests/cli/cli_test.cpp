@@ -15,7 +15,8 @@ class Cli : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fs::temp_directory_path() /
-           ("gyrophase_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+           ("gyrophase_cli_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
@@ -37,8 +38,8 @@ TEST_F(Cli, HelpAndVersionFollowConventions) {
   r = RunGyrophase("--version");
   EXPECT_EQ(r.status, 0);
   EXPECT_EQ(r.output.rfind("gyrophase ", 0), 0u);
-  EXPECT_EQ(RunGyrophase("").status, 2);              // a subcommand is required
-  EXPECT_EQ(RunGyrophase("frobnicate").status, 2);    // unknown subcommand
+  EXPECT_EQ(RunGyrophase("").status, 2);                // a subcommand is required
+  EXPECT_EQ(RunGyrophase("frobnicate").status, 2);      // unknown subcommand
   EXPECT_EQ(RunGyrophase("spinup --jsn x").status, 2);  // unknown option
 }
 

@@ -1,10 +1,11 @@
 #pragma once
 // Runs the gyrophase executable for end-to-end tests.
 
+#include <sys/wait.h>
+
 #include <array>
 #include <cstdio>
 #include <string>
-#include <sys/wait.h>
 
 namespace gyrophase::testing {
 

@@ -25,7 +25,8 @@ TEST(SceneFile, DefaultSceneParses) {
 }
 
 TEST(SceneFile, ShippedDefaultIsTheEmbeddedOne) {
-  const Scene shipped = LoadScene(std::string(GYROPHASE_SOURCE_DIR) + "/assets/scenes/default.toml");
+  const Scene shipped =
+      LoadScene(std::string(GYROPHASE_SOURCE_DIR) + "/assets/scenes/default.toml");
   EXPECT_EQ(shipped.rotor.unbalance_direction, LoadScene(std::nullopt).rotor.unbalance_direction);
 }
 
@@ -44,7 +45,8 @@ T3 = 7
 regulator = "passive"
 [suspension.x.filter]
 T4 = 0.01
-)", "t.toml");
+)",
+                             "t.toml");
   EXPECT_NEAR(s.rotor.unbalance_direction.y(), 1.0, 1e-15);
   EXPECT_NEAR(s.rotor.unbalance_direction.x(), 0.0, 1e-15);
   EXPECT_FALSE(s.spin.omega.has_value());
@@ -74,7 +76,8 @@ TEST_P(BadSceneTest, MessageNamesFileLineKeyAndAllowed) {
     const std::string msg = e.what();
     EXPECT_EQ(msg.rfind("bad.toml:", 0), 0u) << msg;
     EXPECT_NE(msg.find("allowed"), std::string::npos) << msg;
-    for (const auto& f : c.expected) EXPECT_NE(msg.find(f), std::string::npos) << c.what << ": " << msg;
+    for (const auto& f : c.expected)
+      EXPECT_NE(msg.find(f), std::string::npos) << c.what << ": " << msg;
   }
 }
 
@@ -82,33 +85,56 @@ INSTANTIATE_TEST_SUITE_P(
     Inputs, BadSceneTest,
     ::testing::Values(
         BadScene{"syntax", "[rotor]\nmass = = 1\n", {"bad.toml:2:", "syntax"}},
-        BadScene{"unknown key", "[rotor]\nmas = 1\n", {"bad.toml:2:", "mas", "did you mean 'mass'"}},
+        BadScene{
+            "unknown key", "[rotor]\nmas = 1\n", {"bad.toml:2:", "mas", "did you mean 'mass'"}},
         BadScene{"unknown table", "[rotr]\n", {"bad.toml:1:", "rotr", "did you mean 'rotor'"}},
-        BadScene{"wrong type", "[rotor]\nmass = \"heavy\"\n", {"bad.toml:2:", "mass", "expected a number"}},
-        BadScene{"non-positive moment", "[rotor]\ninertia = [1, 0, 1]\n", {"bad.toml:2:", "inertia", "non-positive"}},
-        BadScene{"triangle inequality", "\n[rotor]\ninertia = [1.0, 1.0, 3.0]\n",
+        BadScene{"wrong type",
+                 "[rotor]\nmass = \"heavy\"\n",
+                 {"bad.toml:2:", "mass", "expected a number"}},
+        BadScene{"non-positive moment",
+                 "[rotor]\ninertia = [1, 0, 1]\n",
+                 {"bad.toml:2:", "inertia", "non-positive"}},
+        BadScene{"triangle inequality",
+                 "\n[rotor]\ninertia = [1.0, 1.0, 3.0]\n",
                  {"bad.toml:3:", "inertia = [1.0, 1.0, 3.0]", "A + B >= C"}},
-        BadScene{"eps out of range", "[suspension]\neps = 1.5\n", {"bad.toml:2:", "eps = 1.5", "(0, 1)"}},
-        BadScene{"eps per axis", "[suspension.y]\neps = 0\n", {"bad.toml:2:", "[suspension.y] eps"}},
-        BadScene{"zero direction", "[rotor]\nunbalance_direction = [0, 0, 0]\n",
+        BadScene{"eps out of range",
+                 "[suspension]\neps = 1.5\n",
+                 {"bad.toml:2:", "eps = 1.5", "(0, 1)"}},
+        BadScene{
+            "eps per axis", "[suspension.y]\neps = 0\n", {"bad.toml:2:", "[suspension.y] eps"}},
+        BadScene{"zero direction",
+                 "[rotor]\nunbalance_direction = [0, 0, 0]\n",
                  {"bad.toml:2:", "unbalance_direction", "zero vector"}},
-        BadScene{"zero n", "[spin]\nn = [0, 0, 0]\n", {"bad.toml:2:", "n = [0, 0, 0]", "zero vector"}},
-        BadScene{"negative stiffness", "[suspension]\nk0 = -1\n", {"bad.toml:2:", "k0 = -1", "> 0"}},
+        BadScene{
+            "zero n", "[spin]\nn = [0, 0, 0]\n", {"bad.toml:2:", "n = [0, 0, 0]", "zero vector"}},
+        BadScene{
+            "negative stiffness", "[suspension]\nk0 = -1\n", {"bad.toml:2:", "k0 = -1", "> 0"}},
         BadScene{"negative kappa", "[suspension.z]\nkappa = -3\n", {"bad.toml:2:", "kappa"}},
-        BadScene{"improper rational",
-                 "[suspension]\nregulator = \"rational\"\nnumerator = [1, 2, 3]\ndenominator = [1, 1]\n",
-                 {"bad.toml:4:", "denominator", "degree"}},
-        BadScene{"unknown regulator", "[suspension]\nregulator = \"pid\"\n", {"bad.toml:2:", "regulator", "astatic"}},
-        BadScene{"omega word", "[spin]\nomega = \"fast\"\n", {"bad.toml:2:", "omega", "stationary"}},
+        BadScene{
+            "improper rational",
+            "[suspension]\nregulator = \"rational\"\nnumerator = [1, 2, 3]\ndenominator = [1, 1]\n",
+            {"bad.toml:4:", "denominator", "degree"}},
+        BadScene{"unknown regulator",
+                 "[suspension]\nregulator = \"pid\"\n",
+                 {"bad.toml:2:", "regulator", "astatic"}},
+        BadScene{
+            "omega word", "[spin]\nomega = \"fast\"\n", {"bad.toml:2:", "omega", "stationary"}},
         BadScene{"omega negative", "[spin]\nomega = -5\n", {"bad.toml:2:", "omega = -5"}},
         BadScene{"rho range", "[spin]\nrho_deg = 200\n", {"bad.toml:2:", "rho_deg", "[0, 180]"}},
         BadScene{"nan", "[rotor]\nmass = nan\n", {"bad.toml:2:", "mass"}},
-        BadScene{"infinite element", "[rotor]\ninertia = [1, inf, 1]\n", {"bad.toml:2:", "inertia", "finite"}},
-        BadScene{"vector size", "[rotor]\nunbalance_direction = [1, 0]\n", {"bad.toml:2:", "2 elements"}},
-        BadScene{"filter Q", "[suspension.filter]\nQ = 0\n", {"bad.toml:2:", "[suspension.filter] Q"}},
-        BadScene{"both directions", "[rotor]\nunbalance_direction = [1, 0, 0]\nunbalance_angles_deg = [0, 0]\n",
+        BadScene{"infinite element",
+                 "[rotor]\ninertia = [1, inf, 1]\n",
+                 {"bad.toml:2:", "inertia", "finite"}},
+        BadScene{"vector size",
+                 "[rotor]\nunbalance_direction = [1, 0]\n",
+                 {"bad.toml:2:", "2 elements"}},
+        BadScene{
+            "filter Q", "[suspension.filter]\nQ = 0\n", {"bad.toml:2:", "[suspension.filter] Q"}},
+        BadScene{"both directions",
+                 "[rotor]\nunbalance_direction = [1, 0, 0]\nunbalance_angles_deg = [0, 0]\n",
                  {"bad.toml:3:", "unbalance_angles_deg", "one of the two"}},
-        BadScene{"portrait L", "[portrait]\nkinetic_moment = 0\n", {"bad.toml:2:", "kinetic_moment"}},
+        BadScene{
+            "portrait L", "[portrait]\nkinetic_moment = 0\n", {"bad.toml:2:", "kinetic_moment"}},
         BadScene{"top-level value", "mass = 1\n", {"bad.toml:1:", "mass", "outside any table"}}));
 
 TEST(SceneFile, MissingFileIsAnInputError) {

@@ -62,10 +62,11 @@ Decoded Decode(const std::string& path) {
   AVFrame* frame = av_frame_alloc();
   auto receive = [&] {
     while (avcodec_receive_frame(ctx, frame) == 0) {
-      Image im{d.width, d.height, std::vector<std::uint8_t>(static_cast<size_t>(4 * d.width * d.height))};
-      SwsContext* sws = sws_getContext(d.width, d.height, static_cast<AVPixelFormat>(frame->format), d.width,
-                                       d.height, AV_PIX_FMT_RGBA, SWS_BICUBIC | SWS_ACCURATE_RND, nullptr,
-                                       nullptr, nullptr);
+      Image im{d.width, d.height,
+               std::vector<std::uint8_t>(static_cast<size_t>(4 * d.width * d.height))};
+      SwsContext* sws = sws_getContext(d.width, d.height, static_cast<AVPixelFormat>(frame->format),
+                                       d.width, d.height, AV_PIX_FMT_RGBA,
+                                       SWS_BICUBIC | SWS_ACCURATE_RND, nullptr, nullptr, nullptr);
       const int* bt709 = sws_getCoefficients(SWS_CS_ITU709);
       sws_setColorspaceDetails(sws, bt709, 0, bt709, 1, 0, 1 << 16, 1 << 16);
       uint8_t* dst[] = {im.rgba.data()};
@@ -161,7 +162,8 @@ TEST_F(VideoTest, BadOptionsAreInputErrors) {
   const std::string path = (dir_ / "x.mp4").string();
   EXPECT_THROW(VideoWriter(path, {VideoFormat::kMp4, 64, 64, 0, 18}), InputError);
   EXPECT_THROW(VideoWriter(path, {VideoFormat::kMp4, 63, 64, 30, 18}), InputError);
-  EXPECT_THROW(VideoWriter((dir_ / "no" / "x.mp4").string(), {VideoFormat::kMp4, 64, 64, 30, 18}), InputError);
+  EXPECT_THROW(VideoWriter((dir_ / "no" / "x.mp4").string(), {VideoFormat::kMp4, 64, 64, 30, 18}),
+               InputError);
   EXPECT_TRUE(fs::is_empty(dir_));
 }
 

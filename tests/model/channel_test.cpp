@@ -65,7 +65,8 @@ TEST(Channel, ClosedLoopIsP2VOverP2PlusVOverM) {
 bool RouthHurwitzStable(const Polynomial& p) {
   const int n = p.Degree();
   std::vector<std::vector<double>> rows(static_cast<size_t>(n) + 1);
-  for (int k = n, i = 0; k >= 0; --k, ++i) rows[static_cast<size_t>(i % 2)].push_back(p.Coefficient(k));
+  for (int k = n, i = 0; k >= 0; --k, ++i)
+    rows[static_cast<size_t>(i % 2)].push_back(p.Coefficient(k));
   const double sign = p.Coefficient(n) > 0 ? 1.0 : -1.0;
   for (size_t r = 2; r <= static_cast<size_t>(n); ++r) {
     const auto &a = rows[r - 2], &b = rows[r - 1];

@@ -15,8 +15,8 @@ TEST(Polynomial, TrimsExactLeadingZerosAndReportsDegree) {
 }
 
 TEST(Polynomial, ArithmeticMatchesHandExpansion) {
-  const Polynomial a({1.0, 2.0});       // 1 + 2x
-  const Polynomial b({-1.0, 0.0, 3.0}); // -1 + 3x²
+  const Polynomial a({1.0, 2.0});        // 1 + 2x
+  const Polynomial b({-1.0, 0.0, 3.0});  // -1 + 3x²
   EXPECT_EQ(a * b, Polynomial({-1.0, -2.0, 3.0, 6.0}));
   EXPECT_EQ(a + b, Polynomial({0.0, 2.0, 3.0}));
   EXPECT_EQ(a - a, Polynomial());
@@ -42,12 +42,13 @@ TEST(Polynomial, RootsOfAPolynomialBuiltFromKnownRoots) {
                        Polynomial({5.0, 2.0, 1.0}) * Polynomial::Monomial(1.0, 2);
   auto roots = p.Roots();
   ASSERT_EQ(roots.size(), 6u);
-  const std::vector<std::complex<double>> expected = {{0, 0}, {0, 0}, {-1, 2}, {-1, -2}, {-1, 0}, {-2, 0}};
+  const std::vector<std::complex<double>> expected = {{0, 0},   {0, 0},  {-1, 2},
+                                                      {-1, -2}, {-1, 0}, {-2, 0}};
   for (const auto& e : expected) {
     // Simple, well-separated roots of a degree-4 polynomial with O(1) coefficients: the
     // companion eigenvalues are accurate to a few hundred ulps.
-    const auto it = std::find_if(roots.begin(), roots.end(),
-                                 [&](auto r) { return std::abs(r - e) < 1e-12; });
+    const auto it =
+        std::find_if(roots.begin(), roots.end(), [&](auto r) { return std::abs(r - e) < 1e-12; });
     ASSERT_NE(it, roots.end()) << e;
     roots.erase(it);
   }

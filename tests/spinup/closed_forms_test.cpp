@@ -20,7 +20,10 @@ double ImPGbar(const RegulatorParameters& r, double omega) {
 
 struct Terms {
   double value = 0.0, scale = 0.0;  // the sum, and the sum of |terms| (for the tolerance)
-  void Add(double t) { value += t; scale += std::abs(t); }
+  void Add(double t) {
+    value += t;
+    scale += std::abs(t);
+  }
 };
 
 // Rounding of a sum of O(10) products of O(10) factors: a relative 1e-13 of the sum of the
@@ -111,8 +114,8 @@ TEST_P(ImPGGrid, AstaticT1EqualsT_2_9_WithTheRestoredFactor) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Regulators, ImPGGrid,
-                         ::testing::Combine(::testing::Values(0.05, 0.2, 1.0),   // τ, s
-                                            ::testing::Values(0.01, 0.05),       // T, s
+                         ::testing::Combine(::testing::Values(0.05, 0.2, 1.0),     // τ, s
+                                            ::testing::Values(0.01, 0.05),         // T, s
                                             ::testing::Values(0.02, 0.05, 0.3)));  // ε
 
 }  // namespace

@@ -116,7 +116,8 @@ TEST(StationarySpeeds, FilterSpeedNearTuningWithCorrectedDelta_2_14) {
     const double expected = (1 + delta) / 0.02;
     const StationarySpeed* nearest = nullptr;
     for (const auto& s : a.speeds)
-      if (!nearest || std::abs(s.omega - expected) < std::abs(nearest->omega - expected)) nearest = &s;
+      if (!nearest || std::abs(s.omega - expected) < std::abs(nearest->omega - expected))
+        nearest = &s;
     ASSERT_NE(nearest, nullptr);
     EXPECT_TRUE(nearest->stable) << "the filter's speed is stable for n0 > 0";
     EXPECT_GT(nearest->slope, 0.0);
@@ -158,7 +159,8 @@ TEST(SpinTorque, NumeratorOverDenominatorIsImN1) {
     const double direct = s.N(w, rho, sigma).N1.imag();
     const double scale = std::abs(s.N(w, rho, sigma).N1);
     if (std::abs(direct) < 1e-6 * scale) continue;
-    EXPECT_NEAR(t.ImN1(w), direct, 1e-9 * std::abs(direct)) << "ρ=" << rho << " σ=" << sigma << " Ω=" << w;
+    EXPECT_NEAR(t.ImN1(w), direct, 1e-9 * std::abs(direct))
+        << "ρ=" << rho << " σ=" << sigma << " Ω=" << w;
   }
 }
 
@@ -241,7 +243,7 @@ TEST(StationarySpeeds, DoubleZeroIsReportedSemiStable) {
 
 TEST(ResolveSpin, StationaryWithoutAStableSpeedListsTheSpeeds) {
   Scene scene;
-  scene.spin.omega.reset();  // "stationary"
+  scene.spin.omega.reset();                                     // "stationary"
   for (auto& c : scene.suspension) c.regulator.filter.reset();  // static: one unstable speed
   try {
     ResolveSpinSpeed(scene);
