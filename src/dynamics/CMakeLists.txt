@@ -1,0 +1,13 @@
+# Dynamics: the averaged equations (physics.md §3) in vector form, a RAII wrapper of SUNDIALS
+# CVODE, time histories with events. Only cvode_integrator.cpp includes SUNDIALS headers.
+add_library(gyrophase_dynamics STATIC
+  averaged_equations.cpp
+  cvode_integrator.cpp
+  simulation.cpp
+  scene_problem.cpp)
+target_include_directories(gyrophase_dynamics PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(gyrophase_dynamics
+  PUBLIC gyrophase_spinup
+  PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense
+          SUNDIALS::sunlinsoldense SUNDIALS::sunnonlinsolfixedpoint
+          SUNDIALS::sunnonlinsolnewton gyrophase_warnings)

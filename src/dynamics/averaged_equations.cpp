@@ -1,0 +1,102 @@
+#include "dynamics/averaged_equations.h"
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <sstream>
+
+#include "model/error.h"
+
+namespace gyrophase {
+namespace {
+
+void Require(bool ok, const char* key, double value, const char* allowed) {
+  if (ok) return;
+  std::ostringstream msg;
+  msg.precision(10);
+  msg << "[rotor] " << key << " = " << value << "; allowed: " << allowed;
+  throw InputError(msg.str());
+}
+
+void CheckRotor(const RotorParameters& r) {
+  for (int i = 0; i < 3; ++i)
+    Require(r.inertia[i] > 0.0 && std::isfinite(r.inertia[i]), "inertia (a moment)", r.inertia[i],
+            "moments > 0 (kg·m²)");
+  Require(r.mean_inertia > 0.0 && std::isfinite(r.mean_inertia), "mean inertia I0", r.mean_inertia,
+          "I0 > 0 (kg·m²)");
+  Require(r.unbalance >= 0.0 && std::isfinite(r.unbalance), "unbalance", r.unbalance, "e >= 0 (m)");
+  Require(r.mass >= 0.0 && std::isfinite(r.mass), "mass", r.mass, "M >= 0 (kg)");
+  Require(r.unbalance_direction.norm() > 0.0 && r.unbalance_direction.allFinite(),
+          "|unbalance_direction|", r.unbalance_direction.norm(), "a finite non-zero vector");
+}
+
+}  // namespace
+
+AveragedEquations::AveragedEquations(const RotorParameters& rotor, Suspension suspension)
+    : rotor_(rotor), suspension_(std::move(suspension)) {
+  CheckRotor(rotor_);
+  rotor_.unbalance_direction.normalize();
+  isotropic_ = suspension_.IsIsotropic();
+  inverse_inertia_ = rotor_.inertia.cwiseInverse();
+  gravity_moment_ = rotor_.mass * rotor_.gravity * rotor_.unbalance;
+}
+
+std::array<std::complex<double>, 3> AveragedEquations::W(double omega) const {
+  if (isotropic_) {
+    const std::complex<double> w = suspension_.Axis(0).W(omega);
+    return {w, w, w};
+  }
+  return {suspension_.Axis(0).W(omega), suspension_.Axis(1).W(omega), suspension_.Axis(2).W(omega)};
+}
+
+double AveragedEquations::Energy(const Eigen::Vector3d& n, double L, double cos_rho,
+                                 double re_n1) const {
+  const double h = n.dot(rotor_.unbalance_direction);
+  const double e2 = rotor_.unbalance * rotor_.unbalance;
+  return 0.5 * L * L * n.dot(inverse_inertia_.cwiseProduct(n)) - gravity_moment_ * cos_rho * h -
+         0.5 * e2 * re_n1 * h * h;
+}
+
+AveragedRates AveragedEquations::Rates(const AveragedState& state) const {
+  const double L = state.K.norm();
+  const Eigen::Vector3d l = state.K / L;
+  const Eigen::Vector3d n = state.n.normalized();
+  const Eigen::Vector3d& d = rotor_.unbalance_direction;
+  const auto w = W(L / rotor_.mean_inertia);
+  const Eigen::Vector3d re(w[0].real(), w[1].real(), w[2].real());
+  const Eigen::Vector3d im(w[0].imag(), w[1].imag(), w[2].imag());
+  // N1 = ½ Σ W_i (1 − l_i²), the weights of (1.10).
+  const Eigen::Vector3d weights = 0.5 * (Eigen::Vector3d::Ones() - l.cwiseProduct(l));
+  const double re_n1 = weights.dot(re), im_n1 = weights.dot(im);
+  const double h = n.dot(d);
+  const double e2 = rotor_.unbalance * rotor_.unbalance;
+
+  AveragedRates rates;
+  const Eigen::Vector3d suspension_part =
+      l.cross(re.cwiseProduct(l)) + im.cwiseProduct(l) - im.sum() * l;
+  rates.K_dot = 0.5 * e2 * (1.0 - h * h) * suspension_part +
+                gravity_moment_ * h * l.cross(Eigen::Vector3d::UnitZ());
+  // ∇U2 = L² J⁻¹ n − Mge cosρ d − e² Re N1 h d.
+  const Eigen::Vector3d grad_u2 =
+      L * L * inverse_inertia_.cwiseProduct(n) - (gravity_moment_ * l.z() + e2 * re_n1 * h) * d;
+  rates.n_dot = n.cross(grad_u2) / L + (e2 * im_n1 / L) * h * (d - h * n);
+  rates.N1 = {re_n1, im_n1};
+  return rates;
+}
+
+AveragedObservables AveragedEquations::Observe(const AveragedState& state) const {
+  AveragedObservables o;
+  const Eigen::Vector3d& K = state.K;
+  o.L = K.norm();
+  o.omega = o.L / rotor_.mean_inertia;
+  o.rho = std::atan2(std::hypot(K.x(), K.y()), K.z());
+  o.sigma = std::atan2(K.y(), K.x());
+  const Eigen::Vector3d n = state.n.normalized();
+  o.h = n.dot(rotor_.unbalance_direction);
+  const Eigen::Vector3d l = K / o.L;
+  const auto w = W(o.omega);
+  for (int i = 0; i < 3; ++i) o.N1 += 0.5 * (1.0 - l[i] * l[i]) * w[static_cast<size_t>(i)];
+  o.U2 = Energy(n, o.L, l.z(), o.N1.real());
+  return o;
+}
+
+}  // namespace gyrophase

@@ -1,0 +1,102 @@
+#pragma once
+// A small RAII wrapper of SUNDIALS CVODE (6.4) for y' = f(t, y), y ∈ Rᴺ, serial vectors.
+//
+// It owns the SUNContext, the N_Vectors, the nonlinear solver (fixed-point iteration for
+// Adams, Newton with a dense linear solver and difference-quotient Jacobian for BDF) and the
+// CVODE memory, and frees them in reverse order. It steps in CV_ONE_STEP mode; values between
+// steps come from CVODE's own dense output (CVodeGetDky), never from restarts.
+//
+// Options: Adams–Moulton (orders 1..12, for non-stiff problems) or BDF (orders 1..5);
+// relative tolerance rtol and per-component absolute tolerances atol (CVodeSVtolerances);
+// an optional stop time; root functions g(t, y) with directions (CVodeRootInit,
+// CVodeSetRootDirection); for BDF an optional projection onto a constraint manifold
+// (CVodeSetProjFn; CVODE supports projection only with BDF).
+//
+// Failure behaviour: every CVODE flag other than success becomes a CvodeError whose message
+// names the CVODE function, the flag (CVodeGetReturnFlagName), the time reached and the text
+// CVODE reported through its error handler (nothing is printed to stderr). An exception
+// thrown by a user callback stops the step (the callback returns an unrecoverable failure to
+// CVODE) and is rethrown unchanged by the wrapper call that ran it.
+
+#include <functional>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace gyrophase {
+
+class CvodeError : public std::runtime_error {
+ public:
+  CvodeError(const std::string& message, int flag) : std::runtime_error(message), flag_(flag) {}
+  int Flag() const { return flag_; }
+
+ private:
+  int flag_;
+};
+
+enum class MultistepMethod { kAdams, kBdf };
+
+struct CvodeOptions {
+  MultistepMethod method = MultistepMethod::kAdams;
+  double rtol = 1e-10;
+  std::vector<double> atol;  // one per component, > 0
+};
+
+// ydot = f(t, y); y and ydot have N components.
+using OdeRightHandSide = std::function<void(double t, const double* y, double* ydot)>;
+// g[i](t, y), i = 0 .. count−1.
+using OdeRootFunctions = std::function<void(double t, const double* y, double* g)>;
+// The correction c with y + c on the constraint manifold; err (may be null) is the local
+// error estimate, to be replaced by its projection onto the manifold's tangent space.
+using OdeProjection =
+    std::function<void(double t, const double* y, double* correction, double* err)>;
+
+struct CvodeStatistics {
+  long steps = 0;
+  long rhs_evaluations = 0;
+  long error_test_failures = 0;
+  long nonlinear_convergence_failures = 0;
+  long root_evaluations = 0;
+  long projections = 0;
+  int last_order = 0;
+  double last_step = 0.0;
+};
+
+class CvodeIntegrator {
+ public:
+  CvodeIntegrator(OdeRightHandSide f, double t0, const std::vector<double>& y0,
+                  const CvodeOptions& options);
+  ~CvodeIntegrator();
+  CvodeIntegrator(const CvodeIntegrator&) = delete;
+  CvodeIntegrator& operator=(const CvodeIntegrator&) = delete;
+
+  int Size() const;
+  void SetStopTime(double t_stop);
+  // `directions[i]`: +1 only roots where g[i] increases, −1 where it decreases, 0 both.
+  void SetRootFunctions(int count, OdeRootFunctions g, const std::vector<int>& directions);
+  // BDF only (CvodeError otherwise).
+  void SetProjection(OdeProjection projection);
+
+  enum class StepKind { kStep, kRoot, kStopTime };
+  struct StepResult {
+    StepKind kind = StepKind::kStep;
+    double t = 0.0;          // the time returned (the root's time for kRoot)
+    std::vector<int> roots;  // for kRoot: which g[i] vanished (±1: direction), else 0
+  };
+  // One internal step (or the return of a root found in the last step). State() then holds
+  // y(t) at the returned time.
+  StepResult Step();
+
+  const std::vector<double>& State() const;
+  // y(t) from the dense output, for t in the last step [t_n − h_n, t_n].
+  std::vector<double> Interpolate(double t) const;
+
+  CvodeStatistics Statistics() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace gyrophase

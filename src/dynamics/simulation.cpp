@@ -1,0 +1,251 @@
+#include "dynamics/simulation.h"
+
+#include <cmath>
+#include <numbers>
+#include <sstream>
+#include <stdexcept>
+
+#include "model/error.h"
+
+namespace gyrophase {
+namespace {
+
+constexpr long kMaxRows = 10'000'000;
+
+template <typename Value>
+[[noreturn]] void Reject(const char* option, const Value& value, const std::string& allowed) {
+  std::ostringstream msg;
+  msg.precision(17);
+  msg << "simulation option " << option << " = " << value << "; allowed: " << allowed;
+  throw InputError(msg.str());
+}
+
+std::string Format(const Eigen::Vector3d& v) {
+  std::ostringstream out;
+  out.precision(17);
+  out << "[" << v.x() << ", " << v.y() << ", " << v.z() << "]";
+  return out.str();
+}
+
+void ValidateInitialState(const AveragedState& s) {
+  if (!s.K.allFinite() || !(s.K.norm() > 0.0))
+    Reject("initial K (the kinetic moment, suspension axes)", Format(s.K),
+           "a finite non-zero vector (L = |K| > 0; a spin Ω > 0)");
+  if (!s.n.allFinite() || !(s.n.norm() > 0.0))
+    Reject("initial n (the direction of L, body axes)", Format(s.n),
+           "a finite non-zero vector ([spin] n = [x, y, z], not all zero)");
+}
+
+std::vector<double> OutputTimes(const SimulationOptions& o) {
+  const double dt = o.dt.value_or(o.t_end / 1000.0);
+  const auto count = static_cast<long>(std::floor(o.t_end / dt * (1.0 + 1e-12)));
+  std::vector<double> times;
+  times.reserve(static_cast<size_t>(count) + 2);
+  for (long k = 0; k <= count; ++k) times.push_back(std::min(static_cast<double>(k) * dt, o.t_end));
+  if (times.back() < o.t_end * (1.0 - 1e-12))
+    times.push_back(o.t_end);
+  else
+    times.back() = o.t_end;
+  return times;
+}
+
+// The packed state y = (K, n).
+AveragedState Unpack(const double* y) {
+  AveragedState s;
+  s.K = Eigen::Vector3d(y[0], y[1], y[2]);
+  s.n = Eigen::Vector3d(y[3], y[4], y[5]);
+  return s;
+}
+
+// The problem as CVODE sees it: right-hand side with the sphere's radial relaxation, roots,
+// projection.
+class Problem {
+ public:
+  Problem(const AveragedEquations& eq, const SimulationOptions& o) : eq_(eq), options_(o) {
+    const Eigen::Vector3d inv = eq.Rotor().inertia.cwiseInverse();
+    inverse_inertia_spread_ = inv.maxCoeff() - inv.minCoeff();
+  }
+
+  void Rhs(const double* y, double* ydot) const {
+    const AveragedState s = Unpack(y);
+    const AveragedRates r = eq_.Rates(s);
+    const double norm = s.n.norm(), L = s.K.norm();
+    const double e2 = eq_.Rotor().unbalance * eq_.Rotor().unbalance;
+    const double gamma = L * inverse_inertia_spread_ +
+                         (std::abs(eq_.GravityMoment()) + e2 * std::abs(r.N1.real())) / L;
+    const Eigen::Vector3d n_dot = r.n_dot - gamma * (norm - 1.0) * (s.n / norm);
+    for (int i = 0; i < 3; ++i) {
+      ydot[i] = r.K_dot[i];
+      ydot[3 + i] = n_dot[i];
+    }
+  }
+
+  int RootCount() const {
+    return static_cast<int>(StationaryRootCount()) + (options_.section_normal ? 1 : 0);
+  }
+  size_t StationaryRootCount() const {
+    return options_.stationary_tolerance > 0.0 ? options_.stationary_speeds.size() : 0;
+  }
+  std::vector<int> RootDirections() const {
+    std::vector<int> d(StationaryRootCount(), -1);  // entering the band
+    if (options_.section_normal) d.push_back(+1);
+    return d;
+  }
+  // ((Ω − Ωs)/Ωs)² − tol² per speed, then n · s.
+  void Roots(const double* y, double* g) const {
+    const AveragedState s = Unpack(y);
+    const double omega = s.K.norm() / eq_.Rotor().mean_inertia;
+    const double tol = options_.stationary_tolerance;
+    size_t i = 0;
+    for (; i < StationaryRootCount(); ++i) {
+      const double target = options_.stationary_speeds[i];
+      const double offset = (omega - target) / target;
+      g[i] = offset * offset - tol * tol;
+    }
+    if (options_.section_normal) g[i] = s.n.dot(*options_.section_normal);
+  }
+
+  // Orthogonal projection of n onto the unit sphere; the error estimate loses its radial part.
+  static void Project(const double* y, double* correction, double* err) {
+    const Eigen::Vector3d n(y[3], y[4], y[5]);
+    const Eigen::Vector3d unit = n.normalized();
+    for (int i = 0; i < 3; ++i) {
+      correction[i] = 0.0;
+      correction[3 + i] = unit[i] - n[i];
+    }
+    if (err) {
+      const Eigen::Vector3d e(err[3], err[4], err[5]);
+      const Eigen::Vector3d tangent = e - e.dot(unit) * unit;
+      for (int i = 0; i < 3; ++i) err[3 + i] = tangent[i];
+    }
+  }
+
+ private:
+  const AveragedEquations& eq_;
+  const SimulationOptions& options_;
+  double inverse_inertia_spread_ = 0.0;
+};
+
+TrajectorySample MakeSample(const AveragedEquations& eq, double t, const double* y,
+                            double sigma_reference) {
+  TrajectorySample sample;
+  sample.t = t;
+  sample.state = Unpack(y);
+  sample.observed = eq.Observe(sample.state);
+  sample.observed.sigma = sigma_reference + std::remainder(sample.observed.sigma - sigma_reference,
+                                                           2.0 * std::numbers::pi);
+  return sample;
+}
+
+}  // namespace
+
+std::string_view ToString(Termination termination) {
+  switch (termination) {
+    case Termination::kEndTime:
+      return "t_end";
+    case Termination::kStationarySpeed:
+      return "stationary_speed";
+  }
+  return "?";
+}
+
+void ValidateSimulationOptions(const SimulationOptions& o) {
+  if (!(o.t_end > 0.0) || !std::isfinite(o.t_end))
+    Reject("t_end", o.t_end, "a finite number > 0 (s)");
+  if (o.dt) {
+    if (!(*o.dt > 0.0) || !std::isfinite(*o.dt)) Reject("dt", *o.dt, "a finite number > 0 (s)");
+    if (o.t_end / *o.dt > static_cast<double>(kMaxRows))
+      Reject("dt", *o.dt,
+             "at most " + std::to_string(kMaxRows) + " output rows, i.e. dt >= t_end / 1e7");
+  }
+  if (!(o.rtol >= 1e-14 && o.rtol <= 1e-2)) Reject("rtol", o.rtol, "a number in [1e-14, 1e-2]");
+  if (!(o.atol > 0.0) || !std::isfinite(o.atol)) Reject("atol", o.atol, "a finite number > 0");
+  if (!(o.stationary_tolerance >= 0.0 && o.stationary_tolerance < 1.0))
+    Reject("stationary_tolerance", o.stationary_tolerance,
+           "a number in [0, 1) (relative; 0: no stop at a stationary speed)");
+  for (double s : o.stationary_speeds)
+    if (!(s > 0.0) || !std::isfinite(s))
+      Reject("stationary_speeds", s, "finite speeds > 0 (rad/s)");
+  if (o.section_normal && (!o.section_normal->allFinite() || !(o.section_normal->norm() > 0.0)))
+    Reject("section_normal", Format(*o.section_normal), "a finite non-zero vector (body axes)");
+  if (o.max_steps <= 0) Reject("max_steps", o.max_steps, "a number > 0");
+}
+
+Trajectory Simulate(const AveragedEquations& eq, const AveragedState& initial,
+                    const SimulationOptions& options) {
+  ValidateSimulationOptions(options);
+  ValidateInitialState(initial);
+  const Problem problem(eq, options);
+  const std::vector<double> times = OutputTimes(options);
+
+  AveragedState start = initial;
+  start.n.normalize();
+  const std::vector<double> y0{start.K.x(), start.K.y(), start.K.z(),
+                               start.n.x(), start.n.y(), start.n.z()};
+  const double k_scale = start.K.norm();
+  CvodeOptions cvode;
+  cvode.method = options.method;
+  cvode.rtol = options.rtol;
+  cvode.atol = {options.atol * k_scale, options.atol * k_scale, options.atol * k_scale,
+                options.atol,           options.atol,           options.atol};
+  CvodeIntegrator integrator(
+      [&problem](double, const double* y, double* ydot) { problem.Rhs(y, ydot); }, 0.0, y0, cvode);
+  integrator.SetStopTime(options.t_end);
+  const int root_count = problem.RootCount();
+  if (root_count > 0)
+    integrator.SetRootFunctions(
+        root_count, [&problem](double, const double* y, double* g) { problem.Roots(y, g); },
+        problem.RootDirections());
+  if (options.method == MultistepMethod::kBdf)
+    integrator.SetProjection([](double, const double* y, double* correction, double* err) {
+      Problem::Project(y, correction, err);
+    });
+
+  Trajectory trajectory;
+  trajectory.samples.reserve(times.size());
+  double sigma = std::atan2(start.K.y(), start.K.x());  // unwrapped azimuth at the last return
+  trajectory.samples.push_back(MakeSample(eq, 0.0, y0.data(), sigma));
+  size_t next = 1;
+  long steps = 0;
+  const size_t stationary_roots = problem.StationaryRootCount();
+  while (true) {
+    const CvodeIntegrator::StepResult step = integrator.Step();
+    if (++steps > options.max_steps) {
+      std::ostringstream msg;
+      msg << "the integration took more than max_steps = " << options.max_steps
+          << " internal steps before t = " << step.t << " s (t_end = " << options.t_end
+          << " s); loosen rtol/atol or shorten t_end";
+      throw std::runtime_error(msg.str());
+    }
+    for (; next < times.size() && times[next] <= step.t; ++next) {
+      const std::vector<double> y =
+          times[next] == step.t ? integrator.State() : integrator.Interpolate(times[next]);
+      trajectory.samples.push_back(MakeSample(eq, times[next], y.data(), sigma));
+    }
+    const double* y = integrator.State().data();
+    sigma += std::remainder(std::atan2(y[1], y[0]) - sigma, 2.0 * std::numbers::pi);
+    if (step.kind == CvodeIntegrator::StepKind::kRoot) {
+      if (options.section_normal && step.roots[stationary_roots] != 0)
+        trajectory.section_times.push_back(step.t);
+      for (size_t i = 0; i < stationary_roots; ++i)
+        if (step.roots[i] != 0) {
+          trajectory.termination = Termination::kStationarySpeed;
+          trajectory.stationary_speed = options.stationary_speeds[i];
+        }
+      if (trajectory.termination == Termination::kStationarySpeed) {
+        if (trajectory.samples.back().t < step.t)
+          trajectory.samples.push_back(MakeSample(eq, step.t, y, sigma));
+        trajectory.end_time = step.t;
+        break;
+      }
+    }
+    if (step.kind == CvodeIntegrator::StepKind::kStopTime || step.t >= options.t_end) {
+      trajectory.end_time = step.t;
+      break;
+    }
+  }
+  trajectory.statistics = integrator.Statistics();
+  return trajectory;
+}
+
+}  // namespace gyrophase

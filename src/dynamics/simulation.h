@@ -1,0 +1,78 @@
+#pragma once
+// Time histories of the averaged equations (dynamics/averaged_equations.h) with CVODE.
+//
+//   Simulate(equations, initial, options) -> Trajectory
+//
+// Integration: CVODE (dynamics/cvode_integrator.h), Adams (default; the averaged equations
+// are not stiff) or BDF, rtol and atol as given, where atol is absolute for n and is scaled by
+// the initial L for the components of K. Rows are written at t = 0, dt, 2dt, ... and t_end,
+// from CVODE's dense output (no restarts).
+//
+// The unit sphere |n| = 1: the right-hand side is evaluated at n/|n| (both exact terms of n'
+// are tangent to the sphere), plus the radial relaxation −γ(|n| − 1) n/|n| with γ the bound
+//   γ = L (max 1/J − min 1/J) + (Mge + e² |Re N1|) / L
+// on the angular speed of n, which makes the sphere attracting at the nutation rate and does
+// not touch the motion on it. With BDF, CVODE's projection (CVodeSetProjFn) also puts n back
+// on the sphere after every step. The rows report n as integrated (|n| − 1 is the error).
+//
+// Events (CVODE root finding):
+//   - stationary speed: with stationary_tolerance > 0, the run stops when Ω enters
+//     |Ω − Ωs| < stationary_tolerance · Ωs for one of stationary_speeds (a start inside the
+//     band does not stop); the stop time gets its own final row;
+//   - section (optional): the times where n · section_normal crosses 0 upwards, e.g. once per
+//     nutation period.
+// Otherwise the run ends at t_end.
+//
+// σ in the rows is continuous (unwrapped at every internal step); ρ ∈ [0, π]. Near ρ = 0 the
+// azimuth is ill-defined and may turn fast.
+//
+// Failure behaviour: options or an initial state out of range throw InputError naming the
+// option, its value and what is allowed; a CVODE failure throws CvodeError (an internal
+// error); more than max_steps internal steps throws std::runtime_error.
+
+#include <Eigen/Core>
+#include <optional>
+#include <vector>
+
+#include "dynamics/averaged_equations.h"
+#include "dynamics/cvode_integrator.h"
+
+namespace gyrophase {
+
+struct SimulationOptions {
+  double t_end = 0.0;        // s, > 0
+  std::optional<double> dt;  // output interval, s, > 0; default t_end / 1000
+  MultistepMethod method = MultistepMethod::kAdams;
+  double rtol = 1e-10;                            // relative tolerance, in [1e-14, 1e-2]
+  double atol = 1e-12;                            // absolute tolerance (n; ×L0 for K), > 0
+  std::vector<double> stationary_speeds;          // rad/s; stop targets
+  double stationary_tolerance = 0.0;              // relative; 0: no stationary-speed stop
+  std::optional<Eigen::Vector3d> section_normal;  // body axes; non-zero
+  long max_steps = 200'000'000;
+};
+
+// Throws InputError for an option out of range.
+void ValidateSimulationOptions(const SimulationOptions& options);
+
+struct TrajectorySample {
+  double t = 0.0;  // s
+  AveragedState state;
+  AveragedObservables observed;  // observed.sigma unwrapped (continuous in t)
+};
+
+enum class Termination { kEndTime, kStationarySpeed };
+std::string_view ToString(Termination termination);
+
+struct Trajectory {
+  std::vector<TrajectorySample> samples;  // ascending t, first at t = 0
+  Termination termination = Termination::kEndTime;
+  double end_time = 0.0;                   // s
+  std::optional<double> stationary_speed;  // rad/s, the speed reached (kStationarySpeed)
+  std::vector<double> section_times;       // s, upward crossings of n · section_normal = 0
+  CvodeStatistics statistics;
+};
+
+Trajectory Simulate(const AveragedEquations& equations, const AveragedState& initial,
+                    const SimulationOptions& options);
+
+}  // namespace gyrophase

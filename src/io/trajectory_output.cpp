@@ -1,0 +1,93 @@
+#include "io/trajectory_output.h"
+
+#include <charconv>
+
+namespace gyrophase {
+namespace {
+
+std::array<double, kTrajectoryColumns.size()> Row(const TrajectorySample& s) {
+  const AveragedObservables& o = s.observed;
+  return {s.t,           o.L,           o.omega,       o.rho, o.sigma,
+          s.state.n.x(), s.state.n.y(), s.state.n.z(), o.h,   o.U2};
+}
+
+void AppendNumber(std::string& out, double value) {
+  char buffer[32];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+  out.append(buffer, result.ptr);
+}
+
+std::string_view Unit(std::string_view column) {
+  if (column == "t") return "s";
+  if (column == "L") return "N m s";
+  if (column == "omega") return "rad/s";
+  if (column == "rho" || column == "sigma") return "rad";
+  if (column == "U2") return "J";
+  return "1";
+}
+
+}  // namespace
+
+std::string TrajectoryCsv(const Trajectory& trajectory) {
+  std::string out;
+  out.reserve(200 * (trajectory.samples.size() + 1));
+  for (size_t i = 0; i < kTrajectoryColumns.size(); ++i) {
+    if (i) out += ',';
+    out += kTrajectoryColumns[i];
+  }
+  out += '\n';
+  for (const TrajectorySample& s : trajectory.samples) {
+    const auto row = Row(s);
+    for (size_t i = 0; i < row.size(); ++i) {
+      if (i) out += ',';
+      AppendNumber(out, row[i]);
+    }
+    out += '\n';
+  }
+  return out;
+}
+
+nlohmann::json TrajectoryJson(const Trajectory& trajectory, const SimulationOptions& options,
+                              const std::string& scene_name) {
+  nlohmann::json j;
+  j["scene"] = scene_name;
+  j["integrator"] = {{"library", "SUNDIALS CVODE"},
+                     {"method", options.method == MultistepMethod::kAdams ? "adams" : "bdf"},
+                     {"rtol", options.rtol},
+                     {"atol", options.atol}};
+  nlohmann::json termination = {{"reason", ToString(trajectory.termination)},
+                                {"t", trajectory.end_time}};
+  if (trajectory.stationary_speed) {
+    termination["stationary_speed"] = *trajectory.stationary_speed;
+    termination["stationary_tolerance"] = options.stationary_tolerance;
+  }
+  j["termination"] = termination;
+  const CvodeStatistics& st = trajectory.statistics;
+  j["statistics"] = {{"steps", st.steps},
+                     {"rhs_evaluations", st.rhs_evaluations},
+                     {"error_test_failures", st.error_test_failures},
+                     {"nonlinear_convergence_failures", st.nonlinear_convergence_failures},
+                     {"root_evaluations", st.root_evaluations},
+                     {"projections", st.projections},
+                     {"last_order", st.last_order},
+                     {"last_step", st.last_step}};
+  if (options.section_normal) j["section_times"] = trajectory.section_times;
+  nlohmann::json units = nlohmann::json::object(), series = nlohmann::json::object();
+  std::array<nlohmann::json, kTrajectoryColumns.size()> columns;
+  for (auto& c : columns) c = nlohmann::json::array();
+  for (const TrajectorySample& s : trajectory.samples) {
+    const auto row = Row(s);
+    for (size_t i = 0; i < row.size(); ++i) columns[i].push_back(row[i]);
+  }
+  for (size_t i = 0; i < kTrajectoryColumns.size(); ++i) {
+    const std::string name(kTrajectoryColumns[i]);
+    units[name] = Unit(name);
+    series[name] = std::move(columns[i]);
+  }
+  j["units"] = units;
+  j["columns"] = kTrajectoryColumns;
+  j["series"] = series;
+  return j;
+}
+
+}  // namespace gyrophase

@@ -1,0 +1,83 @@
+// The stationary regime of an isotropic suspension (physics.md §4): at the stable
+// stationary speed Im N1 = 0, L and ρ stay put and n moves on a level curve of U2.
+
+#include <gtest/gtest.h>
+
+#include <iostream>
+
+#include "test_scenes.h"
+
+namespace gyrophase {
+namespace {
+
+struct StationaryRun {
+  SceneProblem problem;
+  Trajectory trajectory;
+};
+
+StationaryRun RunAtStationarySpeed(MultistepMethod method, double rtol, double t_end) {
+  Scene scene = testing::DefaultScene();
+  scene.spin.omega.reset();  // "stationary"
+  StationaryRun run{MakeSceneProblem(scene), {}};
+  SimulationOptions options;
+  options.t_end = t_end;
+  options.dt = 0.5;  // s, ~7 rows per nutation period
+  options.method = method;
+  options.rtol = rtol;
+  options.atol = rtol * 1e-2;
+  options.section_normal = Eigen::Vector3d::UnitX();  // once per nutation period
+  run.trajectory = Simulate(run.problem.equations, run.problem.initial, options);
+  return run;
+}
+
+class StationaryRegime : public ::testing::TestWithParam<std::pair<MultistepMethod, double>> {};
+
+TEST_P(StationaryRegime, ConservesU2AndTheUnitSphereOverAThousandNutationPeriods) {
+  const auto [method, rtol] = GetParam();
+  // The nutation period here is 3.3678 s; 3400 s hold more than 1000 of them.
+  const StationaryRun run = RunAtStationarySpeed(method, rtol, 3400.0);
+  EXPECT_NEAR(run.problem.omega, testing::kFilterStableSpeed, 1e-12 * run.problem.omega);
+  ASSERT_GE(run.trajectory.section_times.size(), 1001u);
+  const auto& samples = run.trajectory.samples;
+  const double u0 = samples.front().observed.U2;
+  double u2_drift = 0.0, norm_error = 0.0, L_drift = 0.0;
+  for (const TrajectorySample& s : samples) {
+    u2_drift = std::max(u2_drift, testing::RelativeError(s.observed.U2, u0));
+    norm_error = std::max(norm_error, std::abs(s.state.n.norm() - 1.0));
+    L_drift = std::max(L_drift, testing::RelativeError(s.observed.L, samples.front().observed.L));
+  }
+  std::cout << "[ measured ] " << (method == MultistepMethod::kAdams ? "Adams" : "BDF") << " rtol "
+            << rtol << ": U2 drift " << u2_drift << ", max ||n| − 1| " << norm_error << ", L drift "
+            << L_drift << ", " << run.trajectory.statistics.steps << " steps\n";
+  const double kConservation = 1e-9;  // the requirement, relative for U2
+  EXPECT_LT(u2_drift, kConservation);
+  EXPECT_LT(norm_error, kConservation);
+  EXPECT_LT(L_drift, kConservation);
+}
+
+// Adams at the tolerance a user would pick for this; BDF (orders <= 5) needs a tighter one.
+INSTANTIATE_TEST_SUITE_P(Methods, StationaryRegime,
+                         ::testing::Values(std::make_pair(MultistepMethod::kAdams, 1e-12),
+                                           std::make_pair(MultistepMethod::kBdf, 1e-13)));
+
+TEST(StationaryRegime, MeanAzimuthDriftIsTheGravityTermAveraged) {
+  // Lσ' = −Mge h exactly here (N2 = N3 = 0), so the long-run mean of σ' equals
+  // −(Mge/L)⟨h⟩ with ⟨h⟩ the time mean over the same run (trapezoidal rule on the rows).
+  const StationaryRun run = RunAtStationarySpeed(MultistepMethod::kAdams, 1e-12, 3400.0);
+  const auto& s = run.trajectory.samples;
+  double h_integral = 0.0;
+  for (size_t i = 1; i < s.size(); ++i)
+    h_integral += 0.5 * (s[i].observed.h + s[i - 1].observed.h) * (s[i].t - s[i - 1].t);
+  const double duration = s.back().t - s.front().t;
+  const double L = s.front().observed.L;
+  const double expected = -run.problem.equations.GravityMoment() / L * h_integral / duration;
+  const double measured = (s.back().observed.sigma - s.front().observed.sigma) / duration;
+  std::cout << "[ measured ] mean σ' = " << measured << " rad/s, −(Mge/L)⟨h⟩ = " << expected
+            << " rad/s\n";
+  // The trapezoidal mean of h with 0.5 s rows over a 3.4 s period: error ~ (dt/T)² / 12 of
+  // the oscillation amplitude, averaged over ~1000 periods: well below 1e-3 relative.
+  EXPECT_NEAR(measured, expected, 1e-3 * std::abs(expected));
+}
+
+}  // namespace
+}  // namespace gyrophase

@@ -1,0 +1,48 @@
+#pragma once
+// Scenes and helpers shared by the dynamics tests. Every scene starts from the built-in
+// default scene (assets/scenes/default.toml: A, B, C = 1, 1.05, 1.1 kg·m², I0 = 1.05 kg·m²,
+// M = 1 kg, an isotropic static regulator with a selective filter tuned to 50 rad/s).
+
+#include <cmath>
+#include <string>
+
+#include "dynamics/scene_problem.h"
+#include "dynamics/simulation.h"
+#include "io/scene_file.h"
+#include "spinup/resolve_spin.h"
+
+namespace gyrophase::testing {
+
+inline Scene DefaultScene() { return ParseScene(DefaultSceneText(), "default"); }
+
+// The stable stationary speed of the default suspension (`gyrophase spinup`), rad/s.
+constexpr double kFilterStableSpeed = 50.13808621622852;
+
+// A channel with the default static regulator but no filter, and a passive channel.
+inline ChannelParameters StaticChannel() {
+  ChannelParameters c = DefaultScene().suspension[0];
+  c.regulator.filter.reset();
+  return c;
+}
+inline ChannelParameters PassiveChannel() {
+  ChannelParameters c = DefaultScene().suspension[0];
+  c.regulator.kind = RegulatorKind::kPassive;
+  c.regulator.filter.reset();
+  return c;
+}
+
+// The scene's initial state with the spin Ω instead of its own.
+inline AveragedState StateAt(const Scene& scene, double omega) {
+  const double L = scene.rotor.mean_inertia * omega, rho = scene.spin.rho, sigma = scene.spin.sigma;
+  AveragedState s;
+  s.K = L * Eigen::Vector3d(std::sin(rho) * std::cos(sigma), std::sin(rho) * std::sin(sigma),
+                            std::cos(rho));
+  s.n = scene.spin.n.value_or(Eigen::Vector3d::UnitZ()).normalized();
+  return s;
+}
+
+inline double RelativeError(double value, double reference) {
+  return std::abs(value - reference) / std::abs(reference);
+}
+
+}  // namespace gyrophase::testing
