@@ -1,0 +1,102 @@
+// gyrophase simulate [SCENE] --t-end T [--dt DT] [--csv FILE|-] [--json FILE|-]
+//                    [--rtol R] [--atol A] [--method adams|bdf] [--stationary-tol TOL]
+// Time history of the averaged equations (physics.md §3) from the scene's [spin] state.
+
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <sstream>
+
+#include "cli/command.h"
+#include "dynamics/scene_problem.h"
+#include "dynamics/simulation.h"
+#include "io/atomic_output.h"
+#include "io/scene_file.h"
+#include "io/trajectory_output.h"
+#include "model/error.h"
+
+namespace gyrophase::cli {
+namespace {
+
+struct SimulateArguments {
+  std::optional<std::string> scene;
+  double t_end = 0.0;
+  std::optional<double> dt;
+  std::optional<std::string> csv;
+  std::optional<std::string> json;
+  double rtol = SimulationOptions{}.rtol;
+  double atol = SimulationOptions{}.atol;
+  MultistepMethod method = MultistepMethod::kAdams;
+  double stationary_tolerance = 1e-6;
+};
+
+std::string Summary(const Scene& scene, const SceneProblem& problem, const Trajectory& t) {
+  const AveragedObservables& first = t.samples.front().observed;
+  const AveragedObservables& last = t.samples.back().observed;
+  std::ostringstream out;
+  out << std::setprecision(10);
+  out << "Simulation of scene '" << scene.name << "' (averaged equations, CVODE)\n"
+      << "  start: Ω = " << problem.omega << " rad/s, L = " << first.L
+      << " N·m·s, rho = " << first.rho << " rad, sigma = " << first.sigma << " rad\n"
+      << "  end:   t = " << t.end_time << " s (" << ToString(t.termination);
+  if (t.stationary_speed) out << " " << *t.stationary_speed << " rad/s";
+  out << "), Ω = " << last.omega << " rad/s, rho = " << last.rho << " rad, sigma = " << last.sigma
+      << " rad, U2 = " << last.U2 << " J\n"
+      << "  " << t.samples.size() << " rows, " << t.statistics.steps << " steps, "
+      << t.statistics.rhs_evaluations << " right-hand side evaluations\n";
+  return out.str();
+}
+
+}  // namespace
+
+void RegisterSimulateCommand(CLI::App& app) {
+  auto args = std::make_shared<SimulateArguments>();
+  CLI::App* cmd = app.add_subcommand(
+      "simulate",
+      "Time history of the averaged equations (kinetic moment in suspension axes, direction n "
+      "of L in body axes) with SUNDIALS CVODE. Rows: t, L, omega, rho, sigma, nx, ny, nz, h, "
+      "U2; angles in radians.");
+  cmd->add_option("scene", args->scene, "Scene file (TOML); default: the built-in scene");
+  cmd->add_option("--t-end", args->t_end, "End time T, s (> 0)")->required();
+  cmd->add_option("--dt", args->dt, "Output interval, s (> 0); default T/1000");
+  cmd->add_option("--csv", args->csv, "Write the rows as CSV to FILE ('-': stdout)");
+  cmd->add_option("--json", args->json, "Write the run as JSON to FILE ('-': stdout)");
+  cmd->add_option("--rtol", args->rtol, "Relative tolerance, in [1e-14, 1e-2]")
+      ->capture_default_str();
+  cmd->add_option("--atol", args->atol,
+                  "Absolute tolerance (> 0) of n; scaled by the initial L for K")
+      ->capture_default_str();
+  cmd->add_option("--method", args->method, "Multistep method: adams (default) or bdf")
+      ->transform(CLI::CheckedTransformer(
+          std::map<std::string, MultistepMethod>{{"adams", MultistepMethod::kAdams},
+                                                 {"bdf", MultistepMethod::kBdf}},
+          CLI::ignore_case));
+  cmd->add_option("--stationary-tol", args->stationary_tolerance,
+                  "Stop when Ω comes within this relative distance of a stationary speed "
+                  "(0: run to T)")
+      ->capture_default_str();
+  cmd->callback([args] {
+    if (args->csv && args->json && *args->csv == "-" && *args->json == "-")
+      throw InputError(
+          "--csv - and --json - both write to stdout; allowed: at most one of "
+          "them is '-'");
+    const Scene scene = LoadScene(args->scene);
+    const SceneProblem problem = MakeSceneProblem(scene);
+    SimulationOptions options;
+    options.t_end = args->t_end;
+    options.dt = args->dt;
+    options.rtol = args->rtol;
+    options.atol = args->atol;
+    options.method = args->method;
+    options.stationary_tolerance = args->stationary_tolerance;
+    options.stationary_speeds = StationarySpeedValues(problem.analysis);
+    const Trajectory trajectory = Simulate(problem.equations, problem.initial, options);
+    if (args->csv) WriteTextOutput(*args->csv, TrajectoryCsv(trajectory));
+    if (args->json)
+      WriteTextOutput(*args->json, TrajectoryJson(trajectory, options, scene.name).dump() + "\n");
+    if (args->csv != "-" && args->json != "-") std::cout << Summary(scene, problem, trajectory);
+  });
+}
+
+}  // namespace gyrophase::cli
