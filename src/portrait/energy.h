@@ -9,6 +9,7 @@
 // rate is σ' = −(M g e / L) h with h = n·d (§4).
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 namespace gyrophase {
 

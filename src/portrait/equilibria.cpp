@@ -217,7 +217,15 @@ EquilibriumSet FindEquilibria(const Energy& energy, const EquilibriumOptions& op
 
   // Candidates: the roots of the full secular polynomial and, when some index is hard, of the
   // polynomial without the hard indices (their b̃ is neglected; Newton restores it).
-  std::vector<Candidate> candidates = PolynomialCandidates(p, all, result.secular_roots);
+  // When every hard b̃_i is exactly 0 the full polynomial is the reduced one times Π(t_i − t)²
+  // (whose roots are the hard case below) and is not needed.
+  bool exact_hard_case = true;
+  for (int i = 0; i < 3; ++i)
+    if (hard[static_cast<size_t>(i)] && p.beta[i] != 0.0) exact_hard_case = false;
+  std::vector<Candidate> candidates;
+  if (regular.size() == 3 || !exact_hard_case) {
+    candidates = PolynomialCandidates(p, all, result.secular_roots);
+  }
   if (regular.size() < 3) {
     std::vector<Candidate> reduced = PolynomialCandidates(p, regular, result.secular_roots);
     candidates.insert(candidates.end(), reduced.begin(), reduced.end());

@@ -29,13 +29,16 @@ double LevelCurvature(const Energy& energy, const Eigen::Vector3d& n) {
 
 Eigen::Vector3d ProjectOntoLevel(const Energy& energy, const Eigen::Vector3d& p, double U) {
   Eigen::Vector3d n = p.normalized();
-  for (int iteration = 0; iteration < 6; ++iteration) {
-    const Eigen::Vector3d G = TangentGradient(energy, n);
+  for (int iteration = 0; iteration < 8; ++iteration) {
+    const Eigen::Vector3d Qn = energy.Q * n;
+    const Eigen::Vector3d g = 2.0 * Qn + energy.b;
+    const Eigen::Vector3d G = g - g.dot(n) * n;
     const double g2 = G.squaredNorm();
     if (g2 == 0.0) break;
-    const Eigen::Vector3d step = (U - energy.U(n)) / g2 * G;
+    const Eigen::Vector3d step = (U - n.dot(Qn) - energy.b.dot(n)) / g2 * G;
     n = (n + step).normalized();
-    if (step.norm() <= 1e-17) break;
+    // Newton converges quadratically: a step at the rounding level of |n| ends it.
+    if (step.squaredNorm() <= 1e-30) break;
   }
   return n;
 }

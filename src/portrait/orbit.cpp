@@ -72,6 +72,7 @@ ClosedOrbit TraceClosedOrbit(const Energy& energy, const Eigen::Vector3d& start,
   orbit.U = energy.U(n0);
   orbit.h_min = orbit.h_max = n0.dot(energy.d);
   orbit.n_min = orbit.n_max = n0;
+  orbit.points.reserve(512);
   orbit.points.push_back(n0);
 
   TaylorFlow flow;
@@ -98,7 +99,7 @@ ClosedOrbit TraceClosedOrbit(const Energy& energy, const Eigen::Vector3d& start,
       const double tau_cross = armed && g_previous < 0.0 && g >= 0.0
                                    ? SectionCrossing(flow, w, n0, tau_previous, tau_j)
                                    : -1.0;
-      const Eigen::Vector3d closing = flow.Position(std::max(tau_cross, 0.0));
+      const Eigen::Vector3d closing = tau_cross >= 0.0 ? flow.Position(tau_cross) : p;
       if (tau_cross >= 0.0 && (closing - n0).norm() <= std::min(1e-6, 1e-3 * reach)) {
         orbit.period = time + tau_cross;
         h_integral += flow.IntegralOf(energy.d, tau_cross);
@@ -114,10 +115,10 @@ ClosedOrbit TraceClosedOrbit(const Energy& energy, const Eigen::Vector3d& start,
       armed = armed || g < 0.0;
       g_previous = g;
       tau_previous = tau_j;
+      // Dense output is on both surfaces to the truncation error (~1e-16): no projection.
       if (j < samples) {
-        const Eigen::Vector3d q = ProjectOntoLevel(energy, p, orbit.U);
-        Record(orbit, q, energy.d);
-        orbit.points.push_back(q);
+        Record(orbit, p, energy.d);
+        orbit.points.push_back(p);
       }
     }
     h_integral += flow.IntegralOf(energy.d, tau);

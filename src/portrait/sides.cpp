@@ -2,20 +2,25 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
-#include <numbers>
 #include <stdexcept>
 
 namespace gyrophase {
 namespace {
 
+// Signed crossings of the ray from x towards +e1 (Sunday's winding-number algorithm).
 int WindingNumber(const std::vector<Eigen::Vector2d>& curve, const Eigen::Vector2d& x) {
-  double angle = 0.0;
+  int winding = 0;
   for (size_t i = 0; i < curve.size(); ++i) {
-    const Eigen::Vector2d a = curve[i] - x;
-    const Eigen::Vector2d b = curve[(i + 1) % curve.size()] - x;
-    angle += std::atan2(a.x() * b.y() - a.y() * b.x(), a.dot(b));
+    const Eigen::Vector2d& a = curve[i];
+    const Eigen::Vector2d& b = curve[(i + 1) % curve.size()];
+    const double left = (b.x() - a.x()) * (x.y() - a.y()) - (x.x() - a.x()) * (b.y() - a.y());
+    if (a.y() <= x.y()) {
+      if (b.y() > x.y() && left > 0.0) ++winding;
+    } else if (b.y() <= x.y() && left < 0.0) {
+      --winding;
+    }
   }
-  return static_cast<int>(std::lround(angle / (2.0 * std::numbers::pi)));
+  return winding;
 }
 
 }  // namespace
@@ -30,7 +35,7 @@ std::vector<int> SidesOfClosedCurve(const std::vector<Eigen::Vector3d>& curve,
       std::abs(pole.x()) < 0.6 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
   const Eigen::Vector3d e1 = (seed - seed.dot(pole) * pole).normalized();
   const Eigen::Vector3d e2 = (-pole).cross(e1);
-  auto project = [&](const Eigen::Vector3d& p) {
+  auto project = [&](const Eigen::Vector3d& p) -> Eigen::Vector2d {
     const Eigen::Vector3d u = p.normalized();
     return Eigen::Vector2d(u.dot(e1), u.dot(e2)) / (1.0 - u.dot(pole));
   };
