@@ -1,0 +1,90 @@
+#pragma once
+// Golden-set manifests (TOML): the cases of a regression set and, per rendering environment
+// (environment_key.h), the pixel hashes accepted for each case. Paths in a manifest are
+// relative to the manifest's directory.
+//
+//   version = 1                      # manifest format
+//   golden_dir = "golden"            # optional: keep golden images, <golden_dir>/<env
+//   key>/<case>.png threshold = 16                   # optional: difference threshold of the
+//   metrics (0..254)
+//
+//   [environments."llvmpipe-llvm15.0.6-w128-mesa22.3.6-ft2.12.1-r1-0123456789ab"]
+//   gl_renderer = "llvmpipe (LLVM 15.0.6, 128 bits)"   # every component, as recorded
+//   ...
+//
+//   [[case]]
+//   name = "portrait-free-body"      # [A-Za-z0-9_.-]+, unique
+//   kind = "portrait"                # portrait | spinup | animation-frame
+//   scene = "../assets/scenes/free_body.toml"   # optional: the built-in default scene
+//   options = { style = "paper" }    # optional, kind-specific: strings, integers, floats, booleans
+//
+//   [[case.baseline]]                # one per environment
+//   environment = "llvmpipe-…"
+//   pixel_hashes = ["…"]             # accepted pixel hashes (pixel_hash.h), at least one
+//   perceptual_hash = "…"            # luminance DCT hash of the last accepted image
+//   golden = "golden/llvmpipe-…/portrait-free-body.png"   # optional
+//
+// Bad input throws InputError: "FILE:LINE:COLUMN: KEY = VALUE: problem; allowed: …".
+// FormatManifest writes the same schema back (keys in the order above, a fixed header
+// comment; other comments are not kept).
+
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+#include "regress/environment_key.h"
+#include "regress/image_comparison.h"
+
+namespace gyrophase::regress {
+
+inline constexpr int kManifestVersion = 1;
+inline constexpr std::string_view kCaseKinds[] = {"portrait", "spinup", "animation-frame"};
+
+using OptionValue = std::variant<bool, std::int64_t, double, std::string>;
+
+struct Baseline {
+  std::string environment;                // key
+  std::vector<std::string> pixel_hashes;  // accepted; at least one
+  std::string perceptual_hash;            // 64 hex digits, or "" when not recorded
+  std::optional<std::string> golden;      // relative to the manifest's directory
+};
+
+struct Case {
+  std::string name;
+  std::string kind;                  // one of kCaseKinds
+  std::optional<std::string> scene;  // as written (relative to the manifest's directory)
+  std::map<std::string, OptionValue> options;
+  std::vector<Baseline> baselines;
+  std::string where;  // "FILE:LINE:COLUMN" of the case, for messages
+
+  const Baseline* FindBaseline(const std::string& environment_key) const;
+  Baseline* FindBaseline(const std::string& environment_key);
+};
+
+struct Manifest {
+  std::filesystem::path path;             // the manifest file
+  std::optional<std::string> golden_dir;  // relative to the manifest's directory
+  int threshold = kDefaultDifferenceThreshold;
+  std::vector<Environment> environments;  // recorded, in key order
+  std::vector<Case> cases;
+
+  // A path of the manifest (scene, golden image) resolved against its directory.
+  std::filesystem::path Resolve(const std::string& relative) const;
+  const Environment* FindEnvironment(const std::string& key) const;
+};
+
+// `path` is used in messages and to resolve relative paths.
+Manifest ParseManifest(std::string_view text, const std::filesystem::path& path);
+// Throws InputError naming the file when it cannot be read.
+Manifest ReadManifest(const std::filesystem::path& path);
+
+std::string FormatManifest(const Manifest& manifest);
+// Atomically replaces manifest.path with FormatManifest(manifest).
+void WriteManifest(const Manifest& manifest);
+
+}  // namespace gyrophase::regress
