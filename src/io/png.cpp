@@ -1,0 +1,188 @@
+#include "io/png.h"
+
+#include <png.h>
+
+#include <algorithm>
+#include <csetjmp>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+
+#include "io/atomic_output.h"
+#include "model/error.h"
+
+namespace gyrophase::io {
+namespace {
+
+// libpng reports errors through this callback; it records the message and jumps back to the
+// setjmp in Encode/Decode (no C++ object lives between them and the jump).
+void OnPngError(png_structp png, png_const_charp message) {
+  *static_cast<std::string*>(png_get_error_ptr(png)) = message;
+  png_longjmp(png, 1);
+}
+void OnPngWarning(png_structp, png_const_charp) {}
+
+bool Opaque(const figure::Image& image) {
+  for (std::size_t i = 3; i < image.rgba.size(); i += 4) {
+    if (image.rgba[i] != 255) return false;
+  }
+  return true;
+}
+
+void CheckKey(const std::string& key) {
+  if (key.empty() || key.size() > 79) {
+    throw InputError("PNG text key '" + key + "' must have 1 to 79 characters");
+  }
+}
+
+void AppendBytes(png_structp png, png_bytep data, png_size_t length) {
+  auto* out = static_cast<std::vector<std::uint8_t>*>(png_get_io_ptr(png));
+  out->insert(out->end(), data, data + length);
+}
+
+struct ReadCursor {
+  const std::vector<std::uint8_t>* bytes;
+  std::size_t offset;
+};
+
+void ReadBytes(png_structp png, png_bytep data, png_size_t length) {
+  auto* cursor = static_cast<ReadCursor*>(png_get_io_ptr(png));
+  if (cursor->offset + length > cursor->bytes->size()) png_error(png, "file ends early");
+  std::memcpy(data, cursor->bytes->data() + cursor->offset, length);
+  cursor->offset += length;
+}
+
+// Returns "" on success, libpng's message on failure.
+std::string Encode(const figure::Image& image, const std::vector<png_text>& text, bool opaque,
+                   const std::vector<png_bytep>& rows, std::vector<std::uint8_t>& out) {
+  std::string error;
+  png_structp png =
+      png_create_write_struct(PNG_LIBPNG_VER_STRING, &error, OnPngError, OnPngWarning);
+  png_infop info = png == nullptr ? nullptr : png_create_info_struct(png);
+  if (info == nullptr) {
+    png_destroy_write_struct(&png, nullptr);
+    return "out of memory";
+  }
+  if (setjmp(png_jmpbuf(png)) == 0) {
+    png_set_write_fn(png, &out, AppendBytes, nullptr);
+    png_set_IHDR(png, info, static_cast<png_uint_32>(image.width),
+                 static_cast<png_uint_32>(image.height), 8,
+                 opaque ? PNG_COLOR_TYPE_RGB : PNG_COLOR_TYPE_RGB_ALPHA, PNG_INTERLACE_NONE,
+                 PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+    if (!text.empty()) {
+      png_set_text(png, info, const_cast<png_textp>(text.data()), static_cast<int>(text.size()));
+    }
+    png_write_info(png, info);
+    if (opaque) png_set_filler(png, 0, PNG_FILLER_AFTER);  // drop the alpha byte on output
+    png_write_image(png, const_cast<png_bytepp>(rows.data()));
+    png_write_end(png, nullptr);
+  }
+  png_destroy_write_struct(&png, &info);
+  return error;
+}
+
+std::string Decode(const std::vector<std::uint8_t>& bytes, DecodedPng& out,
+                   std::vector<std::uint8_t>& pixels) {
+  std::string error;
+  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &error, OnPngError, OnPngWarning);
+  png_infop info = png == nullptr ? nullptr : png_create_info_struct(png);
+  if (info == nullptr) {
+    png_destroy_read_struct(&png, nullptr, nullptr);
+    return "out of memory";
+  }
+  ReadCursor cursor{&bytes, 0};
+  std::vector<png_bytep> rows;
+  if (setjmp(png_jmpbuf(png)) == 0) {
+    png_set_read_fn(png, &cursor, ReadBytes);
+    png_read_info(png, info);
+    png_set_expand(png);  // palette -> RGB, grey < 8 bit -> 8 bit, tRNS -> alpha
+    png_set_strip_16(png);
+    png_set_gray_to_rgb(png);
+    png_set_add_alpha(png, 0xFF, PNG_FILLER_AFTER);
+    png_set_interlace_handling(png);
+    png_read_update_info(png, info);
+    const auto width = png_get_image_width(png, info), height = png_get_image_height(png, info);
+    if (png_get_rowbytes(png, info) != 4 * static_cast<std::size_t>(width)) {
+      png_error(png, "unexpected row size after conversion to RGBA8");
+    }
+    out.image.width = static_cast<int>(width);
+    out.image.height = static_cast<int>(height);
+    pixels.resize(4 * static_cast<std::size_t>(width) * height);
+    rows.resize(height);
+    for (png_uint_32 y = 0; y < height; ++y)
+      rows[y] = pixels.data() + 4 * static_cast<std::size_t>(width) * y;
+    png_read_image(png, rows.data());
+    png_read_end(png, info);
+    png_textp text = nullptr;
+    const int count = png_get_text(png, info, &text, nullptr);
+    for (int i = 0; i < count; ++i) {
+      out.text.push_back({text[i].key, std::string(text[i].text, text[i].text_length)});
+    }
+  }
+  png_destroy_read_struct(&png, &info, nullptr);
+  return error;
+}
+
+}  // namespace
+
+std::vector<std::uint8_t> EncodePng(const figure::Image& image, const std::vector<PngText>& text) {
+  if (image.width < 1 || image.height < 1 ||
+      image.rgba.size() != 4 * static_cast<std::size_t>(image.width) * image.height) {
+    throw InputError("PNG: the image is empty or its pixel buffer does not match its size (" +
+                     std::to_string(image.width) + " x " + std::to_string(image.height) + ")");
+  }
+  std::vector<png_text> chunks;
+  for (const PngText& t : text) {
+    CheckKey(t.key);
+    png_text chunk{};
+    chunk.compression = PNG_TEXT_COMPRESSION_NONE;
+    chunk.key = const_cast<png_charp>(t.key.c_str());
+    chunk.text = const_cast<png_charp>(t.value.c_str());
+    chunk.text_length = t.value.size();
+    chunks.push_back(chunk);
+  }
+  std::vector<png_bytep> rows(static_cast<std::size_t>(image.height));
+  for (int y = 0; y < image.height; ++y)
+    rows[static_cast<std::size_t>(y)] = const_cast<png_bytep>(image.Pixel(0, y));
+  std::vector<std::uint8_t> out;
+  out.reserve(image.rgba.size() / 8);
+  const std::string error = Encode(image, chunks, Opaque(image), rows, out);
+  if (!error.empty()) throw std::runtime_error("PNG encoding failed: " + error);
+  return out;
+}
+
+void WritePng(const std::string& path, const figure::Image& image,
+              const std::vector<PngText>& text) {
+  const std::vector<std::uint8_t> bytes = EncodePng(image, text);
+  AtomicFile file(path);
+  {
+    std::ofstream stream(file.TemporaryPath(), std::ios::binary | std::ios::trunc);
+    stream.write(reinterpret_cast<const char*>(bytes.data()),
+                 static_cast<std::streamsize>(bytes.size()));
+    stream.close();
+    if (!stream) throw InputError("cannot write '" + file.TemporaryPath() + "' (for " + path + ")");
+  }
+  file.Commit();
+}
+
+DecodedPng DecodePng(const std::vector<std::uint8_t>& bytes, const std::string& name) {
+  if (bytes.size() < 8 || png_sig_cmp(bytes.data(), 0, 8) != 0) {
+    throw InputError("'" + name + "' is not a PNG file");
+  }
+  DecodedPng out;
+  std::vector<std::uint8_t> pixels;
+  const std::string error = Decode(bytes, out, pixels);
+  if (!error.empty()) throw InputError("'" + name + "' cannot be decoded: " + error);
+  out.image.rgba = std::move(pixels);
+  return out;
+}
+
+DecodedPng ReadPng(const std::string& path) {
+  std::ifstream stream(path, std::ios::binary);
+  if (!stream) throw InputError("cannot open '" + path + "'");
+  const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(stream)),
+                                        std::istreambuf_iterator<char>());
+  return DecodePng(bytes, path);
+}
+
+}  // namespace gyrophase::io

@@ -1,0 +1,41 @@
+#pragma once
+// PNG files of rendered figures (libpng).
+//
+// Pixels are RGBA8, top row first (figure::Image). An image whose alpha is 255 everywhere is
+// stored as 8-bit RGB, otherwise as RGBA; ReadPng always returns RGBA. Text chunks (tEXt)
+// carry provenance: the gyrophase version, the scene (or its hash) and the render options;
+// never a timestamp or a host name (no tIME chunk), so equal pixels give equal files.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "figure/image.h"
+
+namespace gyrophase::io {
+
+struct PngText {
+  std::string key;    // 1-79 Latin-1 characters, e.g. "Software"
+  std::string value;  // Latin-1
+  friend bool operator==(const PngText&, const PngText&) = default;
+};
+
+// The encoded file. Throws InputError for an empty image or a bad text key.
+std::vector<std::uint8_t> EncodePng(const figure::Image& image, const std::vector<PngText>& text);
+
+// Writes atomically (temporary file beside the target, then rename; see atomic_output.h).
+// Throws InputError when the target cannot be written.
+void WritePng(const std::string& path, const figure::Image& image,
+              const std::vector<PngText>& text);
+
+struct DecodedPng {
+  figure::Image image;
+  std::vector<PngText> text;
+};
+
+// Decodes any PNG libpng reads (palette, grey, 16-bit are converted) to RGBA8. Throws
+// InputError naming the file when it cannot be read or is not a PNG.
+DecodedPng ReadPng(const std::string& path);
+DecodedPng DecodePng(const std::vector<std::uint8_t>& bytes, const std::string& name);
+
+}  // namespace gyrophase::io

@@ -1,0 +1,645 @@
+#include "render/renderer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <optional>
+#include <set>
+#include <sstream>
+
+#include "model/error.h"
+#include "render/gl_resources.h"
+#include "render/glyph_atlas.h"
+#include "render/target_geometry.h"
+
+namespace gyrophase::render {
+namespace {
+
+using figure::Rgba;
+using Clock = std::chrono::steady_clock;
+
+constexpr double kMiB = 1024.0 * 1024.0;
+constexpr int kMaxSupersample = 4;
+constexpr float kAaFringePx = 1.0f;  // quads extend this far beyond a shape for edge coverage
+
+double Seconds(Clock::time_point from, Clock::time_point to) {
+  return std::chrono::duration<double>(to - from).count();
+}
+
+void ValidateOptions(const RenderOptions& options) {
+  std::ostringstream message;
+  if (options.msaa_samples != 1 && options.msaa_samples != 2 && options.msaa_samples != 4) {
+    message << "render option msaa_samples is " << options.msaa_samples << "; use 1, 2 or 4";
+  } else if (options.supersample < 0 || options.supersample > kMaxSupersample) {
+    message << "render option supersample is " << options.supersample << "; use 0 (auto) or 1.."
+            << kMaxSupersample;
+  } else if (options.max_framebuffer_mib == 0) {
+    message << "render option max_framebuffer_mib is 0; it must be positive";
+  } else {
+    return;
+  }
+  throw InputError(message.str());
+}
+
+// Thinnest stroke of the figure in page pixels (infinity when there is none).
+double ThinnestStrokePx(const figure::Figure& figure) {
+  double thinnest = INFINITY;
+  auto consider = [&](double width_pt) {
+    if (width_pt > 0.0) thinnest = std::min(thinnest, width_pt * figure.page.PixelsPerPoint());
+  };
+  for (const figure::Item& item : figure.items) {
+    if (const auto* line = std::get_if<figure::Polyline>(&item)) {
+      consider(line->stroke.width_pt);
+      if (line->behind) consider(line->behind->width_pt);
+    } else if (const auto* sphere = std::get_if<figure::Sphere>(&item)) {
+      if (sphere->outline) consider(sphere->outline->width_pt);
+    } else if (const auto* markers = std::get_if<figure::MarkerSet>(&item)) {
+      consider(markers->style.edge_width_pt);
+    }
+  }
+  return thinnest;
+}
+
+int ChooseSupersample(const figure::Figure& figure, const RenderOptions& options, PixelSize size) {
+  const std::size_t limit = options.max_framebuffer_mib * static_cast<std::size_t>(kMiB);
+  int factor = options.supersample;
+  if (factor == 0) {
+    const double thinnest = ThinnestStrokePx(figure);
+    factor = std::isfinite(thinnest)
+                 ? std::clamp(static_cast<int>(std::ceil(kAutoSupersampleStrokePx / thinnest)), 1,
+                              kMaxSupersample)
+                 : 1;
+    while (factor > 1 && FramebufferBytes(size, options.msaa_samples, factor) > limit) --factor;
+  }
+  const std::size_t needed = FramebufferBytes(size, options.msaa_samples, factor);
+  if (needed > limit) {
+    std::ostringstream message;
+    message << "a figure of " << size.width << " x " << size.height << " px ("
+            << figure.page.width_in << " x " << figure.page.height_in << " in at "
+            << figure.page.dpi << " dpi) needs " << std::ceil(needed / kMiB)
+            << " MiB of framebuffers (msaa " << options.msaa_samples << ", supersample " << factor
+            << "), more than the limit of " << options.max_framebuffer_mib
+            << " MiB; lower the size, the dpi or the supersampling, or raise the limit "
+               "(RenderOptions::max_framebuffer_mib)";
+    throw InputError(message.str());
+  }
+  return factor;
+}
+
+// Which opaque surfaces a frame has: spheres are handled analytically on the CPU, meshes
+// through the occluder depth texture.
+struct Occlusion {
+  bool any = false;
+  int meshes = 0;  // 1: look up the occluder depth texture
+};
+
+Occlusion OcclusionIn(const figure::Figure& figure, int view) {
+  Occlusion occlusion;
+  if (view == figure::kPageFrame) return occlusion;
+  for (const figure::Item& item : figure.items) {
+    if (const auto* s = std::get_if<figure::Sphere>(&item)) occlusion.any |= s->view == view;
+    if (const auto* m = std::get_if<figure::Mesh>(&item); m != nullptr && m->view == view) {
+      occlusion.any = true;
+      occlusion.meshes = 1;
+    }
+  }
+  return occlusion;
+}
+
+}  // namespace
+
+std::string RenderOptions::Describe() const {
+  std::ostringstream out;
+  out << "msaa=" << msaa_samples
+      << " supersample=" << (supersample == 0 ? std::string("auto") : std::to_string(supersample))
+      << " max_framebuffer_mib=" << max_framebuffer_mib;
+  return out.str();
+}
+
+PixelSize PagePixels(const figure::Page& page) {
+  return {static_cast<int>(std::lround(page.width_in * page.dpi)),
+          static_cast<int>(std::lround(page.height_in * page.dpi))};
+}
+
+std::size_t FramebufferBytes(PixelSize size, int msaa_samples, int supersample) {
+  const auto page = static_cast<std::size_t>(size.width) * static_cast<std::size_t>(size.height);
+  const std::size_t target = page * static_cast<std::size_t>(supersample * supersample);
+  // Per target pixel: MSAA colour and depth-stencil (4 + 4 bytes per sample), the occluder
+  // depth texture and the resolved colour (4 + 4). Per page pixel: the down-sampled colour
+  // (when supersampling), the read-back buffer and the flipped image (4 + 4 + 4).
+  return target * (8 * static_cast<std::size_t>(msaa_samples) + 8) +
+         page * (supersample > 1 ? 12 : 8);
+}
+
+struct Renderer::Impl {
+  Impl(RenderContext& ctx, const std::filesystem::path& font_directory)
+      : context(ctx),
+        gl(ctx),
+        fonts(font_directory),
+        line(gl, "line_vertex.glsl", "line_geometry.glsl", "line_fragment.glsl"),
+        marker(gl, "marker_vertex.glsl", "marker_geometry.glsl", "marker_fragment.glsl"),
+        mesh(gl, "mesh_vertex.glsl", "", "mesh_fragment.glsl"),
+        text(gl, "text_vertex.glsl", "", "text_fragment.glsl"),
+        downsample(gl, "downsample_vertex.glsl", "", "downsample_fragment.glsl"),
+        vertex_array(MakeVertexArray(gl)),
+        vertex_buffer(MakeBuffer(gl)),
+        index_buffer(MakeBuffer(gl)) {
+    gl.Check("compiling the shader programs");
+  }
+
+  struct Framebuffers {
+    PixelSize page;
+    int samples = 0;
+    int factor = 0;
+    GlName msaa, msaa_color, msaa_depth;
+    GlName occluder, occluder_depth;
+    GlName resolved, resolved_color;
+    GlName reduced, reduced_color;
+  };
+
+  void EnsureFramebuffers(PixelSize page, int samples, int factor);
+  void AttachTexture(const GlName& framebuffer, const GlName& texture, GLenum internal_format,
+                     GLenum format, GLenum type, GLenum attachment, int width, int height);
+  void Upload(const std::vector<float>& vertices, std::initializer_list<int> attribute_sizes);
+  void SetColor(const Program& program, const char* name, const Rgba& color) const;
+  void SetCommon(const Program& program, int occlusion, int part) const;
+  void Scissor(const std::optional<figure::Rect>& clip) const;
+
+  void DrawOccluders(const figure::Figure& figure, const TargetFrame& frame);
+  void DrawTriangles(const TriangleMesh& triangles, const figure::Rgba& fill,
+                     const figure::Shading& shading, const TargetFrame& frame, int view);
+  void Draw(const figure::Polyline& line, const figure::Figure& figure, const TargetFrame& frame);
+  void DrawStroke(const figure::Stroke& stroke, GLsizei count, int occlusion, int part,
+                  double px_per_pt);
+  void Draw(const figure::MarkerSet& markers, const figure::Figure& figure,
+            const TargetFrame& frame);
+  void DrawMarkerStyle(const figure::MarkerStyle& style, GLsizei count, int occlusion, int part,
+                       double px_per_pt);
+  void Draw(const figure::Text& text, const TargetFrame& frame, const GlyphAtlas& atlas);
+  void Draw(const figure::Sphere& sphere, const figure::Figure& figure, const TargetFrame& frame);
+  void Draw(const figure::Mesh& mesh, const TargetFrame& frame);
+  GlyphAtlas BuildAtlas(const figure::Figure& figure, double px_per_pt);
+  figure::Image ReadBack();
+
+  RenderContext& context;
+  GlApi gl;
+  figure::FontSet fonts;
+  Program line, marker, mesh, text, downsample;
+  GlName vertex_array, vertex_buffer, index_buffer;
+  GlName atlas_texture;
+  Framebuffers buffers;
+  double px_per_pt = 1.0;
+  int stencil_ref = 0;
+};
+
+void Renderer::Impl::AttachTexture(const GlName& framebuffer, const GlName& texture,
+                                   GLenum internal_format, GLenum format, GLenum type,
+                                   GLenum attachment, int width, int height) {
+  gl.BindTexture(GL_TEXTURE_2D, texture.get());
+  gl.TexImage2D(GL_TEXTURE_2D, 0, static_cast<GLint>(internal_format), width, height, 0, format,
+                type, nullptr);
+  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  gl.BindFramebuffer(GL_FRAMEBUFFER, framebuffer.get());
+  gl.FramebufferTexture2D(GL_FRAMEBUFFER, attachment, GL_TEXTURE_2D, texture.get(), 0);
+}
+
+void Renderer::Impl::EnsureFramebuffers(PixelSize page, int samples, int factor) {
+  if (buffers.page.width == page.width && buffers.page.height == page.height &&
+      buffers.samples == samples && buffers.factor == factor) {
+    return;
+  }
+  buffers = Framebuffers{};
+  const int width = page.width * factor, height = page.height * factor;
+  const GLint max_size =
+      std::min(gl.Integer(GL_MAX_RENDERBUFFER_SIZE), gl.Integer(GL_MAX_TEXTURE_SIZE));
+  if (width > max_size || height > max_size) {
+    std::ostringstream message;
+    message << "a render target of " << width << " x " << height << " px (page " << page.width
+            << " x " << page.height << " px, supersample " << factor << ") exceeds the GL limit of "
+            << max_size << " px per side; lower the size or dpi";
+    throw InputError(message.str());
+  }
+  auto complete = [&](const GlName& framebuffer, const char* what) {
+    gl.BindFramebuffer(GL_FRAMEBUFFER, framebuffer.get());
+    if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+      throw std::runtime_error(std::string("the ") + what + " framebuffer is incomplete");
+    }
+  };
+  buffers.msaa = MakeFramebuffer(gl);
+  buffers.msaa_color = MakeRenderbuffer(gl);
+  buffers.msaa_depth = MakeRenderbuffer(gl);
+  gl.BindFramebuffer(GL_FRAMEBUFFER, buffers.msaa.get());
+  const GLsizei gl_samples = samples > 1 ? samples : 0;
+  gl.BindRenderbuffer(GL_RENDERBUFFER, buffers.msaa_color.get());
+  gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, gl_samples, GL_RGBA8, width, height);
+  gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
+                             buffers.msaa_color.get());
+  gl.BindRenderbuffer(GL_RENDERBUFFER, buffers.msaa_depth.get());
+  gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, gl_samples, GL_DEPTH24_STENCIL8, width,
+                                    height);
+  gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
+                             buffers.msaa_depth.get());
+  complete(buffers.msaa, "multisampled");
+
+  buffers.occluder = MakeFramebuffer(gl);
+  buffers.occluder_depth = MakeTexture(gl);
+  AttachTexture(buffers.occluder, buffers.occluder_depth, GL_DEPTH_COMPONENT32F, GL_DEPTH_COMPONENT,
+                GL_FLOAT, GL_DEPTH_ATTACHMENT, width, height);
+  gl.DrawBuffer(GL_NONE);
+  gl.ReadBuffer(GL_NONE);
+  complete(buffers.occluder, "occluder depth");
+
+  buffers.resolved = MakeFramebuffer(gl);
+  buffers.resolved_color = MakeTexture(gl);
+  AttachTexture(buffers.resolved, buffers.resolved_color, GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE,
+                GL_COLOR_ATTACHMENT0, width, height);
+  complete(buffers.resolved, "resolve");
+  if (factor > 1) {
+    buffers.reduced = MakeFramebuffer(gl);
+    buffers.reduced_color = MakeTexture(gl);
+    AttachTexture(buffers.reduced, buffers.reduced_color, GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE,
+                  GL_COLOR_ATTACHMENT0, page.width, page.height);
+    complete(buffers.reduced, "down-sampling");
+  }
+  gl.Check("creating the framebuffers");
+  buffers.page = page;
+  buffers.samples = samples;
+  buffers.factor = factor;
+}
+
+void Renderer::Impl::Upload(const std::vector<float>& vertices,
+                            std::initializer_list<int> attribute_sizes) {
+  gl.BindVertexArray(vertex_array.get());
+  gl.BindBuffer(GL_ARRAY_BUFFER, vertex_buffer.get());
+  gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(float)),
+                vertices.data(), GL_STREAM_DRAW);
+  int stride = 0;
+  for (int size : attribute_sizes) stride += size;
+  int offset = 0;
+  GLuint location = 0;
+  for (int size : attribute_sizes) {
+    gl.EnableVertexAttribArray(location);
+    gl.VertexAttribPointer(location, size, GL_FLOAT, GL_FALSE,
+                           static_cast<GLsizei>(stride * sizeof(float)),
+                           reinterpret_cast<const void*>(offset * sizeof(float)));
+    offset += size;
+    ++location;
+  }
+}
+
+void Renderer::Impl::SetColor(const Program& program, const char* name, const Rgba& c) const {
+  gl.Uniform4f(program.Uniform(name), static_cast<float>(c.r), static_cast<float>(c.g),
+               static_cast<float>(c.b), static_cast<float>(c.a));
+}
+
+void Renderer::Impl::SetCommon(const Program& program, int occlusion, int part) const {
+  program.Use();
+  const int width = buffers.page.width * buffers.factor,
+            height = buffers.page.height * buffers.factor;
+  gl.Uniform2f(program.Uniform("u_target_px"), static_cast<float>(width),
+               static_cast<float>(height));
+  gl.Uniform1i(program.Uniform("u_occluder_depth"), 0);
+  gl.Uniform1i(program.Uniform("u_occlusion"), occlusion);
+  gl.Uniform1i(program.Uniform("u_part"), part);
+}
+
+void Renderer::Impl::Scissor(const std::optional<figure::Rect>& clip) const {
+  if (!clip) {
+    gl.Disable(GL_SCISSOR_TEST);
+    return;
+  }
+  const auto x0 = std::lround(clip->x * px_per_pt), y0 = std::lround(clip->y * px_per_pt);
+  const auto x1 = std::lround((clip->x + clip->width) * px_per_pt);
+  const auto y1 = std::lround((clip->y + clip->height) * px_per_pt);
+  gl.Enable(GL_SCISSOR_TEST);
+  gl.Scissor(static_cast<GLint>(x0), static_cast<GLint>(y0),
+             static_cast<GLsizei>(std::max(0L, x1 - x0)),
+             static_cast<GLsizei>(std::max(0L, y1 - y0)));
+}
+
+void Renderer::Impl::DrawTriangles(const TriangleMesh& triangles, const Rgba& fill,
+                                   const figure::Shading& shading, const TargetFrame& frame,
+                                   int view) {
+  if (triangles.indices.empty()) return;
+  SetCommon(mesh, 0, 0);
+  SetColor(mesh, "u_fill", fill);
+  const Eigen::Vector3d light = shading.light_camera.normalized();
+  (void)frame;
+  (void)view;
+  gl.Uniform3f(mesh.Uniform("u_light"), static_cast<float>(light.x()),
+               static_cast<float>(light.y()), static_cast<float>(light.z()));
+  gl.Uniform1f(mesh.Uniform("u_ambient"), static_cast<float>(shading.ambient));
+  gl.Uniform1f(mesh.Uniform("u_diffuse"), static_cast<float>(shading.diffuse));
+  Upload(triangles.vertices, {3, 3});
+  gl.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, index_buffer.get());
+  gl.BufferData(GL_ELEMENT_ARRAY_BUFFER,
+                static_cast<GLsizeiptr>(triangles.indices.size() * sizeof(std::uint32_t)),
+                triangles.indices.data(), GL_STREAM_DRAW);
+  gl.Enable(GL_DEPTH_TEST);
+  gl.DepthFunc(GL_LESS);
+  gl.DrawElements(GL_TRIANGLES, static_cast<GLsizei>(triangles.indices.size()), GL_UNSIGNED_INT,
+                  nullptr);
+  gl.Disable(GL_DEPTH_TEST);
+}
+
+void Renderer::Impl::DrawOccluders(const figure::Figure& figure, const TargetFrame& frame) {
+  gl.BindFramebuffer(GL_FRAMEBUFFER, buffers.occluder.get());
+  gl.ClearDepth(1.0);
+  gl.Clear(GL_DEPTH_BUFFER_BIT);
+  for (const figure::Item& item : figure.items) {
+    if (const auto* m = std::get_if<figure::Mesh>(&item)) {
+      DrawTriangles(MeshTriangles(frame, *m), m->fill, m->shading, frame, m->view);
+    }
+  }
+}
+
+void Renderer::Impl::DrawStroke(const figure::Stroke& stroke, GLsizei count, int occlusion,
+                                int part, double scale) {
+  const double width_px = stroke.width_pt * scale;
+  if (width_px <= 0.0 || stroke.color.a <= 0.0) return;
+  SetCommon(line, occlusion, part);
+  // Lines thinner than a pixel are drawn one pixel wide with proportionally less alpha.
+  const double half = std::max(0.5, 0.5 * width_px);
+  gl.Uniform1f(line.Uniform("u_line_half_width_px"), static_cast<float>(half));
+  gl.Uniform1f(line.Uniform("u_quad_half_width_px"), static_cast<float>(half) + kAaFringePx);
+  gl.Uniform1f(line.Uniform("u_alpha_scale"), static_cast<float>(std::min(1.0, width_px)));
+  SetColor(line, "u_color", stroke.color);
+  float dash[8] = {};
+  const std::size_t dashes = std::min<std::size_t>(stroke.dash_pt.size(), 8);
+  for (std::size_t i = 0; i < dashes; ++i) dash[i] = static_cast<float>(stroke.dash_pt[i] * scale);
+  gl.Uniform1i(line.Uniform("u_dash_count"), static_cast<GLint>(dashes));
+  gl.Uniform1fv(line.Uniform("u_dash"), 8, dash);
+  gl.Uniform1f(line.Uniform("u_dash_offset"), static_cast<float>(stroke.dash_offset_pt * scale));
+  // A translucent stroke covers each sample at most once (no darker joins): the stencil
+  // marks what this stroke has drawn.
+  const bool translucent = stroke.color.a < 1.0;
+  if (translucent) {
+    if (stencil_ref == 255) {
+      gl.ClearStencil(0);
+      gl.Clear(GL_STENCIL_BUFFER_BIT);
+      stencil_ref = 0;
+    }
+    gl.Enable(GL_STENCIL_TEST);
+    gl.StencilFunc(GL_NOTEQUAL, ++stencil_ref, 0xFF);
+    gl.StencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
+  }
+  gl.DrawArrays(GL_LINE_STRIP_ADJACENCY, 0, count);
+  if (translucent) gl.Disable(GL_STENCIL_TEST);
+}
+
+void Renderer::Impl::Draw(const figure::Polyline& polyline, const figure::Figure& figure,
+                          const TargetFrame& frame) {
+  const std::vector<float> strip = LineStrip(frame, polyline);
+  if (strip.empty()) return;
+  Upload(strip, {4, 1});
+  Scissor(polyline.clip);
+  const auto count = static_cast<GLsizei>(strip.size() / kLineStride);
+  const double scale = frame.px_per_pt();
+  const Occlusion occlusion = OcclusionIn(figure, polyline.view);
+  if (!occlusion.any) {
+    DrawStroke(polyline.stroke, count, 0, 0, scale);
+  } else {
+    DrawStroke(polyline.stroke, count, occlusion.meshes, 1, scale);
+    if (polyline.behind) DrawStroke(*polyline.behind, count, occlusion.meshes, 2, scale);
+  }
+  Scissor(std::nullopt);
+}
+
+void Renderer::Impl::DrawMarkerStyle(const figure::MarkerStyle& style, GLsizei count, int occlusion,
+                                     int part, double scale) {
+  const double radius = 0.5 * style.size_pt * scale;
+  const double edge_half = 0.5 * style.edge_width_pt * scale;
+  if (radius <= 0.0) return;
+  SetCommon(marker, occlusion, part);
+  gl.Uniform1i(marker.Uniform("u_shape"), static_cast<GLint>(style.shape));
+  gl.Uniform1f(marker.Uniform("u_radius_px"), static_cast<float>(radius));
+  gl.Uniform1f(marker.Uniform("u_edge_half_px"), static_cast<float>(edge_half));
+  gl.Uniform1f(marker.Uniform("u_quad_half_px"),
+               static_cast<float>(radius + edge_half) + kAaFringePx);
+  SetColor(marker, "u_fill", style.fill);
+  SetColor(marker, "u_edge", style.edge);
+  gl.DrawArrays(GL_POINTS, 0, count);
+}
+
+void Renderer::Impl::Draw(const figure::MarkerSet& markers, const figure::Figure& figure,
+                          const TargetFrame& frame) {
+  const std::vector<float> points = MarkerPoints(frame, markers);
+  if (points.empty()) return;
+  Upload(points, {4, 1});
+  Scissor(markers.clip);
+  const auto count = static_cast<GLsizei>(points.size() / kMarkerStride);
+  const double scale = frame.px_per_pt();
+  const Occlusion occlusion = OcclusionIn(figure, markers.view);
+  if (!occlusion.any) {
+    DrawMarkerStyle(markers.style, count, 0, 0, scale);
+  } else {
+    DrawMarkerStyle(markers.style, count, occlusion.meshes, 1, scale);
+    if (markers.behind) DrawMarkerStyle(*markers.behind, count, occlusion.meshes, 2, scale);
+  }
+  Scissor(std::nullopt);
+}
+
+GlyphAtlas Renderer::Impl::BuildAtlas(const figure::Figure& figure, double scale) {
+  std::set<GlyphKey> keys;
+  for (const figure::Item& item : figure.items) {
+    if (const auto* t = std::get_if<figure::Text>(&item)) {
+      const long size = std::lround(t->size_pt * scale * 64.0);
+      for (const figure::PlacedGlyph& g : fonts.Layout(t->font, t->utf8).glyphs) {
+        keys.insert({t->font, g.glyph_index, size});
+      }
+    }
+  }
+  GlyphAtlas atlas(fonts, keys);
+  atlas_texture = MakeTexture(gl);
+  gl.ActiveTexture(GL_TEXTURE1);
+  gl.BindTexture(GL_TEXTURE_2D, atlas_texture.get());
+  gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  gl.TexImage2D(GL_TEXTURE_2D, 0, GL_R8, atlas.width(), atlas.height(), 0, GL_RED, GL_UNSIGNED_BYTE,
+                atlas.coverage().data());
+  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  gl.ActiveTexture(GL_TEXTURE0);
+  return atlas;
+}
+
+void Renderer::Impl::Draw(const figure::Text& label, const TargetFrame& frame,
+                          const GlyphAtlas& atlas) {
+  const double scale = frame.px_per_pt();
+  const double size_px = label.size_pt * scale;
+  const long size_26_6 = std::lround(size_px * 64.0);
+  const figure::GlyphRun run = fonts.Layout(label.font, label.utf8);
+  const Eigen::Vector3d anchor = frame.ToTarget(label.view, label.anchor);
+  const Eigen::Vector2d origin(anchor.x() + label.offset_x_pt * scale,
+                               anchor.y() + label.offset_y_pt * scale);
+  const double angle = label.rotation_deg * 3.14159265358979323846 / 180.0;
+  const Eigen::Vector2d along(std::cos(angle), std::sin(angle)), across(-along.y(), along.x());
+  const double dx = figure::AlignmentOffsetX(label.halign, run) * size_px;
+  const double dy = figure::AlignmentOffsetY(label.valign, run) * size_px;
+  std::vector<float> quads;
+  for (const figure::PlacedGlyph& placed : run.glyphs) {
+    const AtlasGlyph& g = atlas.Find({label.font, placed.glyph_index, size_26_6});
+    if (g.width == 0 || g.rows == 0) continue;
+    // Glyph origins on whole pixels keep the atlas texels on pixel centres (exact copies).
+    const Eigen::Vector2d pen = origin + (dx + placed.x_em * size_px) * along + dy * across;
+    const Eigen::Vector2d o(std::round(pen.x()), std::round(pen.y()));
+    auto corner = [&](int cx, int cy) {
+      const Eigen::Vector2d p = o + static_cast<double>(g.left + cx * g.width) * along +
+                                static_cast<double>(g.top - cy * g.rows) * across;
+      quads.insert(quads.end(),
+                   {static_cast<float>(p.x()), static_cast<float>(p.y()),
+                    static_cast<float>(g.x + cx * g.width), static_cast<float>(g.y + cy * g.rows)});
+    };
+    for (auto [cx, cy] : {std::pair{0, 0}, {1, 0}, {0, 1}, {1, 0}, {1, 1}, {0, 1}}) corner(cx, cy);
+  }
+  if (quads.empty()) return;
+  SetCommon(text, 0, 0);
+  gl.Uniform1i(text.Uniform("u_atlas"), 1);
+  SetColor(text, "u_color", label.color);
+  Upload(quads, {4});
+  gl.DrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(quads.size() / 4));
+}
+
+void Renderer::Impl::Draw(const figure::Sphere& sphere, const figure::Figure& figure,
+                          const TargetFrame& frame) {
+  DrawTriangles(SphereTriangles(frame, sphere), sphere.fill, sphere.shading, frame, sphere.view);
+  if (sphere.outline) Draw(SphereOutline(figure, frame, sphere), figure, frame);
+}
+
+void Renderer::Impl::Draw(const figure::Mesh& m, const TargetFrame& frame) {
+  DrawTriangles(MeshTriangles(frame, m), m.fill, m.shading, frame, m.view);
+}
+
+figure::Image Renderer::Impl::ReadBack() {
+  figure::Image image;
+  image.width = buffers.page.width;
+  image.height = buffers.page.height;
+  const std::size_t row = 4 * static_cast<std::size_t>(image.width);
+  std::vector<std::uint8_t> bottom_up(row * static_cast<std::size_t>(image.height));
+  gl.BindFramebuffer(GL_READ_FRAMEBUFFER,
+                     buffers.factor > 1 ? buffers.reduced.get() : buffers.resolved.get());
+  gl.ReadBuffer(GL_COLOR_ATTACHMENT0);
+  gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
+  gl.ReadPixels(0, 0, image.width, image.height, GL_RGBA, GL_UNSIGNED_BYTE, bottom_up.data());
+  gl.Check("reading the pixels back");
+  image.rgba.resize(bottom_up.size());
+  for (int y = 0; y < image.height; ++y) {
+    std::copy_n(bottom_up.data() + row * static_cast<std::size_t>(image.height - 1 - y), row,
+                image.rgba.data() + row * static_cast<std::size_t>(y));
+  }
+  // The framebuffer holds premultiplied colour; images hold straight alpha.
+  for (std::size_t i = 0; i < image.rgba.size(); i += 4) {
+    const unsigned alpha = image.rgba[i + 3];
+    if (alpha == 255 || alpha == 0) continue;
+    for (std::size_t c = 0; c < 3; ++c) {
+      image.rgba[i + c] =
+          static_cast<std::uint8_t>(std::min(255u, (image.rgba[i + c] * 255u + alpha / 2) / alpha));
+    }
+  }
+  return image;
+}
+
+Renderer::Renderer(RenderContext& context, const std::filesystem::path& font_directory)
+    : impl_(std::make_unique<Impl>(context, font_directory)) {}
+
+Renderer::~Renderer() = default;
+
+const figure::FontSet& Renderer::fonts() const { return impl_->fonts; }
+
+std::string Renderer::Environment() const {
+  const char* width = std::getenv("LP_NATIVE_VECTOR_WIDTH");
+  return std::string("backend=") + BackendName(impl_->context.backend()) +
+         "; GL_RENDERER=" + impl_->gl.String(GL_RENDERER) +
+         "; GL_VERSION=" + impl_->gl.String(GL_VERSION) +
+         "; LP_NATIVE_VECTOR_WIDTH=" + (width == nullptr ? "unset" : width) + "; " +
+         impl_->fonts.Describe();
+}
+
+figure::Image Renderer::Render(const figure::Figure& figure, const RenderOptions& options,
+                               RenderTimings* timings) {
+  figure::ValidateFigure(figure);
+  ValidateOptions(options);
+  const PixelSize page = PagePixels(figure.page);
+  if (page.width < 1 || page.height < 1) {
+    std::ostringstream message;
+    message << "the page is " << page.width << " x " << page.height << " px ("
+            << figure.page.width_in << " x " << figure.page.height_in << " in at "
+            << figure.page.dpi << " dpi); it must be at least 1 px each way";
+    throw InputError(message.str());
+  }
+  const int factor = ChooseSupersample(figure, options, page);
+  Impl& r = *impl_;
+  r.context.MakeCurrent();
+  const Clock::time_point start = Clock::now();
+  r.EnsureFramebuffers(page, options.msaa_samples, factor);
+  r.px_per_pt = figure.page.PixelsPerPoint() * factor;
+  const TargetFrame frame(figure, r.px_per_pt);
+  GlApi& gl = r.gl;
+  gl.Viewport(0, 0, page.width * factor, page.height * factor);
+  gl.Disable(GL_BLEND);
+  gl.Disable(GL_SCISSOR_TEST);
+  gl.Disable(GL_STENCIL_TEST);
+  gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  gl.DepthMask(GL_TRUE);
+  r.DrawOccluders(figure, frame);
+  gl.Check("drawing the occluders");
+
+  const GlyphAtlas atlas = r.BuildAtlas(figure, r.px_per_pt);
+  gl.BindFramebuffer(GL_FRAMEBUFFER, r.buffers.msaa.get());
+  const Rgba& bg = figure.page.background;
+  gl.ClearColor(static_cast<float>(bg.r * bg.a), static_cast<float>(bg.g * bg.a),
+                static_cast<float>(bg.b * bg.a), static_cast<float>(bg.a));
+  gl.ClearDepth(1.0);
+  gl.ClearStencil(0);
+  gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+  r.stencil_ref = 0;
+  gl.Enable(GL_BLEND);
+  gl.BlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);  // premultiplied colour
+  gl.ActiveTexture(GL_TEXTURE0);
+  gl.BindTexture(GL_TEXTURE_2D, r.buffers.occluder_depth.get());
+  for (const figure::Item& item : figure.items) {
+    std::visit(
+        [&](const auto& it) {
+          using T = std::decay_t<decltype(it)>;
+          if constexpr (std::is_same_v<T, figure::Text>) {
+            r.Draw(it, frame, atlas);
+          } else if constexpr (std::is_same_v<T, figure::Mesh>) {
+            r.Draw(it, frame);
+          } else {
+            r.Draw(it, figure, frame);
+          }
+        },
+        item);
+  }
+  gl.Check("drawing the figure");
+  gl.Disable(GL_BLEND);
+
+  const int width = page.width * factor, height = page.height * factor;
+  gl.BindFramebuffer(GL_READ_FRAMEBUFFER, r.buffers.msaa.get());
+  gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, r.buffers.resolved.get());
+  gl.BlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  if (factor > 1) {
+    gl.BindFramebuffer(GL_FRAMEBUFFER, r.buffers.reduced.get());
+    gl.Viewport(0, 0, page.width, page.height);
+    r.downsample.Use();
+    gl.BindTexture(GL_TEXTURE_2D, r.buffers.resolved_color.get());
+    gl.Uniform1i(r.downsample.Uniform("u_source"), 0);
+    gl.Uniform1i(r.downsample.Uniform("u_factor"), factor);
+    gl.BindVertexArray(r.vertex_array.get());
+    gl.DrawArrays(GL_TRIANGLES, 0, 3);
+  }
+  gl.Finish();
+  gl.Check("resolving the samples");
+  const Clock::time_point drawn = Clock::now();
+  figure::Image image = r.ReadBack();
+  const Clock::time_point read = Clock::now();
+  if (timings != nullptr) {
+    *timings = {Seconds(start, drawn), Seconds(drawn, read), factor, page.width, page.height};
+  }
+  return image;
+}
+
+}  // namespace gyrophase::render
