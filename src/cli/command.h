@@ -16,5 +16,7 @@ void RegisterSpinupCommand(CLI::App& app);
 void RegisterPortraitCommand(CLI::App& app);
 void RegisterOrbitCommand(CLI::App& app);
 void RegisterSimulateCommand(CLI::App& app);
+void RegisterHashCommand(CLI::App& app);
+void RegisterCheckCommand(CLI::App& app);
 
 }  // namespace gyrophase::cli

@@ -15,6 +15,8 @@ int main(int argc, char** argv) {
   app.fallthrough(false);
   gyrophase::cli::RegisterSpinupCommand(app);
   gyrophase::cli::RegisterSimulateCommand(app);
+  gyrophase::cli::RegisterHashCommand(app);
+  gyrophase::cli::RegisterCheckCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,0 +1,84 @@
+// gyrophase hash IMAGE.png [...] [--compare [--diff FILE] [--threshold N]]: pixel and
+// perceptual hashes of PNG images (src/regress/pixel_hash.h, perceptual_hash.h), and the
+// comparison of two images (src/regress/image_comparison.h).
+
+#include <cstdlib>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cli/command.h"
+#include "io/png.h"
+#include "model/error.h"
+#include "regress/image_comparison.h"
+#include "regress/perceptual_hash.h"
+#include "regress/pixel_hash.h"
+
+namespace gyrophase::cli {
+namespace {
+
+struct HashArguments {
+  std::vector<std::string> images;
+  bool compare = false;
+  std::optional<std::string> diff;
+  int threshold = regress::kDefaultDifferenceThreshold;
+};
+
+void PrintHashes(const std::string& path, const regress::Image& image) {
+  const regress::PerceptualHash perceptual = regress::ComputePerceptualHash(image);
+  std::cout << path << ": " << image.width << " x " << image.height << " px\n"
+            << "  pixel hash:      " << regress::PixelHash(image) << "\n"
+            << "  perceptual hash: " << regress::ToHex(perceptual.luma) << " (luminance DCT)\n"
+            << "  colour hash:     " << regress::ToHex(perceptual.colour) << " (R, G, B DCT)\n";
+}
+
+void Run(const HashArguments& args) {
+  if (args.compare && args.images.size() != 2)
+    throw InputError("--compare: " + std::to_string(args.images.size()) +
+                     " images given; allowed: exactly two (NEW GOLDEN)");
+  if (args.diff && !args.compare) throw InputError("--diff FILE: allowed only with --compare");
+  std::vector<regress::Image> images;
+  for (const std::string& path : args.images) {
+    images.push_back(io::ReadPng(path).image);
+    PrintHashes(path, images.back());
+  }
+  if (!args.compare) return;
+  const regress::ImageComparison comparison =
+      regress::CompareImages(images[0], images[1], {args.threshold});
+  std::cout << "comparison of " << args.images[0] << " (new) with " << args.images[1]
+            << " (golden):\n"
+            << regress::Describe(comparison);
+  if (args.diff) io::WritePng(*args.diff, regress::DiffImage(images[0], images[1], comparison), {});
+  if (!comparison.pixels_equal) {
+    // Different pixels: exit status 1, as `gyrophase check` and cmp(1) do. The output is
+    // complete; nothing on the stack needs unwinding.
+    std::cout.flush();
+    std::exit(1);
+  }
+}
+
+}  // namespace
+
+void RegisterHashCommand(CLI::App& app) {
+  auto args = std::make_shared<HashArguments>();
+  CLI::App* cmd = app.add_subcommand(
+      "hash",
+      "Pixel hash (SHA-256 of the decoded RGBA8 pixels: independent of the PNG encoding and "
+      "metadata) and perceptual hashes (256-bit DCT, luminance and R, G, B) of PNG images. With "
+      "--compare NEW GOLDEN: the differences; exit status 1 when the pixels differ.");
+  cmd->add_option("images", args->images, "PNG files")->required();
+  cmd->add_flag("--compare", args->compare,
+                "Compare two images: pixel hashes, perceptual distance, changed pixels, the "
+                "largest difference and the bounding box of the change");
+  cmd->add_option("--diff", args->diff,
+                  "With --compare: write the diff image (changes highlighted over a faded copy)");
+  cmd->add_option("--threshold", args->threshold,
+                  "With --compare: count pixels whose difference exceeds this many levels of 255")
+      ->check(CLI::Range(0, 254))
+      ->capture_default_str();
+  cmd->callback([args] { Run(*args); });
+}
+
+}  // namespace gyrophase::cli
