@@ -19,11 +19,6 @@ void RequireFinite(double value, const char* name) {
 
 }  // namespace
 
-double Energy::Scale() const {
-  const Eigen::Matrix3d deviator = Q - Q.trace() / 3.0 * Eigen::Matrix3d::Identity();
-  return deviator.norm() + b.norm();
-}
-
 Energy MakeEnergy(const EnergyCoefficients& c) {
   const char* axes[3] = {"inertia A", "inertia B", "inertia C"};
   for (int i = 0; i < 3; ++i) {
@@ -55,6 +50,8 @@ Energy MakeEnergy(const EnergyCoefficients& c) {
   energy.Q = (0.5 * L2 * c.inertia.cwiseInverse()).asDiagonal();
   energy.Q -= 0.5 * c.suspension_term * energy.d * energy.d.transpose();
   energy.b = -c.gravity_moment * c.cos_rho * energy.d;
+  energy.offset = energy.Q.trace() / 3.0;
+  energy.Q_traceless = energy.Q - energy.offset * Eigen::Matrix3d::Identity();
   if (!energy.Q.allFinite() || !energy.b.allFinite()) {
     throw InputError(
         "portrait: the coefficients of U2 overflow (L = " + std::to_string(c.kinetic_moment) + ")");

@@ -23,21 +23,31 @@ struct EnergyCoefficients {
   Eigen::Vector3d unbalance_direction{0.0, 1.0, 0.0};  // d, any non-zero length (normalised)
 };
 
+// Built by MakeEnergy. Q = offset·I + Q_traceless: on the sphere U2 = offset + Deviation(n), and
+// the tracers work with the deviation u = U2 − offset, which is ~|Q|/|Q − offset·I| times
+// better resolved than U2 itself (levels near a separatrix are conditioned by it).
 struct Energy {
   Eigen::Matrix3d Q = Eigen::Matrix3d::Zero();
   Eigen::Vector3d b = Eigen::Vector3d::Zero();
-  double L = 1.0;                    // kinetic moment
-  double gravity_moment = 0.0;       // M g e, for the σ drift rate
-  Eigen::Vector3d d{0.0, 1.0, 0.0};  // unit unbalance direction
+  double L = 1.0;                                         // kinetic moment
+  double gravity_moment = 0.0;                            // M g e, for the σ drift rate
+  Eigen::Vector3d d{0.0, 1.0, 0.0};                       // unit unbalance direction
+  double offset = 0.0;                                    // tr(Q)/3
+  Eigen::Matrix3d Q_traceless = Eigen::Matrix3d::Zero();  // Q − offset·I
 
-  double U(const Eigen::Vector3d& n) const { return n.dot(Q * n) + b.dot(n); }
-  Eigen::Vector3d Gradient(const Eigen::Vector3d& n) const { return 2.0 * Q * n + b; }
+  // U2 at a unit vector n.
+  double U(const Eigen::Vector3d& n) const { return offset + Deviation(n); }
+  // U2(n) − offset = nᵀ(Q − offset·I)n + bᵀn at a unit vector n.
+  double Deviation(const Eigen::Vector3d& n) const { return n.dot(Q_traceless * n) + b.dot(n); }
+  // ∇U2 up to a multiple of n (which the flow and the tangent plane do not see):
+  // 2(Q − offset·I)n + b.
+  Eigen::Vector3d Gradient(const Eigen::Vector3d& n) const { return 2.0 * Q_traceless * n + b; }
   // n' = (1/L) n × ∇U2.
   Eigen::Vector3d Velocity(const Eigen::Vector3d& n) const { return n.cross(Gradient(n)) / L; }
   // σ' = −(M g e / L) h, h = n·d.
   double SigmaRate(double mean_h) const { return -gravity_moment / L * mean_h; }
-  // A scale of U2's variation on the sphere: ‖Q − tr(Q)/3·I‖ + |b| (0 only when U2 is constant).
-  double Scale() const;
+  // A scale of U2's variation on the sphere: ‖Q − offset·I‖ + |b| (0 only when U2 is constant).
+  double Scale() const { return Q_traceless.norm() + b.norm(); }
 };
 
 // Throws InputError (naming the coefficient and its value) for non-finite coefficients,

@@ -16,9 +16,9 @@ namespace {
 
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 
-// Q − c·I = s·V diag(t) Vᵀ and b = 2s·Vβ: the secular problem in the shifted, scaled variable
-// t = (λ − c)/s, where t_i and β_i are O(1). Clusters of equal t_i are rotated so that β is
-// concentrated on the cluster's first index (the others get β = 0 exactly).
+// Q − (offset + c)·I = s·V diag(t) Vᵀ and b = 2s·Vβ: the secular problem in the shifted, scaled
+// variable t = (λ − c)/s, where t_i and β_i are O(1). Clusters of equal t_i are rotated so that β
+// is concentrated on the cluster's first index (the others get β = 0 exactly).
 struct SecularProblem {
   double c = 0.0, s = 1.0;
   Eigen::Matrix3d V;
@@ -27,7 +27,7 @@ struct SecularProblem {
 };
 
 SecularProblem MakeSecularProblem(const Energy& energy) {
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(energy.Q);
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(energy.Q_traceless);
   SecularProblem p;
   const Eigen::Vector3d q = solver.eigenvalues();
   p.V = solver.eigenvectors();
@@ -111,20 +111,21 @@ struct Candidate {
   double t;
 };
 
-// Newton on F(n, λ) = [(2(Q − λI)n + b)/(2s); (1 − nᵀn)/2]. Returns false if it did not converge.
+// Newton on F(n, λ) = [(2(Q − λI)n + b)/(2s); (1 − nᵀn)/2] with Q and λ less the offset. Returns
+// false if it did not converge.
 bool Polish(const Energy& energy, const SecularProblem& p, const EquilibriumOptions& options,
             Eigen::Vector3d& n, double& lambda, double& residual) {
   const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
   auto F = [&](const Eigen::Vector3d& x, double l) {
     Eigen::Vector4d f;
-    f.head<3>() = (2.0 * (energy.Q - l * I) * x + energy.b) / (2.0 * p.s);
+    f.head<3>() = (2.0 * (energy.Q_traceless - l * I) * x + energy.b) / (2.0 * p.s);
     f[3] = 0.5 * (1.0 - x.squaredNorm());
     return f;
   };
   Eigen::Vector4d f = F(n, lambda);
   for (int iteration = 0; iteration < options.max_newton_iterations; ++iteration) {
     Eigen::Matrix4d J = Eigen::Matrix4d::Zero();
-    J.topLeftCorner<3, 3>() = (energy.Q - lambda * I) / p.s;
+    J.topLeftCorner<3, 3>() = (energy.Q_traceless - lambda * I) / p.s;
     J.topRightCorner<3, 1>() = -n / p.s;
     J.bottomLeftCorner<1, 3>() = -n.transpose();
     const Eigen::Vector4d step = J.fullPivLu().solve(-f);
@@ -192,7 +193,8 @@ void TangentHessian(const Energy& energy, const Eigen::Vector3d& n, double lambd
                     Eigen::Vector2d& curvature, Eigen::Vector3d tangent[2]) {
   const Eigen::Vector3d u = AnyPerpendicular(n);
   const Eigen::Vector3d v = n.cross(u);
-  const Eigen::Matrix3d H = 2.0 * (energy.Q - lambda * Eigen::Matrix3d::Identity());
+  const Eigen::Matrix3d H =
+      2.0 * (energy.Q_traceless - (lambda - energy.offset) * Eigen::Matrix3d::Identity());
   Eigen::Matrix2d h;
   h << u.dot(H * u), u.dot(H * v), v.dot(H * u), v.dot(H * v);
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> solver(h);
@@ -256,7 +258,7 @@ EquilibriumSet FindEquilibria(const Energy& energy, const EquilibriumOptions& op
       EquilibriumCircle circle;
       circle.axis = p.V.col(k_axis);
       circle.height = m[k_axis];
-      circle.lambda = p.c + p.s * p.t[i];
+      circle.lambda = energy.offset + p.c + p.s * p.t[i];
       const Eigen::Vector3d point = circle.Point(0.0);
       circle.U = energy.U(point);
       Eigen::Vector2d curvature;
@@ -294,14 +296,14 @@ EquilibriumSet FindEquilibria(const Energy& energy, const EquilibriumOptions& op
     if (same != result.equilibria.end()) {
       if (residual < same->residual) {
         same->n = n;
-        same->lambda = lambda;
+        same->lambda = energy.offset + lambda;
         same->residual = residual;
       }
       continue;
     }
     Equilibrium e;
     e.n = n;
-    e.lambda = lambda;
+    e.lambda = energy.offset + lambda;
     e.residual = residual;
     result.equilibria.push_back(e);
   }

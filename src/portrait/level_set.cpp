@@ -23,19 +23,19 @@ double LevelCurvature(const Energy& energy, const Eigen::Vector3d& n) {
   const double norm = G.norm();
   if (norm == 0.0) return std::numeric_limits<double>::infinity();
   const Eigen::Vector3d t = n.cross(G) / norm;
-  const double geodesic = std::abs(2.0 * t.dot(energy.Q * t) - n.dot(g)) / norm;
+  const double geodesic = std::abs(2.0 * t.dot(energy.Q_traceless * t) - n.dot(g)) / norm;
   return std::sqrt(1.0 + geodesic * geodesic);
 }
 
-Eigen::Vector3d ProjectOntoLevel(const Energy& energy, const Eigen::Vector3d& p, double U) {
+Eigen::Vector3d ProjectOntoLevel(const Energy& energy, const Eigen::Vector3d& p, double u) {
   Eigen::Vector3d n = p.normalized();
   for (int iteration = 0; iteration < 8; ++iteration) {
-    const Eigen::Vector3d Qn = energy.Q * n;
+    const Eigen::Vector3d Qn = energy.Q_traceless * n;
     const Eigen::Vector3d g = 2.0 * Qn + energy.b;
     const Eigen::Vector3d G = g - g.dot(n) * n;
     const double g2 = G.squaredNorm();
     if (g2 == 0.0) break;
-    const Eigen::Vector3d step = (U - n.dot(Qn) - energy.b.dot(n)) / g2 * G;
+    const Eigen::Vector3d step = (u - n.dot(Qn) - energy.b.dot(n)) / g2 * G;
     n = (n + step).normalized();
     // Newton converges quadratically: a step at the rounding level of |n| ends it.
     if (step.squaredNorm() <= 1e-30) break;
@@ -44,15 +44,15 @@ Eigen::Vector3d ProjectOntoLevel(const Energy& energy, const Eigen::Vector3d& p,
 }
 
 Eigen::Vector3d GradientLineToLevel(const Energy& energy, const Eigen::Vector3d& start,
-                                    const Eigen::Vector3d& origin, double U, double max_step) {
+                                    const Eigen::Vector3d& origin, double u, double max_step) {
   auto field = [&](const Eigen::Vector3d& n) {
     const Eigen::Vector3d G = TangentGradient(energy, n);
     return Eigen::Vector3d(G / G.squaredNorm());
   };
   Eigen::Vector3d n = start.normalized();
-  double level = energy.U(n);
+  double level = energy.Deviation(n);
   for (int step = 0; step < 100000; ++step) {
-    const double remaining = U - level;
+    const double remaining = u - level;
     if (remaining == 0.0) return n;
     const Eigen::Vector3d G = TangentGradient(energy, n);
     const double reach = std::min(max_step, std::max(0.25 * (n - origin).norm(), 1e-14));
@@ -63,13 +63,13 @@ Eigen::Vector3d GradientLineToLevel(const Energy& energy, const Eigen::Vector3d&
     const Eigen::Vector3d k2 = field((n + 0.5 * dU * k1).normalized());
     const Eigen::Vector3d k3 = field((n + 0.5 * dU * k2).normalized());
     const Eigen::Vector3d k4 = field((n + dU * k3).normalized());
-    level = last ? U : level + dU;
+    level = last ? u : level + dU;
     n = ProjectOntoLevel(energy, n + dU / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4), level);
     if (!n.allFinite()) break;
     if (last) return n;
   }
   throw std::runtime_error("portrait: the gradient line did not reach the level U = " +
-                           std::to_string(U));
+                           std::to_string(energy.offset + u));
 }
 
 }  // namespace gyrophase

@@ -18,18 +18,20 @@ Eigen::Vector3d LevelTangent(const Energy& energy, const Eigen::Vector3d& n);
 // κ_g = |tᵀ(2Q)t − n·∇U| / |G| (t the unit tangent). Infinite at an equilibrium.
 double LevelCurvature(const Energy& energy, const Eigen::Vector3d& n);
 
-// Newton onto both surfaces |n| = 1 and U2(n) = U from a nearby point p (corrections along the
-// tangent gradient, renormalising each time). The result lies on the sphere to rounding and on
-// the quadric to a few ulps of U; p must be near the level (a fraction of the distance to the
-// nearest equilibrium), or the result may lie on a neighbouring branch.
-Eigen::Vector3d ProjectOntoLevel(const Energy& energy, const Eigen::Vector3d& p, double U);
+// Levels are given as u = U2 − energy.offset (Energy::Deviation), which resolves them better.
+//
+// Newton onto both surfaces |n| = 1 and U2(n) − offset = u from a nearby point p (corrections
+// along the tangent gradient, renormalising each time). The result lies on the sphere to rounding
+// and on the quadric to a few ulps of u; p must be near the level (a fraction of the distance to
+// the nearest equilibrium), or the result may lie on a neighbouring branch.
+Eigen::Vector3d ProjectOntoLevel(const Energy& energy, const Eigen::Vector3d& p, double u);
 
-// The gradient line dn/dU = G/|G|² from `start` (|n| = 1, not an equilibrium) to the level U:
+// The gradient line dn/dU = G/|G|² from `start` (|n| = 1, not an equilibrium) to the level u:
 // a point on that level reached without crossing any other orbit twice. RK4 in U with steps
 // limited to `max_step` (radians) and to a quarter of the distance from `start`'s equilibrium
 // `origin` (pass start itself when there is none), then ProjectOntoLevel.
 Eigen::Vector3d GradientLineToLevel(const Energy& energy, const Eigen::Vector3d& start,
-                                    const Eigen::Vector3d& origin, double U,
+                                    const Eigen::Vector3d& origin, double u,
                                     double max_step = 0.05);
 
 }  // namespace gyrophase

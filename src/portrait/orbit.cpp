@@ -69,7 +69,8 @@ ClosedOrbit TraceClosedOrbit(const Energy& energy, const Eigen::Vector3d& start,
   const Eigen::Vector3d w = v0.normalized();  // normal of the Poincaré section
 
   ClosedOrbit orbit;
-  orbit.U = energy.U(n0);
+  const double level = energy.Deviation(n0);
+  orbit.U = energy.offset + level;
   orbit.h_min = orbit.h_max = n0.dot(energy.d);
   orbit.n_min = orbit.n_max = n0;
   orbit.points.reserve(512);
@@ -106,7 +107,7 @@ ClosedOrbit TraceClosedOrbit(const Energy& energy, const Eigen::Vector3d& start,
         orbit.mean_h = h_integral / orbit.period;
         orbit.mean_sigma_rate = energy.SigmaRate(orbit.mean_h);
         orbit.closing_error = (closing - n0).norm();
-        orbit.points.push_back(ProjectOntoLevel(energy, closing, orbit.U));
+        orbit.points.push_back(ProjectOntoLevel(energy, closing, level));
         orbit.h_changes_sign = orbit.h_min < 0.0 && orbit.h_max > 0.0;
         orbit.steps = step + 1;
         if (!options.keep_points) orbit.points.clear();
@@ -123,7 +124,7 @@ ClosedOrbit TraceClosedOrbit(const Energy& energy, const Eigen::Vector3d& start,
     }
     h_integral += flow.IntegralOf(energy.d, tau);
     time += tau;
-    n = ProjectOntoLevel(energy, flow.Position(tau), orbit.U);
+    n = ProjectOntoLevel(energy, flow.Position(tau), level);
     Record(orbit, n, energy.d);
     orbit.points.push_back(n);
   }

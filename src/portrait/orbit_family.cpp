@@ -50,10 +50,11 @@ Orbit Finish(Orbit orbit, const OrbitOptions& options) {
 Orbit OrbitThrough(const Energy& energy, const EquilibriumSet& set, const ReebGraph& graph,
                    const Eigen::Vector3d& point, const OrbitOptions& options) {
   const Eigen::Vector3d n = NormalizedStartPoint(point);
-  const double U = energy.U(n);
+  const double u = energy.Deviation(n);
   for (size_t i = 0; i < set.equilibria.size(); ++i) {
     const Equilibrium& e = set.equilibria[i];
-    if (e.type == EquilibriumType::kSaddle && std::abs(U - e.U) <= 1e-13 * energy.Scale()) {
+    if (e.type == EquilibriumType::kSaddle &&
+        std::abs(u - energy.Deviation(e.n)) <= 1e-13 * energy.Scale()) {
       std::ostringstream message;
       message.precision(17);
       message << "orbit: the point is on the separatrix level U = " << e.U << " of saddle " << i
@@ -109,7 +110,7 @@ Orbit OrbitAtLevel(const Energy& energy, const EquilibriumSet& set, const ReebGr
     const Equilibrium& e = set.equilibria[static_cast<size_t>(start.node)];
     const double r = std::min(1e-3, 0.5 * std::sqrt(std::abs(U - e.U) / std::abs(start.curvature)));
     const Eigen::Vector3d from = e.n * std::cos(r) + start.direction * std::sin(r);
-    const Eigen::Vector3d on_level = GradientLineToLevel(energy, from, e.n, U);
+    const Eigen::Vector3d on_level = GradientLineToLevel(energy, from, e.n, U - energy.offset);
     Orbit orbit = Classify(set, graph, TraceClosedOrbit(energy, on_level, with_points));
     if (orbit.family == family_index) return Finish(std::move(orbit), options);
   }

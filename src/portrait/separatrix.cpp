@@ -16,11 +16,12 @@ SeparatrixBranch TraceBranch(const Energy& energy, const EquilibriumSet& set, in
                              const Eigen::Vector3d& direction, const SeparatrixOptions& options) {
   const Equilibrium& s = set.equilibria[static_cast<size_t>(saddle)];
   const double level_tolerance = options.level_tolerance * energy.Scale();
+  const double level = energy.Deviation(s.n);
   SeparatrixBranch branch;
   branch.points.push_back(s.n);
   Eigen::Vector3d n = ProjectOntoLevel(
       energy, s.n * std::cos(options.start_distance) + direction * std::sin(options.start_distance),
-      s.U);
+      level);
   branch.points.push_back(n);
   // Trace along the flow or against it, whichever leaves the saddle.
   const double sense = LevelTangent(energy, n).dot(direction) > 0.0 ? 1.0 : -1.0;
@@ -51,7 +52,7 @@ SeparatrixBranch TraceBranch(const Energy& energy, const EquilibriumSet& set, in
     const Eigen::Vector3d k2 = field(n + 0.5 * h * k1);
     const Eigen::Vector3d k3 = field(n + 0.5 * h * k2);
     const Eigen::Vector3d k4 = field(n + h * k3);
-    n = ProjectOntoLevel(energy, n + h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4), s.U);
+    n = ProjectOntoLevel(energy, n + h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4), level);
     branch.points.push_back(n);
   }
   std::ostringstream message;

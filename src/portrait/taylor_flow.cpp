@@ -10,12 +10,12 @@ namespace gyrophase {
 void TaylorFlow::Expand(const Energy& energy, const Eigen::Vector3d& n) {
   std::array<Eigen::Vector3d, kOrder + 1> g;  // coefficients of ∇U2 = 2Qn + b
   a_[0] = n;
-  g[0] = 2.0 * energy.Q * n + energy.b;
+  g[0] = 2.0 * energy.Q_traceless * n + energy.b;
   for (int k = 0; k < kOrder; ++k) {
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();
     for (int j = 0; j <= k; ++j) sum += a_[j].cross(g[k - j]);
     a_[k + 1] = sum / (energy.L * (k + 1));
-    g[k + 1] = 2.0 * energy.Q * a_[k + 1];
+    g[k + 1] = 2.0 * energy.Q_traceless * a_[k + 1];
   }
 }
 

@@ -3,7 +3,9 @@
 // fixed high order: the time integrator of the orbit tracer. The right side is quadratic, so the
 // coefficients follow from Cauchy products:
 //
-//   n(t0 + τ) = Σ_k a_k τ^k,   (k+1) a_{k+1} = (1/L) Σ_{j=0..k} a_j × (2Q a_{k−j} + δ_{k−j,0} b).
+//   n(t0 + τ) = Σ_k a_k τ^k,   (k+1) a_{k+1} = (1/L) Σ_{j=0..k} a_j × (2Q' a_{k−j} + δ_{k−j,0} b),
+//
+// with Q' = Q − offset·I (the same flow on the sphere, without the cancellation of n × 2·offset·n).
 //
 // The series gives dense output, its derivative, and exact quadratures of linear functionals
 // (∫ d·n dt for ⟨h⟩). Step sizes follow Jorba & Zou (2005): the radius of convergence is
