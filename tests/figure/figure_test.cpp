@@ -1,0 +1,70 @@
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+
+#include "figure/demo_figure.h"
+#include "figure/text_layout.h"
+#include "figure/view.h"
+#include "model/error.h"
+
+namespace gyrophase::figure {
+namespace {
+
+TEST(View, BasisIsRightHandedAndOrthonormal) {
+  for (double az : {-170.0, 0.0, 35.0, 90.0}) {
+    for (double el : {-80.0, 0.0, 22.0, 89.0}) {
+      const ViewBasis b = BasisOf(Camera{az, el, Point::Zero(), 1.0});
+      constexpr double kRounding = 1e-14;  // a few ulps of unit vectors
+      EXPECT_NEAR(b.right.norm(), 1.0, kRounding);
+      EXPECT_NEAR(b.up.norm(), 1.0, kRounding);
+      EXPECT_NEAR(b.right.dot(b.up), 0.0, kRounding);
+      EXPECT_NEAR((b.right.cross(b.up) - b.toward_viewer).norm(), 0.0, kRounding);
+      EXPECT_GE(b.up.z(), -kRounding);  // world z never points down the screen
+    }
+  }
+}
+
+TEST(Validate, RejectsWhatCannotBeDrawn) {
+  EXPECT_NO_THROW(ValidateFigure(DemoFigure()));
+  Figure bad_view = DemoFigure();
+  std::get<Polyline>(bad_view.items[1]).view = 3;
+  EXPECT_THROW(ValidateFigure(bad_view), InputError);
+  Figure odd_dash = DemoFigure();
+  std::get<Polyline>(odd_dash.items[1]).stroke.dash_pt = {1.0};
+  EXPECT_THROW(ValidateFigure(odd_dash), InputError);
+  Figure nan_point = DemoFigure();
+  std::get<Polyline>(nan_point.items[1]).points[0].x() = std::nan("");
+  EXPECT_THROW(ValidateFigure(nan_point), InputError);
+  Figure zero_dpi = DemoFigure();
+  zero_dpi.page.dpi = 0.0;
+  EXPECT_THROW(ValidateFigure(zero_dpi), InputError);
+}
+
+TEST(Text, DecodesUtf8AndReplacesMalformedBytes) {
+  EXPECT_EQ(DecodeUtf8("aΩ₁"), std::u32string(U"aΩ₁"));
+  EXPECT_EQ(DecodeUtf8("a\xff"), std::u32string(U"a\uFFFD"));
+  EXPECT_EQ(DecodeUtf8("\xe2\x82"), std::u32string(U"\uFFFD\uFFFD"));
+}
+
+TEST(Text, LayoutIsInEmsAndKerned) {
+  const FontSet fonts;
+  const GlyphRun av = fonts.Layout(Font::kSans, "AV");
+  const GlyphRun a = fonts.Layout(Font::kSans, "A"), v = fonts.Layout(Font::kSans, "V");
+  EXPECT_LT(av.advance_em, a.advance_em + v.advance_em);  // DejaVu kerns "AV"
+  EXPECT_GT(av.metrics.cap_height, 0.6);
+  EXPECT_LT(av.metrics.cap_height, 0.8);
+  EXPECT_DOUBLE_EQ(AlignmentOffsetX(HAlign::kRight, av), -av.advance_em);
+}
+
+TEST(Text, MissingFontNamesThePackage) {
+  const FontSet fonts("/nonexistent");
+  try {
+    fonts.Layout(Font::kSans, "x");
+    ADD_FAILURE();
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("fonts-dejavu-core"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace gyrophase::figure

@@ -1,0 +1,2 @@
+gyrophase_add_test(test_render SOURCES render_test.cpp
+  LIBS gyrophase_render gyrophase_io)
