@@ -102,6 +102,10 @@ class Validator {
       Fail(name + " dash pattern length", "it must be even (on, off, ...)",
            static_cast<double>(stroke.dash_pt.size()));
     }
+    if (stroke.dash_pt.size() > kMaxDashEntries) {
+      Fail(name + " dash pattern length", "it must be at most 8 (on, off, ...)",
+           static_cast<double>(stroke.dash_pt.size()));
+    }
     for (double length : stroke.dash_pt) RequirePositive(name + " dash length", length);
   }
   static void CheckMarker(const std::string& name, const MarkerStyle& style) {

@@ -31,6 +31,7 @@ namespace gyrophase::figure {
 using Point = Eigen::Vector3d;
 
 inline constexpr int kPageFrame = -1;
+inline constexpr std::size_t kMaxDashEntries = 8;
 
 struct Page {
   double width_in = 3.5;  // single column; 7 for double column
@@ -70,7 +71,8 @@ struct View {
 struct Stroke {
   Rgba color = kBlack;
   double width_pt = 1.0;
-  // Dash pattern, alternating on and off lengths in points along the curve; empty: solid.
+  // Dash pattern, alternating on and off lengths in points along the curve (at most
+  // kMaxDashEntries); empty: solid.
   std::vector<double> dash_pt;
   double dash_offset_pt = 0.0;
 };
