@@ -15,3 +15,5 @@ foreach(lib gyrophase_spinup gyrophase_portrait gyrophase_dynamics)
   endif()
 endforeach()
 target_link_libraries(gyrophase_io PRIVATE PkgConfig::FFmpeg Threads::Threads)
+# png.h and video_writer.h take figure::Image (header-only, src/figure/image.h).
+target_link_libraries(gyrophase_io PUBLIC gyrophase_figure)
