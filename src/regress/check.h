@@ -42,11 +42,11 @@
 namespace gyrophase::regress {
 
 struct CheckOptions {
-  std::optional<std::filesystem::path> report_dir;
+  std::optional<std::filesystem::path> report_dir = {};
   bool update = false;
   bool keep_accepted = false;  // with update: add the new hash to the accepted ones
   bool allow_new_environment = false;
-  std::vector<std::string> case_names;  // empty: every case
+  std::vector<std::string> case_names = {};  // empty: every case
 };
 
 enum class CaseStatus { kMatch, kMismatch, kNoBaseline };

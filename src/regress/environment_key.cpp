@@ -61,6 +61,17 @@ std::string VersionAfter(const std::string& text, const std::string& marker) {
   return end > begin ? text.substr(begin, end - begin) : "none";
 }
 
+std::vector<EnvironmentComponent> CanonicalOrder(std::vector<EnvironmentComponent> components) {
+  auto rank = [](const EnvironmentComponent& c) {
+    const auto* begin = std::begin(kEnvironmentComponentNames);
+    const auto* end = std::end(kEnvironmentComponentNames);
+    return std::find_if(begin, end, [&](const char* name) { return c.name == name; }) - begin;
+  };
+  std::stable_sort(components.begin(), components.end(),
+                   [&](const auto& a, const auto& b) { return rank(a) < rank(b); });
+  return components;
+}
+
 std::string EnvironmentKey(const std::vector<EnvironmentComponent>& components) {
   Sha256 sha;
   for (const auto& c : components) sha.Update(c.name + "=" + c.value + "\n");

@@ -30,6 +30,11 @@
 
 namespace gyrophase::regress {
 
+// The component names, in their order.
+inline constexpr const char* kEnvironmentComponentNames[] = {
+    "gl_renderer",      "gl_version", "mesa_version", "llvm_version", "vector_width",
+    "freetype_version", "fonts",      "rendering_version"};
+
 // Filled by the render module from its live GL context and font set.
 struct EnvironmentInputs {
   std::string gl_renderer;
@@ -55,6 +60,10 @@ struct Environment {
 // Hashes the font files; throws InputError naming a font file that cannot be read, or when a
 // GL string is empty.
 Environment DeriveEnvironment(const EnvironmentInputs& inputs);
+
+// Components in the order above (unknown names after them, in their given order), for
+// environments read back from a manifest.
+std::vector<EnvironmentComponent> CanonicalOrder(std::vector<EnvironmentComponent> components);
 
 // The key of a list of components (as DeriveEnvironment computes it), for environments read
 // back from a manifest.

@@ -25,12 +25,12 @@ figure img { max-width: 45vw; border: 1px solid #999; display: block; }
 )";
 
 // Marks the page once every image has loaded or failed, for readers and headless checks.
+// (No '<' or '&' in it, so that the page stays well-formed XML as well as HTML.)
 constexpr const char* kScript = R"(
 window.addEventListener('load', function () {
   var decoded = 0, broken = 0;
-  for (var i = 0; i < document.images.length; ++i) {
-    var image = document.images[i];
-    if (image.complete && image.naturalWidth > 0) ++decoded; else ++broken;
+  for (const image of document.images) {
+    if (image.complete ? image.naturalWidth > 0 : false) ++decoded; else ++broken;
   }
   document.body.setAttribute('data-images-decoded', String(decoded));
   document.body.setAttribute('data-images-broken', String(broken));
@@ -58,7 +58,7 @@ void Figure(std::ostringstream& out, const std::string& caption, const std::stri
   if (png.empty()) return;
   out << "<figure class=\"" << css_class << "\"><figcaption>" << EscapeHtml(caption)
       << "</figcaption><img alt=\"" << EscapeHtml(caption) << "\" src=\"" << DataUri(png)
-      << "\"></figure>\n";
+      << "\"/></figure>\n";
 }
 
 void FailingCase(std::ostringstream& out, const CheckResult& result, const ReportCase& rc) {
@@ -72,8 +72,8 @@ void FailingCase(std::ostringstream& out, const CheckResult& result, const Repor
   if (!im.golden.empty()) {
     out << "<figure class=\"new\"><figcaption>new (hover: golden)</figcaption>"
            "<div class=\"flip\"><img class=\"new\" alt=\"new\" src=\""
-        << DataUri(im.fresh) << "\"><img class=\"golden\" alt=\"golden\" src=\""
-        << DataUri(im.golden) << "\"></div></figure>\n";
+        << DataUri(im.fresh) << "\"/><img class=\"golden\" alt=\"golden\" src=\""
+        << DataUri(im.golden) << "\"/></div></figure>\n";
   } else {
     Figure(out, "new", "new", im.fresh);
   }
@@ -134,7 +134,7 @@ std::string FormatHtmlReport(const CheckResult& result, const std::vector<Report
            ? std::string("all ") + std::to_string(result.cases.size()) + " cases pass"
            : std::to_string(failed) + " of " + std::to_string(result.cases.size()) + " cases fail");
   std::ostringstream out;
-  out << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>"
+  out << "<!DOCTYPE html>\n<html xmlns=\"http://www.w3.org/1999/xhtml\" lang=\"en\">\n<head>\n<meta charset=\"utf-8\"/>\n<title>"
       << EscapeHtml(title) << "</title>\n<style>" << kStyle
       << "</style>\n</head>\n<body data-failing=\"" << failed << "\">\n<h1>" << EscapeHtml(title)
       << "</h1>\n";

@@ -8,6 +8,7 @@
 // its place), the golden image, the diff image, and zoomed crops of the changed region.
 // A script marks the page once the images are decoded (body attributes
 // data-images-decoded / data-images-broken), so a headless browser can check that it renders.
+// The page is also well-formed XML (polyglot markup), so XML tools can validate it.
 
 #include <cstdint>
 #include <string>

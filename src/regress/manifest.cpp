@@ -184,6 +184,7 @@ std::vector<Environment> ParseEnvironments(const Table& root, const std::filesys
       if (!v.is_string()) t.Fail(component.str(), "not a string", "component = \"value\"");
       e.components.push_back({std::string(component.str()), v.as_string()->get()});
     }
+    e.components = CanonicalOrder(std::move(e.components));
     environments.push_back(std::move(e));
   }
   return environments;

@@ -1,0 +1,19 @@
+# Image-hash regression tests. test_regress: hashes, comparisons, manifests, environment keys,
+# the check driver and the hash/check commands, with synthetic figures drawn here.
+# test_regress_chromium (ctest label "chromium", run alone with `ctest -L chromium`): opens an
+# HTML report in headless Chromium (Debian package chromium) and validates it with xmllint
+# (libxml2-utils).
+set(regress_test_support synthetic_images.cpp png_variants.cpp)
+gyrophase_add_test(test_regress
+  SOURCES pixel_hash_test.cpp perceptual_hash_test.cpp image_comparison_test.cpp
+          environment_key_test.cpp manifest_test.cpp check_test.cpp cli_test.cpp
+          ${regress_test_support}
+  LIBS gyrophase_regress PNG::PNG Freetype::Freetype)
+target_compile_definitions(test_regress PRIVATE GYROPHASE_BINARY="$<TARGET_FILE:gyrophase>")
+add_dependencies(test_regress gyrophase)
+
+add_executable(test_regress_chromium report_chromium_test.cpp ${regress_test_support})
+target_link_libraries(test_regress_chromium PRIVATE gyrophase_regress PNG::PNG Freetype::Freetype
+                      GTest::gtest GTest::gtest_main gyrophase_warnings)
+gtest_discover_tests(test_regress_chromium DISCOVERY_TIMEOUT 60
+                     PROPERTIES LABELS chromium TIMEOUT 180)

@@ -1,0 +1,85 @@
+// `gyrophase hash` and `gyrophase check` end to end: output, exit statuses, messages.
+
+#include "../cli/cli_test.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "io/png.h"
+#include "png_variants.h"
+#include "regress/pixel_hash.h"
+#include "synthetic_images.h"
+#include "test_environment.h"
+
+namespace gyrophase::regress {
+namespace {
+
+using gyrophase::testing::RunGyrophase;
+using namespace testing;
+
+class CliTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = FreshDirectory(std::string("cli-") +
+                          ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  }
+  std::string Write(const std::string& name, const std::vector<std::uint8_t>& bytes) {
+    std::ofstream(dir_ / name, std::ios::binary)
+        .write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
+    return (dir_ / name).string();
+  }
+  std::filesystem::path dir_;
+};
+
+TEST_F(CliTest, HashPrintsThePixelAndPerceptualHashes) {
+  const std::string a = Write("a.png", io::EncodePng(TestFigure(), {}));
+  const auto r = RunGyrophase("hash '" + a + "'");
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("pixel hash:      " + PixelHash(TestFigure())), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("perceptual hash: "), std::string::npos);
+  EXPECT_NE(r.output.find("320 x 240 px"), std::string::npos);
+}
+
+TEST_F(CliTest, CompareOfAReencodedImagePasses) {
+  const std::string a = Write("a.png", io::EncodePng(TestFigure(), {}));
+  const std::string b = Write(
+      "b.png", EncodeWithLibpng(TestFigure(), {.zlib_level = 0, .text = {{"Comment", "other"}}}));
+  const auto r = RunGyrophase("hash --compare '" + a + "' '" + b + "'");
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("pixel hash: equal"), std::string::npos) << r.output;
+}
+
+TEST_F(CliTest, CompareOfAChangedImageFailsAndLocatesTheChange) {
+  Image poked = TestFigure();
+  poked.rgba[4 * (200 * poked.width + 250) + 2] = 0;
+  const std::string a = Write("a.png", io::EncodePng(poked, {}));
+  const std::string b = Write("b.png", io::EncodePng(TestFigure(), {}));
+  const std::string diff = (dir_ / "diff.png").string();
+  const auto r = RunGyrophase("hash --compare '" + a + "' '" + b + "' --diff '" + diff + "'");
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find("changed region: x 250..250, y 200..200"), std::string::npos) << r.output;
+  EXPECT_TRUE(std::filesystem::exists(diff));
+}
+
+TEST_F(CliTest, BadInputExitsWithStatusTwo) {
+  const std::string text = (dir_ / "not.png").string();
+  std::ofstream(text) << "not a PNG";
+  EXPECT_EQ(RunGyrophase("hash '" + text + "'").status, 2);
+  EXPECT_EQ(RunGyrophase("hash '" + (dir_ / "missing.png").string() + "'").status, 2);
+  const std::string a = Write("a.png", io::EncodePng(TestFigure(), {}));
+  const auto three = RunGyrophase("hash --compare '" + a + "' '" + a + "' '" + a + "'");
+  EXPECT_EQ(three.status, 2);
+  EXPECT_NE(three.output.find("exactly two"), std::string::npos) << three.output;
+  const auto missing = RunGyrophase("check '" + (dir_ / "none.toml").string() + "'");
+  EXPECT_EQ(missing.status, 2);
+  EXPECT_NE(missing.output.find("cannot read the manifest"), std::string::npos);
+  std::ofstream(dir_ / "bad.toml") << "version = 1\n[[case]]\nname = \"a\"\nkind = \"movie\"\n";
+  const auto bad = RunGyrophase("check '" + (dir_ / "bad.toml").string() + "'");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.output.find("unknown case kind"), std::string::npos) << bad.output;
+}
+
+}  // namespace
+}  // namespace gyrophase::regress

@@ -1,0 +1,150 @@
+// Golden-set manifests: the schema, messages that name the position and the allowed values,
+// and a lossless round trip through FormatManifest.
+
+#include "regress/manifest.h"
+
+#include <gtest/gtest.h>
+
+#include "model/error.h"
+#include "regress/case_options.h"
+
+namespace gyrophase::regress {
+namespace {
+
+const std::string kHashA(64, 'a');
+const std::string kHashB(64, 'b');
+
+const std::string kManifest = R"toml(version = 1
+golden_dir = "golden"
+threshold = 8
+
+[environments."env-one"]
+gl_renderer = "llvmpipe (LLVM 15.0.6, 128 bits)"
+vector_width = "128"
+
+[[case]]
+name = "portrait-free-body"
+kind = "portrait"
+scene = "../scenes/free_body.toml"
+options = { style = "paper", frame = 12, scale = 1.5, grid = true, "odd key" = "x\"y" }
+
+[[case.baseline]]
+environment = "env-one"
+pixel_hashes = [")toml" + kHashA + R"toml(", ")toml" + kHashB + R"toml("]
+perceptual_hash = ")toml" + std::string(64, '0') + R"toml("
+golden = "golden/env-one/portrait-free-body.png"
+
+[[case]]
+name = "spinup"
+kind = "spinup"
+)toml";
+
+// The message of the InputError that parsing `text` throws ("" if none).
+std::string ErrorOf(const std::string& text) {
+  try {
+    ParseManifest(text, "set.toml");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Manifest, ParsesTheSchema) {
+  const Manifest m = ParseManifest(kManifest, "/data/sets/set.toml");
+  EXPECT_EQ(m.golden_dir, "golden");
+  EXPECT_EQ(m.threshold, 8);
+  ASSERT_EQ(m.environments.size(), 1u);
+  EXPECT_EQ(m.environments[0].key, "env-one");
+  ASSERT_EQ(m.cases.size(), 2u);
+  const Case& c = m.cases[0];
+  EXPECT_EQ(c.kind, "portrait");
+  EXPECT_EQ(m.Resolve(*c.scene), "/data/scenes/free_body.toml");
+  EXPECT_EQ(std::get<std::string>(c.options.at("style")), "paper");
+  EXPECT_EQ(std::get<std::int64_t>(c.options.at("frame")), 12);
+  EXPECT_EQ(std::get<double>(c.options.at("scale")), 1.5);
+  EXPECT_EQ(std::get<bool>(c.options.at("grid")), true);
+  ASSERT_NE(c.FindBaseline("env-one"), nullptr);
+  EXPECT_EQ(c.FindBaseline("env-one")->pixel_hashes, (std::vector{kHashA, kHashB}));
+  EXPECT_EQ(c.FindBaseline("env-two"), nullptr);
+  EXPECT_EQ(c.where, "/data/sets/set.toml:9:1");
+  EXPECT_TRUE(m.cases[1].baselines.empty());
+  EXPECT_FALSE(m.cases[1].scene);
+}
+
+TEST(Manifest, RoundTripsThroughFormat) {
+  const Manifest m = ParseManifest(kManifest, "set.toml");
+  const std::string text = FormatManifest(m);
+  const Manifest again = ParseManifest(text, "set.toml");
+  EXPECT_EQ(FormatManifest(again), text);
+  EXPECT_EQ(again.cases[0].options, m.cases[0].options);
+  EXPECT_EQ(again.cases[0].baselines[0].pixel_hashes, m.cases[0].baselines[0].pixel_hashes);
+  EXPECT_EQ(again.cases[0].baselines[0].golden, m.cases[0].baselines[0].golden);
+  EXPECT_EQ(again.environments, m.environments);
+  EXPECT_EQ(again.threshold, 8);
+}
+
+TEST(Manifest, ErrorsNameThePositionTheValueAndWhatIsAllowed) {
+  EXPECT_EQ(ErrorOf("version = 2\n"),
+            "set.toml:1:11: version = 2: unsupported manifest version; allowed: 1");
+  EXPECT_EQ(ErrorOf("golden = 1\nversion = 1\n"),
+            "set.toml:1:10: golden = 1: unknown key; allowed: version, golden_dir, threshold, "
+            "environments, case");
+  EXPECT_EQ(ErrorOf("version = 1\n[[case]]\nname = \"a\"\nkind = \"movie\"\n"),
+            "set.toml:4:8: case[0].kind = \"movie\": unknown case kind; allowed: portrait, "
+            "spinup, animation-frame");
+  EXPECT_EQ(ErrorOf("version = 1\nthreshold = 300\n"),
+            "set.toml:2:13: threshold = 300: out of range; allowed: an integer 0..254 (levels "
+            "of 255)");
+  EXPECT_NE(ErrorOf("version = 1\n[[case]]\nname = \"a b\"\nkind = \"spinup\"\n")
+                .find("case[0].name = \"a b\": not a case name"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("version = 1\n[[case]]\nname = \"a\"\nkind = \"spinup\"\n"
+                    "[[case]]\nname = \"a\"\nkind = \"spinup\"\n")
+                .find("a second case of this name (the first is at set.toml:2:1)"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("version = 1\n[[case]]\nname = \"a\"\nkind = \"spinup\"\n"
+                    "[[case.baseline]]\nenvironment = \"e\"\npixel_hashes = [\"abc\"]\n")
+                .find("pixel_hashes = (an array): element \"abc\" is not a pixel hash"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("version = 1\n[[case]]\nname = \"a\"\nkind = \"spinup\"\n"
+                    "[[case.baseline]]\nenvironment = \"e\"\npixel_hashes = [\"" +
+                    kHashA + "\"]\n[[case.baseline]]\nenvironment = \"e\"\npixel_hashes = [\"" +
+                    kHashA + "\"]\n")
+                .find("a second baseline for this environment"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("version = 1\n[[case]]\nname = \"a\"\nkind = \"spinup\"\n"
+                    "options = { list = [1, 2] }\n")
+                .find("case[0].options.list = (an array): not a scalar"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("version = [").find("set.toml:1:"), std::string::npos);
+  EXPECT_NE(ErrorOf("").find("version: missing; allowed: 1"), std::string::npos);
+}
+
+TEST(Manifest, ReadingAMissingFileIsAnInputError) {
+  EXPECT_THROW(ReadManifest("/nonexistent/set.toml"), InputError);
+}
+
+TEST(CaseOptions, TypedAccessWithMessages) {
+  const Manifest m = ParseManifest(kManifest, "set.toml");
+  const Case& c = m.cases[0];
+  EXPECT_EQ(StringOption(c, "style", "x"), "paper");
+  EXPECT_EQ(StringOption(c, "absent", "fallback"), "fallback");
+  EXPECT_EQ(IntegerOption(c, "frame", 0, 0, 100), 12);
+  EXPECT_EQ(NumberOption(c, "frame", 0.0), 12.0);
+  EXPECT_EQ(NumberOption(c, "scale", 0.0), 1.5);
+  EXPECT_TRUE(BooleanOption(c, "grid", false));
+  try {
+    IntegerOption(c, "frame", 0, 0, 10);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(),
+                 "set.toml:9:1: case 'portrait-free-body' option frame = 12: out of range; "
+                 "allowed: an integer 0..10");
+  }
+  EXPECT_THROW(StringOption(c, "frame", ""), InputError);
+  EXPECT_THROW(RequireKnownOptions(c, {"style", "frame"}), InputError);
+  EXPECT_NO_THROW(RequireKnownOptions(c, {"style", "frame", "scale", "grid", "odd key"}));
+}
+
+}  // namespace
+}  // namespace gyrophase::regress

@@ -1,0 +1,41 @@
+#pragma once
+// A rendering environment for tests: the strings of Mesa's llvmpipe on these machines and a
+// font file written by the test (so that the font hash is under the test's control).
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "regress/environment_key.h"
+
+namespace gyrophase::regress::testing {
+
+inline EnvironmentInputs TestEnvironment(const std::filesystem::path& dir,
+                                         const std::string& vector_width = "128",
+                                         const std::string& font_bytes = "font v1") {
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path font = dir / "TestSans.ttf";
+  std::ofstream(font, std::ios::binary) << font_bytes;
+  EnvironmentInputs in;
+  in.gl_renderer = "llvmpipe (LLVM 15.0.6, " + vector_width + " bits)";
+  in.gl_version = "4.5 (Core Profile) Mesa 22.3.6";
+  in.vector_width = vector_width;
+  in.freetype_version = "2.12.1";
+  in.font_files = {font};
+  in.rendering_version = 1;
+  return in;
+}
+
+// A fresh, empty directory under the system temporary directory.
+inline std::filesystem::path FreshDirectory(const std::string& name) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() /
+      ("gyrophase-regress-" + name + "-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+}  // namespace gyrophase::regress::testing
