@@ -1,0 +1,93 @@
+// gyrophase portrait [SCENE] [--json FILE|-] [--orbits N | --levels U,...]: the phase portrait
+// on the kinetic-moment sphere (physics.md §4, the paper's section 3).
+
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <sstream>
+#include <vector>
+
+#include "cli/command.h"
+#include "io/atomic_output.h"
+#include "io/portrait_json.h"
+#include "io/scene_file.h"
+#include "portrait/portrait.h"
+#include "portrait/scene_energy.h"
+
+namespace gyrophase::cli {
+namespace {
+
+struct PortraitArguments {
+  std::optional<std::string> scene;
+  std::optional<std::string> json;
+  int orbits_per_family = 8;
+  std::vector<double> levels;
+};
+
+std::string Report(const Scene& scene, const Portrait& p) {
+  std::ostringstream out;
+  out << std::setprecision(10);
+  out << "Phase portrait of scene '" << scene.name << "': L = " << p.energy.L
+      << ", U2 = nᵀQn + bᵀn, |b| = " << p.energy.b.norm() << "\n\nEquilibria (sorted by U):\n";
+  for (size_t i = 0; i < p.equilibria.equilibria.size(); ++i) {
+    const Equilibrium& e = p.equilibria.equilibria[i];
+    out << "  " << i << ": " << std::setw(6) << ToString(e.type) << "  U = " << e.U << "  n = ("
+        << e.n.x() << ", " << e.n.y() << ", " << e.n.z() << ")\n";
+  }
+  for (const EquilibriumCircle& c : p.equilibria.circles)
+    out << "  circle of equilibria (" << ToString(c.type) << "): U = " << c.U
+        << ", n·axis = " << c.height << "\n";
+  out << "\nSeparatrices:\n";
+  if (p.separatrices.empty()) out << "  none\n";
+  for (const Separatrix& s : p.separatrices) {
+    out << "  saddle " << s.saddle << " at U = " << s.U << ": "
+        << (s.homoclinic ? "homoclinic (figure-eight)" : "heteroclinic");
+    if (!s.homoclinic) out << " to saddle " << s.to;
+    out << "\n";
+  }
+  out << "\nOrbit families (Reeb graph):\n";
+  for (const OrbitFamily& f : p.reeb_graph.families) {
+    out << "  " << std::setw(6) << ToString(f.orbit_class) << "  U in (" << f.U_min << ", "
+        << f.U_max << ")  around";
+    for (int c : f.around) out << " " << c;
+    out << "\n";
+  }
+  out << "\nOrbits: " << p.orbits.size() << " (period, <h>, mean sigma rate)\n";
+  for (const Orbit& o : p.orbits) {
+    out << "  family " << o.family << "  U = " << o.U << "  T = " << o.period
+        << "  <h> = " << o.mean_h << "  sigma' = " << o.mean_sigma_rate << " rad/s"
+        << (o.h_changes_sign ? "  (h changes sign)" : "") << "\n";
+  }
+  return out.str();
+}
+
+}  // namespace
+
+void RegisterPortraitCommand(CLI::App& app) {
+  auto args = std::make_shared<PortraitArguments>();
+  CLI::App* cmd = app.add_subcommand(
+      "portrait",
+      "Phase portrait on the kinetic-moment sphere: equilibria, separatrices, orbit "
+      "families (Reeb graph) and representative orbits with periods and sigma drift.");
+  cmd->add_option("scene", args->scene, "Scene file (TOML); default: the built-in scene");
+  cmd->add_option("--json", args->json, "Write the portrait as JSON to FILE ('-': stdout)");
+  cmd->add_option("--orbits", args->orbits_per_family,
+                  "Representative orbits per family (default 8)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--levels", args->levels,
+                  "Orbits at these levels U (comma-separated) in every family holding them, "
+                  "instead of --orbits")
+      ->delimiter(',');
+  cmd->callback([args] {
+    const Scene scene = LoadScene(args->scene);
+    PortraitOptions options;
+    options.orbits_per_family = args->orbits_per_family;
+    options.levels = args->levels;
+    const Portrait portrait = TracePortrait(EnergyFromScene(scene), options);
+    if (args->json) WriteTextOutput(*args->json, ToJson(portrait).dump(2) + "\n");
+    if (args->json != "-") std::cout << Report(scene, portrait);
+  });
+}
+
+}  // namespace gyrophase::cli
