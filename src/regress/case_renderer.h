@@ -29,8 +29,12 @@ class CaseRenderer {
 //   portrait         the phase portrait of the scene
 //   spinup           the spin-up figure of the scene
 //   animation-frame  one frame of an animation view
+//   demo             the renderer's demo figure (figure/demo_figure.h), a smoke test of the
+//                    rendering environment; options width_in, height_in (3.5), dpi (100)
 // A kind whose figure is not built yet throws std::runtime_error "case kind X not available
-// yet" (an internal error, exit status 1).
+// yet" (an internal error, exit status 1). The GL context (render/context.h, OSMesa or EGL) is
+// made on first use; Environment() reads its GL_RENDERER and GL_VERSION, the DejaVu font files
+// the renderer loads, FreeType's version and LP_NATIVE_VECTOR_WIDTH as pinned by MakeContext.
 std::unique_ptr<CaseRenderer> MakeFigureCaseRenderer();
 
 }  // namespace gyrophase::regress

@@ -19,6 +19,8 @@ constexpr std::size_t kShortHashDigits = 12;
 
 std::string Short(const std::string& hash) { return hash.substr(0, kShortHashDigits) + "…"; }
 
+std::string Cases(std::size_t n) { return std::to_string(n) + (n == 1 ? " case" : " cases"); }
+
 std::vector<const Case*> SelectCases(const Manifest& m, const std::vector<std::string>& names) {
   std::vector<const Case*> selected;
   for (const Case& c : m.cases)
@@ -310,7 +312,9 @@ std::string Summary(const CheckResult& r) {
       out << ": pixel hash " << Short(c.pixel_hash) << " is not accepted";
     if (c.status == CaseStatus::kNoBaseline)
       out << ": no baseline for this environment" << (r.allow_new_environment ? " (allowed)" : "");
-    if (c.comparison) {
+    if (c.comparison && c.comparison->pixels_equal) {
+      out << "; the same pixels as the golden image";
+    } else if (c.comparison) {
       const ImageComparison& cmp = *c.comparison;
       out << "; " << cmp.changed_pixels << " pixels changed (" << cmp.pixels_over_threshold
           << " by more than " << cmp.threshold << "/255, at most " << cmp.max_difference << ")";
@@ -327,9 +331,9 @@ std::string Summary(const CheckResult& r) {
     out << "updated the baselines of environment " << r.environment.key << " in "
         << r.manifest.string() << "\n";
   } else if (failed == 0) {
-    out << "all " << r.cases.size() << " cases pass\n";
+    out << "all " << Cases(r.cases.size()) << " pass\n";
   } else {
-    out << failed << " of " << r.cases.size() << " cases fail";
+    out << failed << " of " << Cases(r.cases.size()) << " fail";
     if (!r.environment_recorded)
       out << " (this environment has no baseline; --allow-new-env accepts that)";
     out << "\nto accept the new images: gyrophase check " << r.manifest.string() << " --update\n";

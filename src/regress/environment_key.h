@@ -32,8 +32,8 @@ namespace gyrophase::regress {
 
 // The component names, in their order.
 inline constexpr const char* kEnvironmentComponentNames[] = {
-    "gl_renderer",      "gl_version", "mesa_version", "llvm_version", "vector_width",
-    "freetype_version", "fonts",      "rendering_version"};
+    "gl_renderer",  "gl_version",       "mesa_version", "llvm_version",
+    "vector_width", "freetype_version", "fonts",        "rendering_version"};
 
 // Filled by the render module from its live GL context and font set.
 struct EnvironmentInputs {

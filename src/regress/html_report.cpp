@@ -134,7 +134,8 @@ std::string FormatHtmlReport(const CheckResult& result, const std::vector<Report
            ? std::string("all ") + std::to_string(result.cases.size()) + " cases pass"
            : std::to_string(failed) + " of " + std::to_string(result.cases.size()) + " cases fail");
   std::ostringstream out;
-  out << "<!DOCTYPE html>\n<html xmlns=\"http://www.w3.org/1999/xhtml\" lang=\"en\">\n<head>\n<meta charset=\"utf-8\"/>\n<title>"
+  out << "<!DOCTYPE html>\n<html xmlns=\"http://www.w3.org/1999/xhtml\" "
+         "lang=\"en\">\n<head>\n<meta charset=\"utf-8\"/>\n<title>"
       << EscapeHtml(title) << "</title>\n<style>" << kStyle
       << "</style>\n</head>\n<body data-failing=\"" << failed << "\">\n<h1>" << EscapeHtml(title)
       << "</h1>\n";

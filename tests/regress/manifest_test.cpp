@@ -30,8 +30,10 @@ options = { style = "paper", frame = 12, scale = 1.5, grid = true, "odd key" = "
 
 [[case.baseline]]
 environment = "env-one"
-pixel_hashes = [")toml" + kHashA + R"toml(", ")toml" + kHashB + R"toml("]
-perceptual_hash = ")toml" + std::string(64, '0') + R"toml("
+pixel_hashes = [")toml" + kHashA +
+                              R"toml(", ")toml" + kHashB + R"toml("]
+perceptual_hash = ")toml" + std::string(64, '0') +
+                              R"toml("
 golden = "golden/env-one/portrait-free-body.png"
 
 [[case]]
@@ -91,7 +93,7 @@ TEST(Manifest, ErrorsNameThePositionTheValueAndWhatIsAllowed) {
             "environments, case");
   EXPECT_EQ(ErrorOf("version = 1\n[[case]]\nname = \"a\"\nkind = \"movie\"\n"),
             "set.toml:4:8: case[0].kind = \"movie\": unknown case kind; allowed: portrait, "
-            "spinup, animation-frame");
+            "spinup, animation-frame, demo");
   EXPECT_EQ(ErrorOf("version = 1\nthreshold = 300\n"),
             "set.toml:2:13: threshold = 300: out of range; allowed: an integer 0..254 (levels "
             "of 255)");
