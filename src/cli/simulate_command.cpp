@@ -27,7 +27,7 @@ struct SimulateArguments {
   std::optional<std::string> json;
   double rtol = SimulationOptions{}.rtol;
   double atol = SimulationOptions{}.atol;
-  MultistepMethod method = MultistepMethod::kAdams;
+  std::string method = "adams";
   double stationary_tolerance = 1e-6;
 };
 
@@ -67,11 +67,9 @@ void RegisterSimulateCommand(CLI::App& app) {
   cmd->add_option("--atol", args->atol,
                   "Absolute tolerance (> 0) of n; scaled by the initial L for K")
       ->capture_default_str();
-  cmd->add_option("--method", args->method, "Multistep method: adams (default) or bdf")
-      ->transform(CLI::CheckedTransformer(
-          std::map<std::string, MultistepMethod>{{"adams", MultistepMethod::kAdams},
-                                                 {"bdf", MultistepMethod::kBdf}},
-          CLI::ignore_case));
+  cmd->add_option("--method", args->method, "Multistep method: adams (non-stiff, default) or bdf")
+      ->check(CLI::IsMember({"adams", "bdf"}))
+      ->capture_default_str();
   cmd->add_option("--stationary-tol", args->stationary_tolerance,
                   "Stop when Ω comes within this relative distance of a stationary speed "
                   "(0: run to T)")
@@ -88,7 +86,7 @@ void RegisterSimulateCommand(CLI::App& app) {
     options.dt = args->dt;
     options.rtol = args->rtol;
     options.atol = args->atol;
-    options.method = args->method;
+    options.method = args->method == "bdf" ? MultistepMethod::kBdf : MultistepMethod::kAdams;
     options.stationary_tolerance = args->stationary_tolerance;
     options.stationary_speeds = StationarySpeedValues(problem.analysis);
     const Trajectory trajectory = Simulate(problem.equations, problem.initial, options);

@@ -7,7 +7,7 @@ add_library(gyrophase_dynamics STATIC
   scene_problem.cpp)
 target_include_directories(gyrophase_dynamics PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(gyrophase_dynamics
-  PUBLIC gyrophase_spinup
+  PUBLIC gyrophase_spinup gyrophase_portrait
   PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense
           SUNDIALS::sunlinsoldense SUNDIALS::sunnonlinsolfixedpoint
           SUNDIALS::sunnonlinsolnewton gyrophase_warnings)

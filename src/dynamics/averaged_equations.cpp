@@ -48,12 +48,20 @@ std::array<std::complex<double>, 3> AveragedEquations::W(double omega) const {
   return {suspension_.Axis(0).W(omega), suspension_.Axis(1).W(omega), suspension_.Axis(2).W(omega)};
 }
 
-double AveragedEquations::Energy(const Eigen::Vector3d& n, double L, double cos_rho,
-                                 double re_n1) const {
-  const double h = n.dot(rotor_.unbalance_direction);
-  const double e2 = rotor_.unbalance * rotor_.unbalance;
-  return 0.5 * L * L * n.dot(inverse_inertia_.cwiseProduct(n)) - gravity_moment_ * cos_rho * h -
-         0.5 * e2 * re_n1 * h * h;
+EnergyCoefficients AveragedEquations::Coefficients(double L, double cos_rho, double re_n1) const {
+  EnergyCoefficients c;
+  c.inertia = rotor_.inertia;
+  c.kinetic_moment = L;
+  c.gravity_moment = gravity_moment_;
+  c.cos_rho = cos_rho;
+  c.suspension_term = rotor_.unbalance * rotor_.unbalance * re_n1;
+  c.unbalance_direction = rotor_.unbalance_direction;
+  return c;
+}
+
+EnergyCoefficients AveragedEquations::FrozenEnergy(const AveragedState& state) const {
+  const AveragedObservables o = Observe(state);
+  return Coefficients(o.L, std::cos(o.rho), o.N1.real());
 }
 
 AveragedRates AveragedEquations::Rates(const AveragedState& state) const {
@@ -95,7 +103,7 @@ AveragedObservables AveragedEquations::Observe(const AveragedState& state) const
   const Eigen::Vector3d l = K / o.L;
   const auto w = W(o.omega);
   for (int i = 0; i < 3; ++i) o.N1 += 0.5 * (1.0 - l[i] * l[i]) * w[static_cast<size_t>(i)];
-  o.U2 = Energy(n, o.L, l.z(), o.N1.real());
+  o.U2 = MakeEnergy(Coefficients(o.L, l.z(), o.N1.real())).U(n);
   return o;
 }
 

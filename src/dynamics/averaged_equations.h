@@ -22,7 +22,9 @@
 // Body part (vector form, not the angles β, γ):
 //   n' = (1/L) n × ∇U2(n) + (e² Im N1 / L) h (d − h n)
 //   U2(n) = (L²/2) nᵀ J⁻¹ n − Mge cosρ (n·d) − (e²/2) Re N1 (n·d)²
-// Both terms of n' are tangent to the unit sphere, so |n| = 1 is an invariant.
+// Both terms of n' are tangent to the unit sphere, so |n| = 1 is an invariant. U2 at a state is
+// the portrait's energy (portrait/energy.h) with the state's L, cosρ and e² Re N1 frozen
+// (FrozenEnergy); Rates() writes its gradient out, since L, ρ and N1 change along the motion.
 //
 // Symbols: J = diag(A, B, C) = RotorParameters::inertia (kg·m²), I0 = mean_inertia, e = |e|
 // (m), d = unbalance_direction (unit, body axes), Mge = mass · gravity · e (N·m). Angles in
@@ -39,6 +41,7 @@
 
 #include "model/scene.h"
 #include "model/suspension.h"
+#include "portrait/energy.h"
 
 namespace gyrophase {
 
@@ -80,10 +83,12 @@ class AveragedEquations {
 
   AveragedObservables Observe(const AveragedState& state) const;
 
-  // U2(n) at the given L, cosρ and Re N1 (physics.md §3, §4).
-  double Energy(const Eigen::Vector3d& n, double L, double cos_rho, double re_n1) const;
+  // The coefficients of U2 (physics.md §4) with the state's L, cosρ and e² Re N1(jΩ).
+  EnergyCoefficients FrozenEnergy(const AveragedState& state) const;
 
  private:
+  EnergyCoefficients Coefficients(double L, double cos_rho, double re_n1) const;
+
   RotorParameters rotor_;
   Suspension suspension_;
   bool isotropic_;

@@ -226,7 +226,7 @@ Trajectory Simulate(const AveragedEquations& eq, const AveragedState& initial,
     sigma += std::remainder(std::atan2(y[1], y[0]) - sigma, 2.0 * std::numbers::pi);
     if (step.kind == CvodeIntegrator::StepKind::kRoot) {
       if (options.section_normal && step.roots[stationary_roots] != 0)
-        trajectory.section_times.push_back(step.t);
+        trajectory.section_crossings.push_back({step.t, Unpack(y).n});
       for (size_t i = 0; i < stationary_roots; ++i)
         if (step.roots[i] != 0) {
           trajectory.termination = Termination::kStationarySpeed;

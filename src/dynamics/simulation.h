@@ -43,8 +43,8 @@ struct SimulationOptions {
   double t_end = 0.0;        // s, > 0
   std::optional<double> dt;  // output interval, s, > 0; default t_end / 1000
   MultistepMethod method = MultistepMethod::kAdams;
-  double rtol = 1e-10;                            // relative tolerance, in [1e-14, 1e-2]
-  double atol = 1e-12;                            // absolute tolerance (n; ×L0 for K), > 0
+  double rtol = 1e-10;  // relative tolerance, in [1e-14, 1e-2]
+  double atol = 1e-10;  // absolute tolerance of n (a unit vector: ≈ rtol); ×L0 for K; > 0
   std::vector<double> stationary_speeds;          // rad/s; stop targets
   double stationary_tolerance = 0.0;              // relative; 0: no stationary-speed stop
   std::optional<Eigen::Vector3d> section_normal;  // body axes; non-zero
@@ -60,15 +60,20 @@ struct TrajectorySample {
   AveragedObservables observed;  // observed.sigma unwrapped (continuous in t)
 };
 
+struct SectionCrossing {
+  double t = 0.0;     // s
+  Eigen::Vector3d n;  // where, body axes
+};
+
 enum class Termination { kEndTime, kStationarySpeed };
 std::string_view ToString(Termination termination);
 
 struct Trajectory {
   std::vector<TrajectorySample> samples;  // ascending t, first at t = 0
   Termination termination = Termination::kEndTime;
-  double end_time = 0.0;                   // s
-  std::optional<double> stationary_speed;  // rad/s, the speed reached (kStationarySpeed)
-  std::vector<double> section_times;       // s, upward crossings of n · section_normal = 0
+  double end_time = 0.0;                           // s
+  std::optional<double> stationary_speed;          // rad/s, the speed reached (kStationarySpeed)
+  std::vector<SectionCrossing> section_crossings;  // upward, of n · section_normal = 0
   CvodeStatistics statistics;
 };
 

@@ -71,7 +71,11 @@ nlohmann::json TrajectoryJson(const Trajectory& trajectory, const SimulationOpti
                      {"projections", st.projections},
                      {"last_order", st.last_order},
                      {"last_step", st.last_step}};
-  if (options.section_normal) j["section_times"] = trajectory.section_times;
+  if (options.section_normal) {
+    nlohmann::json times = nlohmann::json::array();
+    for (const SectionCrossing& c : trajectory.section_crossings) times.push_back(c.t);
+    j["section_times"] = times;
+  }
   nlohmann::json units = nlohmann::json::object(), series = nlohmann::json::object();
   std::array<nlohmann::json, kTrajectoryColumns.size()> columns;
   for (auto& c : columns) c = nlohmann::json::array();

@@ -9,8 +9,8 @@
 // pandas.read_csv, numpy.genfromtxt(names=True, delimiter=',') and gnuplot
 // (set datafile separator ','; columnheader) read it as is.
 // JSON: {"scene", "integrator": {...}, "termination": {...}, "statistics": {...},
-// "section_times", "units": {column: unit}, "columns": [...], "series": {column: [values]}};
-// pandas.DataFrame(json["series"]) gives the table.
+// "section_times" (with a section), "units": {column: unit}, "columns": [...], "series": {column:
+// [values]}}; pandas.DataFrame(json["series"]) gives the table.
 
 #include <array>
 #include <nlohmann/json.hpp>

@@ -105,16 +105,17 @@ TEST(AveragedEquations, BodyRateIsTangentAndFollowsTheGradientOfU2) {
     const AveragedState s = StateOf(eq, c);
     const AveragedRates r = eq.Rates(s);
     const AveragedObservables o = eq.Observe(s);
-    // ∇U2 by central differences of Energy(), independent of the gradient in Rates(). U2 is
-    // quadratic in n, so central differences are exact up to rounding, ε|U2|/δ ~ 1e-14 L².
+    // ∇U2 by central differences of the portrait's U2 (portrait/energy.h), independent of
+    // the gradient in Rates(). Off the sphere Energy::U differs from nᵀQn + bᵀn by a multiple
+    // of 1 − |n|², whose gradient ∥ n drops out of n × ∇U2. U2 is quadratic in n, so central
+    // differences are exact up to rounding, ε|U2|/δ ~ 1e-14 L².
+    const Energy energy = MakeEnergy(eq.FrozenEnergy(s));
     const double kStep = 0.1;
     Eigen::Vector3d grad;
     for (int i = 0; i < 3; ++i) {
       Eigen::Vector3d dn = Eigen::Vector3d::Zero();
       dn[i] = kStep;
-      grad[i] = (eq.Energy(c.n + dn, o.L, std::cos(c.rho), o.N1.real()) -
-                 eq.Energy(c.n - dn, o.L, std::cos(c.rho), o.N1.real())) /
-                (2.0 * kStep);
+      grad[i] = (energy.U(c.n + dn) - energy.U(c.n - dn)) / (2.0 * kStep);
     }
     const Eigen::Vector3d& d = eq.Rotor().unbalance_direction;
     const Eigen::Vector3d expected =

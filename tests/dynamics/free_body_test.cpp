@@ -44,9 +44,9 @@ std::vector<double> MeasuredPeriods(const FreeBodyCase& c, double L) {
       Simulate(problem.equations, testing::StateAt(scene, L / scene.rotor.mean_inertia), options);
   std::vector<double> periods;
   double previous = 0.0;  // n0 lies on the section (n_y = 0, rising) at t = 0
-  for (double t : trajectory.section_times) {
-    periods.push_back(t - previous);
-    previous = t;
+  for (const SectionCrossing& crossing : trajectory.section_crossings) {
+    periods.push_back(crossing.t - previous);
+    previous = crossing.t;
   }
   return periods;
 }

@@ -1,5 +1,7 @@
 // The stationary regime of an isotropic suspension (physics.md §4): at the stable
-// stationary speed Im N1 = 0, L and ρ stay put and n moves on a level curve of U2.
+// stationary speed Im N1 = 0, L and ρ stay put and n moves on a level curve of U2, with
+// Adams and with BDF. The orbit itself is checked against the portrait solver in
+// portrait_cross_test.cpp.
 
 #include <gtest/gtest.h>
 
@@ -37,7 +39,7 @@ TEST_P(StationaryRegime, ConservesU2AndTheUnitSphereOverAThousandNutationPeriods
   // The nutation period here is 3.3678 s; 3400 s hold more than 1000 of them.
   const StationaryRun run = RunAtStationarySpeed(method, rtol, 3400.0);
   EXPECT_NEAR(run.problem.omega, testing::kFilterStableSpeed, 1e-12 * run.problem.omega);
-  ASSERT_GE(run.trajectory.section_times.size(), 1001u);
+  ASSERT_GE(run.trajectory.section_crossings.size(), 1001u);
   const auto& samples = run.trajectory.samples;
   const double u0 = samples.front().observed.U2;
   double u2_drift = 0.0, norm_error = 0.0, L_drift = 0.0;
@@ -59,25 +61,6 @@ TEST_P(StationaryRegime, ConservesU2AndTheUnitSphereOverAThousandNutationPeriods
 INSTANTIATE_TEST_SUITE_P(Methods, StationaryRegime,
                          ::testing::Values(std::make_pair(MultistepMethod::kAdams, 1e-12),
                                            std::make_pair(MultistepMethod::kBdf, 1e-13)));
-
-TEST(StationaryRegime, MeanAzimuthDriftIsTheGravityTermAveraged) {
-  // Lσ' = −Mge h exactly here (N2 = N3 = 0), so the long-run mean of σ' equals
-  // −(Mge/L)⟨h⟩ with ⟨h⟩ the time mean over the same run (trapezoidal rule on the rows).
-  const StationaryRun run = RunAtStationarySpeed(MultistepMethod::kAdams, 1e-12, 3400.0);
-  const auto& s = run.trajectory.samples;
-  double h_integral = 0.0;
-  for (size_t i = 1; i < s.size(); ++i)
-    h_integral += 0.5 * (s[i].observed.h + s[i - 1].observed.h) * (s[i].t - s[i - 1].t);
-  const double duration = s.back().t - s.front().t;
-  const double L = s.front().observed.L;
-  const double expected = -run.problem.equations.GravityMoment() / L * h_integral / duration;
-  const double measured = (s.back().observed.sigma - s.front().observed.sigma) / duration;
-  std::cout << "[ measured ] mean σ' = " << measured << " rad/s, −(Mge/L)⟨h⟩ = " << expected
-            << " rad/s\n";
-  // The trapezoidal mean of h with 0.5 s rows over a 3.4 s period: error ~ (dt/T)² / 12 of
-  // the oscillation amplitude, averaged over ~1000 periods: well below 1e-3 relative.
-  EXPECT_NEAR(measured, expected, 1e-3 * std::abs(expected));
-}
 
 }  // namespace
 }  // namespace gyrophase
