@@ -18,5 +18,6 @@ void RegisterOrbitCommand(CLI::App& app);
 void RegisterSimulateCommand(CLI::App& app);
 void RegisterHashCommand(CLI::App& app);
 void RegisterCheckCommand(CLI::App& app);
+void RegisterAnimateCommand(CLI::App& app);
 
 }  // namespace gyrophase::cli

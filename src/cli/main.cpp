@@ -14,6 +14,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.fallthrough(false);
   gyrophase::cli::RegisterSpinupCommand(app);
+  gyrophase::cli::RegisterPortraitCommand(app);
+  gyrophase::cli::RegisterOrbitCommand(app);
   gyrophase::cli::RegisterSimulateCommand(app);
   gyrophase::cli::RegisterHashCommand(app);
   gyrophase::cli::RegisterCheckCommand(app);
