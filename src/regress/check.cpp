@@ -19,8 +19,6 @@ constexpr std::size_t kShortHashDigits = 12;
 
 std::string Short(const std::string& hash) { return hash.substr(0, kShortHashDigits) + "…"; }
 
-std::string Cases(std::size_t n) { return std::to_string(n) + (n == 1 ? " case" : " cases"); }
-
 std::vector<const Case*> SelectCases(const Manifest& m, const std::vector<std::string>& names) {
   std::vector<const Case*> selected;
   for (const Case& c : m.cases)
@@ -246,12 +244,15 @@ const char* ToString(CaseStatus status) {
   return "?";
 }
 
-bool CheckResult::Passed() const {
-  if (update) return true;
-  return std::all_of(cases.begin(), cases.end(), [&](const CaseOutcome& c) {
-    return c.status == CaseStatus::kMatch ||
-           (c.status == CaseStatus::kNoBaseline && allow_new_environment);
-  });
+bool CheckResult::Fails(const CaseOutcome& c) const {
+  if (update) return false;
+  return c.status == CaseStatus::kMismatch ||
+         (c.status == CaseStatus::kNoBaseline && !allow_new_environment);
+}
+
+std::size_t CheckResult::Failures() const {
+  return static_cast<std::size_t>(
+      std::count_if(cases.begin(), cases.end(), [&](const CaseOutcome& c) { return Fails(c); }));
 }
 
 CheckResult RunCheck(const std::filesystem::path& manifest_path, CaseRenderer& renderer,
@@ -270,6 +271,13 @@ CheckResult RunCheck(const std::filesystem::path& manifest_path, CaseRenderer& r
   if (options.report_dir) WriteReport(*options.report_dir, renders, r);
   if (options.update) Update(m, renders, options.keep_accepted, r);
   return r;
+}
+
+std::string CountOfFailures(std::size_t failed, std::size_t total) {
+  if (total == 1) return failed == 0 ? "the case passes" : "the case fails";
+  if (failed == 0) return "all " + std::to_string(total) + " cases pass";
+  return std::to_string(failed) + " of " + std::to_string(total) + " cases " +
+         (failed == 1 ? "fails" : "fail");
 }
 
 std::string Details(const CaseOutcome& o) {
@@ -299,11 +307,8 @@ std::string Summary(const CheckResult& r) {
     out << ")";
   }
   out << "\n";
-  std::size_t failed = 0;
+  const std::size_t failed = r.Failures();
   for (const CaseOutcome& c : r.cases) {
-    const bool ok = c.status == CaseStatus::kMatch ||
-                    (c.status == CaseStatus::kNoBaseline && r.allow_new_environment) || r.update;
-    failed += !ok;
     const char* tag = c.status == CaseStatus::kMatch        ? "PASS"
                       : c.status == CaseStatus::kNoBaseline ? "NEW "
                                                             : "FAIL";
@@ -331,9 +336,9 @@ std::string Summary(const CheckResult& r) {
     out << "updated the baselines of environment " << r.environment.key << " in "
         << r.manifest.string() << "\n";
   } else if (failed == 0) {
-    out << "all " << Cases(r.cases.size()) << " pass\n";
+    out << CountOfFailures(0, r.cases.size()) << "\n";
   } else {
-    out << failed << " of " << Cases(r.cases.size()) << " fail";
+    out << CountOfFailures(failed, r.cases.size());
     if (!r.environment_recorded)
       out << " (this environment has no baseline; --allow-new-env accepts that)";
     out << "\nto accept the new images: gyrophase check " << r.manifest.string() << " --update\n";

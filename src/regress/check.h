@@ -76,12 +76,20 @@ struct CheckResult {
   bool allow_new_environment = false;
   std::optional<std::filesystem::path> report_index;
 
-  bool Passed() const;
+  // A case fails on a mismatch, or without a baseline unless new environments are allowed;
+  // nothing fails in update mode.
+  bool Fails(const CaseOutcome& c) const;
+  std::size_t Failures() const;
+  bool Passed() const { return Failures() == 0; }
   int ExitStatus() const { return Passed() ? 0 : 1; }
 };
 
 CheckResult RunCheck(const std::filesystem::path& manifest_path, CaseRenderer& renderer,
                      const CheckOptions& options);
+
+// "all 4 cases pass", "the case passes", "1 of 4 cases fails", "2 of 4 cases fail", "the case
+// fails": for summaries and report titles.
+std::string CountOfFailures(std::size_t failed, std::size_t total);
 
 // Several lines on one case: its status, hashes, metrics and notes (for reports).
 std::string Details(const CaseOutcome& outcome);

@@ -78,8 +78,8 @@ void FailingCase(std::ostringstream& out, const CheckResult& result, const Repor
     Figure(out, "new", "new", im.fresh);
   }
   Figure(out, "golden", "golden", im.golden);
-  Figure(out, "diff (magenta: over the threshold, orange: within it, blue: changed box)", "diff",
-         im.diff);
+  Figure(out, "diff (magenta: over the threshold, light orange: within it, blue: changed box)",
+         "diff", im.diff);
   out << "</div>\n";
   if (!im.zoom_fresh.empty()) {
     const PixelBox& b = im.zoom_box;
@@ -124,15 +124,8 @@ std::string EscapeHtml(std::string_view text) {
 }
 
 std::string FormatHtmlReport(const CheckResult& result, const std::vector<ReportCase>& failing) {
-  std::size_t failed = 0;
-  for (const CaseOutcome& c : result.cases)
-    failed += c.status == CaseStatus::kMismatch ||
-              (c.status == CaseStatus::kNoBaseline && !result.allow_new_environment);
-  const std::string title =
-      "gyrophase check: " +
-      (failed == 0
-           ? std::string("all ") + std::to_string(result.cases.size()) + " cases pass"
-           : std::to_string(failed) + " of " + std::to_string(result.cases.size()) + " cases fail");
+  const std::size_t failed = result.Failures();
+  const std::string title = "gyrophase check: " + CountOfFailures(failed, result.cases.size());
   std::ostringstream out;
   out << "<!DOCTYPE html>\n<html xmlns=\"http://www.w3.org/1999/xhtml\" "
          "lang=\"en\">\n<head>\n<meta charset=\"utf-8\"/>\n<title>"

@@ -13,7 +13,7 @@ namespace {
 
 // Colours of the diff image (RGBA) and how much of the golden image shows through.
 constexpr std::array<std::uint8_t, 4> kOverThresholdColour = {230, 0, 200, 255};
-constexpr std::array<std::uint8_t, 4> kWithinThresholdColour = {255, 150, 0, 255};
+constexpr std::array<std::uint8_t, 4> kWithinThresholdColour = {255, 190, 90, 255};
 constexpr std::array<std::uint8_t, 4> kBoxColour = {0, 110, 255, 255};
 constexpr double kFadedContrast = 0.25;  // faded grey = 255 − 0.25 (255 − Y)
 constexpr int kBoxMargin = 2;            // px between the changed box and its outline

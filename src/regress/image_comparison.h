@@ -57,7 +57,7 @@ ImageComparison CompareImages(const Image& fresh, const Image& golden,
 
 // The diff image, of the larger extent of the two: a faded grey copy of the golden image
 // (new image where the golden has no pixel), changed pixels over the threshold in magenta,
-// changed pixels within it in orange, and the changed box outlined in blue 2 px outside it
+// changed pixels within it in light orange, and the changed box outlined in blue 2 px outside it
 // (so that a single changed pixel is easy to find).
 Image DiffImage(const Image& fresh, const Image& golden, const ImageComparison& comparison);
 

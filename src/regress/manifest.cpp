@@ -84,8 +84,8 @@ class Table {
 
 bool IsCaseName(std::string_view name) {
   return !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
-    return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.' || c == '-';
-  }) && name.front() != '.';
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
+  });
 }
 
 std::string KindList() {
@@ -141,9 +141,9 @@ Case ParseCase(const Table& t, const std::filesystem::path& file) {
   t.CheckKeys({"name", "kind", "scene", "options", "baseline"});
   Case c;
   c.where = Position(file, t.Root().source());
-  c.name = t.String("name", "[A-Za-z0-9_.-]+");
-  if (!IsCaseName(c.name))
-    t.Fail("name", "not a case name", "[A-Za-z0-9_.-]+, not starting with '.'");
+  // Also a directory and file name in reports and golden_dir: no '.', '/' or spaces.
+  c.name = t.String("name", "[A-Za-z0-9_-]+");
+  if (!IsCaseName(c.name)) t.Fail("name", "not a case name", "[A-Za-z0-9_-]+");
   c.kind = t.String("kind", KindList());
   if (std::find(std::begin(kCaseKinds), std::end(kCaseKinds), c.kind) == std::end(kCaseKinds))
     t.Fail("kind", "unknown case kind", KindList());

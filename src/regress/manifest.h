@@ -13,7 +13,7 @@
 //   ...
 //
 //   [[case]]
-//   name = "portrait-free-body"      # [A-Za-z0-9_.-]+, unique
+//   name = "portrait-free-body"      # [A-Za-z0-9_-]+, unique
 //   kind = "portrait"                # portrait | spinup | animation-frame | demo
 //   scene = "../assets/scenes/free_body.toml"   # optional: the built-in default scene
 //   options = { style = "paper" }    # optional, kind-specific: strings, integers, floats, booleans

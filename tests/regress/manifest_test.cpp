@@ -100,6 +100,9 @@ TEST(Manifest, ErrorsNameThePositionTheValueAndWhatIsAllowed) {
   EXPECT_NE(ErrorOf("version = 1\n[[case]]\nname = \"a b\"\nkind = \"spinup\"\n")
                 .find("case[0].name = \"a b\": not a case name"),
             std::string::npos);
+  EXPECT_NE(ErrorOf("version = 1\n[[case]]\nname = \"index.html\"\nkind = \"spinup\"\n")
+                .find("not a case name; allowed: [A-Za-z0-9_-]+"),
+            std::string::npos);
   EXPECT_NE(ErrorOf("version = 1\n[[case]]\nname = \"a\"\nkind = \"spinup\"\n"
                     "[[case]]\nname = \"a\"\nkind = \"spinup\"\n")
                 .find("a second case of this name (the first is at set.toml:2:1)"),
