@@ -65,7 +65,6 @@ struct CvodeIntegrator::Impl {
   OdeProjection projection;
   int size = 0;
   int root_count = 0;
-  MultistepMethod method = MultistepMethod::kAdams;
   std::vector<double> state;
   std::exception_ptr callback_error;
   std::string last_message;  // from CVODE's error handler
@@ -141,7 +140,6 @@ CvodeIntegrator::CvodeIntegrator(OdeRightHandSide f, double t0, const std::vecto
   Impl& m = *impl_;
   m.f = std::move(f);
   m.size = static_cast<int>(y0.size());
-  m.method = options.method;
   m.state = y0;
   if (options.atol.size() != y0.size())
     throw std::invalid_argument("CvodeIntegrator: atol needs one value per component");
