@@ -1,4 +1,5 @@
-// gyrophase spinup [SCENE] [--json FILE|-]: the spin-up analysis of a scene (paper §2, §4).
+// gyrophase spinup [SCENE] [--json FILE|-] [-o FILE.png [figure options]]: the spin-up
+// analysis of a scene (paper §2, §4), as a report, JSON, and a plot of Im N1(jΩ).
 
 #include <cmath>
 #include <iomanip>
@@ -8,6 +9,8 @@
 #include <sstream>
 
 #include "cli/command.h"
+#include "cli/figure_options.h"
+#include "figure/spinup_figure.h"
 #include "io/atomic_output.h"
 #include "io/scene_file.h"
 #include "io/spinup_json.h"
@@ -19,7 +22,13 @@ namespace {
 struct SpinupArguments {
   std::optional<std::string> scene;
   std::optional<std::string> json;
+  FigureCliOptions figure;
+  bool log_omega = false;
+  std::optional<double> omega_min, omega_max;
 };
+
+const FigureDefaults kSpinupFigureDefaults{
+    nullptr, figure::kSingleColumnIn, figure::kSpinUpHeightIn, false, 0.0, 0.0};
 
 std::string Report(const Scene& scene, const SpinUpAnalysis& a) {
   std::ostringstream out;
@@ -73,10 +82,29 @@ void RegisterSpinupCommand(CLI::App& app) {
       "stability, spin-up and braking bands.");
   cmd->add_option("scene", args->scene, "Scene file (TOML); default: the built-in scene");
   cmd->add_option("--json", args->json, "Write the analysis as JSON to FILE ('-': stdout)");
+  AddFigureOptions(*cmd, args->figure, kSpinupFigureDefaults);
+  cmd->add_flag("--log-omega", args->log_omega, "Plot against a logarithmic Ω axis");
+  cmd->add_option("--omega-min", args->omega_min, "Left end of the Ω axis, rad/s");
+  cmd->add_option("--omega-max", args->omega_max, "Right end of the Ω axis, rad/s");
   cmd->callback([args] {
+    const FigureSettings settings = ResolveFigureOptions(args->figure, kSpinupFigureDefaults);
+    std::optional<FigureOutput> png;
+    if (settings.output) png.emplace(settings);  // a bad path fails before the analysis
     const Scene scene = LoadScene(args->scene);
     const Suspension suspension = MakeSuspension(scene);
     const SpinUpAnalysis analysis = AnalyzeSpinUp(suspension, {scene.spin.rho, scene.spin.sigma});
+    if (png) {
+      figure::SpinUpFigureOptions options;
+      options.style = settings.style;
+      options.width_in = settings.width_in;
+      options.height_in = settings.height_in;
+      options.dpi = settings.dpi;
+      options.log_omega = args->log_omega;
+      options.omega_min = args->omega_min;
+      options.omega_max = args->omega_max;
+      png->Write(figure::SpinUpFigure(analysis, options),
+                 FigureProvenance("spinup", args->scene, settings));
+    }
     if (args->json) WriteTextOutput(*args->json, ToJson(analysis).dump(2) + "\n");
     if (args->json != "-") std::cout << Report(scene, analysis);
   });

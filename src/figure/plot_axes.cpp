@@ -1,0 +1,303 @@
+#include "figure/plot_axes.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "model/error.h"
+
+namespace gyrophase::figure {
+namespace {
+
+constexpr double kTickLabelGapPt = 2.5;  // between a tick label and the frame
+constexpr double kAxisLabelGapPt = 3.5;  // between tick labels and the axis label
+constexpr double kPageMarginPt = 3.0;    // around everything
+constexpr double kRelativeSlack = 1e-9;  // ticks this close to a limit (in steps) count as inside
+
+const char* const kSuperscriptDigits[] = {"⁰", "¹", "²", "³", "⁴", "⁵", "⁶", "⁷", "⁸", "⁹"};
+
+std::string Superscript(int k) {
+  std::string out = k < 0 ? "⁻" : "";
+  for (char c : std::to_string(std::abs(k))) out += kSuperscriptDigits[c - '0'];
+  return out;
+}
+
+// "-" -> U+2212 (a typographic minus, the width of "+").
+std::string WithMinusSign(std::string text) {
+  if (!text.empty() && text[0] == '-') text.replace(0, 1, "−");
+  return text;
+}
+
+std::string FixedDecimals(double value, int decimals) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
+  return WithMinusSign(buffer);
+}
+
+double LogOf(const Axis& axis, double value) {
+  return axis.scale == AxisScale::kLog ? std::log10(value) : value;
+}
+
+double Fraction(const Axis& axis, double value) {
+  const double lo = LogOf(axis, axis.min), hi = LogOf(axis, axis.max);
+  return (LogOf(axis, value) - lo) / (hi - lo);
+}
+
+Ticks TicksOf(const Axis& axis) {
+  return axis.scale == AxisScale::kLog ? LogTicks(axis.min, axis.max)
+                                       : LinearTicks(axis.min, axis.max);
+}
+
+double MaxLabelWidth(const Ticks& ticks, const FontSet& fonts, double size_pt) {
+  double width = 0.0;
+  for (const std::string& label : ticks.labels)
+    width = std::max(width, TextWidthPt(fonts, Font::kSans, label, size_pt));
+  return width;
+}
+
+// Height of a line of text from its descender to its ascender, points.
+double LineHeightPt(const FontSet& fonts, double size_pt) {
+  const FontMetrics m = fonts.Layout(Font::kSans, "0").metrics;
+  return (m.ascender - m.descender) * size_pt;
+}
+
+Polyline PageLine(std::vector<Point> points, const Stroke& stroke, bool closed = false) {
+  Polyline line;
+  line.points = std::move(points);
+  line.stroke = stroke;
+  line.closed = closed;
+  return line;
+}
+
+Text PageText(std::string utf8, double x, double y, double size_pt, Rgba color, HAlign h, VAlign v,
+              double rotation_deg = 0.0) {
+  Text text;
+  text.utf8 = std::move(utf8);
+  text.anchor = Point(x, y, 0.0);
+  text.size_pt = size_pt;
+  text.color = color;
+  text.halign = h;
+  text.valign = v;
+  text.rotation_deg = rotation_deg;
+  return text;
+}
+
+}  // namespace
+
+Ticks LinearTicks(double min, double max, int target) {
+  Ticks ticks;
+  target = std::max(target, 3);
+  const double raw = (max - min) / target;
+  const double magnitude = std::pow(10.0, std::floor(std::log10(raw)));
+  // The step of 1, 2 or 5 × 10^k whose interval count is nearest the target.
+  double multiple = 1.0;
+  for (double m : {2.0, 5.0, 10.0}) {
+    if (std::abs((max - min) / (m * magnitude) - target) <
+        std::abs((max - min) / (multiple * magnitude) - target)) {
+      multiple = m;
+    }
+  }
+  const double step = multiple * magnitude;
+  const double minor_step = step / (multiple == 2.0 ? 4.0 : 5.0);
+  const double max_abs = std::max(std::abs(min), std::abs(max));
+  ticks.power_of_ten =
+      max_abs >= 1e4 || max_abs < 1e-2 ? static_cast<int>(std::floor(std::log10(max_abs))) : 0;
+  const double unit = std::pow(10.0, ticks.power_of_ten);
+  const int decimals = std::max(0, -static_cast<int>(std::floor(std::log10(step / unit) + 1e-9)));
+  const double slack = kRelativeSlack * (max - min);
+  for (double k = std::ceil((min - slack) / step); k * step <= max + slack; k += 1.0) {
+    const double value = k == 0.0 ? 0.0 : k * step;
+    ticks.major.push_back(value);
+    ticks.labels.push_back(FixedDecimals(value / unit, decimals));
+  }
+  for (double k = std::ceil((min - slack) / minor_step); k * minor_step <= max + slack; k += 1.0) {
+    const double value = k * minor_step;
+    const double in_steps = value / step;
+    if (std::abs(in_steps - std::round(in_steps)) > 1e-6) ticks.minor.push_back(value);
+  }
+  return ticks;
+}
+
+Ticks LogTicks(double min, double max) {
+  Ticks ticks;
+  const int first = static_cast<int>(std::floor(std::log10(min)));
+  const int last = static_cast<int>(std::ceil(std::log10(max)));
+  const bool narrow = std::log10(max) - std::log10(min) < 2.0;
+  for (int k = first; k <= last; ++k) {
+    const double decade = std::pow(10.0, k);
+    for (int j = 1; j <= 9; ++j) {
+      const double value = j * decade;
+      if (value < min * (1.0 - kRelativeSlack) || value > max * (1.0 + kRelativeSlack)) continue;
+      const bool major = j == 1 || (narrow && (j == 2 || j == 5));
+      if (!major) {
+        ticks.minor.push_back(value);
+        continue;
+      }
+      ticks.major.push_back(value);
+      if (k >= -3 && k <= 4) {
+        ticks.labels.push_back(FixedDecimals(value, std::max(0, -k)));
+      } else {
+        ticks.labels.push_back((j == 1 ? "" : std::to_string(j) + "×") + "10" + Superscript(k));
+      }
+    }
+  }
+  return ticks;
+}
+
+void ValidateAxis(const Axis& axis, const char* name) {
+  std::ostringstream message;
+  message.precision(17);
+  if (!std::isfinite(axis.min) || !std::isfinite(axis.max) || !(axis.min < axis.max)) {
+    message << name << " axis range [" << axis.min << ", " << axis.max
+            << "]: allowed: finite limits with min < max";
+  } else if (axis.scale == AxisScale::kLog && axis.min <= 0.0) {
+    message << name << " axis range [" << axis.min << ", " << axis.max
+            << "]: a logarithmic axis needs min > 0";
+  } else {
+    return;
+  }
+  throw InputError(message.str());
+}
+
+PlotAxes::PlotAxes(Rect area, Axis x, Axis y) : area_(area), x_(std::move(x)), y_(std::move(y)) {
+  ValidateAxis(x_, "x");
+  ValidateAxis(y_, "y");
+}
+
+double PlotAxes::PageX(double x) const { return area_.x + area_.width * Fraction(x_, x); }
+double PlotAxes::PageY(double y) const { return area_.y + area_.height * Fraction(y_, y); }
+Ticks PlotAxes::XTicks() const { return TicksOf(x_); }
+Ticks PlotAxes::YTicks() const { return TicksOf(y_); }
+
+void PlotAxes::Draw(Figure& figure, const FigureStyle& style, const FontSet& fonts) const {
+  const PlotLook& look = style.plot;
+  const double x0 = area_.x, x1 = area_.x + area_.width;
+  const double y0 = area_.y, y1 = area_.y + area_.height;
+  figure.items.emplace_back(PageLine(
+      {Point(x0, y0, 0), Point(x1, y0, 0), Point(x1, y1, 0), Point(x0, y1, 0)}, look.frame, true));
+  const auto tick_marks = [&](const std::vector<double>& values, bool along_x, double length) {
+    for (double v : values) {
+      if (along_x) {
+        const double X = PageX(v);
+        figure.items.emplace_back(
+            PageLine({Point(X, y0, 0), Point(X, y0 + length, 0)}, look.frame));
+        figure.items.emplace_back(
+            PageLine({Point(X, y1, 0), Point(X, y1 - length, 0)}, look.frame));
+      } else {
+        const double Y = PageY(v);
+        figure.items.emplace_back(
+            PageLine({Point(x0, Y, 0), Point(x0 + length, Y, 0)}, look.frame));
+        figure.items.emplace_back(
+            PageLine({Point(x1, Y, 0), Point(x1 - length, Y, 0)}, look.frame));
+      }
+    }
+  };
+  const Ticks xt = XTicks(), yt = YTicks();
+  tick_marks(xt.major, true, look.major_tick_pt);
+  tick_marks(xt.minor, true, look.minor_tick_pt);
+  tick_marks(yt.major, false, look.major_tick_pt);
+  tick_marks(yt.minor, false, look.minor_tick_pt);
+
+  const double tick_pt = style.text.tick_label_pt, label_pt = style.text.label_pt;
+  for (std::size_t i = 0; i < xt.major.size(); ++i) {
+    figure.items.emplace_back(PageText(xt.labels[i], PageX(xt.major[i]), y0 - kTickLabelGapPt,
+                                       tick_pt, style.ink, HAlign::kCenter, VAlign::kTop));
+  }
+  for (std::size_t i = 0; i < yt.major.size(); ++i) {
+    figure.items.emplace_back(PageText(yt.labels[i], x0 - kTickLabelGapPt, PageY(yt.major[i]),
+                                       tick_pt, style.ink, HAlign::kRight, VAlign::kMiddle));
+  }
+  // x label below the tick labels (cap height ≈ 0.73 em), y label left of the widest one.
+  figure.items.emplace_back(PageText(x_.label, 0.5 * (x0 + x1),
+                                     y0 - kTickLabelGapPt - 0.73 * tick_pt - kAxisLabelGapPt,
+                                     label_pt, style.ink, HAlign::kCenter, VAlign::kTop));
+  const double y_label_x =
+      x0 - kTickLabelGapPt - MaxLabelWidth(yt, fonts, tick_pt) - kAxisLabelGapPt;
+  figure.items.emplace_back(PageText(y_.label, y_label_x, 0.5 * (y0 + y1), label_pt, style.ink,
+                                     HAlign::kCenter, VAlign::kBottom, 90.0));
+  for (const auto& [ticks, vertical] : {std::pair{&xt, false}, std::pair{&yt, true}}) {
+    if (ticks->power_of_ten == 0) continue;
+    const std::string factor = "×10" + Superscript(ticks->power_of_ten);
+    if (vertical) {
+      figure.items.emplace_back(
+          PageText(factor, x0, y1 + 2.0, tick_pt, style.ink, HAlign::kLeft, VAlign::kBottom));
+    } else {
+      figure.items.emplace_back(PageText(factor, x1,
+                                         y0 - kTickLabelGapPt - 0.73 * tick_pt - kAxisLabelGapPt,
+                                         tick_pt, style.ink, HAlign::kRight, VAlign::kTop));
+    }
+  }
+}
+
+Rect PlotAreaFor(const Page& page, const Axis& x, const Axis& y, const FigureStyle& style,
+                 const FontSet& fonts, double top_pt) {
+  ValidateAxis(x, "x");
+  ValidateAxis(y, "y");
+  const double tick_pt = style.text.tick_label_pt, label_pt = style.text.label_pt;
+  const Ticks yt = TicksOf(y), xt = TicksOf(x);
+  const double left = kPageMarginPt + LineHeightPt(fonts, label_pt) + kAxisLabelGapPt +
+                      MaxLabelWidth(yt, fonts, tick_pt) + kTickLabelGapPt;
+  const double bottom = kPageMarginPt + LineHeightPt(fonts, label_pt) + kAxisLabelGapPt +
+                        0.73 * tick_pt + kTickLabelGapPt;
+  const double last_label =
+      xt.labels.empty() ? 0.0 : TextWidthPt(fonts, Font::kSans, xt.labels.back(), tick_pt);
+  const double right = kPageMarginPt + std::max(4.0, 0.5 * last_label);
+  return {left, bottom, page.WidthPt() - left - right, page.HeightPt() - bottom - top_pt};
+}
+
+void AddFilledRect(Figure& figure, const Rect& rect, Rgba color, const std::optional<Rect>& clip) {
+  Polyline band;
+  const double mid = rect.y + 0.5 * rect.height;
+  band.points = {Point(rect.x, mid, 0.0), Point(rect.x + rect.width, mid, 0.0)};
+  band.stroke = {color, rect.height, {}, 0.0};
+  band.clip = clip;
+  figure.items.emplace_back(std::move(band));
+}
+
+double TextWidthPt(const FontSet& fonts, Font font, const std::string& utf8, double size_pt) {
+  return fonts.Layout(font, utf8).advance_em * size_pt;
+}
+
+Rect AddLegend(Figure& figure, const std::vector<LegendEntry>& entries, const Rect& area,
+               Corner corner, const FigureStyle& style, const FontSet& fonts, LegendLayout layout) {
+  const double size_pt = style.text.tick_label_pt;
+  const double row_pt = 1.35 * size_pt, gap_pt = 4.0, column_gap_pt = 9.0;
+  std::vector<double> widths;
+  for (const LegendEntry& entry : entries)
+    widths.push_back(kLegendSampleWidthPt + gap_pt +
+                     TextWidthPt(fonts, Font::kSans, entry.text, size_pt));
+  const bool row = layout == LegendLayout::kRow;
+  Rect box;
+  for (double w : widths) box.width = row ? box.width + w : std::max(box.width, w);
+  if (row && !widths.empty()) box.width += column_gap_pt * static_cast<double>(widths.size() - 1);
+  box.height = row ? row_pt : row_pt * static_cast<double>(entries.size());
+  const bool left = corner == Corner::kTopLeft || corner == Corner::kBottomLeft;
+  const bool top = corner == Corner::kTopLeft || corner == Corner::kTopRight;
+  box.x = left ? area.x + kLegendMarginPt : area.x + area.width - kLegendMarginPt - box.width;
+  box.y = top ? area.y + area.height - kLegendMarginPt - box.height : area.y + kLegendMarginPt;
+  AddFilledRect(figure, {box.x - 1.5, box.y - 1.5, box.width + 3.0, box.height + 3.0},
+                style.background);
+  double x = box.x;
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    const double y =
+        row ? box.y + 0.5 * row_pt : box.y + box.height - row_pt * (static_cast<double>(i) + 0.5);
+    if (!row) x = box.x;
+    if (entries[i].line) {
+      figure.items.emplace_back(
+          PageLine({Point(x, y, 0.0), Point(x + kLegendSampleWidthPt, y, 0.0)}, *entries[i].line));
+    }
+    if (entries[i].marker) {
+      MarkerSet marker;
+      marker.positions = {Point(x + 0.5 * kLegendSampleWidthPt, y, 0.0)};
+      marker.style = *entries[i].marker;
+      figure.items.emplace_back(std::move(marker));
+    }
+    figure.items.emplace_back(PageText(entries[i].text, x + kLegendSampleWidthPt + gap_pt, y,
+                                       size_pt, style.ink, HAlign::kLeft, VAlign::kMiddle));
+    x += widths[i] + column_gap_pt;
+  }
+  return box;
+}
+
+}  // namespace gyrophase::figure

@@ -1,0 +1,460 @@
+#include "figure/portrait_figure.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "figure/plot_axes.h"
+#include "figure/view.h"
+
+namespace gyrophase::figure {
+namespace {
+
+constexpr double kAxisFrom = 1.0;        // body axes start on the sphere ...
+constexpr double kAxisTo = 1.3;          // ... and end here (world units)
+constexpr double kUnbalanceTo = 1.6;     // d is longer, so its label clears an axis label near it
+constexpr double kAxisLabelGapPt = 5.5;  // from an arrow tip to the centre of its label
+constexpr double kAxisArrowPt = 5.0;
+constexpr double kLabelDiscPt = 10.0;             // background disc under a class label
+constexpr double kLabelClearancePt = 11.0;        // label centres keep this from markers and arrows
+constexpr double kClassLabelSeparationPt = 40.0;  // between the "1", "2", "3" labels
+constexpr double kAxisLabelSeparationPt = 7.0;    // axis label centres from other arrows and labels
+
+enum class CurveClass { kSeparatrix, kAboutMin, kAboutMax, kSeam };
+
+const CurveStyle& StyleOf(const PortraitLook& look, CurveClass c) {
+  switch (c) {
+    case CurveClass::kSeparatrix:
+      return look.separatrix;
+    case CurveClass::kAboutMin:
+      return look.about_min;
+    case CurveClass::kAboutMax:
+      return look.about_max;
+    case CurveClass::kSeam:
+      return look.seam;
+  }
+  return look.seam;
+}
+
+// A curve of the portrait to draw: its polyline in flow order and its class.
+struct PortraitCurve {
+  std::vector<Point> points;
+  bool closed = true;
+  CurveClass curve_class = CurveClass::kSeam;
+  int family = -1;  // Reeb-graph family of an orbit, -1 for separatrices
+  int centre = -1;  // the centre a class-"2" orbit goes around (index into the equilibria)
+};
+
+CurveClass ClassOf(const Portrait& portrait, const Orbit& orbit) {
+  if (orbit.orbit_class == OrbitClass::kSeam) return CurveClass::kSeam;
+  const auto& eq = portrait.equilibria.equilibria;
+  if (orbit.around.size() == 1 && static_cast<std::size_t>(orbit.around[0]) < eq.size() &&
+      eq[static_cast<std::size_t>(orbit.around[0])].type == EquilibriumType::kMaximum) {
+    return CurveClass::kAboutMax;
+  }
+  return CurveClass::kAboutMin;
+}
+
+std::vector<PortraitCurve> CurvesOf(const Portrait& portrait) {
+  std::vector<PortraitCurve> curves;
+  for (const Orbit& orbit : portrait.orbits) {
+    if (orbit.points.size() < 2) continue;
+    const CurveClass c = ClassOf(portrait, orbit);
+    const int centre = c != CurveClass::kSeam && orbit.around.size() == 1 ? orbit.around[0] : -1;
+    curves.push_back({orbit.points, true, c, orbit.family, centre});
+  }
+  // Each homoclinic loop / heteroclinic connection is traced twice (as the unstable branch of
+  // one end and the stable branch of the other): draw the unstable (outgoing) ones.
+  for (const Separatrix& separatrix : portrait.separatrices) {
+    for (const SeparatrixBranch& branch : separatrix.branches) {
+      if (!branch.outgoing || branch.points.size() < 2) continue;
+      curves.push_back({branch.points, false, CurveClass::kSeparatrix, -1, -1});
+    }
+  }
+  for (const EquilibriumCircle& circle : portrait.equilibria.circles) {
+    PortraitCurve curve{{}, true, CurveClass::kSeparatrix, -1, -1};
+    for (int k = 0; k < 360; ++k)
+      curve.points.push_back(circle.Point(2.0 * std::numbers::pi * k / 360));
+    curves.push_back(std::move(curve));
+  }
+  return curves;
+}
+
+Polyline WorldLine(std::vector<Point> points, bool closed, const CurveStyle& style) {
+  Polyline line;
+  line.points = std::move(points);
+  line.view = 0;
+  line.closed = closed;
+  line.stroke = style.front;
+  line.behind = style.behind;
+  return line;
+}
+
+Text WorldText(std::string utf8, const Point& anchor, double size_pt, Rgba color, Font font) {
+  Text text;
+  text.utf8 = std::move(utf8);
+  text.anchor = anchor;
+  text.view = 0;
+  text.size_pt = size_pt;
+  text.color = color;
+  text.halign = HAlign::kCenter;
+  text.valign = VAlign::kMiddle;
+  text.font = font;
+  return text;
+}
+
+MarkerSet WorldMarkers(const MarkerLook& look) {
+  MarkerSet set;
+  set.view = 0;
+  set.style = look.front;
+  set.behind = look.behind;
+  return set;
+}
+
+double PageDistance(const View& view, const Point& a, const Point& b) {
+  const PagePoint p = Project(view, a), q = Project(view, b);
+  return std::hypot(p.x_pt - q.x_pt, p.y_pt - q.y_pt);
+}
+
+// Index of the polyline point nearest the viewer among those (skipping `skip` points at each
+// end) at least `clearance` points away on the page from every point of `avoid` and at least
+// `separation` from every point of `far_from`; -1 when there is none.
+int FrontPointAwayFrom(const View& view, const std::vector<Point>& points,
+                       const std::vector<Point>& avoid, double clearance, std::size_t skip = 0,
+                       const std::vector<Point>& far_from = {}, double separation = 0.0) {
+  const auto keeps = [&](const Point& p, const std::vector<Point>& others, double distance) {
+    return std::all_of(others.begin(), others.end(),
+                       [&](const Point& a) { return PageDistance(view, p, a) >= distance; });
+  };
+  int best = -1;
+  double best_depth = -std::numeric_limits<double>::infinity();
+  for (std::size_t i = skip; i + skip < points.size(); ++i) {
+    const double depth = Project(view, points[i]).depth;
+    if (depth <= best_depth) continue;
+    if (keeps(points[i], avoid, clearance) && keeps(points[i], far_from, separation)) {
+      best = static_cast<int>(i);
+      best_depth = depth;
+    }
+  }
+  return best;
+}
+
+Point Direction(const std::vector<Point>& points, std::size_t i) {
+  const std::size_t next = std::min(i + 1, points.size() - 1), prev = next - 1;
+  return points[next] - points[prev];
+}
+
+class PortraitBuilder {
+ public:
+  PortraitBuilder(const Portrait& portrait, const PortraitFigureOptions& options)
+      : portrait_(portrait),
+        options_(options),
+        look_(options.style.portrait),
+        fonts_(options.font_directory) {
+    figure_.page = {options.width_in, options.height_in, options.dpi, options.style.background};
+    const double w = figure_.page.WidthPt(), h = figure_.page.HeightPt();
+    figure_.views.push_back(
+        {Camera{options.azimuth_deg, options.elevation_deg, Point::Zero(), kPortraitHalfExtent},
+         Rect{0.0, 0.0, w, h}});
+    for (const Equilibrium& e : portrait.equilibria.equilibria) equilibria_.push_back(e.n);
+  }
+
+  Figure Build() {
+    Sphere sphere;
+    sphere.fill = look_.sphere_fill;
+    sphere.shading = look_.sphere_shading;
+    sphere.outline = look_.sphere_outline;
+    figure_.items.emplace_back(sphere);
+    const std::vector<PortraitCurve> curves = CurvesOf(portrait_);
+    // Thin curves first, the emphasised separatrices on top of them.
+    for (CurveClass c : {CurveClass::kAboutMin, CurveClass::kAboutMax, CurveClass::kSeam,
+                         CurveClass::kSeparatrix}) {
+      for (const PortraitCurve& curve : curves) {
+        if (curve.curve_class == c)
+          figure_.items.emplace_back(WorldLine(curve.points, curve.closed, StyleOf(look_, c)));
+      }
+    }
+    if (options_.flow_arrows) AddFlowArrows(curves);
+    AddAxes();
+    AddEquilibria();
+    if (options_.class_labels) AddClassLabels(curves);
+    if (options_.legend) AddLegends(curves);
+    return std::move(figure_);
+  }
+
+ private:
+  const View& view() const { return figure_.views[0]; }
+
+  void AddFlowArrows(const std::vector<PortraitCurve>& curves) {
+    for (CurveClass c : {CurveClass::kAboutMin, CurveClass::kAboutMax, CurveClass::kSeam,
+                         CurveClass::kSeparatrix}) {
+      MarkerSet arrows = WorldMarkers(look_.flow_arrow);
+      const Rgba color = StyleOf(look_, c).front.color;
+      arrows.style.fill = arrows.style.edge = color;
+      if (arrows.behind) arrows.behind->fill = arrows.behind->edge = WithAlpha(color, 0.45);
+      for (const PortraitCurve& curve : curves) {
+        if (curve.curve_class != c || curve.points.size() < 4) continue;
+        // Orbits: the point nearest the viewer; separatrix loops: mid-way along the loop.
+        const std::size_t i =
+            curve.closed ? static_cast<std::size_t>(std::max(
+                               0, FrontPointAwayFrom(view(), curve.points, equilibria_, 6.0)))
+                         : curve.points.size() / 2;
+        arrows.positions.push_back(curve.points[i]);
+        arrows.directions.push_back(Direction(curve.points, i));
+        arrow_positions_.push_back(curve.points[i]);
+      }
+      if (!arrows.positions.empty()) figure_.items.emplace_back(std::move(arrows));
+    }
+  }
+
+  struct AxisArrow {
+    Point direction;
+    double length;
+    const char* name;
+    const CurveStyle* style;
+    Rgba label_color;
+  };
+
+  void AddAxes() {
+    const AxisArrow arrows[] = {
+        {Point::UnitX(), kAxisTo, "x", &look_.body_axis, options_.style.ink},
+        {Point::UnitY(), kAxisTo, "y", &look_.body_axis, options_.style.ink},
+        {Point::UnitZ(), kAxisTo, "z", &look_.body_axis, options_.style.ink},
+        {portrait_.energy.d.normalized(), kUnbalanceTo, "d", &look_.unbalance,
+         look_.unbalance_label}};
+    std::vector<std::array<double, 4>> segments;  // projected arrows: x0, y0, x1, y1 (points)
+    for (const AxisArrow& arrow : arrows) {
+      const PagePoint a = Project(view(), kAxisFrom * arrow.direction);
+      const PagePoint b = Project(view(), arrow.length * arrow.direction);
+      segments.push_back({a.x_pt, a.y_pt, b.x_pt, b.y_pt});
+    }
+    std::vector<std::array<double, 2>> placed;
+    for (std::size_t k = 0; k < std::size(arrows); ++k) {
+      const AxisArrow& arrow = arrows[k];
+      const Point tip = arrow.length * arrow.direction;
+      figure_.items.emplace_back(
+          WorldLine({kAxisFrom * arrow.direction, tip}, false, *arrow.style));
+      MarkerSet head;
+      head.view = 0;
+      head.positions = {tip};
+      head.directions = {arrow.direction};
+      const Rgba color = arrow.style->front.color;
+      head.style = {MarkerShape::kArrowHead, kAxisArrowPt, color, color, 0.0};
+      figure_.items.emplace_back(std::move(head));
+      std::vector<std::array<double, 4>> others = segments;
+      others.erase(others.begin() + static_cast<std::ptrdiff_t>(k));
+      placed.push_back(PlaceAxisLabel(segments[k], others, placed));
+    }
+    for (std::size_t k = 0; k < std::size(arrows); ++k) {
+      AddPageLabel(arrows[k].name, placed[k], options_.style.text.label_pt + 1.0,
+                   arrows[k].label_color, Font::kSerifItalic);
+    }
+  }
+
+  // Beyond the tip along the projected arrow; if that crowds another arrow or an earlier label
+  // (d close to an axis), beside the tip on the side that keeps furthest from them.
+  static std::array<double, 2> PlaceAxisLabel(const std::array<double, 4>& arrow,
+                                              const std::vector<std::array<double, 4>>& others,
+                                              const std::vector<std::array<double, 2>>& placed) {
+    double dx = arrow[2] - arrow[0], dy = arrow[3] - arrow[1];
+    const double norm = std::hypot(dx, dy);
+    if (norm > 1e-9) {
+      dx /= norm;
+      dy /= norm;
+    } else {
+      dx = 0.0;
+      dy = 1.0;
+    }
+    const double g = kAxisLabelGapPt;
+    const std::array<double, 2> candidates[] = {{arrow[2] + g * dx, arrow[3] + g * dy},
+                                                {arrow[2] - g * dy, arrow[3] + g * dx},
+                                                {arrow[2] + g * dy, arrow[3] - g * dx}};
+    const auto clearance = [&](const std::array<double, 2>& c) {
+      double nearest = std::numeric_limits<double>::infinity();
+      for (const auto& p : placed)
+        nearest = std::min(nearest, std::hypot(c[0] - p[0], c[1] - p[1]));
+      for (const auto& s : others) nearest = std::min(nearest, DistanceToSegment(c, s));
+      return nearest;
+    };
+    if (clearance(candidates[0]) >= kAxisLabelSeparationPt) return candidates[0];
+    return clearance(candidates[1]) >= clearance(candidates[2]) ? candidates[1] : candidates[2];
+  }
+
+  static double DistanceToSegment(const std::array<double, 2>& p, const std::array<double, 4>& s) {
+    const double vx = s[2] - s[0], vy = s[3] - s[1];
+    const double length2 = vx * vx + vy * vy;
+    const double t = length2 > 0.0
+                         ? std::clamp(((p[0] - s[0]) * vx + (p[1] - s[1]) * vy) / length2, 0.0, 1.0)
+                         : 0.0;
+    return std::hypot(p[0] - s[0] - t * vx, p[1] - s[1] - t * vy);
+  }
+
+  // A label in the page frame; inside the sphere's silhouette it gets a background disc so that
+  // it reads over the orbits.
+  void AddPageLabel(const std::string& utf8, const std::array<double, 2>& at, double size_pt,
+                    Rgba color, Font font) {
+    const PagePoint centre = Project(view(), Point::Zero());
+    const double radius = PointsPerWorldUnit(view());
+    if (std::hypot(at[0] - centre.x_pt, at[1] - centre.y_pt) < radius + 0.5 * kLabelDiscPt) {
+      MarkerSet disc;
+      disc.positions = {Point(at[0], at[1], 0.0)};
+      disc.style = {MarkerShape::kCircle, kLabelDiscPt, options_.style.background,
+                    options_.style.background, 0.0};
+      figure_.items.emplace_back(std::move(disc));
+    }
+    Text text = WorldText(utf8, Point(at[0], at[1], 0.0), size_pt, color, font);
+    text.view = kPageFrame;
+    figure_.items.emplace_back(std::move(text));
+  }
+
+  void AddEquilibria() {
+    MarkerSet minima = WorldMarkers(look_.minimum), maxima = WorldMarkers(look_.maximum),
+              saddles = WorldMarkers(look_.saddle);
+    for (const Equilibrium& e : portrait_.equilibria.equilibria) {
+      MarkerSet& set = e.type == EquilibriumType::kSaddle    ? saddles
+                       : e.type == EquilibriumType::kMinimum ? minima
+                                                             : maxima;
+      set.positions.push_back(e.n);
+    }
+    for (MarkerSet* set : {&minima, &maxima, &saddles}) {
+      if (!set->positions.empty()) figure_.items.emplace_back(std::move(*set));
+    }
+  }
+
+  // "1" on a figure-eight loop, "2" on a centre orbit, "3" on a seam orbit. Candidates in order
+  // of preference: separatrix loops; the middle orbit of each centre family, the family whose
+  // centre faces the viewer most first; the middle seam orbit, then the other seam orbits. On
+  // a candidate the label goes to the front-most point that keeps clear of markers, arrows and
+  // the other labels; a candidate without such a point on the near side is skipped.
+  void AddClassLabels(const std::vector<PortraitCurve>& curves) {
+    std::vector<Point> avoid = equilibria_;
+    avoid.insert(avoid.end(), arrow_positions_.begin(), arrow_positions_.end());
+    std::vector<Point> labels;
+    const auto place = [&](const char* digit, const std::vector<const PortraitCurve*>& candidates) {
+      for (const PortraitCurve* curve : candidates) {
+        // Keep labels of separatrices off the saddle ends of the loop.
+        const std::size_t skip = curve->closed ? 0 : curve->points.size() / 8;
+        const int i = FrontPointAwayFrom(view(), curve->points, avoid, kLabelClearancePt, skip,
+                                         labels, kClassLabelSeparationPt);
+        if (i < 0) continue;
+        const Point& at = curve->points[static_cast<std::size_t>(i)];
+        if (Project(view(), at).depth <= 0.0) continue;
+        MarkerSet disc;
+        disc.view = 0;
+        disc.positions = {at};
+        disc.style = {MarkerShape::kCircle, kLabelDiscPt, options_.style.background,
+                      options_.style.background, 0.0};
+        figure_.items.emplace_back(std::move(disc));
+        figure_.items.emplace_back(
+            WorldText(digit, at, options_.style.text.number_pt, options_.style.ink, Font::kSerif));
+        labels.push_back(at);
+        return;
+      }
+    };
+    place("1", CurvesOfClass(curves, {CurveClass::kSeparatrix}));
+    place("2", CentreCandidates(curves));
+    place("3", MiddleFirst(CurvesOfClass(curves, {CurveClass::kSeam})));
+  }
+
+  static std::vector<const PortraitCurve*> CurvesOfClass(const std::vector<PortraitCurve>& curves,
+                                                         std::vector<CurveClass> classes) {
+    std::vector<const PortraitCurve*> out;
+    for (const PortraitCurve& curve : curves)
+      if (std::find(classes.begin(), classes.end(), curve.curve_class) != classes.end())
+        out.push_back(&curve);
+    return out;
+  }
+
+  // The middle element first, then outward alternately (the orbits of a family are by level).
+  static std::vector<const PortraitCurve*> MiddleFirst(std::vector<const PortraitCurve*> curves) {
+    std::vector<const PortraitCurve*> out;
+    const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(curves.size()), mid = n / 2;
+    for (std::ptrdiff_t k = 0; static_cast<std::ptrdiff_t>(out.size()) < n; ++k) {
+      const std::ptrdiff_t i = mid + (k % 2 == 0 ? k / 2 : -(k + 1) / 2);
+      if (i >= 0 && i < n) out.push_back(curves[static_cast<std::size_t>(i)]);
+    }
+    return out;
+  }
+
+  std::vector<const PortraitCurve*> CentreCandidates(
+      const std::vector<PortraitCurve>& curves) const {
+    std::vector<std::pair<double, int>> families;  // (−depth of the centre, family)
+    for (const PortraitCurve& curve : curves) {
+      if (curve.curve_class == CurveClass::kSeparatrix || curve.curve_class == CurveClass::kSeam ||
+          curve.centre < 0) {
+        continue;
+      }
+      const double depth =
+          Project(view(), equilibria_[static_cast<std::size_t>(curve.centre)]).depth;
+      if (std::none_of(families.begin(), families.end(),
+                       [&](const auto& f) { return f.second == curve.family; })) {
+        families.push_back({-depth, curve.family});
+      }
+    }
+    std::sort(families.begin(), families.end());
+    std::vector<const PortraitCurve*> out;
+    for (const auto& family : families) {
+      std::vector<const PortraitCurve*> members;
+      for (const PortraitCurve& curve : curves)
+        if (curve.family == family.second) members.push_back(&curve);
+      for (const PortraitCurve* curve : MiddleFirst(members)) out.push_back(curve);
+    }
+    return out;
+  }
+
+  void AddLegends(const std::vector<PortraitCurve>& curves) {
+    const auto has = [&](CurveClass c) {
+      return std::any_of(curves.begin(), curves.end(),
+                         [&](const PortraitCurve& curve) { return curve.curve_class == c; });
+    };
+    std::vector<LegendEntry> classes;
+    if (has(CurveClass::kSeparatrix))
+      classes.push_back({"separatrix (1)", look_.separatrix.front, {}});
+    const bool same_centre_style = look_.about_min.front.color.r == look_.about_max.front.color.r &&
+                                   look_.about_min.front.color.g == look_.about_max.front.color.g &&
+                                   look_.about_min.front.color.b == look_.about_max.front.color.b;
+    if (same_centre_style && (has(CurveClass::kAboutMin) || has(CurveClass::kAboutMax))) {
+      classes.push_back({"about a centre (2)", look_.about_min.front, {}});
+    } else {
+      if (has(CurveClass::kAboutMin))
+        classes.push_back({"about a minimum (2)", look_.about_min.front, {}});
+      if (has(CurveClass::kAboutMax))
+        classes.push_back({"about a maximum (2)", look_.about_max.front, {}});
+    }
+    if (has(CurveClass::kSeam)) classes.push_back({"seam orbit (3)", look_.seam.front, {}});
+    const Rect page{0.0, 0.0, figure_.page.WidthPt(), figure_.page.HeightPt()};
+    if (!classes.empty())
+      AddLegend(figure_, classes, page, Corner::kTopLeft, options_.style, fonts_);
+
+    std::vector<LegendEntry> markers;
+    const auto has_type = [&](EquilibriumType t) {
+      const auto& eq = portrait_.equilibria.equilibria;
+      return std::any_of(eq.begin(), eq.end(), [&](const Equilibrium& e) { return e.type == t; });
+    };
+    if (has_type(EquilibriumType::kMinimum))
+      markers.push_back({"minimum of U₂", {}, look_.minimum.front});
+    if (has_type(EquilibriumType::kMaximum))
+      markers.push_back({"maximum of U₂", {}, look_.maximum.front});
+    if (has_type(EquilibriumType::kSaddle)) markers.push_back({"saddle", {}, look_.saddle.front});
+    if (!markers.empty())
+      AddLegend(figure_, markers, page, Corner::kTopRight, options_.style, fonts_);
+  }
+
+  const Portrait& portrait_;
+  const PortraitFigureOptions& options_;
+  const PortraitLook& look_;
+  FontSet fonts_;
+  Figure figure_;
+  std::vector<Point> equilibria_;
+  std::vector<Point> arrow_positions_;
+};
+
+}  // namespace
+
+Figure PortraitFigure(const Portrait& portrait, const PortraitFigureOptions& options) {
+  return PortraitBuilder(portrait, options).Build();
+}
+
+}  // namespace gyrophase::figure

@@ -1,0 +1,63 @@
+#pragma once
+// The phase-portrait figure (the paper's Fig. 2): what the portrait solver computed, drawn on
+// the unit kinetic-moment sphere in body axes.
+//
+//   Figure f = PortraitFigure(TracePortrait(energy, {}), PortraitFigureOptions{});
+//
+// Content, in painter's order:
+// - the unit sphere (lightly shaded in `color`, an outline in `paper`);
+// - orbits by class: closed orbits around a minimum / a maximum of U2 ("2"), tennis-ball seam
+//   orbits ("3"), separatrices (the figure-eights "1", emphasised). Each homoclinic loop and
+//   each heteroclinic connection is drawn once (from its outgoing branch). Parts on the far
+//   side of the sphere are drawn subdued (faded or grey), so a seam orbit can be followed all
+//   the way round;
+// - one arrow head per orbit and per separatrix loop, pointing along the flow
+//   n' = (1/L) n × ∇U2 (orbits are stored in time order, branches say whether the flow runs
+//   along them);
+// - the body axes x, y, z and the unbalance direction d as arrows from the sphere outward,
+//   labelled at their tips;
+// - equilibria: minima filled discs, maxima hollow circles, saddles hollow squares (far-side
+//   ones faded); circles of equilibria (axisymmetric rotor) as curves in the separatrix style;
+// - optional class labels "1", "2", "3" set into a figure-eight, a centre orbit and a seam
+//   orbit (as contour labels: the digit on a small disc of the background colour), placed at
+//   front-facing points away from markers, arrows and each other;
+// - a legend in two parts: the curve classes in the top-left corner of the page, the
+//   equilibrium markers in the top-right corner (only classes that occur are listed).
+//
+// Geometry (what tests can recompute from view.h): one view whose viewport is the whole page,
+// camera at (azimuth_deg, elevation_deg) looking at the origin, half extent kPortraitHalfExtent,
+// so the sphere's silhouette is a circle of radius min(W, H)/(2 · kPortraitHalfExtent) points
+// about the page centre. Legends keep kLegendMarginPt from the page edges and stay outside the
+// sphere's silhouette on a square page at the default view.
+//
+// Failure: InputError from FontSet when the DejaVu fonts are missing (fonts-dejavu-core).
+
+#include <filesystem>
+
+#include "figure/figure.h"
+#include "figure/figure_style.h"
+#include "figure/text_layout.h"
+#include "portrait/portrait.h"
+
+namespace gyrophase::figure {
+
+inline constexpr double kPortraitHalfExtent = 1.5;   // world units fitting the shorter side
+inline constexpr double kPortraitAzimuthDeg = 50.0;  // default camera
+inline constexpr double kPortraitElevationDeg = 20.0;
+
+struct PortraitFigureOptions {
+  FigureStyle style = MakeStyle(StyleName::kPaper);
+  double width_in = kSingleColumnIn;
+  double height_in = kSingleColumnIn;
+  double dpi = kDefaultDpi;
+  double azimuth_deg = kPortraitAzimuthDeg;
+  double elevation_deg = kPortraitElevationDeg;
+  bool flow_arrows = true;
+  bool class_labels = true;  // "1", "2", "3"
+  bool legend = true;
+  std::filesystem::path font_directory = kDejaVuDirectory;  // for measuring legend text
+};
+
+Figure PortraitFigure(const Portrait& portrait, const PortraitFigureOptions& options = {});
+
+}  // namespace gyrophase::figure

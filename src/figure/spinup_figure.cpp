@@ -1,0 +1,207 @@
+#include "figure/spinup_figure.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+
+#include "figure/plot_axes.h"
+#include "model/error.h"
+
+namespace gyrophase::figure {
+namespace {
+
+constexpr double kHeadRoom = 0.08;         // of the Im N1 range, above and below the curve
+constexpr double kLinearSpan = 1.5;        // linear axis: up to 1.5 × the largest speed
+constexpr double kLogDecadesAround = 1.0;  // log axis: a decade either side of the speeds
+constexpr double kTopMarginPt = 16.0;      // room for the marker legend above the plot
+constexpr double kSpeedLabelOffsetPt = 4.0;
+
+std::string SpeedLabel(double omega) {
+  char buffer[64];
+  // Four significant digits: enough to tell the speeds apart, short enough to read.
+  std::snprintf(buffer, sizeof buffer, "%.4g", omega);
+  return buffer;
+}
+
+std::vector<double> SampleOmegas(const SpinUpAnalysis& analysis, const OmegaRange& range,
+                                 bool log_omega, int samples) {
+  std::vector<double> omegas;
+  const int n = std::max(samples, 2);
+  for (int k = 0; k < n; ++k) {
+    const double t = static_cast<double>(k) / (n - 1);
+    omegas.push_back(log_omega ? range.min * std::pow(range.max / range.min, t)
+                               : range.min + t * (range.max - range.min));
+  }
+  for (const StationarySpeed& s : analysis.speeds)
+    if (s.omega > range.min && s.omega < range.max) omegas.push_back(s.omega);
+  std::sort(omegas.begin(), omegas.end());
+  return omegas;
+}
+
+Text PlotText(std::string utf8, const Point& anchor, double size_pt, Rgba color, HAlign h,
+              VAlign v) {
+  Text text;
+  text.utf8 = std::move(utf8);
+  text.anchor = anchor;
+  text.size_pt = size_pt;
+  text.color = color;
+  text.halign = h;
+  text.valign = v;
+  return text;
+}
+
+}  // namespace
+
+OmegaRange SpinUpOmegaRange(const SpinUpAnalysis& analysis, const SpinUpFigureOptions& options) {
+  OmegaRange range;
+  if (analysis.speeds.empty()) {
+    range = options.log_omega ? OmegaRange{1.0, 1000.0} : OmegaRange{0.0, 100.0};
+  } else {
+    const double lo = analysis.speeds.front().omega, hi = analysis.speeds.back().omega;
+    const double decade = std::pow(10.0, kLogDecadesAround);
+    range = options.log_omega ? OmegaRange{lo / decade, hi * decade}
+                              : OmegaRange{0.0, kLinearSpan * hi};
+    if (!options.log_omega) {  // end the axis at a major tick
+      const Ticks ticks = LinearTicks(range.min, range.max);
+      const double step = ticks.major.size() > 1 ? ticks.major[1] - ticks.major[0] : range.max;
+      range.max = std::ceil(range.max / step - 1e-9) * step;
+    }
+  }
+  if (options.omega_min) range.min = *options.omega_min;
+  if (options.omega_max) range.max = *options.omega_max;
+  ValidateAxis({range.min, range.max, options.log_omega ? AxisScale::kLog : AxisScale::kLinear, ""},
+               "Ω");
+  return range;
+}
+
+Figure SpinUpFigure(const SpinUpAnalysis& analysis, const SpinUpFigureOptions& options) {
+  if (analysis.torque_vanishes) {
+    throw InputError(
+        "spin-up figure: Im N1(jΩ) vanishes identically (no spin torque, e.g. a passive "
+        "suspension): there is no curve to plot");
+  }
+  const FigureStyle& style = options.style;
+  const FontSet fonts(options.font_directory);
+  Figure figure;
+  figure.page = {options.width_in, options.height_in, options.dpi, style.background};
+
+  const OmegaRange range = SpinUpOmegaRange(analysis, options);
+  const std::vector<double> omegas =
+      SampleOmegas(analysis, range, options.log_omega, options.samples);
+  std::vector<double> values;
+  double lo = 0.0, hi = 0.0;
+  for (double omega : omegas) {
+    values.push_back(analysis.torque.ImN1(omega));
+    if (std::isfinite(values.back())) {
+      lo = std::min(lo, values.back());
+      hi = std::max(hi, values.back());
+    }
+  }
+  if (!(hi > lo)) hi = lo + 1.0;  // a curve that is 0 on the whole range
+  const double pad = kHeadRoom * (hi - lo);
+  const Axis x{range.min, range.max, options.log_omega ? AxisScale::kLog : AxisScale::kLinear,
+               "Ω (rad/s)"};
+  const Axis y{lo - pad, hi + pad, AxisScale::kLinear, "Im N₁(jΩ) (N/m)"};
+  const PlotAxes axes(PlotAreaFor(figure.page, x, y, style, fonts, kTopMarginPt), x, y);
+  const Rect& area = axes.area();
+
+  // Bands, named at the top of the plot where there is room.
+  for (const SpeedBand& band : analysis.bands) {
+    if (band.effect == TorqueEffect::kNone) continue;
+    const double from = std::max(band.from, range.min);
+    const double to = std::isinf(band.to) ? range.max : std::min(band.to, range.max);
+    if (!(to > from)) continue;
+    const double x0 = axes.PageX(from), x1 = axes.PageX(to);
+    const bool spin_up = band.effect == TorqueEffect::kSpinUp;
+    AddFilledRect(figure, {x0, area.y, x1 - x0, area.height},
+                  spin_up ? style.plot.spin_up_band : style.plot.braking_band);
+    const std::string name = spin_up ? "spin-up" : "braking";
+    const double size_pt = style.text.tick_label_pt - 0.5;
+    if (TextWidthPt(fonts, Font::kSansOblique, name, size_pt) + 4.0 < x1 - x0) {
+      Text text = PlotText(name, Point(0.5 * (x0 + x1), area.y + area.height - 3.0, 0.0), size_pt,
+                           style.muted_ink, HAlign::kCenter, VAlign::kTop);
+      text.font = Font::kSansOblique;
+      figure.items.emplace_back(std::move(text));
+    }
+  }
+
+  Polyline zero;
+  zero.points = {axes.ToPage(range.min, 0.0), axes.ToPage(range.max, 0.0)};
+  zero.stroke = style.plot.zero_line;
+  figure.items.emplace_back(std::move(zero));
+
+  Polyline curve;
+  curve.stroke = style.plot.curve;
+  curve.clip = area;
+  for (std::size_t i = 0; i < omegas.size(); ++i)
+    if (std::isfinite(values[i])) curve.points.push_back(axes.ToPage(omegas[i], values[i]));
+  const std::vector<Point> curve_page = curve.points;
+  figure.items.emplace_back(std::move(curve));
+
+  axes.Draw(figure, style, fonts);
+
+  // Stationary speeds on the zero line, each labelled beside its marker: first choice on the
+  // side where the curve is below the line (upper left of a stable speed, upper right of an
+  // unstable one), else the first of the other corners that overlaps neither the curve nor an
+  // earlier label and stays inside the plot.
+  MarkerSet stable, unstable;
+  stable.style = style.plot.stable_speed;
+  unstable.style = style.plot.unstable_speed;
+  std::vector<Rect> taken;
+  for (const StationarySpeed& s : analysis.speeds) {
+    if (s.omega < range.min || s.omega > range.max) continue;
+    const Point at = axes.ToPage(s.omega, 0.0);
+    (s.stable ? stable : unstable).positions.push_back(at);
+    const std::string text = SpeedLabel(s.omega);
+    const double size_pt = style.text.tick_label_pt;
+    const double w = TextWidthPt(fonts, Font::kSans, text, size_pt), h = 0.73 * size_pt;
+    const bool prefer_left = s.slope > 0.0;
+    const std::array<std::pair<bool, bool>, 4> corners = {// (left, above)
+                                                          std::pair{prefer_left, true},
+                                                          {!prefer_left, true},
+                                                          {prefer_left, false},
+                                                          {!prefer_left, false}};
+    const auto box_of = [&](bool left, bool above) {
+      return Rect{left ? at.x() - kSpeedLabelOffsetPt - w : at.x() + kSpeedLabelOffsetPt,
+                  above ? at.y() + kSpeedLabelOffsetPt : at.y() - kSpeedLabelOffsetPt - h, w, h};
+    };
+    const auto free = [&](const Rect& box) {
+      const auto overlaps = [&](const Rect& other) {
+        return box.x < other.x + other.width + 2.0 && other.x < box.x + box.width + 2.0 &&
+               box.y < other.y + other.height + 2.0 && other.y < box.y + box.height + 2.0;
+      };
+      const bool inside = box.x >= area.x && box.x + box.width <= area.x + area.width &&
+                          box.y >= area.y && box.y + box.height <= area.y + area.height;
+      const bool on_curve = std::any_of(curve_page.begin(), curve_page.end(), [&](const Point& p) {
+        return p.x() > box.x - 1.0 && p.x() < box.x + box.width + 1.0 && p.y() > box.y - 1.0 &&
+               p.y() < box.y + box.height + 1.0;
+      });
+      return inside && !on_curve && std::none_of(taken.begin(), taken.end(), overlaps);
+    };
+    auto chosen = corners[0];
+    for (const auto& corner : corners) {
+      if (free(box_of(corner.first, corner.second))) {
+        chosen = corner;
+        break;
+      }
+    }
+    const Rect box = box_of(chosen.first, chosen.second);
+    taken.push_back(box);
+    figure.items.emplace_back(PlotText(text, Point(box.x, box.y, 0.0), size_pt, style.ink,
+                                       HAlign::kLeft, VAlign::kBaseline));
+  }
+  for (MarkerSet* set : {&stable, &unstable})
+    if (!set->positions.empty()) figure.items.emplace_back(std::move(*set));
+
+  // The marker legend in a row above the plot, right-aligned with it, 3 pt above the frame.
+  const Rect above{area.x, area.y + area.height + 3.0 - kLegendMarginPt,
+                   area.width + kLegendMarginPt, kTopMarginPt};
+  AddLegend(figure,
+            {{"stable speed", std::nullopt, style.plot.stable_speed},
+             {"unstable speed", std::nullopt, style.plot.unstable_speed}},
+            above, Corner::kBottomRight, style, fonts, LegendLayout::kRow);
+  return figure;
+}
+
+}  // namespace gyrophase::figure

@@ -1,0 +1,55 @@
+#pragma once
+// The spin-up figure: Im N1(jΩ) against Ω (paper §2, physics.md §2), from a SpinUpAnalysis.
+//
+// The averaged spin torque is L' = −e²(1 − h²) Im N1(jΩ), so the rotor spins up where
+// Im N1 < 0 and is braked where Im N1 > 0. The plot shows
+// - the curve Im N1(jΩ) (axis label "Im N₁(jΩ) (N/m)"), sampled uniformly on the page (in Ω or
+//   in log Ω) with the stationary speeds inserted exactly, clipped to the axes;
+// - the zero line;
+// - the spin-up and braking bands of the analysis shaded across the plot and named at its top;
+// - the stationary speeds on the zero line, stable filled, unstable (and semi-stable) hollow,
+//   each labelled with its value in rad/s, and a one-row legend of the two markers above the
+//   plot.
+// Range: Ω from 0 to 1.5 × the largest stationary speed, rounded up to a major tick (linear),
+// or from a decade below the smallest to a decade above the largest (log), unless given
+// (without stationary speeds: 0–100 rad/s, or 1–1000 rad/s on a log axis); the Im N1 range
+// covers the curve over that Ω range with 8 % head room and always includes 0.
+//
+// Failure: InputError for an invalid Ω range (min >= max, non-finite, min <= 0 on a log axis)
+// and when Im N1 vanishes identically (nothing to plot); from FontSet when the DejaVu fonts are
+// missing.
+
+#include <filesystem>
+#include <optional>
+
+#include "figure/figure.h"
+#include "figure/figure_style.h"
+#include "figure/text_layout.h"
+#include "spinup/spinup_analysis.h"
+
+namespace gyrophase::figure {
+
+inline constexpr double kSpinUpHeightIn = 2.6;  // default page: 3.5 in × 2.6 in
+
+struct SpinUpFigureOptions {
+  FigureStyle style = MakeStyle(StyleName::kPaper);
+  double width_in = kSingleColumnIn;
+  double height_in = kSpinUpHeightIn;
+  double dpi = kDefaultDpi;
+  bool log_omega = false;
+  std::optional<double> omega_min;  // rad/s
+  std::optional<double> omega_max;  // rad/s
+  int samples = 1200;               // points of the curve
+  std::filesystem::path font_directory = kDejaVuDirectory;
+};
+
+struct OmegaRange {
+  double min = 0.0;
+  double max = 0.0;
+};
+// The Ω range the figure shows (see above), after the options' overrides.
+OmegaRange SpinUpOmegaRange(const SpinUpAnalysis& analysis, const SpinUpFigureOptions& options);
+
+Figure SpinUpFigure(const SpinUpAnalysis& analysis, const SpinUpFigureOptions& options = {});
+
+}  // namespace gyrophase::figure
