@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <sstream>
 
 #include "io/png.h"
 #include "png_variants.h"
@@ -79,6 +80,38 @@ TEST_F(CliTest, BadInputExitsWithStatusTwo) {
   const auto bad = RunGyrophase("check '" + (dir_ / "bad.toml").string() + "'");
   EXPECT_EQ(bad.status, 2);
   EXPECT_NE(bad.output.find("unknown case kind"), std::string::npos) << bad.output;
+}
+
+// With the real renderer (the demo case kind): no baseline, then recorded, then a mismatch.
+TEST_F(CliTest, CheckExitStatusesWithTheRealRenderer) {
+  const std::string manifest = (dir_ / "set.toml").string();
+  std::ofstream(manifest) << "version = 1\ngolden_dir = \"images\"\n[[case]]\nname = \"demo\"\n"
+                             "kind = \"demo\"\noptions = { dpi = 40 }\n";
+  const auto fresh = RunGyrophase("check '" + manifest + "'");
+  EXPECT_EQ(fresh.status, 1) << fresh.output;
+  EXPECT_NE(fresh.output.find("(NO BASELINE in the manifest)"), std::string::npos) << fresh.output;
+  EXPECT_EQ(RunGyrophase("check '" + manifest + "' --allow-new-env").status, 0);
+  const auto update = RunGyrophase("check '" + manifest + "' --update");
+  EXPECT_EQ(update.status, 0) << update.output;
+  EXPECT_EQ(RunGyrophase("check '" + manifest + "'").status, 0);
+  // Another accepted hash only: the same render is now a mismatch, with a report.
+  std::ifstream in(manifest);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string edited = text.str();
+  const std::size_t at = edited.find("pixel_hashes = [\n  \"") + 20;
+  edited.replace(at, 64, std::string(64, '0'));
+  std::ofstream(manifest) << edited;
+  const std::string report = (dir_ / "report").string();
+  const auto mismatch = RunGyrophase("check '" + manifest + "' --report '" + report + "'");
+  EXPECT_EQ(mismatch.status, 1) << mismatch.output;
+  EXPECT_NE(mismatch.output.find("FAIL  demo: pixel hash"), std::string::npos) << mismatch.output;
+  EXPECT_TRUE(std::filesystem::exists(dir_ / "report/index.html"));
+  EXPECT_TRUE(std::filesystem::exists(dir_ / "report/demo/diff.png"));
+  const auto unknown = RunGyrophase("check '" + manifest + "' --case nope");
+  EXPECT_EQ(unknown.status, 2);
+  EXPECT_NE(unknown.output.find("--case nope: no case of that name; allowed: demo"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -2,11 +2,13 @@
 // A rendering environment for tests: the strings of Mesa's llvmpipe on these machines and a
 // font file written by the test (so that the font hash is under the test's control).
 
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include "regress/environment_key.h"
 
@@ -28,6 +30,22 @@ inline EnvironmentInputs TestEnvironment(const std::filesystem::path& dir,
   return in;
 }
 
+// Directories made by FreshDirectory; removed after the last test when every test passed, and
+// kept for inspection otherwise.
+class RemoveTestDirectories : public ::testing::Environment {
+ public:
+  static std::vector<std::filesystem::path>& List() {
+    static std::vector<std::filesystem::path> directories;
+    return directories;
+  }
+  void TearDown() override {
+    if (!::testing::UnitTest::GetInstance()->Passed()) return;
+    for (const auto& dir : List()) std::filesystem::remove_all(dir);
+  }
+};
+inline const bool kRemoveTestDirectoriesRegistered =
+    (::testing::AddGlobalTestEnvironment(new RemoveTestDirectories), true);
+
 // A fresh, empty directory under the system temporary directory.
 inline std::filesystem::path FreshDirectory(const std::string& name) {
   const std::filesystem::path dir =
@@ -35,6 +53,7 @@ inline std::filesystem::path FreshDirectory(const std::string& name) {
       ("gyrophase-regress-" + name + "-" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
+  RemoveTestDirectories::List().push_back(dir);
   return dir;
 }
 
