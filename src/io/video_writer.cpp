@@ -10,15 +10,11 @@ extern "C" {
 #include <libswscale/swscale.h>
 }
 
-#include <condition_variable>
 #include <cstring>
-#include <deque>
-#include <exception>
-#include <mutex>
 #include <stdexcept>
-#include <thread>
 
 #include "io/atomic_output.h"
+#include "io/frame_queue.h"
 #include "model/error.h"
 
 namespace gyrophase {
@@ -224,54 +220,14 @@ struct VideoWriter::Impl {
   VideoOptions options;
   AtomicFile file;
   std::unique_ptr<Encoder> encoder;
-  std::mutex mutex;
-  std::condition_variable changed;
-  std::deque<figure::Image> queue;
-  bool closing = false;
-  bool finished = false;
-  std::exception_ptr error;
   int frames = 0;
-  std::thread worker;
+  FrameQueue<figure::Image> queue;
 
-  Impl(const std::string& target, const VideoOptions& o) : options(o), file(target) {
-    encoder = std::make_unique<Encoder>(file.TemporaryPath(), o);
-    worker = std::thread([this] { Run(); });
-  }
-
-  void Run() {
-    for (;;) {
-      figure::Image frame;
-      {
-        std::unique_lock lock(mutex);
-        changed.wait(lock, [&] { return !queue.empty() || closing; });
-        if (queue.empty()) break;
-        frame = std::move(queue.front());
-        queue.pop_front();
-      }
-      changed.notify_all();
-      try {
-        if (!error) encoder->Encode(frame);
-      } catch (...) {
-        std::lock_guard lock(mutex);
-        error = std::current_exception();
-      }
-    }
-    try {
-      if (!error) encoder->Finish();
-    } catch (...) {
-      error = std::current_exception();
-    }
-    encoder.reset();
-  }
-
-  void Stop() {
-    {
-      std::lock_guard lock(mutex);
-      closing = true;
-    }
-    changed.notify_all();
-    if (worker.joinable()) worker.join();
-  }
+  Impl(const std::string& target, const VideoOptions& o)
+      : options(o),
+        file(target),
+        encoder(std::make_unique<Encoder>(file.TemporaryPath(), o)),
+        queue([this](figure::Image& frame) { encoder->Encode(frame); }, kQueueCapacity) {}
 };
 
 VideoWriter::VideoWriter(const std::string& target, const VideoOptions& o) {
@@ -288,27 +244,23 @@ VideoWriter::VideoWriter(const std::string& target, const VideoOptions& o) {
   impl_ = std::make_unique<Impl>(target, o);
 }
 
-VideoWriter::~VideoWriter() {
-  if (impl_) impl_->Stop();  // an unfinished file is removed by AtomicFile
-}
+VideoWriter::~VideoWriter() = default;  // an unfinished file is removed by AtomicFile
 
 void VideoWriter::AddFrame(figure::Image frame) {
   if (frame.width != impl_->options.width || frame.height != impl_->options.height)
     throw std::invalid_argument("VideoWriter::AddFrame: frame size differs from the video's");
-  std::unique_lock lock(impl_->mutex);
-  impl_->changed.wait(lock, [&] { return impl_->queue.size() < kQueueCapacity || impl_->error; });
-  if (impl_->error) std::rethrow_exception(impl_->error);
-  impl_->queue.push_back(std::move(frame));
+  impl_->queue.Push(std::move(frame));
   ++impl_->frames;
-  lock.unlock();
-  impl_->changed.notify_all();
 }
 
 void VideoWriter::Finish() {
-  impl_->Stop();
-  if (impl_->error) std::rethrow_exception(impl_->error);
+  impl_->queue.Close();
+  impl_->encoder->Finish();
+  impl_->encoder.reset();  // closes the file before the rename
   impl_->file.Commit();
 }
+
+double VideoWriter::EncodeSeconds() const { return impl_->queue.BusySeconds(); }
 
 int VideoWriter::FramesAdded() const { return impl_->frames; }
 

@@ -41,6 +41,8 @@ class VideoWriter {
   void Finish();
 
   int FramesAdded() const;
+  // Seconds the worker thread spent encoding so far (complete after Finish).
+  double EncodeSeconds() const;
 
  private:
   struct Impl;

@@ -1,0 +1,41 @@
+#pragma once
+// The motion in the stable stationary regime of an isotropic suspension (physics.md §4, the
+// paper's section 3), integrated with CVODE: Ω, L and ρ are constant (Im N1 = 0), the body
+// part moves along a level curve of U2 and the kinetic moment drifts in σ:
+//
+//   n' = (1/L) n × ∇U2(n),   σ' = −(M g e / L) h,   h = n·d           (U2, Q, b: portrait/energy.h)
+//
+// This is the averaged system of dynamics/averaged_equations.h at Im N1 = 0, stated with the
+// portrait's coefficients (so a scene's [portrait] overrides apply, and the motion is the one
+// the portrait draws). Samples come at the requested times from CVODE's dense output; the
+// marker of an animation therefore moves with the physical speed (slowly near a saddle).
+//
+// Failure behaviour: InputError for unsorted or negative times, a zero n0, tolerances out of
+// range; CvodeError for a CVODE failure.
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "portrait/energy.h"
+
+namespace gyrophase {
+
+struct StationaryRegimeOptions {
+  double rtol = 1e-11;
+  double atol = 1e-13;  // for n (unit vector) and σ (rad)
+};
+
+struct StationarySample {
+  double t = 0.0;      // s
+  Eigen::Vector3d n;   // direction of L in body axes (unit up to the tolerance)
+  double sigma = 0.0;  // rad, continuous (not wrapped)
+  double h = 0.0;      // n·d
+};
+
+// Samples at `times` (ascending, >= 0), starting from n0 (normalised) and σ0 at t = 0.
+std::vector<StationarySample> SimulateStationaryRegime(const Energy& energy,
+                                                       const Eigen::Vector3d& n0, double sigma0,
+                                                       const std::vector<double>& times,
+                                                       const StationaryRegimeOptions& options = {});
+
+}  // namespace gyrophase
