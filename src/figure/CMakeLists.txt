@@ -3,7 +3,8 @@
 # No GL here.
 add_library(gyrophase_figure STATIC
   figure.cpp view.cpp text_layout.cpp demo_figure.cpp
-  figure_style.cpp plot_axes.cpp portrait_figure.cpp spinup_figure.cpp)
+  figure_style.cpp plot_axes.cpp portrait_figure.cpp spinup_figure.cpp
+  compose.cpp animation_figures.cpp)
 target_include_directories(gyrophase_figure PUBLIC ${PROJECT_SOURCE_DIR}/src)
 # The builders read the result types of the portrait solver and the spin-up analysis.
 target_link_libraries(gyrophase_figure

@@ -40,6 +40,7 @@ struct SpinUpFigureOptions {
   std::optional<double> omega_min;  // rad/s
   std::optional<double> omega_max;  // rad/s
   int samples = 1200;               // points of the curve
+  std::optional<double> current_omega;  // rad/s: a marker on the curve (animation frames)
   std::filesystem::path font_directory = kDejaVuDirectory;
 };
 

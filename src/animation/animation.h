@@ -1,0 +1,88 @@
+#pragma once
+// Animations of the nutation, the σ drift and the spin-up (the paper's conclusion — special
+// nutation motions reduce the drift of an unbalanced rotor — seen moving).
+//
+//   Animation a = MakeAnimation(scene, options);   // all the physics, once
+//   figure::Figure f = a.Frame(k, fonts);          // frame k, k = 0 .. a.FrameCount() − 1
+//
+// Frame k shows the state at the physical time t_k = k · span / (frames − 1): positions come
+// from CVODE's dense output at uniformly spaced physical times, so markers speed up and slow
+// down as the physics says (slowly near a saddle).
+// - nutation, drift, compare: the stationary regime at the scene's portrait coefficients
+//   (dynamics/stationary_regime.h), from [spin] n (or, without one, a representative orbit:
+//   a seam orbit where the portrait has one). The span is `periods` nutation periods.
+// - compare: an orbit around a centre and a seam orbit of the same scene (mid-level of the
+//   first centre family and of the seam family), or the orbits through `from` and `from2`.
+// - spinup: the full averaged equations (dynamics/simulation.h) from the scene's initial
+//   state over `t_end` (default: five spin-up time constants I0 / (e² dImN1/dΩ) of the stable
+//   stationary speed nearest the start).
+// The video lasts `duration_s` at `fps` frames per second.
+//
+// Failure: InputError for options out of range (fps <= 0, a duration or span <= 0, more than
+// kMaxFrames frames), a scene without seam orbits for compare (give from/from2), a spin-up
+// without a stable stationary speed and no t_end.
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "dynamics/stationary_regime.h"
+#include "figure/animation_figures.h"
+#include "model/scene.h"
+#include "portrait/portrait.h"
+#include "spinup/spinup_analysis.h"
+
+namespace gyrophase {
+
+enum class AnimationView { kNutation, kDrift, kSpinUp, kCompare };
+// "nutation", "drift", "spinup", "compare"; InputError otherwise.
+AnimationView ParseAnimationView(std::string_view name);
+const char* ToString(AnimationView view);
+
+inline constexpr int kMaxFrames = 100000;  // about 55 min at 30 fps
+
+struct AnimationOptions {
+  AnimationView view = AnimationView::kNutation;
+  int fps = 30;
+  double duration_s = 10.0;                    // length of the video, s
+  std::optional<double> periods;               // physical span in nutation periods (default 2)
+  std::optional<double> t_end;                 // spinup: physical span, s
+  std::optional<Eigen::Vector3d> from, from2;  // compare (and nutation/drift: from)
+  double trail_periods = 0.35;                 // nutation: trail length in periods
+  figure::AnimationFigureOptions figure;
+};
+
+// One drift history: the motion from one start point.
+struct DriftRun {
+  Orbit orbit;                            // the portrait's orbit through the start
+  std::vector<StationarySample> samples;  // at the frame times
+  std::string title;
+};
+
+class Animation {
+ public:
+  int FrameCount() const { return static_cast<int>(times_.size()); }
+  double FrameTime(int k) const { return times_[static_cast<size_t>(k)]; }
+  const AnimationOptions& Options() const { return options_; }
+  // What the animation shows, e.g. the mean drift rates, for the command's summary.
+  std::string Summary() const;
+
+  // Throws std::out_of_range for k outside [0, FrameCount()).
+  figure::Figure Frame(int k, const figure::FontSet& fonts) const;
+
+ private:
+  friend Animation MakeAnimation(const Scene& scene, const AnimationOptions& options);
+  AnimationOptions options_;
+  std::vector<double> times_;
+  Portrait portrait_;           // nutation: equilibria, separatrices, orbits = {followed orbit}
+  std::vector<DriftRun> runs_;  // nutation/drift: one; compare: two
+  double rho_ = 0.0;
+  SpinUpAnalysis analysis_;     // spinup
+  std::vector<double> omegas_;  // spinup: Ω at the frame times
+};
+
+Animation MakeAnimation(const Scene& scene, const AnimationOptions& options);
+
+}  // namespace gyrophase

@@ -1,0 +1,79 @@
+#pragma once
+// The frames of gyrophase's animations, as figure descriptions (numerics-free: every number
+// drawn was computed by the dynamics and portrait modules). A frame and the still image of the
+// same state are the same Figure, so they have the same pixels.
+//
+// - NutationFigure (body frame): the portrait's sphere, equilibria and separatrices with the
+//   orbit that n(t) follows, a marker at n(t) with a fading trail of its recent positions, and
+//   the time in seconds and in nutation periods.
+// - DriftFigure (suspension frame): the axes ξ1, ξ2, ξ3 (ξ3 up), the cone of half-angle ρ that
+//   the kinetic moment sweeps, the direction l(t) = (sinρ cosσ, sinρ sinσ, cosρ) with the trace
+//   of its tip, and an inset σ(t) that grows as the animation runs; the mean drift rate.
+// - CompareFigure: two drift panels side by side (e.g. an orbit around a centre and a seam
+//   orbit of the same scene) with their mean drift rates: the drift reduction at a glance.
+// - SpinUpPanel: Ω(t) approaching the stationary speed (the left panel of the spin-up view;
+//   the right one is the spin-up figure with a marker, figure/spinup_figure.h).
+
+#include <string>
+#include <vector>
+
+#include "figure/figure.h"
+#include "figure/figure_style.h"
+#include "figure/text_layout.h"
+#include "portrait/portrait.h"
+
+namespace gyrophase::figure {
+
+struct AnimationFigureOptions {
+  FigureStyle style = MakeStyle(StyleName::kColor);
+  double width_in = 1280.0 / 200.0;  // 1280 × 720 px at 200 dpi
+  double height_in = 720.0 / 200.0;
+  double dpi = 200.0;
+  double azimuth_deg = 35.0;  // camera of the 3D views
+  double elevation_deg = 22.0;
+};
+
+struct NutationState {
+  // Equilibria and separatrices of the portrait, and in `orbits` the orbit n(t) follows.
+  const Portrait* portrait = nullptr;
+  std::vector<Point> trail;  // past positions of n, oldest first, ending at n
+  Point n = Point::UnitZ();  // now
+  double t = 0.0;            // s
+  double period = 0.0;       // s, the nutation period of the orbit (0: not shown)
+};
+
+Figure NutationFigure(const NutationState& state, const AnimationFigureOptions& options,
+                      const FontSet& fonts);
+
+struct DriftState {
+  double rho = 0.0;            // rad, polar angle of L from ξ3 (constant in the regime)
+  std::vector<double> times;   // s, samples so far, ascending; the last is now
+  std::vector<double> sigmas;  // rad, continuous, one per time
+  double t_end = 1.0;          // s, the inset's time range [0, t_end]
+  double sigma_lo = 0.0;       // rad, the inset's σ range (over the whole run)
+  double sigma_hi = 1.0;
+  double mean_rate = 0.0;  // rad/s, −(Mge/L)⟨h⟩ over a nutation period
+  std::string title;
+};
+
+Figure DriftFigure(const DriftState& state, const AnimationFigureOptions& options,
+                   const FontSet& fonts);
+
+// Two DriftFigures, each on half the page width.
+Figure CompareFigure(const DriftState& left, const DriftState& right,
+                     const AnimationFigureOptions& options, const FontSet& fonts);
+
+struct SpinUpHistory {
+  std::vector<double> times;   // s, so far
+  std::vector<double> omegas;  // rad/s
+  double t_end = 1.0;          // s
+  double omega_lo = 0.0;       // rad/s, the panel's range
+  double omega_hi = 1.0;
+  std::vector<double> stationary_speeds;  // rad/s, drawn as dashed lines in range
+};
+
+// Ω(t) on a page of `options`' size.
+Figure SpinUpPanel(const SpinUpHistory& history, const AnimationFigureOptions& options,
+                   const FontSet& fonts);
+
+}  // namespace gyrophase::figure
