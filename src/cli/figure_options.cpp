@@ -161,6 +161,26 @@ std::string FigureSettings::Describe() const {
   return out.str();
 }
 
+figure::PortraitFigureOptions PortraitFigureOptionsFrom(const FigureSettings& settings) {
+  figure::PortraitFigureOptions options;
+  options.style = settings.style;
+  options.width_in = settings.width_in;
+  options.height_in = settings.height_in;
+  options.dpi = settings.dpi;
+  options.azimuth_deg = settings.azimuth_deg;
+  options.elevation_deg = settings.elevation_deg;
+  return options;
+}
+
+figure::SpinUpFigureOptions SpinUpFigureOptionsFrom(const FigureSettings& settings) {
+  figure::SpinUpFigureOptions options;
+  options.style = settings.style;
+  options.width_in = settings.width_in;
+  options.height_in = settings.height_in;
+  options.dpi = settings.dpi;
+  return options;
+}
+
 std::vector<io::PngText> FigureProvenance(const std::string& command,
                                           const std::optional<std::string>& scene_path,
                                           const FigureSettings& settings) {

@@ -20,8 +20,9 @@
 //   ... in the callback, before any expensive work:
 //   const FigureSettings settings = ResolveFigureOptions(*figure_args, kPortraitFigureDefaults);
 //   FigureOutput output(settings);   // checks that the target can be written
-//   ... build the figure::Figure (with settings.page_width_in, ...), then
-//   output.Write(figure, FigureProvenance("portrait", scene_path, settings));
+//   ... then
+//   output.Write(figure::PortraitFigure(portrait, PortraitFigureOptionsFrom(settings)),
+//                FigureProvenance("portrait", scene_path, settings));
 //
 // Errors: every bad value throws InputError (exit status 2) naming the option, the value and
 // what is allowed, before anything is computed or written.
@@ -34,6 +35,8 @@
 
 #include "figure/figure.h"
 #include "figure/figure_style.h"
+#include "figure/portrait_figure.h"
+#include "figure/spinup_figure.h"
 #include "io/atomic_output.h"
 #include "io/png.h"
 #include "render/context.h"
@@ -50,6 +53,14 @@ struct FigureDefaults {
   double azimuth_deg = 0.0;
   double elevation_deg = 0.0;
 };
+
+// `gyrophase portrait`: portrait.png in the current directory, 3.5 in square, the default view.
+inline constexpr FigureDefaults kPortraitFigureDefaults{
+    "portrait.png", figure::kSingleColumnIn,     figure::kSingleColumnIn,
+    true,           figure::kPortraitAzimuthDeg, figure::kPortraitElevationDeg};
+// `gyrophase spinup`: a figure only with -o, 3.5 in × 2.6 in.
+inline constexpr FigureDefaults kSpinupFigureDefaults{
+    nullptr, figure::kSingleColumnIn, figure::kSpinUpHeightIn, false, 0.0, 0.0};
 
 // The options as parsed (unvalidated).
 struct FigureCliOptions {
@@ -89,6 +100,10 @@ struct FigureSettings {
 // −90 <= EL <= 90, and a .png output whose extension is not .png.
 FigureSettings ResolveFigureOptions(const FigureCliOptions& options,
                                     const FigureDefaults& defaults);
+
+// Builder options with the settings' style, page and view.
+figure::PortraitFigureOptions PortraitFigureOptionsFrom(const FigureSettings& settings);
+figure::SpinUpFigureOptions SpinUpFigureOptionsFrom(const FigureSettings& settings);
 
 // PNG text chunks: Software (gyrophase version), the command, the scene's name and the SHA-256
 // of its text (the file's bytes, or the built-in default scene), the figure settings and the

@@ -10,7 +10,6 @@
 
 #include "cli/command.h"
 #include "cli/figure_options.h"
-#include "figure/spinup_figure.h"
 #include "io/atomic_output.h"
 #include "io/scene_file.h"
 #include "io/spinup_json.h"
@@ -26,9 +25,6 @@ struct SpinupArguments {
   bool log_omega = false;
   std::optional<double> omega_min, omega_max;
 };
-
-const FigureDefaults kSpinupFigureDefaults{
-    nullptr, figure::kSingleColumnIn, figure::kSpinUpHeightIn, false, 0.0, 0.0};
 
 std::string Report(const Scene& scene, const SpinUpAnalysis& a) {
   std::ostringstream out;
@@ -94,11 +90,7 @@ void RegisterSpinupCommand(CLI::App& app) {
     const Suspension suspension = MakeSuspension(scene);
     const SpinUpAnalysis analysis = AnalyzeSpinUp(suspension, {scene.spin.rho, scene.spin.sigma});
     if (png) {
-      figure::SpinUpFigureOptions options;
-      options.style = settings.style;
-      options.width_in = settings.width_in;
-      options.height_in = settings.height_in;
-      options.dpi = settings.dpi;
+      figure::SpinUpFigureOptions options = SpinUpFigureOptionsFrom(settings);
       options.log_omega = args->log_omega;
       options.omega_min = args->omega_min;
       options.omega_max = args->omega_max;

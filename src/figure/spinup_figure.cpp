@@ -205,7 +205,8 @@ Figure SpinUpFigure(const SpinUpAnalysis& analysis, const SpinUpFigureOptions& o
   // The current state of an animation (figure/animation_figures.h): a marker on the curve.
   if (options.current_omega) {
     MarkerSet now;
-    now.positions = {axes.ToPage(*options.current_omega, analysis.torque.ImN1(*options.current_omega))};
+    now.positions = {
+        axes.ToPage(*options.current_omega, analysis.torque.ImN1(*options.current_omega))};
     now.style = {MarkerShape::kCircle, 6.0,
                  style.name == StyleName::kColor ? kOkabeIto[5] : style.ink, style.ink, 0.8};
     now.clip = area;

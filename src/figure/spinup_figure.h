@@ -37,9 +37,9 @@ struct SpinUpFigureOptions {
   double height_in = kSpinUpHeightIn;
   double dpi = kDefaultDpi;
   bool log_omega = false;
-  std::optional<double> omega_min;  // rad/s
-  std::optional<double> omega_max;  // rad/s
-  int samples = 1200;               // points of the curve
+  std::optional<double> omega_min;      // rad/s
+  std::optional<double> omega_max;      // rad/s
+  int samples = 1200;                   // points of the curve
   std::optional<double> current_omega;  // rad/s: a marker on the curve (animation frames)
   std::filesystem::path font_directory = kDejaVuDirectory;
 };
