@@ -1,0 +1,175 @@
+#include "animation/animation.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "cli_test.h"
+#include "io/png.h"
+#include "io/scene_file.h"
+#include "model/error.h"
+#include "video_decode.h"
+
+namespace gyrophase {
+namespace {
+namespace fs = std::filesystem;
+using testing::RunGyrophase;
+
+class AnimateCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("gyrophase_anim_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override {
+    if (!HasFailure()) fs::remove_all(dir_);
+  }
+  testing::RunResult Animate(const std::string& args) {
+    return RunGyrophase("animate " + args, dir_.string());
+  }
+  size_t Entries() const {
+    return static_cast<size_t>(
+        std::distance(fs::directory_iterator(dir_), fs::directory_iterator()));
+  }
+  fs::path dir_;
+};
+
+// Small and short: 320 × 180 px at 50 dpi (the layout of a 6.4 × 3.6 in page), 3 frames.
+const char* kSmall = "--width 320 --height 180 --dpi 50 --fps 10 --duration 0.3";
+
+class FramesAreStills : public AnimateCli, public ::testing::WithParamInterface<const char*> {};
+
+TEST_P(FramesAreStills, FrameKHasThePixelsOfTheStill) {
+  const std::string view = GetParam();
+  auto r = Animate(std::string("--view ") + view + " " + kSmall + " -o frames/");
+  ASSERT_EQ(r.status, 0) << r.output;
+  for (int k : {0, 2}) {
+    const std::string still = "still" + std::to_string(k) + ".png";
+    r = Animate(std::string("--view ") + view + " " + kSmall + " --still " + std::to_string(k) +
+                " -o " + still);
+    ASSERT_EQ(r.status, 0) << r.output;
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%05d.png", k);
+    const auto frame = io::ReadPng((dir_ / "frames" / name).string());
+    const auto single = io::ReadPng((dir_ / still).string());
+    EXPECT_EQ(frame.image.width, 320);
+    EXPECT_EQ(frame.image.height, 180);
+    EXPECT_TRUE(frame.image == single.image) << view << " frame " << k;
+  }
+  // Successive frames differ: the state moves.
+  const auto f0 = io::ReadPng((dir_ / "frames/frame_00000.png").string());
+  const auto f2 = io::ReadPng((dir_ / "frames/frame_00002.png").string());
+  EXPECT_FALSE(f0.image == f2.image);
+}
+
+INSTANTIATE_TEST_SUITE_P(Views, FramesAreStills,
+                         ::testing::Values("nutation", "drift", "compare", "spinup"));
+
+TEST_F(AnimateCli, FrameDirectoryHasItsListFile) {
+  const auto r = Animate(std::string("--view drift ") + kSmall + " -o seq");
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::ifstream list(dir_ / "seq" / "frames.txt");
+  std::stringstream text;
+  text << list.rdbuf();
+  EXPECT_NE(text.str().find("fps = 10\n"), std::string::npos) << text.str();
+  EXPECT_NE(text.str().find("frames = 3\n"), std::string::npos) << text.str();
+  EXPECT_NE(text.str().find(
+                "\\animategraphics[autoplay,loop,width=\\linewidth]{10}{frame_}{00000}{00002}"),
+            std::string::npos)
+      << text.str();
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir_ / "seq"), fs::directory_iterator()), 4);
+  EXPECT_EQ(Entries(), 1u) << "no temporary directory left behind";
+}
+
+TEST_F(AnimateCli, Mp4DecodesToTheFramesThatWereRendered) {
+  const std::string size = "--width 320 --height 180 --dpi 50 --fps 12 --duration 1";
+  auto r = Animate("--view nutation " + size + " -o clip.mp4");
+  ASSERT_EQ(r.status, 0) << r.output;
+  r = Animate("--view nutation " + size + " --still 7 -o still.png");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const testing::Decoded d = testing::Decode((dir_ / "clip.mp4").string());
+  EXPECT_EQ(d.frames, 12);
+  EXPECT_EQ(d.width, 320);
+  EXPECT_EQ(d.height, 180);
+  EXPECT_DOUBLE_EQ(d.fps, 12.0);
+  ASSERT_EQ(d.images.size(), 12u);
+  // Metric: PSNR over R, G, B between decoded frame 7 and the still of frame 7. H.264 at
+  // CRF 18 with 4:2:0 chroma keeps thin coloured lines to ~30 dB at this small size; a frame
+  // off by one (the marker elsewhere) or a wrong colour matrix drops it well below, so the
+  // decoded frame must also match frame 7 better than its neighbours.
+  const auto still = io::ReadPng((dir_ / "still.png").string()).image;
+  const double psnr = testing::Psnr(d.images[7], still);
+  EXPECT_GT(psnr, 28.0);
+  EXPECT_GT(psnr, testing::Psnr(d.images[2], still));
+}
+
+TEST_F(AnimateCli, GifDecodesWithTheRightCountAndSize) {
+  const auto r = Animate(std::string("--view compare ") + kSmall + " -o clip.gif");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const testing::Decoded d = testing::Decode((dir_ / "clip.gif").string());
+  EXPECT_EQ(d.frames, 3);
+  EXPECT_EQ(d.width, 320);
+  EXPECT_EQ(d.height, 180);
+}
+
+struct BadAnimate {
+  const char* what;
+  const char* args;
+  const char* expected;  // in the message
+};
+
+class BadAnimateOptions : public AnimateCli, public ::testing::WithParamInterface<BadAnimate> {};
+
+TEST_P(BadAnimateOptions, ExitTwoAndLeaveNothing) {
+  const BadAnimate& c = GetParam();
+  const auto r = Animate(c.args);
+  EXPECT_EQ(r.status, 2) << c.what << ": " << r.output;
+  EXPECT_NE(r.output.find(c.expected), std::string::npos) << c.what << ": " << r.output;
+  EXPECT_EQ(Entries(), 0u) << c.what << ": partial output left";
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Options, BadAnimateOptions,
+    ::testing::Values(
+        BadAnimate{"fps zero", "--fps 0 -o a.mp4", "fps"},
+        BadAnimate{"fps negative", "--fps -3 -o a.mp4", "fps"},
+        BadAnimate{"zero duration", "--duration 0 -o a.mp4", "duration"},
+        BadAnimate{"unknown extension", "-o a.avi", "unknown extension '.avi'"},
+        BadAnimate{"unwritable path", "-o /nonexistent/dir/a.mp4", "/nonexistent/dir"},
+        BadAnimate{"too many frames", "--fps 1000 --duration 1000 -o a.mp4", "at most 100000"},
+        BadAnimate{"odd MP4 size", "--width 321 --height 180 --duration 0.2 -o a.mp4", "even"},
+        BadAnimate{"unknown view", "--view spin -o a.mp4", "nutation, drift, spinup, compare"},
+        BadAnimate{"still out of range", "--duration 0.2 --fps 10 --still 5 -o s.png", "--still 5"},
+        BadAnimate{"no output", "--view drift", "-o OUT is required"}));
+
+TEST(Animation, FramesSampleUniformPhysicalTimes) {
+  AnimationOptions o;
+  o.view = AnimationView::kDrift;
+  o.fps = 10;
+  o.duration_s = 1.0;
+  o.periods = 1.5;
+  const Animation a = MakeAnimation(LoadScene(std::nullopt), o);
+  ASSERT_EQ(a.FrameCount(), 10);
+  const double dt = a.FrameTime(9) / 9.0;
+  for (int k = 0; k < 10; ++k) EXPECT_NEAR(a.FrameTime(k), k * dt, 1e-12 * a.FrameTime(9));
+}
+
+TEST(Animation, CompareNeedsSeamOrbitsOrStartPoints) {
+  AnimationOptions o;
+  o.view = AnimationView::kCompare;
+  o.duration_s = 0.2;
+  const Scene major =
+      LoadScene(std::string(GYROPHASE_SOURCE_DIR) + "/assets/scenes/major_axis.toml");
+  EXPECT_THROW(MakeAnimation(major, o), InputError);  // d along the major axis: no seam family
+  o.from = Eigen::Vector3d(0.3, 0.1, 0.95);
+  o.from2 = Eigen::Vector3d(0.95, 0.1, 0.3);
+  EXPECT_NO_THROW(MakeAnimation(major, o));
+}
+
+}  // namespace
+}  // namespace gyrophase
