@@ -12,5 +12,5 @@ for run in 1 2 3; do
   "$bin" animate --view nutation --fps 30 --duration 10 --width 1280 --height 720 \
     -o "$out/nutation.mp4" | head -1
   end=$(date +%s.%N)
-  echo "run $run: wall $(echo "$end - $start" | bc) s for 10 s of video"
+  echo "run $run: wall $(awk "BEGIN{print $end - $start}") s for 10 s of video"
 done
