@@ -228,6 +228,12 @@ figure::Figure Animation::Frame(int k, const figure::FontSet& fonts) const {
       const auto [lo, hi] = std::minmax_element(omegas_.begin(), omegas_.end());
       h.omega_lo = *lo;
       h.omega_hi = *hi;
+      // Show the stable speed being approached when it lies near the run's range.
+      for (const StationarySpeed& s : analysis_.speeds)
+        if (s.stable && std::abs(s.omega - omegas_.back()) < 10.0 * (*hi - *lo) + 1e-9 * s.omega) {
+          h.omega_lo = std::min(h.omega_lo, s.omega);
+          h.omega_hi = std::max(h.omega_hi, s.omega);
+        }
       for (const StationarySpeed& s : analysis_.speeds) h.stationary_speeds.push_back(s.omega);
       figure::SpinUpFigureOptions so;
       so.style = fo.style;

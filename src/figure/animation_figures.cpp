@@ -17,6 +17,7 @@ constexpr double kTrailWidthPt = 2.2;
 constexpr double kMarkerPt = 7.0;
 constexpr double kInsetFraction = 0.34;  // of the drift panel's height
 constexpr double kMarginPt = 8.0;
+constexpr double kTitleSpacePt = 24.0;  // drift panel: room for the title lines
 
 Rgba Accent(const FigureStyle& style) {
   return style.name == StyleName::kColor ? kOkabeIto[5] : style.ink;  // vermillion
@@ -157,7 +158,7 @@ Figure DriftFigure(const DriftState& s, const AnimationFigureOptions& o, const F
   const double W = f.page.WidthPt(), H = f.page.HeightPt(), inset_h = kInsetFraction * H;
   View view;
   view.camera = {o.azimuth_deg, o.elevation_deg, Point(0.0, 0.0, 0.45), 0.95};
-  view.viewport = {0.0, inset_h, W, H - inset_h};
+  view.viewport = {0.0, inset_h, W, H - inset_h - kTitleSpacePt};  // the text block above
   f.views.push_back(view);
 
   const FigureStyle& st = o.style;
