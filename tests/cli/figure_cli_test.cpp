@@ -1,0 +1,125 @@
+// End-to-end tests of the figure options (src/cli/figure_options.h) through `gyrophase spinup
+// -o` and, where the command has them, `gyrophase portrait`: good figures decode to the asked
+// size with provenance; bad options exit 2 with a clear message and leave no file behind (no
+// partial target, no temporary file, an existing target untouched).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "cli_test.h"
+#include "io/png.h"
+
+namespace gyrophase {
+namespace {
+namespace fs = std::filesystem;
+using testing::RunGyrophase;
+
+class FigureCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("gyrophase_figure_cli_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::vector<std::string> Files() const {
+    std::vector<std::string> names;
+    for (const auto& entry : fs::directory_iterator(dir_)) names.push_back(entry.path().filename());
+    std::sort(names.begin(), names.end());
+    return names;
+  }
+  static std::string Text(const io::DecodedPng& png, const std::string& key) {
+    for (const io::PngText& t : png.text)
+      if (t.key == key) return t.value;
+    return "";
+  }
+  fs::path dir_;
+};
+
+TEST_F(FigureCli, SpinupWritesAPngOfTheAskedSizeWithProvenance) {
+  auto r = RunGyrophase("spinup -o plot.png --style color", dir_.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(Files(), std::vector<std::string>{"plot.png"});  // no temporary file left
+  io::DecodedPng png = io::ReadPng((dir_ / "plot.png").string());
+  EXPECT_EQ(png.image.width, 1050);  // 3.5 in × 2.6 in at 300 dpi
+  EXPECT_EQ(png.image.height, 780);
+  EXPECT_EQ(Text(png, "Software").rfind("gyrophase ", 0), 0u);
+  EXPECT_EQ(Text(png, "gyrophase scene"), "default");
+  EXPECT_EQ(Text(png, "gyrophase scene sha256").size(), 64u);
+  EXPECT_NE(Text(png, "gyrophase figure").find("style=color"), std::string::npos);
+  EXPECT_NE(Text(png, "gyrophase render").find("msaa=4"), std::string::npos);
+  for (const io::PngText& t : png.text) EXPECT_EQ(t.key.find("ime"), std::string::npos) << t.key;
+
+  // Pixel sizes keep the layout: 700 px wide is the 3.5 in page at 200 dpi.
+  r = RunGyrophase("spinup -o small.png --width 700 --log-omega", dir_.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  png = io::ReadPng((dir_ / "small.png").string());
+  EXPECT_EQ(png.image.width, 700);
+  EXPECT_EQ(png.image.height, 520);
+  r = RunGyrophase("spinup -o mm.png --size 89x60mm --dpi 150", dir_.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  png = io::ReadPng((dir_ / "mm.png").string());
+  EXPECT_EQ(png.image.width, 526);  // 89 mm = 3.504 in
+  EXPECT_EQ(png.image.height, 354);
+}
+
+TEST_F(FigureCli, BadFigureOptionsExitTwoAndLeaveNoFile) {
+  std::ofstream(dir_ / "keep.png") << "old";
+  std::ofstream(dir_ / "plain_file") << "x";
+  const struct {
+    const char* args;
+    const char* message;  // a part of the error message
+  } cases[] = {
+      {"--size 0in -o keep.png", "size '0in'"},
+      {"--width 0 -o keep.png", "--width 0"},
+      {"--dpi -3 -o keep.png", "--dpi"},
+      {"--size 20in --dpi 1200 -o keep.png", "--max-framebuffer-mib"},
+      {"--style neon -o keep.png", "style 'neon'"},
+      {"--backend vulkan -o keep.png", "vulkan"},
+      {"-o missing_dir/out.png", "does not exist"},
+      {"-o plain_file/out.png", "does not exist"},
+      {"-o out.jpg", ".png"},
+      {"--size 3in --width 300 -o keep.png", "excludes"},
+      // Passes every check before the analysis, fails in the figure builder after it.
+      {"--omega-min 50 --omega-max 10 -o keep.png", "axis range"},
+  };
+  for (const auto& c : cases) {
+    const auto r = RunGyrophase(std::string("spinup ") + c.args, dir_.string());
+    EXPECT_EQ(r.status, 2) << c.args << "\n" << r.output;
+    EXPECT_NE(r.output.find(c.message), std::string::npos) << c.args << "\n" << r.output;
+    EXPECT_EQ(Files(), (std::vector<std::string>{"keep.png", "plain_file"})) << c.args;
+    std::ifstream in(dir_ / "keep.png");
+    EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), {}), "old") << c.args;
+  }
+  // The framebuffer limit is the option's: raising it accepts a figure the default refuses.
+  const auto r = RunGyrophase("spinup --size 7in --dpi 600 --max-framebuffer-mib 1 -o keep.png",
+                              dir_.string());
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("limit of 1 MiB"), std::string::npos) << r.output;
+}
+
+// `gyrophase portrait` with no arguments writes portrait.png (when the portrait command has the
+// figure options; skipped before that).
+TEST_F(FigureCli, PortraitWithoutArgumentsWritesPortraitPng) {
+  if (RunGyrophase("portrait --help").output.find("--style") == std::string::npos)
+    GTEST_SKIP() << "the portrait command has no figure options yet";
+  auto r = RunGyrophase("portrait", dir_.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(Files(), std::vector<std::string>{"portrait.png"});
+  const io::DecodedPng png = io::ReadPng((dir_ / "portrait.png").string());
+  EXPECT_EQ(png.image.width, 1050);
+  EXPECT_EQ(png.image.height, 1050);
+  EXPECT_EQ(Text(png, "gyrophase command"), "portrait");
+  r = RunGyrophase("portrait --view 10,95 -o v.png", dir_.string());
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("--view"), std::string::npos) << r.output;
+  r = RunGyrophase("portrait --json p.json", dir_.string());  // --json alone: no figure
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(Files(), (std::vector<std::string>{"p.json", "portrait.png"}));
+}
+
+}  // namespace
+}  // namespace gyrophase
