@@ -88,3 +88,59 @@ TEST_F(Cli, MissingSceneFileExitsTwo) {
 
 }  // namespace
 }  // namespace gyrophase
+
+namespace gyrophase {
+namespace {
+
+// The default scene's portrait (the paper's Fig. 2 case: d close to the middle axis) through
+// the command line: the topology that physics.md §4 predicts.
+TEST_F(Cli, PortraitJsonOfTheDefaultScene) {
+  const auto r = RunGyrophase("portrait --json out.json", dir_.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::ifstream in(dir_ / "out.json");
+  const auto j = nlohmann::json::parse(in);
+  ASSERT_EQ(j["equilibria"].size(), 6u);  // 2 minima, 2 saddles, 2 maxima: 4 − 2 = 2 (Euler)
+  int saddles = 0;
+  double previous = -1e300;
+  for (const auto& e : j["equilibria"]) {
+    EXPECT_GE(e["U"].get<double>(), previous) << "sorted by U";
+    previous = e["U"].get<double>();
+    saddles += e["type"] == "saddle";
+  }
+  EXPECT_EQ(saddles, 2);
+  ASSERT_EQ(j["separatrices"].size(), 2u);
+  for (const auto& s : j["separatrices"]) EXPECT_EQ(s["kind"], "homoclinic");  // figure-eights
+  int seams = 0;
+  for (const auto& f : j["families"]) seams += f["class"] == "seam";
+  EXPECT_EQ(seams, 1);
+  for (const auto& o : j["orbits"]) {
+    EXPECT_GT(o["period"].get<double>(), 0.0);
+    if (o["class"] == "seam") {
+      EXPECT_TRUE(o["h_changes_sign"].get<bool>());
+    }
+  }
+}
+
+TEST_F(Cli, OrbitThroughAPoint) {
+  const auto r = RunGyrophase("orbit --from 0.1,0.9,0.3 --json out.json --points", dir_.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::ifstream in(dir_ / "out.json");
+  const auto j = nlohmann::json::parse(in);
+  EXPECT_GT(j["period"].get<double>(), 0.0);
+  EXPECT_NEAR(j["mean_sigma_rate"].get<double>(), -0.2 * j["mean_h"].get<double>(),
+              1e-12);  // −(Mge/L)⟨h⟩ with Mge = 2, L = 10 in the default scene's [portrait]
+  EXPECT_GT(j["points"].size(), 10u);
+}
+
+TEST_F(Cli, PortraitBadInputExitsTwo) {
+  EXPECT_EQ(RunGyrophase("orbit --from 0,0,0").status, 2);
+  EXPECT_EQ(RunGyrophase("orbit --level 1000").status, 2);
+  const std::string zero_d = Write("d.toml", "[rotor]\nunbalance_direction = [0, 0, 0]\n");
+  const auto r = RunGyrophase("portrait '" + zero_d + "' --json out.json", dir_.string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("unbalance_direction"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir_ / "out.json"));
+}
+
+}  // namespace
+}  // namespace gyrophase
