@@ -15,7 +15,7 @@ cmake --preset release >/dev/null
 cmake --build --preset release
 
 if [ "$mode" = run ]; then
-  [ $# -gt 0 ] || set -- spinup
+  [ $# -gt 0 ] || set -- portrait
   exec ./build/release/src/cli/gyrophase "$@"
 fi
 exec ctest --preset release "$@"

@@ -1,5 +1,6 @@
-// gyrophase portrait [SCENE] [--json FILE|-] [--orbits N | --levels U,...]: the phase portrait
-// on the kinetic-moment sphere (physics.md §4, the paper's section 3).
+// gyrophase portrait [SCENE] [-o FILE.png] [--json FILE|-] [--orbits N | --levels U,...]
+// [figure options]: the phase portrait on the kinetic-moment sphere (physics.md §4, the paper's
+// section 3) as a report, JSON and a figure (portrait.png by default, unless only --json).
 
 #include <iomanip>
 #include <iostream>
@@ -9,11 +10,12 @@
 #include <vector>
 
 #include "cli/command.h"
+#include "cli/figure_options.h"
 #include "io/atomic_output.h"
 #include "io/portrait_json.h"
 #include "io/scene_file.h"
+#include "pipeline/scene_figures.h"
 #include "portrait/portrait.h"
-#include "portrait/scene_energy.h"
 
 namespace gyrophase::cli {
 namespace {
@@ -21,8 +23,9 @@ namespace {
 struct PortraitArguments {
   std::optional<std::string> scene;
   std::optional<std::string> json;
-  int orbits_per_family = 8;
+  int orbits_per_family = 4;  // 5 families x 4 orbits: legible on a 3.5 in figure
   std::vector<double> levels;
+  FigureCliOptions figure;
 };
 
 std::string Report(const Scene& scene, const Portrait& p) {
@@ -73,18 +76,27 @@ void RegisterPortraitCommand(CLI::App& app) {
   cmd->add_option("scene", args->scene, "Scene file (TOML); default: the built-in scene");
   cmd->add_option("--json", args->json, "Write the portrait as JSON to FILE ('-': stdout)");
   cmd->add_option("--orbits", args->orbits_per_family,
-                  "Representative orbits per family (default 8)")
+                  "Representative orbits per family (default 4)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--levels", args->levels,
                   "Orbits at these levels U (comma-separated) in every family holding them, "
                   "instead of --orbits")
       ->delimiter(',');
+  AddFigureOptions(*cmd, args->figure, kPortraitFigureDefaults);
   cmd->callback([args] {
+    FigureSettings settings = ResolveFigureOptions(args->figure, kPortraitFigureDefaults);
+    if (args->json && !args->figure.output) settings.output.reset();  // --json alone: no PNG
+    std::optional<FigureOutput> png;
+    if (settings.output) png.emplace(settings);  // a bad path fails before the solve
     const Scene scene = LoadScene(args->scene);
     PortraitOptions options;
     options.orbits_per_family = args->orbits_per_family;
     options.levels = args->levels;
-    const Portrait portrait = TracePortrait(EnergyFromScene(scene), options);
+    const Portrait portrait = PortraitOfScene(scene, options);
+    if (png) {
+      png->Write(figure::PortraitFigure(portrait, PortraitFigureOptionsFrom(settings)),
+                 FigureProvenance("portrait", args->scene, settings));
+    }
     if (args->json) WriteTextOutput(*args->json, ToJson(portrait).dump(2) + "\n");
     if (args->json != "-") std::cout << Report(scene, portrait);
   });

@@ -13,6 +13,7 @@
 #include "io/atomic_output.h"
 #include "io/scene_file.h"
 #include "io/spinup_json.h"
+#include "pipeline/scene_figures.h"
 #include "spinup/resolve_spin.h"
 
 namespace gyrophase::cli {
@@ -87,8 +88,7 @@ void RegisterSpinupCommand(CLI::App& app) {
     std::optional<FigureOutput> png;
     if (settings.output) png.emplace(settings);  // a bad path fails before the analysis
     const Scene scene = LoadScene(args->scene);
-    const Suspension suspension = MakeSuspension(scene);
-    const SpinUpAnalysis analysis = AnalyzeSpinUp(suspension, {scene.spin.rho, scene.spin.sigma});
+    const SpinUpAnalysis analysis = SpinUpOfScene(scene);
     if (png) {
       figure::SpinUpFigureOptions options = SpinUpFigureOptionsFrom(settings);
       options.log_omega = args->log_omega;
