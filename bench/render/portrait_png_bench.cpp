@@ -43,7 +43,9 @@ void BM_DefaultPortraitToPng2048(benchmark::State& state, render::Backend backen
   for (auto _ : state) {
     start = Clock::now();
     const Scene scene = LoadScene(std::nullopt);
-    const Portrait portrait = TracePortrait(EnergyFromScene(scene), PortraitOptions{});
+    PortraitOptions portrait_options;
+    portrait_options.orbits_per_family = figure::kFigureOrbitsPerFamily;
+    const Portrait portrait = TracePortrait(EnergyFromScene(scene), portrait_options);
     solve += Since(start);
 
     start = Clock::now();

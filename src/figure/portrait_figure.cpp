@@ -353,9 +353,23 @@ class PortraitBuilder {
         return;
       }
     };
-    place("1", CurvesOfClass(curves, {CurveClass::kSeparatrix}));
+    // The figure-eight's label goes on the loop that faces the viewer most.
+    std::vector<const PortraitCurve*> loops = CurvesOfClass(curves, {CurveClass::kSeparatrix});
+    std::stable_sort(loops.begin(), loops.end(),
+                     [&](const PortraitCurve* a, const PortraitCurve* b) {
+                       return FrontDepth(*a, avoid) > FrontDepth(*b, avoid);
+                     });
+    place("1", loops);
     place("2", CentreCandidates(curves));
     place("3", MiddleFirst(CurvesOfClass(curves, {CurveClass::kSeam})));
+  }
+
+  // Depth of the front-most point of a separatrix loop clear of `avoid` (−inf: none).
+  double FrontDepth(const PortraitCurve& curve, const std::vector<Point>& avoid) const {
+    const int i =
+        FrontPointAwayFrom(view(), curve.points, avoid, kLabelClearancePt, curve.points.size() / 8);
+    return i < 0 ? -std::numeric_limits<double>::infinity()
+                 : Project(view(), curve.points[static_cast<std::size_t>(i)]).depth;
   }
 
   static std::vector<const PortraitCurve*> CurvesOfClass(const std::vector<PortraitCurve>& curves,

@@ -44,6 +44,9 @@ namespace gyrophase::figure {
 inline constexpr double kPortraitHalfExtent = 1.5;   // world units fitting the shorter side
 inline constexpr double kPortraitAzimuthDeg = 50.0;  // default camera
 inline constexpr double kPortraitElevationDeg = 20.0;
+// Orbits per family for a figure: the default scene's five families × 4 orbits read clearly on
+// a 3.5 in page (8 per family crowds it).
+inline constexpr int kFigureOrbitsPerFamily = 4;
 
 struct PortraitFigureOptions {
   FigureStyle style = MakeStyle(StyleName::kPaper);
