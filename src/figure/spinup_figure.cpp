@@ -157,36 +157,69 @@ Figure SpinUpFigure(const SpinUpAnalysis& analysis, const SpinUpFigureOptions& o
     const double size_pt = style.text.tick_label_pt;
     const double w = TextWidthPt(fonts, Font::kSans, text, size_pt), h = 0.73 * size_pt;
     const bool prefer_left = s.slope > 0.0;
-    const std::array<std::pair<bool, bool>, 4> corners = {// (left, above)
-                                                          std::pair{prefer_left, true},
-                                                          {!prefer_left, true},
-                                                          {prefer_left, false},
-                                                          {!prefer_left, false}};
-    const auto box_of = [&](bool left, bool above) {
-      return Rect{left ? at.x() - kSpeedLabelOffsetPt - w : at.x() + kSpeedLabelOffsetPt,
-                  above ? at.y() + kSpeedLabelOffsetPt : at.y() - kSpeedLabelOffsetPt - h, w, h};
+    // Candidates: the four corners beside the marker, then centred one and two rows further
+    // above or below it (joined to the marker by a leader line).
+    struct Candidate {
+      Rect box;
+      bool leader = false;
     };
-    const auto free = [&](const Rect& box) {
-      const auto overlaps = [&](const Rect& other) {
+    std::vector<Candidate> candidates;
+    for (const auto& [left, above] : {std::pair{prefer_left, true},
+                                      {!prefer_left, true},
+                                      {prefer_left, false},
+                                      {!prefer_left, false}}) {
+      candidates.push_back(
+          {{left ? at.x() - kSpeedLabelOffsetPt - w : at.x() + kSpeedLabelOffsetPt,
+            above ? at.y() + kSpeedLabelOffsetPt : at.y() - kSpeedLabelOffsetPt - h, w, h},
+           false});
+    }
+    for (int level = 1; level <= 3; ++level) {
+      const double dy = kSpeedLabelOffsetPt + level * (h + kSpeedLabelOffsetPt);
+      for (const bool above : {true, false})
+        candidates.push_back(
+            {{at.x() - 0.5 * w, above ? at.y() + dy : at.y() - dy - h, w, h}, true});
+    }
+    const auto overlaps_label = [&](const Rect& box) {
+      return std::any_of(taken.begin(), taken.end(), [&](const Rect& other) {
         return box.x < other.x + other.width + 2.0 && other.x < box.x + box.width + 2.0 &&
                box.y < other.y + other.height + 2.0 && other.y < box.y + box.height + 2.0;
-      };
-      const bool inside = box.x >= area.x && box.x + box.width <= area.x + area.width &&
-                          box.y >= area.y && box.y + box.height <= area.y + area.height;
-      const bool on_curve = std::any_of(curve_page.begin(), curve_page.end(), [&](const Point& p) {
+      });
+    };
+    const auto inside = [&](const Rect& box) {
+      return box.x >= area.x && box.x + box.width <= area.x + area.width && box.y >= area.y &&
+             box.y + box.height <= area.y + area.height;
+    };
+    const auto on_curve = [&](const Rect& box) {
+      return std::any_of(curve_page.begin(), curve_page.end(), [&](const Point& p) {
         return p.x() > box.x - 1.0 && p.x() < box.x + box.width + 1.0 && p.y() > box.y - 1.0 &&
                p.y() < box.y + box.height + 1.0;
       });
-      return inside && !on_curve && std::none_of(taken.begin(), taken.end(), overlaps);
     };
-    auto chosen = corners[0];
-    for (const auto& corner : corners) {
-      if (free(box_of(corner.first, corner.second))) {
-        chosen = corner;
-        break;
+    // First a place clear of everything, then a corner clear of the other labels, else the
+    // first corner.
+    const Candidate* chosen = &candidates.front();
+    const auto pick = [&](bool avoid_curve, bool allow_leader) {
+      for (const Candidate& c : candidates) {
+        if (c.leader && !allow_leader) continue;
+        if (inside(c.box) && !overlaps_label(c.box) && !(avoid_curve && on_curve(c.box))) {
+          chosen = &c;
+          return true;
+        }
       }
+      return false;
+    };
+    if (!pick(true, true)) pick(false, false);
+    const Rect box = chosen->box;
+    if (chosen->leader) {
+      const bool above = box.y > at.y();
+      const double r =
+          0.5 * (s.stable ? style.plot.stable_speed : style.plot.unstable_speed).size_pt;
+      Polyline leader;
+      leader.points = {Point(at.x(), at.y() + (above ? r + 0.5 : -r - 0.5), 0.0),
+                       Point(at.x(), above ? box.y - 1.5 : box.y + box.height + 1.5, 0.0)};
+      leader.stroke = {style.muted_ink, 0.4, {}, 0.0};
+      figure.items.emplace_back(std::move(leader));
     }
-    const Rect box = box_of(chosen.first, chosen.second);
     taken.push_back(box);
     figure.items.emplace_back(PlotText(text, Point(box.x, box.y, 0.0), size_pt, style.ink,
                                        HAlign::kLeft, VAlign::kBaseline));
