@@ -23,7 +23,7 @@ namespace {
 struct PortraitArguments {
   std::optional<std::string> scene;
   std::optional<std::string> json;
-  int orbits_per_family = 4;  // 5 families x 4 orbits: legible on a 3.5 in figure
+  int orbits_per_family = figure::kFigureOrbitsPerFamily;  // 4: legible on a 3.5 in page
   std::vector<double> levels;
   FigureCliOptions figure;
 };
