@@ -3,7 +3,6 @@
 // the current rendering environment (src/regress/check.h). Exit status 0 when every case
 // matches, 1 when one does not (or the environment has no baseline), 2 for bad input.
 
-#include <cstdlib>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -36,11 +35,8 @@ void Run(const CheckArguments& args) {
   const std::unique_ptr<regress::CaseRenderer> renderer = regress::MakeFigureCaseRenderer();
   const regress::CheckResult result = regress::RunCheck(args.manifest, *renderer, options);
   std::cout << regress::Summary(result);
-  if (!result.Passed()) {
-    // A failed check: exit status 1. The report and the summary are complete.
-    std::cout.flush();
-    std::exit(result.ExitStatus());
-  }
+  // A failed check: exit status 1. The report and the summary are complete.
+  if (!result.Passed()) throw ExitStatus(result.ExitStatus());
 }
 
 }  // namespace

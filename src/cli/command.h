@@ -6,11 +6,24 @@
 // reports problems by throwing:
 //   gyrophase::InputError (or a CLI11 parse error)  -> message on stderr, exit status 2
 //   any other std::exception                         -> "internal error: ..." , exit status 1
+//   ExitStatus (the command has printed its result)  -> nothing more, its status
 // Output files are written with io/atomic_output.h, so that a failure leaves no partial file.
 
 #include <CLI/CLI.hpp>
 
 namespace gyrophase::cli {
+
+// Thrown by a command that has finished and printed everything, to end with a status other
+// than 0 (e.g. 1: `check` found a mismatch, `hash --compare` different pixels). main() returns
+// the status and prints nothing; unlike std::exit, the stack is unwound.
+class ExitStatus {
+ public:
+  explicit ExitStatus(int status) : status_(status) {}
+  int status() const { return status_; }
+
+ private:
+  int status_;
+};
 
 void RegisterSpinupCommand(CLI::App& app);
 void RegisterPortraitCommand(CLI::App& app);

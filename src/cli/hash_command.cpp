@@ -2,7 +2,6 @@
 // perceptual hashes of PNG images (src/regress/pixel_hash.h, perceptual_hash.h), and the
 // comparison of two images (src/regress/image_comparison.h).
 
-#include <cstdlib>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -51,12 +50,8 @@ void Run(const HashArguments& args) {
             << " (golden):\n"
             << regress::Describe(comparison);
   if (args.diff) io::WritePng(*args.diff, regress::DiffImage(images[0], images[1], comparison), {});
-  if (!comparison.pixels_equal) {
-    // Different pixels: exit status 1, as `gyrophase check` and cmp(1) do. The output is
-    // complete; nothing on the stack needs unwinding.
-    std::cout.flush();
-    std::exit(1);
-  }
+  // Different pixels: exit status 1, as `gyrophase check` and cmp(1) do. The output is complete.
+  if (!comparison.pixels_equal) throw ExitStatus(1);
 }
 
 }  // namespace

@@ -28,6 +28,8 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
+  } catch (const gyrophase::cli::ExitStatus& e) {
+    return e.status();
   } catch (const CLI::ParseError& e) {
     app.exit(e);
     return 2;

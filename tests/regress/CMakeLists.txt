@@ -19,12 +19,11 @@ gtest_discover_tests(test_regress_chromium DISCOVERY_TIMEOUT 60
                      PROPERTIES LABELS chromium TIMEOUT 180)
 
 # gyrophase's own golden sets, rendered by `gyrophase check` with the real renderer (label
-# golden; reports in the build tree). figures.toml waits for the figure builders to be wired
-# into src/regress/case_renderer.cpp.
+# golden; reports in the build tree): renderer.toml (the demo figure, a smoke test of the
+# rendering environment) and figures.toml (portraits, spin-up figure, animation frames).
 foreach(set renderer figures)
   add_test(NAME golden_${set}
            COMMAND gyrophase check ${CMAKE_CURRENT_SOURCE_DIR}/golden/${set}.toml
                    --report ${CMAKE_CURRENT_BINARY_DIR}/golden-report/${set})
   set_tests_properties(golden_${set} PROPERTIES LABELS golden TIMEOUT 600)
 endforeach()
-set_tests_properties(golden_figures PROPERTIES DISABLED TRUE)

@@ -6,6 +6,8 @@
 
 #include <fstream>
 #include <sstream>
+#include <string>
+#include <utility>
 
 #include "io/png.h"
 #include "png_variants.h"
@@ -61,6 +63,7 @@ TEST_F(CliTest, CompareOfAChangedImageFailsAndLocatesTheChange) {
   const auto r = RunGyrophase("hash --compare '" + a + "' '" + b + "' --diff '" + diff + "'");
   EXPECT_EQ(r.status, 1) << r.output;
   EXPECT_NE(r.output.find("changed region: x 250..250, y 200..200"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("internal error"), std::string::npos) << r.output;
   EXPECT_TRUE(std::filesystem::exists(diff));
 }
 
@@ -106,12 +109,45 @@ TEST_F(CliTest, CheckExitStatusesWithTheRealRenderer) {
   const auto mismatch = RunGyrophase("check '" + manifest + "' --report '" + report + "'");
   EXPECT_EQ(mismatch.status, 1) << mismatch.output;
   EXPECT_NE(mismatch.output.find("FAIL  demo: pixel hash"), std::string::npos) << mismatch.output;
+  EXPECT_EQ(mismatch.output.find("internal error"), std::string::npos) << mismatch.output;
   EXPECT_TRUE(std::filesystem::exists(dir_ / "report/index.html"));
   EXPECT_TRUE(std::filesystem::exists(dir_ / "report/demo/diff.png"));
   const auto unknown = RunGyrophase("check '" + manifest + "' --case nope");
   EXPECT_EQ(unknown.status, 2);
   EXPECT_NE(unknown.output.find("--case nope: no case of that name; allowed: demo"),
             std::string::npos);
+}
+
+// The figure kinds with the real renderer: a recorded case fails once one of its options
+// changes.
+TEST_F(CliTest, CheckFailsWhenAFigureOptionChanges) {
+  const std::string manifest = (dir_ / "figures.toml").string();
+  std::ofstream(manifest) << "version = 1\n[[case]]\nname = \"p\"\nkind = \"portrait\"\n"
+                             "options = { dpi = 40, orbits = 2, style = \"paper\" }\n"
+                             "[[case]]\nname = \"f\"\nkind = \"animation-frame\"\n"
+                             "options = { fps = 5, duration = 1, frame = 2, width = 160, "
+                             "height = 90, dpi = 25 }\n";
+  const auto update = RunGyrophase("check '" + manifest + "' --update");
+  ASSERT_EQ(update.status, 0) << update.output;
+  EXPECT_EQ(RunGyrophase("check '" + manifest + "'").status, 0);
+  // Rewriting the manifest keeps its baselines; change the options in the rewritten text.
+  std::ifstream in(manifest);
+  std::stringstream text;
+  text << in.rdbuf();
+  in.close();
+  std::string edited = text.str();
+  for (const auto& [from, to] : {std::pair<std::string, std::string>{"\"paper\"", "\"color\""},
+                                 {"frame = 2", "frame = 3"}}) {
+    const std::size_t at = edited.find(from);
+    ASSERT_NE(at, std::string::npos) << edited;
+    edited.replace(at, from.size(), to);
+  }
+  std::ofstream(manifest) << edited;
+  const auto changed = RunGyrophase("check '" + manifest + "'");
+  EXPECT_EQ(changed.status, 1) << changed.output;
+  EXPECT_NE(changed.output.find("FAIL  p: pixel hash"), std::string::npos) << changed.output;
+  EXPECT_NE(changed.output.find("FAIL  f: pixel hash"), std::string::npos) << changed.output;
+  EXPECT_EQ(changed.output.find("internal error"), std::string::npos) << changed.output;
 }
 
 }  // namespace
