@@ -58,7 +58,7 @@ class Encoder {
       codec_->colorspace = AVCOL_SPC_BT709;
       codec_->color_primaries = AVCOL_PRI_BT709;
       codec_->color_trc = AVCOL_TRC_BT709;
-      av_opt_set(codec_->priv_data, "preset", "fast", 0);
+      av_opt_set(codec_->priv_data, "preset", "veryfast", 0);
       av_opt_set(codec_->priv_data, "crf", std::to_string(o.crf).c_str(), 0);
     }
     if (format_->oformat->flags & AVFMT_GLOBALHEADER) codec_->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
