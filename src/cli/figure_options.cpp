@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "figure/view.h"
 #include "io/scene_file.h"
 #include "model/error.h"
 #include "regress/sha256.h"
@@ -31,24 +32,12 @@ std::string Number(double value) {
 
 // "AZ,EL" in degrees.
 std::pair<double, double> ParseView(const std::string& text) {
-  const auto fail = [&] {
+  const auto angles = figure::ParseViewAngles(text);
+  if (!angles)
     Bad("--view", "'" + text + "'",
         "allowed: AZ,EL in degrees (azimuth any finite angle, -90 <= elevation <= 90), "
         "e.g. --view 35,22");
-  };
-  const std::size_t comma = text.find(',');
-  if (comma == std::string::npos) fail();
-  double values[2] = {0.0, 0.0};
-  const std::string parts[2] = {text.substr(0, comma), text.substr(comma + 1)};
-  for (int k = 0; k < 2; ++k) {
-    const char* begin = parts[k].data();
-    const char* end = begin + parts[k].size();
-    while (begin < end && *begin == ' ') ++begin;
-    const auto [rest, error] = std::from_chars(begin, end, values[k]);
-    if (error != std::errc() || rest != end || !std::isfinite(values[k])) fail();
-  }
-  if (std::abs(values[1]) > 90.0) fail();
-  return {values[0], values[1]};
+  return *angles;
 }
 
 void ResolvePage(const FigureCliOptions& o, const FigureDefaults& d, FigureSettings& s) {

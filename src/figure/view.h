@@ -7,6 +7,9 @@
 //   depth = (p − target)·e                                   [world units, larger is nearer]
 
 #include <Eigen/Core>
+#include <optional>
+#include <string_view>
+#include <utility>
 
 #include "figure/figure.h"
 
@@ -29,6 +32,10 @@ struct PagePoint {
 };
 
 PagePoint Project(const View& view, const Point& world);
+
+// Camera angles from text "AZ,EL" in degrees (spaces allowed after the comma): a finite
+// azimuth and −90 <= EL <= 90; empty for anything else (callers report it in their terms).
+std::optional<std::pair<double, double>> ParseViewAngles(std::string_view text);
 
 // Page frame (views empty or frame == kPageFrame) or view frame, by the item's frame index.
 PagePoint ProjectInFrame(const Figure& figure, int frame, const Point& p);

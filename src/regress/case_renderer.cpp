@@ -14,6 +14,7 @@
 #include "figure/portrait_figure.h"
 #include "figure/spinup_figure.h"
 #include "figure/text_layout.h"
+#include "figure/view.h"
 #include "io/scene_file.h"
 #include "model/error.h"
 #include "pipeline/scene_figures.h"
@@ -71,22 +72,9 @@ std::pair<double, double> ViewOption(const Case& c, const std::string& key, doub
                                      double elevation_deg) {
   if (!c.options.contains(key)) return {azimuth_deg, elevation_deg};
   const std::string text = StringOption(c, key, "");
-  const auto fail = [&] {
-    BadOption(c, key, text, "\"AZ,EL\" in degrees, -90 <= EL <= 90, e.g. \"35,22\"");
-  };
-  const std::size_t comma = text.find(',');
-  if (comma == std::string::npos) fail();
-  double values[2] = {0.0, 0.0};
-  const std::string parts[2] = {text.substr(0, comma), text.substr(comma + 1)};
-  for (int k = 0; k < 2; ++k) {
-    const char* begin = parts[k].data();
-    const char* end = begin + parts[k].size();
-    while (begin < end && *begin == ' ') ++begin;
-    const auto [rest, error] = std::from_chars(begin, end, values[k]);
-    if (error != std::errc() || rest != end || !std::isfinite(values[k])) fail();
-  }
-  if (std::abs(values[1]) > 90.0) fail();
-  return {values[0], values[1]};
+  const auto angles = figure::ParseViewAngles(text);
+  if (!angles) BadOption(c, key, text, "\"AZ,EL\" in degrees, -90 <= EL <= 90, e.g. \"35,22\"");
+  return *angles;
 }
 
 constexpr figure::Font kFonts[] = {figure::Font::kSans, figure::Font::kSansOblique,
