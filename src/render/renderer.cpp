@@ -518,18 +518,18 @@ figure::Image Renderer::Impl::ReadBack() {
   image.width = buffers.page.width;
   image.height = buffers.page.height;
   const std::size_t row = 4 * static_cast<std::size_t>(image.width);
-  std::vector<std::uint8_t> bottom_up(row * static_cast<std::size_t>(image.height));
+  image.rgba.resize(row * static_cast<std::size_t>(image.height));
   gl.BindFramebuffer(GL_READ_FRAMEBUFFER,
                      buffers.factor > 1 ? buffers.reduced.get() : buffers.resolved.get());
   gl.ReadBuffer(GL_COLOR_ATTACHMENT0);
   gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
-  gl.ReadPixels(0, 0, image.width, image.height, GL_RGBA, GL_UNSIGNED_BYTE, bottom_up.data());
+  gl.ReadPixels(0, 0, image.width, image.height, GL_RGBA, GL_UNSIGNED_BYTE, image.rgba.data());
   gl.Check("reading the pixels back");
-  image.rgba.resize(bottom_up.size());
-  for (int y = 0; y < image.height; ++y) {
-    std::copy_n(bottom_up.data() + row * static_cast<std::size_t>(image.height - 1 - y), row,
-                image.rgba.data() + row * static_cast<std::size_t>(y));
-  }
+  // GL rows run bottom-up; images top-down: flip in place (no second frame-sized buffer).
+  for (int y = 0, z = image.height - 1; y < z; ++y, --z)
+    std::swap_ranges(image.rgba.data() + row * static_cast<std::size_t>(y),
+                     image.rgba.data() + row * static_cast<std::size_t>(y + 1),
+                     image.rgba.data() + row * static_cast<std::size_t>(z));
   // The framebuffer holds premultiplied colour; images hold straight alpha.
   for (std::size_t i = 0; i < image.rgba.size(); i += 4) {
     const unsigned alpha = image.rgba[i + 3];
