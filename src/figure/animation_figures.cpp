@@ -43,18 +43,6 @@ std::string Number(double value, int digits) {
   return out;
 }
 
-Text PageText(std::string utf8, double x, double y, double size_pt, Rgba color,
-              HAlign halign = HAlign::kLeft) {
-  Text t;
-  t.utf8 = std::move(utf8);
-  t.anchor = {x, y, 0.0};
-  t.size_pt = size_pt;
-  t.color = color;
-  t.halign = halign;
-  t.valign = VAlign::kTop;
-  return t;
-}
-
 Polyline WorldLine(std::vector<Point> points, Stroke stroke, bool closed = false) {
   Polyline line;
   line.points = std::move(points);
@@ -147,7 +135,8 @@ Figure NutationFigure(const NutationState& s, const AnimationFigureOptions& o,
   std::string clock = "t = " + Number(s.t, 4) + " s";
   if (s.period > 0) clock += "  (" + Number(s.t / s.period, 3) + " T)";
   f.items.push_back(PageText(clock, kMarginPt, f.page.HeightPt() - kMarginPt,
-                             o.style.text.label_pt + 1.0, o.style.ink));
+                             o.style.text.label_pt + 1.0, o.style.ink, HAlign::kLeft,
+                             VAlign::kTop));
   (void)fonts;
   return f;
 }
@@ -204,15 +193,16 @@ Figure DriftFigure(const DriftState& s, const AnimationFigureOptions& o, const F
   const double text_pt = st.text.label_pt + 1.0;
   double y = H - kMarginPt;
   if (!s.title.empty()) {
-    f.items.push_back(PageText(s.title, kMarginPt, y, text_pt, st.ink));
+    f.items.push_back(
+        PageText(s.title, kMarginPt, y, text_pt, st.ink, HAlign::kLeft, VAlign::kTop));
     y -= 1.5 * text_pt;
   }
   f.items.push_back(PageText("mean \u03C3\u0307 = " + Number(s.mean_rate, 3) + " rad/s", kMarginPt,
-                             y, st.text.tick_label_pt + 1.0, st.ink));
+                             y, st.text.tick_label_pt + 1.0, st.ink, HAlign::kLeft, VAlign::kTop));
   y -= 1.5 * text_pt;
   if (!s.times.empty())
     f.items.push_back(PageText("t = " + Number(s.times.back(), 4) + " s", kMarginPt, y,
-                               st.text.tick_label_pt + 1.0, st.ink));
+                               st.text.tick_label_pt + 1.0, st.ink, HAlign::kLeft, VAlign::kTop));
   // The inset σ(t).
   const auto [lo, hi] = Drawable(s.sigma_lo, s.sigma_hi);
   const Axis x{0.0, s.t_end, AxisScale::kLinear, "t (s)"};
@@ -253,7 +243,7 @@ Figure SpinUpPanel(const SpinUpHistory& h, const AnimationFigureOptions& o, cons
     f.items.push_back(PageText("t = " + Number(h.times.back(), 4) +
                                    " s,  \u03A9 = " + Number(h.omegas.back(), 6) + " rad/s",
                                a.x, f.page.HeightPt() - 4.0, o.style.text.tick_label_pt + 1.0,
-                               o.style.ink));
+                               o.style.ink, HAlign::kLeft, VAlign::kTop));
   return f;
 }
 

@@ -70,19 +70,6 @@ Polyline PageLine(std::vector<Point> points, const Stroke& stroke, bool closed =
   return line;
 }
 
-Text PageText(std::string utf8, double x, double y, double size_pt, Rgba color, HAlign h, VAlign v,
-              double rotation_deg = 0.0) {
-  Text text;
-  text.utf8 = std::move(utf8);
-  text.anchor = Point(x, y, 0.0);
-  text.size_pt = size_pt;
-  text.color = color;
-  text.halign = h;
-  text.valign = v;
-  text.rotation_deg = rotation_deg;
-  return text;
-}
-
 }  // namespace
 
 Ticks LinearTicks(double min, double max, int target) {
@@ -298,6 +285,19 @@ Rect AddLegend(Figure& figure, const std::vector<LegendEntry>& entries, const Re
     x += widths[i] + column_gap_pt;
   }
   return box;
+}
+
+Text PageText(std::string utf8, double x, double y, double size_pt, Rgba color, HAlign h, VAlign v,
+              double rotation_deg) {
+  Text text;
+  text.utf8 = std::move(utf8);
+  text.anchor = Point(x, y, 0.0);
+  text.size_pt = size_pt;
+  text.color = color;
+  text.halign = h;
+  text.valign = v;
+  text.rotation_deg = rotation_deg;
+  return text;
 }
 
 }  // namespace gyrophase::figure

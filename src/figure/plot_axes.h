@@ -97,6 +97,10 @@ Rect AddLegend(Figure& figure, const std::vector<LegendEntry>& entries, const Re
                Corner corner, const FigureStyle& style, const FontSet& fonts,
                LegendLayout layout = LegendLayout::kColumn);
 
+// A page-frame text item at (x, y) points.
+Text PageText(std::string utf8, double x, double y, double size_pt, Rgba color, HAlign h, VAlign v,
+              double rotation_deg = 0.0);
+
 // Width of a text in points.
 double TextWidthPt(const FontSet& fonts, Font font, const std::string& utf8, double size_pt);
 

@@ -39,18 +39,6 @@ std::vector<double> SampleOmegas(const SpinUpAnalysis& analysis, const OmegaRang
   return omegas;
 }
 
-Text PlotText(std::string utf8, const Point& anchor, double size_pt, Rgba color, HAlign h,
-              VAlign v) {
-  Text text;
-  text.utf8 = std::move(utf8);
-  text.anchor = anchor;
-  text.size_pt = size_pt;
-  text.color = color;
-  text.halign = h;
-  text.valign = v;
-  return text;
-}
-
 }  // namespace
 
 OmegaRange SpinUpOmegaRange(const SpinUpAnalysis& analysis, const SpinUpFigureOptions& options) {
@@ -119,7 +107,7 @@ Figure SpinUpFigure(const SpinUpAnalysis& analysis, const SpinUpFigureOptions& o
     const std::string name = spin_up ? "spin-up" : "braking";
     const double size_pt = style.text.tick_label_pt - 0.5;
     if (TextWidthPt(fonts, Font::kSansOblique, name, size_pt) + 4.0 < x1 - x0) {
-      Text text = PlotText(name, Point(0.5 * (x0 + x1), area.y + area.height - 3.0, 0.0), size_pt,
+      Text text = PageText(name, 0.5 * (x0 + x1), area.y + area.height - 3.0, size_pt,
                            style.muted_ink, HAlign::kCenter, VAlign::kTop);
       text.font = Font::kSansOblique;
       figure.items.emplace_back(std::move(text));
@@ -221,8 +209,8 @@ Figure SpinUpFigure(const SpinUpAnalysis& analysis, const SpinUpFigureOptions& o
       figure.items.emplace_back(std::move(leader));
     }
     taken.push_back(box);
-    figure.items.emplace_back(PlotText(text, Point(box.x, box.y, 0.0), size_pt, style.ink,
-                                       HAlign::kLeft, VAlign::kBaseline));
+    figure.items.emplace_back(
+        PageText(text, box.x, box.y, size_pt, style.ink, HAlign::kLeft, VAlign::kBaseline));
   }
   for (MarkerSet* set : {&stable, &unstable})
     if (!set->positions.empty()) figure.items.emplace_back(std::move(*set));
