@@ -112,6 +112,15 @@ Animation MakeAnimation(const Scene& scene, const AnimationOptions& o) {
     for (size_t k = 0; k < a.times_.size(); ++k)
       a.omegas_.push_back(
           trajectory.samples[std::min(k, trajectory.samples.size() - 1)].observed.omega);
+    const auto [lo, hi] = std::minmax_element(a.omegas_.begin(), a.omegas_.end());
+    a.omega_lo_ = *lo;
+    a.omega_hi_ = *hi;
+    // Show the stable speed being approached when it lies near the run's range.
+    for (const StationarySpeed& s : a.analysis_.speeds)
+      if (s.stable && std::abs(s.omega - a.omegas_.back()) < 10.0 * (*hi - *lo) + 1e-9 * s.omega) {
+        a.omega_lo_ = std::min(a.omega_lo_, s.omega);
+        a.omega_hi_ = std::max(a.omega_hi_, s.omega);
+      }
     return a;
   }
 
@@ -153,8 +162,15 @@ Animation MakeAnimation(const Scene& scene, const AnimationOptions& o) {
     a.runs_.push_back(std::move(run));
   }
   a.times_ = UniformTimes(frames, o.periods.value_or(2.0) * period);
-  for (size_t i = 0; i < a.runs_.size(); ++i)
-    a.runs_[i].samples = SimulateStationaryRegime(energy, starts[i], scene.spin.sigma, a.times_);
+  for (size_t i = 0; i < a.runs_.size(); ++i) {
+    DriftRun& run = a.runs_[i];
+    run.samples = SimulateStationaryRegime(energy, starts[i], scene.spin.sigma, a.times_);
+    const auto [lo, hi] = std::minmax_element(
+        run.samples.begin(), run.samples.end(),
+        [](const StationarySample& x, const StationarySample& y) { return x.sigma < y.sigma; });
+    run.sigma_lo = lo->sigma;
+    run.sigma_hi = hi->sigma;
+  }
   a.portrait_.orbits = {a.runs_.front().orbit};
   return a;
 }
@@ -181,11 +197,8 @@ figure::DriftState DriftStateAt(const DriftRun& run, double rho, const std::vect
   d.t_end = times.back();
   d.mean_rate = run.orbit.mean_sigma_rate;
   d.title = run.title;
-  d.sigma_lo = d.sigma_hi = run.samples.front().sigma;
-  for (const StationarySample& s : run.samples) {
-    d.sigma_lo = std::min(d.sigma_lo, s.sigma);
-    d.sigma_hi = std::max(d.sigma_hi, s.sigma);
-  }
+  d.sigma_lo = run.sigma_lo;
+  d.sigma_hi = run.sigma_hi;
   for (size_t i = 0; i <= k; ++i) {
     d.times.push_back(times[i]);
     d.sigmas.push_back(run.samples[i].sigma);
@@ -209,8 +222,10 @@ figure::Figure Animation::Frame(int k, const figure::FontSet& fonts) const {
       s.period = run.orbit.period;
       s.n = run.samples[i].n.normalized();
       const double trail_start = times_[i] - options_.trail_periods * run.orbit.period;
-      for (size_t j = 0; j <= i; ++j)
-        if (times_[j] >= trail_start) s.trail.push_back(run.samples[j].n.normalized());
+      const auto first =
+          std::lower_bound(times_.begin(), times_.begin() + static_cast<long>(i), trail_start);
+      for (auto j = static_cast<size_t>(first - times_.begin()); j <= i; ++j)
+        s.trail.push_back(run.samples[j].n.normalized());
       return figure::NutationFigure(s, fo, fonts);
     }
     case AnimationView::kDrift:
@@ -225,15 +240,8 @@ figure::Figure Animation::Frame(int k, const figure::FontSet& fonts) const {
       h.times.assign(times_.begin(), times_.begin() + static_cast<long>(i) + 1);
       h.omegas.assign(omegas_.begin(), omegas_.begin() + static_cast<long>(i) + 1);
       h.t_end = times_.back();
-      const auto [lo, hi] = std::minmax_element(omegas_.begin(), omegas_.end());
-      h.omega_lo = *lo;
-      h.omega_hi = *hi;
-      // Show the stable speed being approached when it lies near the run's range.
-      for (const StationarySpeed& s : analysis_.speeds)
-        if (s.stable && std::abs(s.omega - omegas_.back()) < 10.0 * (*hi - *lo) + 1e-9 * s.omega) {
-          h.omega_lo = std::min(h.omega_lo, s.omega);
-          h.omega_hi = std::max(h.omega_hi, s.omega);
-        }
+      h.omega_lo = omega_lo_;
+      h.omega_hi = omega_hi_;
       for (const StationarySpeed& s : analysis_.speeds) h.stationary_speeds.push_back(s.omega);
       figure::SpinUpFigureOptions so;
       so.style = fo.style;

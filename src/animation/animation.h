@@ -58,6 +58,7 @@ struct AnimationOptions {
 struct DriftRun {
   Orbit orbit;                            // the portrait's orbit through the start
   std::vector<StationarySample> samples;  // at the frame times
+  double sigma_lo = 0.0, sigma_hi = 0.0;  // rad, σ's range over the whole run
   std::string title;
 };
 
@@ -79,8 +80,9 @@ class Animation {
   Portrait portrait_;           // nutation: equilibria, separatrices, orbits = {followed orbit}
   std::vector<DriftRun> runs_;  // nutation/drift: one; compare: two
   double rho_ = 0.0;
-  SpinUpAnalysis analysis_;     // spinup
-  std::vector<double> omegas_;  // spinup: Ω at the frame times
+  SpinUpAnalysis analysis_;                 // spinup
+  std::vector<double> omegas_;              // spinup: Ω at the frame times
+  double omega_lo_ = 0.0, omega_hi_ = 0.0;  // spinup: the Ω(t) panel's range
 };
 
 Animation MakeAnimation(const Scene& scene, const AnimationOptions& options);
