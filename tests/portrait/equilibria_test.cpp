@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "model/error.h"
+#include "test_energies.h"
 
 namespace gyrophase {
 namespace {
@@ -15,17 +16,7 @@ namespace {
 // ulps of |Q| ~ 50, i.e. ~1e-14 relative.
 constexpr double kEquilibriumTolerance = 1e-12;
 
-Energy MakeScene(const Eigen::Vector3d& d, double gravity = 2.0, double suspension = 0.4,
-                 const Eigen::Vector3d& inertia = {1.0, 1.05, 1.1}) {
-  EnergyCoefficients c;
-  c.inertia = inertia;
-  c.kinetic_moment = 10.0;
-  c.gravity_moment = gravity;
-  c.cos_rho = 0.5;
-  c.suspension_term = suspension;
-  c.unbalance_direction = d;
-  return MakeEnergy(c);
-}
+using testing::MakeScene;
 
 // Distance from n to the nearest equilibrium of the set.
 double Nearest(const EquilibriumSet& set, const Eigen::Vector3d& n) {

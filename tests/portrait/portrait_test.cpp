@@ -8,20 +8,12 @@
 #include <cmath>
 
 #include "model/error.h"
+#include "test_energies.h"
 
 namespace gyrophase {
 namespace {
 
-Energy MakeScene(const Eigen::Vector3d& d, double gravity = 2.0, double suspension = 0.4) {
-  EnergyCoefficients c;
-  c.inertia = {1.0, 1.05, 1.1};
-  c.kinetic_moment = 10.0;
-  c.gravity_moment = gravity;
-  c.cos_rho = 0.5;
-  c.suspension_term = suspension;
-  c.unbalance_direction = d;
-  return MakeEnergy(c);
-}
+using testing::MakeScene;
 
 PortraitOptions Orbits(int per_family) {
   PortraitOptions options;
