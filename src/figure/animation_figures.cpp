@@ -101,8 +101,7 @@ void AddHistory(Figure& f, const PlotAxes& axes, const std::vector<double>& x,
 
 }  // namespace
 
-Figure NutationFigure(const NutationState& s, const AnimationFigureOptions& o,
-                      const FontSet& fonts) {
+Figure NutationFigure(const NutationState& s, const AnimationFigureOptions& o) {
   PortraitFigureOptions po;
   po.style = o.style;
   po.width_in = o.width_in;
@@ -137,7 +136,6 @@ Figure NutationFigure(const NutationState& s, const AnimationFigureOptions& o,
   f.items.push_back(PageText(clock, kMarginPt, f.page.HeightPt() - kMarginPt,
                              o.style.text.label_pt + 1.0, o.style.ink, HAlign::kLeft,
                              VAlign::kTop));
-  (void)fonts;
   return f;
 }
 

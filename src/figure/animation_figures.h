@@ -42,8 +42,8 @@ struct NutationState {
   double period = 0.0;       // s, the nutation period of the orbit (0: not shown)
 };
 
-Figure NutationFigure(const NutationState& state, const AnimationFigureOptions& options,
-                      const FontSet& fonts);
+// The portrait builder lays out its own text (portrait_figure.h), so no FontSet is needed.
+Figure NutationFigure(const NutationState& state, const AnimationFigureOptions& options);
 
 struct DriftState {
   double rho = 0.0;            // rad, polar angle of L from ξ3 (constant in the regime)
