@@ -7,6 +7,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <sstream>
 
 #include "figure/view.h"
@@ -113,6 +114,11 @@ void AddFigureOptions(CLI::App& command, FigureCliOptions& options,
   }
   command.add_option("--backend", options.backend, "Off-screen OpenGL: osmesa, egl or auto")
       ->capture_default_str();
+  if (defaults.has_legend) {
+    command.add_flag("--no-legend", options.no_legend, "Leave out the legend");
+    command.add_flag("--no-labels", options.no_labels,
+                     "Leave out the class labels 1, 2, 3 (figure-eight, centre orbit, seam orbit)");
+  }
   command
       .add_option("--max-framebuffer-mib", options.max_framebuffer_mib,
                   "Limit on the renderer's framebuffer memory, MiB")
@@ -137,6 +143,8 @@ FigureSettings ResolveFigureOptions(const FigureCliOptions& o, const FigureDefau
   s.azimuth_deg = d.azimuth_deg;
   s.elevation_deg = d.elevation_deg;
   if (o.view) std::tie(s.azimuth_deg, s.elevation_deg) = ParseView(*o.view);
+  s.legend = !o.no_legend;
+  s.class_labels = !o.no_labels;
   ResolvePage(o, d, s);
   return s;
 }
@@ -147,6 +155,8 @@ std::string FigureSettings::Describe() const {
   out << "style=" << figure::ToString(style_name) << " size=" << width_in << "x" << height_in
       << "in dpi=" << dpi << " px=" << px.width << "x" << px.height << " view=" << azimuth_deg
       << "," << elevation_deg;
+  if (!legend) out << " legend=off";
+  if (!class_labels) out << " labels=off";
   return out.str();
 }
 
@@ -158,6 +168,8 @@ figure::PortraitFigureOptions PortraitFigureOptionsFrom(const FigureSettings& se
   options.dpi = settings.dpi;
   options.azimuth_deg = settings.azimuth_deg;
   options.elevation_deg = settings.elevation_deg;
+  options.legend = settings.legend;
+  options.class_labels = settings.class_labels;
   return options;
 }
 
@@ -208,6 +220,7 @@ void FigureOutput::Write(const figure::Figure& figure, const std::vector<io::Png
     if (!out) throw InputError("cannot write '" + file_.Target() + "': " + std::strerror(errno));
   }
   file_.Commit();
+  for (const std::string& note : figure.notes) std::cerr << "gyrophase: note: " << note << "\n";
 }
 
 }  // namespace gyrophase::cli

@@ -13,6 +13,10 @@
 //   --view AZ,EL                 camera azimuth and elevation in degrees (3D figures)
 //   --backend osmesa|egl|auto    off-screen OpenGL backend
 //   --max-framebuffer-mib N      limit on the renderer's framebuffer memory (default 1024)
+//   --no-legend, --no-labels     (portrait) leave out the legend, the class labels 1, 2, 3
+//
+// A figure's notes (figure.h: what the builder left out for lack of room) are printed to
+// stderr as "gyrophase: note: ..." when it is written.
 //
 // Usage in a command (e.g. portrait_command.cpp):
 //   auto figure_args = std::make_shared<FigureCliOptions>();
@@ -52,12 +56,14 @@ struct FigureDefaults {
   bool has_view = false;  // offers --view
   double azimuth_deg = 0.0;
   double elevation_deg = 0.0;
+  bool has_legend = false;  // offers --no-legend and --no-labels (the portrait's legend, 1 2 3)
 };
 
 // `gyrophase portrait`: portrait.png in the current directory, 3.5 in square, the default view.
 inline constexpr FigureDefaults kPortraitFigureDefaults{
     "portrait.png", figure::kSingleColumnIn,     figure::kSingleColumnIn,
-    true,           figure::kPortraitAzimuthDeg, figure::kPortraitElevationDeg};
+    true,           figure::kPortraitAzimuthDeg, figure::kPortraitElevationDeg,
+    true};
 // `gyrophase spinup`: a figure only with -o, 3.5 in × 2.6 in.
 inline constexpr FigureDefaults kSpinupFigureDefaults{
     nullptr, figure::kSingleColumnIn, figure::kSpinUpHeightIn, false, 0.0, 0.0};
@@ -73,6 +79,8 @@ struct FigureCliOptions {
   std::optional<std::string> view;
   std::string backend = "auto";
   std::size_t max_framebuffer_mib = render::RenderOptions{}.max_framebuffer_mib;
+  bool no_legend = false;
+  bool no_labels = false;
 };
 
 void AddFigureOptions(CLI::App& command, FigureCliOptions& options, const FigureDefaults& defaults);
@@ -89,8 +97,11 @@ struct FigureSettings {
   double elevation_deg = 0.0;
   render::Backend backend = render::Backend::kAuto;
   render::RenderOptions render;
+  bool legend = true;        // the portrait's legend
+  bool class_labels = true;  // the portrait's labels 1, 2, 3
 
-  // "style=paper size=3.5x3.5in dpi=300 px=1050x1050 view=35,22": for PNG text chunks.
+  // "style=paper size=3.5x3.5in dpi=300 px=1050x1050 view=35,22" (and " legend=off",
+  // " labels=off" when so): for PNG text chunks.
   std::string Describe() const;
 };
 

@@ -164,6 +164,9 @@ struct Figure {
   Page page;
   std::vector<View> views;
   std::vector<Item> items;
+  // What the builder had to leave out or change for the page (e.g. a legend with no room),
+  // in words for the user; the CLI prints each as a note on stderr. Not drawn.
+  std::vector<std::string> notes;
 };
 
 // Throws InputError naming the offending field when the description cannot be drawn: a page

@@ -246,23 +246,50 @@ double TextWidthPt(const FontSet& fonts, Font font, const std::string& utf8, dou
   return fonts.Layout(font, utf8).advance_em * size_pt;
 }
 
-Rect AddLegend(Figure& figure, const std::vector<LegendEntry>& entries, const Rect& area,
-               Corner corner, const FigureStyle& style, const FontSet& fonts, LegendLayout layout) {
-  const double size_pt = style.text.tick_label_pt;
-  const double row_pt = 1.35 * size_pt, gap_pt = 4.0, column_gap_pt = 9.0;
+namespace {
+
+constexpr double kLegendGapPt = 4.0;         // sample to text
+constexpr double kLegendColumnGapPt = 9.0;   // between the entries of a row
+double LegendRowPt(const FigureStyle& style) { return 1.35 * style.text.tick_label_pt; }
+
+std::vector<double> LegendEntryWidths(const std::vector<LegendEntry>& entries,
+                                      const FigureStyle& style, const FontSet& fonts) {
   std::vector<double> widths;
   for (const LegendEntry& entry : entries)
-    widths.push_back(kLegendSampleWidthPt + gap_pt +
-                     TextWidthPt(fonts, Font::kSans, entry.text, size_pt));
+    widths.push_back(kLegendSampleWidthPt + kLegendGapPt +
+                     TextWidthPt(fonts, Font::kSans, entry.text, style.text.tick_label_pt));
+  return widths;
+}
+
+}  // namespace
+
+Rect LegendSize(const std::vector<LegendEntry>& entries, const FigureStyle& style,
+                const FontSet& fonts, LegendLayout layout) {
   const bool row = layout == LegendLayout::kRow;
   Rect box;
+  const std::vector<double> widths = LegendEntryWidths(entries, style, fonts);
   for (double w : widths) box.width = row ? box.width + w : std::max(box.width, w);
-  if (row && !widths.empty()) box.width += column_gap_pt * static_cast<double>(widths.size() - 1);
-  box.height = row ? row_pt : row_pt * static_cast<double>(entries.size());
+  if (row && !widths.empty())
+    box.width += kLegendColumnGapPt * static_cast<double>(widths.size() - 1);
+  box.height = LegendRowPt(style) * (row ? 1.0 : static_cast<double>(entries.size()));
+  return box;
+}
+
+Rect LegendBox(const Rect& size, const Rect& area, Corner corner) {
   const bool left = corner == Corner::kTopLeft || corner == Corner::kBottomLeft;
   const bool top = corner == Corner::kTopLeft || corner == Corner::kTopRight;
+  Rect box = size;
   box.x = left ? area.x + kLegendMarginPt : area.x + area.width - kLegendMarginPt - box.width;
   box.y = top ? area.y + area.height - kLegendMarginPt - box.height : area.y + kLegendMarginPt;
+  return box;
+}
+
+Rect AddLegend(Figure& figure, const std::vector<LegendEntry>& entries, const Rect& area,
+               Corner corner, const FigureStyle& style, const FontSet& fonts, LegendLayout layout) {
+  const double size_pt = style.text.tick_label_pt, row_pt = LegendRowPt(style);
+  const std::vector<double> widths = LegendEntryWidths(entries, style, fonts);
+  const bool row = layout == LegendLayout::kRow;
+  const Rect box = LegendBox(LegendSize(entries, style, fonts, layout), area, corner);
   AddFilledRect(figure, {box.x - 1.5, box.y - 1.5, box.width + 3.0, box.height + 3.0},
                 style.background);
   double x = box.x;
@@ -280,9 +307,9 @@ Rect AddLegend(Figure& figure, const std::vector<LegendEntry>& entries, const Re
       marker.style = *entries[i].marker;
       figure.items.emplace_back(std::move(marker));
     }
-    figure.items.emplace_back(PageText(entries[i].text, x + kLegendSampleWidthPt + gap_pt, y,
+    figure.items.emplace_back(PageText(entries[i].text, x + kLegendSampleWidthPt + kLegendGapPt, y,
                                        size_pt, style.ink, HAlign::kLeft, VAlign::kMiddle));
-    x += widths[i] + column_gap_pt;
+    x += widths[i] + kLegendColumnGapPt;
   }
   return box;
 }

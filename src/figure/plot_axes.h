@@ -91,8 +91,15 @@ inline constexpr double kLegendSampleWidthPt = 15.0;
 
 enum class LegendLayout { kColumn, kRow };
 
-// The entries in a column (or a row) in a corner of `area`, kLegendMarginPt inside its edges,
-// on a background-coloured box; returns the box the legend occupies.
+// The size (x = y = 0) of the box a legend of these entries occupies.
+Rect LegendSize(const std::vector<LegendEntry>& entries, const FigureStyle& style,
+                const FontSet& fonts, LegendLayout layout = LegendLayout::kColumn);
+
+// Where a box of `size` goes in a corner of `area`, kLegendMarginPt inside its edges.
+Rect LegendBox(const Rect& size, const Rect& area, Corner corner);
+
+// The entries in a column (or a row) at LegendBox(LegendSize(...), area, corner), on a
+// background-coloured box; returns the box the legend occupies.
 Rect AddLegend(Figure& figure, const std::vector<LegendEntry>& entries, const Rect& area,
                Corner corner, const FigureStyle& style, const FontSet& fonts,
                LegendLayout layout = LegendLayout::kColumn);

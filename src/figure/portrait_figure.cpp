@@ -5,6 +5,11 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <iomanip>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <utility>
 
 #include "figure/plot_axes.h"
 #include "figure/view.h"
@@ -146,6 +151,12 @@ Point Direction(const std::vector<Point>& points, std::size_t i) {
   return points[next] - points[prev];
 }
 
+std::string FormatInches(double inches) {
+  std::ostringstream out;
+  out << std::setprecision(3) << inches;
+  return out.str();
+}
+
 class PortraitBuilder {
  public:
   PortraitBuilder(const Portrait& portrait, const PortraitFigureOptions& options)
@@ -154,20 +165,19 @@ class PortraitBuilder {
         look_(options.style.portrait),
         fonts_(options.font_directory) {
     figure_.page = {options.width_in, options.height_in, options.dpi, options.style.background};
-    const double w = figure_.page.WidthPt(), h = figure_.page.HeightPt();
-    figure_.views.push_back(
-        {Camera{options.azimuth_deg, options.elevation_deg, Point::Zero(), kPortraitHalfExtent},
-         Rect{0.0, 0.0, w, h}});
     for (const Equilibrium& e : portrait.equilibria.equilibria) equilibria_.push_back(e.n);
   }
 
   Figure Build() {
+    const std::vector<PortraitCurve> curves = CurvesOf(portrait_);
+    const Legends legends = options_.legend ? LegendsOf(curves) : Legends{};
+    const LegendPlan plan = PlanLegends(legends);
+    figure_.views.push_back(SphereView(plan.viewport_height_pt));
     Sphere sphere;
     sphere.fill = look_.sphere_fill;
     sphere.shading = look_.sphere_shading;
     sphere.outline = look_.sphere_outline;
     figure_.items.emplace_back(sphere);
-    const std::vector<PortraitCurve> curves = CurvesOf(portrait_);
     // Thin curves first, the emphasised separatrices on top of them.
     for (CurveClass c : {CurveClass::kAboutMin, CurveClass::kAboutMax, CurveClass::kSeam,
                          CurveClass::kSeparatrix}) {
@@ -180,7 +190,13 @@ class PortraitBuilder {
     AddAxes();
     AddEquilibria();
     if (options_.class_labels) AddClassLabels(curves);
-    if (options_.legend) AddLegends(curves);
+    AddLegends(legends, plan);
+    if (plan.left_out) {
+      figure_.notes.push_back(
+          "the legend does not fit beside the sphere on a " + FormatInches(options_.width_in) +
+          " x " + FormatInches(options_.height_in) +
+          " in page and is left out (a larger page has room for it)");
+    }
     return std::move(figure_);
   }
 
@@ -418,12 +434,18 @@ class PortraitBuilder {
     return out;
   }
 
-  void AddLegends(const std::vector<PortraitCurve>& curves) {
+  struct Legends {
+    std::vector<LegendEntry> classes;  // curve classes (top left)
+    std::vector<LegendEntry> markers;  // equilibrium markers (top right, or below the classes)
+  };
+
+  Legends LegendsOf(const std::vector<PortraitCurve>& curves) const {
     const auto has = [&](CurveClass c) {
       return std::any_of(curves.begin(), curves.end(),
                          [&](const PortraitCurve& curve) { return curve.curve_class == c; });
     };
-    std::vector<LegendEntry> classes;
+    Legends legends;
+    std::vector<LegendEntry>& classes = legends.classes;
     if (has(CurveClass::kSeparatrix))
       classes.push_back({"separatrix (1)", look_.separatrix.front, {}});
     const bool same_centre_style = look_.about_min.front.color.r == look_.about_max.front.color.r &&
@@ -438,22 +460,129 @@ class PortraitBuilder {
         classes.push_back({"about a maximum (2)", look_.about_max.front, {}});
     }
     if (has(CurveClass::kSeam)) classes.push_back({"seam orbit (3)", look_.seam.front, {}});
-    const Rect page{0.0, 0.0, figure_.page.WidthPt(), figure_.page.HeightPt()};
-    if (!classes.empty())
-      AddLegend(figure_, classes, page, Corner::kTopLeft, options_.style, fonts_);
 
-    std::vector<LegendEntry> markers;
     const auto has_type = [&](EquilibriumType t) {
       const auto& eq = portrait_.equilibria.equilibria;
       return std::any_of(eq.begin(), eq.end(), [&](const Equilibrium& e) { return e.type == t; });
     };
+    std::vector<LegendEntry>& markers = legends.markers;
     if (has_type(EquilibriumType::kMinimum))
       markers.push_back({"minimum of U₂", {}, look_.minimum.front});
     if (has_type(EquilibriumType::kMaximum))
       markers.push_back({"maximum of U₂", {}, look_.maximum.front});
     if (has_type(EquilibriumType::kSaddle)) markers.push_back({"saddle", {}, look_.saddle.front});
-    if (!markers.empty())
-      AddLegend(figure_, markers, page, Corner::kTopRight, options_.style, fonts_);
+    return legends;
+  }
+
+  // Where the legends go and how much of the page the sphere's view gets. The legends go in
+  // the top corners (the classes left, the markers right), or, when the two boxes would meet,
+  // both at the top left, the markers below the classes. If they keep clear of the sphere, the
+  // body axes and their labels (by kLegendClearancePt) with the view on the whole page (the
+  // default 3.5 in square page), the view is the whole page; else it is the part of the page
+  // below the legends, lowered further until the axes clear them, but never below
+  // kMinViewFraction of the page height; if even that does not clear them, the legends are
+  // left out (and the figure says so in its notes).
+  struct LegendPlan {
+    std::optional<Rect> classes, markers;  // page-frame boxes
+    double viewport_height_pt = 0.0;       // the view is the page's lower part of this height
+    bool left_out = false;                 // no room for the legends: none drawn
+  };
+
+  static constexpr double kLegendClearancePt = 2.0;
+  static constexpr double kMinViewFraction = 0.6;
+
+  View SphereView(double height_pt) const {
+    return {Camera{options_.azimuth_deg, options_.elevation_deg, Point::Zero(),
+                   kPortraitHalfExtent},
+            Rect{0.0, 0.0, figure_.page.WidthPt(), height_pt}};
+  }
+
+  // Whether a page-frame box keeps clear of the sphere's silhouette and of the body axes and d
+  // with their labels (approximated by the arrows extended by the label gap and size) in `view`.
+  bool KeepsClear(const Rect& box, const View& view) const {
+    const double c = kLegendClearancePt;
+    const Rect r{box.x - c, box.y - c, box.width + 2 * c, box.height + 2 * c};
+    const auto inside = [&](double x, double y) {
+      return x >= r.x && x <= r.x + r.width && y >= r.y && y <= r.y + r.height;
+    };
+    const PagePoint centre = Project(view, Point::Zero());
+    const double radius = PointsPerWorldUnit(view);
+    const double nx = std::clamp(centre.x_pt, r.x, r.x + r.width);
+    const double ny = std::clamp(centre.y_pt, r.y, r.y + r.height);
+    if (std::hypot(nx - centre.x_pt, ny - centre.y_pt) <= radius) return false;
+    const double label_reach_pt = kAxisLabelGapPt + options_.style.text.label_pt + 1.0;
+    const std::pair<Point, double> arrows[] = {{Point::UnitX(), kAxisTo},
+                                               {Point::UnitY(), kAxisTo},
+                                               {Point::UnitZ(), kAxisTo},
+                                               {portrait_.energy.d.normalized(), kUnbalanceTo}};
+    for (const auto& [direction, length] : arrows) {
+      const PagePoint a = Project(view, kAxisFrom * direction);
+      const PagePoint b = Project(view, length * direction);
+      const double dx = b.x_pt - a.x_pt, dy = b.y_pt - a.y_pt;
+      const double norm = std::max(std::hypot(dx, dy), 1e-9);
+      const double reach = 1.0 + label_reach_pt / norm;  // past the tip, in arrow lengths
+      for (int k = 0; k <= 64; ++k) {
+        const double t = reach * k / 64.0;
+        if (inside(a.x_pt + t * dx, a.y_pt + t * dy)) return false;
+      }
+      // The label may also sit beside the tip: a disc of the label reach about it.
+      const double tx = std::clamp(b.x_pt, r.x, r.x + r.width);
+      const double ty = std::clamp(b.y_pt, r.y, r.y + r.height);
+      if (std::hypot(tx - b.x_pt, ty - b.y_pt) < label_reach_pt) return false;
+    }
+    return true;
+  }
+
+  LegendPlan PlanLegends(const Legends& legends) const {
+    const double W = figure_.page.WidthPt(), H = figure_.page.HeightPt();
+    LegendPlan plan;
+    plan.viewport_height_pt = H;
+    if (legends.classes.empty() && legends.markers.empty()) return plan;
+    const Rect page{0.0, 0.0, W, H};
+    const auto size_of = [&](const std::vector<LegendEntry>& entries) -> std::optional<Rect> {
+      if (entries.empty()) return std::nullopt;
+      return LegendSize(entries, options_.style, fonts_);
+    };
+    const std::optional<Rect> classes = size_of(legends.classes),
+                              markers = size_of(legends.markers);
+    if (classes) plan.classes = LegendBox(*classes, page, Corner::kTopLeft);
+    if (markers) plan.markers = LegendBox(*markers, page, Corner::kTopRight);
+    const bool side_by_side =
+        !classes || !markers ||
+        plan.classes->x + plan.classes->width + kLegendMarginPt <= plan.markers->x;
+    if (!side_by_side) {  // the markers below the classes, left-aligned
+      const Rect below{0.0, 0.0, W, plan.classes->y};
+      plan.markers = LegendBox(*markers, below, Corner::kTopLeft);
+    }
+    const auto clear = [&](const View& view) {
+      return (!plan.classes || KeepsClear(*plan.classes, view)) &&
+             (!plan.markers || KeepsClear(*plan.markers, view));
+    };
+    if (clear(SphereView(H))) return plan;
+    double band_bottom = H;
+    for (const std::optional<Rect>& box : {plan.classes, plan.markers})
+      if (box) band_bottom = std::min(band_bottom, box->y - kLegendMarginPt);
+    const double floor = kMinViewFraction * H, step = 0.02 * H;
+    double height = std::max(band_bottom, floor);
+    while (height - step >= floor && !clear(SphereView(height))) height -= step;
+    if (clear(SphereView(height))) {
+      plan.viewport_height_pt = height;
+      return plan;
+    }
+    // Too small a page for any legend beside the sphere: the figure is better without one.
+    return LegendPlan{std::nullopt, std::nullopt, H, true};
+  }
+
+  void AddLegends(const Legends& legends, const LegendPlan& plan) {
+    const auto add = [&](const std::vector<LegendEntry>& entries, const std::optional<Rect>& box) {
+      if (!box) return;
+      // The box is the area itself, so the corner placement puts the legend exactly there.
+      const Rect area{box->x - kLegendMarginPt, box->y - kLegendMarginPt,
+                      box->width + 2 * kLegendMarginPt, box->height + 2 * kLegendMarginPt};
+      AddLegend(figure_, entries, area, Corner::kTopLeft, options_.style, fonts_);
+    };
+    add(legends.classes, plan.classes);
+    add(legends.markers, plan.markers);
   }
 
   const Portrait& portrait_;

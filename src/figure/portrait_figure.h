@@ -24,11 +24,15 @@
 // - a legend in two parts: the curve classes in the top-left corner of the page, the
 //   equilibrium markers in the top-right corner (only classes that occur are listed).
 //
-// Geometry (what tests can recompute from view.h): one view whose viewport is the whole page,
-// camera at (azimuth_deg, elevation_deg) looking at the origin, half extent kPortraitHalfExtent,
-// so the sphere's silhouette is a circle of radius min(W, H)/(2 · kPortraitHalfExtent) points
-// about the page centre. Legends keep kLegendMarginPt from the page edges and stay outside the
-// sphere's silhouette on a square page at the default view.
+// Geometry (what tests can recompute from view.h): one view, camera at (azimuth_deg,
+// elevation_deg) looking at the origin, half extent kPortraitHalfExtent, so the sphere's
+// silhouette is a circle of radius min(Wv, Hv)/(2 · kPortraitHalfExtent) points about the
+// viewport's centre. The viewport is the whole page when the legends (kLegendMarginPt from the
+// page edges, in the top corners) keep clear of the sphere, the axes and their labels there —
+// so on a square page of 3.5 in or more at the default view, and on any page without a legend;
+// on smaller or narrower pages it is the lower part of the page, below the legends, which then
+// never cover the sphere (at least 60 % of the page height is left to the view; on pages too
+// small for that the legend is left out, and the figure says so in its notes).
 //
 // Failure: InputError from FontSet when the DejaVu fonts are missing (fonts-dejavu-core).
 

@@ -124,9 +124,9 @@ class FigureCaseRenderer final : public CaseRenderer {
 
  private:
   // As `gyrophase portrait SCENE -o F.png [--orbits N] [--style S] [--size Z] [--dpi D]
-  // [--view AZ,EL]`: PortraitFigureOfScene, rendered as FigureOutput does (RenderOptions{}).
+  // [--view AZ,EL] [--no-legend] [--no-labels]`: PortraitFigureOfScene, rendered as FigureOutput does (RenderOptions{}).
   Image RenderPortrait(const Case& c, const std::optional<std::filesystem::path>& scene_file) {
-    RequireKnownOptions(c, {"style", "size", "dpi", "view", "orbits"});
+    RequireKnownOptions(c, {"style", "size", "dpi", "view", "orbits", "legend", "labels"});
     PortraitOptions portrait;
     portrait.orbits_per_family =
         static_cast<int>(IntegerOption(c, "orbits", figure::kFigureOrbitsPerFamily, 0, 1000));
@@ -138,6 +138,8 @@ class FigureCaseRenderer final : public CaseRenderer {
     o.dpi = page.dpi;
     std::tie(o.azimuth_deg, o.elevation_deg) =
         ViewOption(c, "view", figure::kPortraitAzimuthDeg, figure::kPortraitElevationDeg);
+    o.legend = BooleanOption(c, "legend", true);
+    o.class_labels = BooleanOption(c, "labels", true);
     const figure::Figure f = PortraitFigureOfScene(CaseScene(scene_file), portrait, o);
     Start();
     return renderer_->Render(f, render::RenderOptions{});

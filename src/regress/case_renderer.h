@@ -28,7 +28,8 @@ class CaseRenderer {
 // gyrophase's own figures, by case kind (manifest.h kCaseKinds):
 //   portrait         the phase portrait of the scene, as `gyrophase portrait -o` draws it
 //                    (pipeline/scene_figures.h); options style (paper), size ("3.5in", as
-//                    --size), dpi (300), view ("AZ,EL", default 50,20), orbits (4, per family)
+//                    --size), dpi (300), view ("AZ,EL", default 50,20), orbits (4, per family),
+//                    legend (true), labels (true: the class labels 1, 2, 3)
 //   spinup           the spin-up figure of the scene, as `gyrophase spinup -o`; options style
 //                    (paper), size ("3.5x2.6in"), dpi (300), log_omega (false)
 //   animation-frame  one frame of an animation view, exactly as `gyrophase animate --still

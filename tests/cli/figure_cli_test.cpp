@@ -101,11 +101,8 @@ TEST_F(FigureCli, BadFigureOptionsExitTwoAndLeaveNoFile) {
   EXPECT_NE(r.output.find("limit of 1 MiB"), std::string::npos) << r.output;
 }
 
-// `gyrophase portrait` with no arguments writes portrait.png (when the portrait command has the
-// figure options; skipped before that).
+// `gyrophase portrait` with no arguments writes portrait.png.
 TEST_F(FigureCli, PortraitWithoutArgumentsWritesPortraitPng) {
-  if (RunGyrophase("portrait --help").output.find("--style") == std::string::npos)
-    GTEST_SKIP() << "the portrait command has no figure options yet";
   auto r = RunGyrophase("portrait", dir_.string());
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_EQ(Files(), std::vector<std::string>{"portrait.png"});
@@ -119,6 +116,29 @@ TEST_F(FigureCli, PortraitWithoutArgumentsWritesPortraitPng) {
   r = RunGyrophase("portrait --json p.json", dir_.string());  // --json alone: no figure
   EXPECT_EQ(r.status, 0) << r.output;
   EXPECT_EQ(Files(), (std::vector<std::string>{"p.json", "portrait.png"}));
+}
+
+// A page too small for the legend beside the sphere (1.5 in: portrait_figure.h) still gives the
+// figure, without the legend, and says so on stderr; --no-legend asks for that and says nothing.
+// The provenance records the switches.
+TEST_F(FigureCli, PortraitLegendLeftOutOnATinyPageIsReported) {
+  auto r = RunGyrophase("portrait --size 1.5in -o tiny.png", dir_.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("gyrophase: note: the legend does not fit"), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("1.5 x 1.5 in"), std::string::npos) << r.output;
+  r = RunGyrophase("portrait --size 1.5in --no-legend --no-labels -o bare.png", dir_.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(r.output.find("note:"), std::string::npos) << r.output;
+  const std::string figure = Text(io::ReadPng((dir_ / "bare.png").string()), "gyrophase figure");
+  EXPECT_NE(figure.find("legend=off labels=off"), std::string::npos) << figure;
+  // Without the labels the pixels differ from the legend-less figure with them.
+  EXPECT_FALSE(io::ReadPng((dir_ / "bare.png").string()).image ==
+               io::ReadPng((dir_ / "tiny.png").string()).image);
+  // The default page keeps its legend: no note.
+  r = RunGyrophase("portrait -o default.png", dir_.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(r.output.find("note:"), std::string::npos) << r.output;
 }
 
 }  // namespace

@@ -43,9 +43,13 @@ const Portrait& DefaultPortrait(int orbits_per_family) {
   return it->second;
 }
 
-PortraitFigureOptions SmallOptions(StyleName style) {
+// `legend` false for the tests of the sphere's geometry: without a legend the view is the whole
+// page on every page (portrait_figure.h), so DefaultCamera() is its projection; with the
+// legend, a 3 in page in the colour style (four class rows) moves the view below the legends.
+PortraitFigureOptions SmallOptions(StyleName style, bool legend = true) {
   PortraitFigureOptions options;
   options.style = MakeStyle(style);
+  options.legend = legend;
   options.width_in = options.height_in = kSizeIn;
   options.dpi = kDpi;
   return options;
@@ -72,7 +76,7 @@ TEST(PortraitFigure, DefaultSceneHasEveryClassOfTheNotedFigure) {
 }
 
 TEST(PortraitFigure, SphereSilhouetteHasTheProjectedRadiusAndCentre) {
-  const PortraitFigureOptions options = SmallOptions(StyleName::kColor);
+  const PortraitFigureOptions options = SmallOptions(StyleName::kColor, false);
   const Image image = Render(PortraitFigure(DefaultPortrait(2), options));
   ASSERT_EQ(image.width, kSizePx);
   ASSERT_EQ(image.height, kSizePx);
@@ -147,7 +151,7 @@ TEST(PortraitFigure, EachEquilibriumMarkerIsDrawnAtItsProjectedPosition) {
   // the marker to a fraction of a pixel whatever lies beneath it.
   const Rgba near_color = Rgb8(255, 0, 255), far_color = Rgb8(0, 255, 255);
   const auto painted = [&](double alpha) {
-    PortraitFigureOptions o = SmallOptions(StyleName::kColor);
+    PortraitFigureOptions o = SmallOptions(StyleName::kColor, false);
     for (MarkerLook* look :
          {&o.style.portrait.minimum, &o.style.portrait.maximum, &o.style.portrait.saddle}) {
       look->front.fill = look->front.edge = WithAlpha(near_color, alpha);
@@ -191,7 +195,7 @@ TEST(PortraitFigure, EachEquilibriumMarkerIsDrawnAtItsProjectedPosition) {
 }
 
 TEST(PortraitFigure, SeamOrbitShowsOnTheNearAndTheFarSide) {
-  PortraitFigureOptions options = SmallOptions(StyleName::kColor);
+  PortraitFigureOptions options = SmallOptions(StyleName::kColor, false);
   const Rgba near_color = Rgb8(255, 0, 0), far_color = Rgb8(0, 0, 255);
   options.style.portrait.seam = {Stroke{near_color, 1.5, {}, 0.0}, Stroke{far_color, 1.5, {}, 0.0}};
   options.class_labels = false;
@@ -290,6 +294,76 @@ TEST(PortraitFigure, LegendIsInTheTopCornersOutsideTheSphere) {
     dark += pixel[0] < 128;
   }
   EXPECT_GT(dark, 20);
+}
+
+// On pages too small for the legends in the top corners beside the sphere (below ~2.8 in
+// square, or narrow), the legends keep to the top of the page and the view moves below them:
+// no legend text may touch the sphere's silhouette, leave the page or overlap another, and the
+// view keeps at least 60 % of the page height. On pages too small even for that (the default
+// scene's legends need a band of ~37 pt side by side, ~75 pt stacked) the legend is left out,
+// the view is the whole page and the figure's notes say so. The silhouette is recomputed from figure.h's
+// projection (disc of radius min(Wv, Hv)/(2 · half extent) about the viewport's centre), the
+// text boxes from the glyph advances and the font size (a line of text spans ±0.6 em about
+// its middle: DejaVu's ascender 0.76 em and descender 0.24 em about a middle at 0.5 em of the
+// x-height line, rounded up).
+TEST(PortraitFigure, LegendNeverCoversTheSphereOnSmallPages) {
+  const FontSet fonts;
+  const std::vector<std::string> legend_texts = {
+      "separatrix (1)", "about a centre (2)", "seam orbit (3)", "minimum of U₂", "maximum of U₂",
+      "saddle"};
+  struct Case {
+    double width_in, height_in;
+    bool legend_fits;
+  };
+  for (const Case page : {Case{2.4, 2.4, true}, Case{2.5, 2.5, true}, Case{2.0, 3.5, true},
+                          Case{3.5, 2.0, true}, Case{3.0, 3.0, true}, Case{2.0, 2.0, false},
+                          Case{1.5, 1.5, false}}) {
+    PortraitFigureOptions options = SmallOptions(StyleName::kPaper);
+    options.width_in = page.width_in;
+    options.height_in = page.height_in;
+    const Figure figure = PortraitFigure(DefaultPortrait(1), options);
+    const double W = 72.0 * page.width_in, H = 72.0 * page.height_in;
+    const std::string where =
+        std::to_string(page.width_in) + " x " + std::to_string(page.height_in) + " in";
+    ASSERT_EQ(figure.views.size(), 1u);
+    const Rect& viewport = figure.views[0].viewport;
+    EXPECT_GE(viewport.height, 0.6 * H - 1e-9) << where;
+    EXPECT_EQ(figure.notes.empty(), page.legend_fits) << where;
+    if (!page.legend_fits) {
+      EXPECT_DOUBLE_EQ(viewport.height, H) << where;
+    }
+    const double cx = viewport.x + 0.5 * viewport.width, cy = viewport.y + 0.5 * viewport.height;
+    const double radius = std::min(viewport.width, viewport.height) / (2.0 * kPortraitHalfExtent);
+    EXPECT_GE(cx - radius, 0.0) << where;
+    EXPECT_LE(cx + radius, W) << where;
+    EXPECT_GE(cy - radius, 0.0) << where;
+    EXPECT_LE(cy + radius, H) << where;
+    std::vector<Rect> boxes;
+    for (const Item& item : figure.items) {
+      const Text* text = std::get_if<Text>(&item);
+      if (!text || text->view != kPageFrame ||
+          std::find(legend_texts.begin(), legend_texts.end(), text->utf8) == legend_texts.end())
+        continue;
+      ASSERT_EQ(text->halign, HAlign::kLeft);
+      ASSERT_EQ(text->valign, VAlign::kMiddle);
+      const double width = TextWidthPt(fonts, text->font, text->utf8, text->size_pt);
+      const Rect box{text->anchor.x(), text->anchor.y() - 0.6 * text->size_pt, width,
+                     1.2 * text->size_pt};
+      const double nx = std::clamp(cx, box.x, box.x + box.width);
+      const double ny = std::clamp(cy, box.y, box.y + box.height);
+      EXPECT_GT(std::hypot(nx - cx, ny - cy), radius) << where << ": '" << text->utf8 << "'";
+      EXPECT_GE(box.x, 0.0) << where << ": '" << text->utf8 << "'";
+      EXPECT_LE(box.x + box.width, W) << where << ": '" << text->utf8 << "'";
+      EXPECT_LE(box.y + box.height, H) << where << ": '" << text->utf8 << "'";
+      for (const Rect& other : boxes) {
+        const bool apart = box.x + box.width <= other.x || other.x + other.width <= box.x ||
+                           box.y + box.height <= other.y || other.y + other.height <= box.y;
+        EXPECT_TRUE(apart) << where << ": '" << text->utf8 << "' overlaps another entry";
+      }
+      boxes.push_back(box);
+    }
+    EXPECT_EQ(boxes.size(), page.legend_fits ? legend_texts.size() : 0u) << where;
+  }
 }
 
 TEST(PortraitFigure, OsmesaAndEglGiveIdenticalPixels) {
