@@ -60,10 +60,13 @@ struct FigureDefaults {
 };
 
 // `gyrophase portrait`: portrait.png in the current directory, 3.5 in square, the default view.
-inline constexpr FigureDefaults kPortraitFigureDefaults{
-    "portrait.png", figure::kSingleColumnIn,     figure::kSingleColumnIn,
-    true,           figure::kPortraitAzimuthDeg, figure::kPortraitElevationDeg,
-    true};
+inline constexpr FigureDefaults kPortraitFigureDefaults{"portrait.png",
+                                                        figure::kSingleColumnIn,
+                                                        figure::kSingleColumnIn,
+                                                        true,
+                                                        figure::kPortraitAzimuthDeg,
+                                                        figure::kPortraitElevationDeg,
+                                                        true};
 // `gyrophase spinup`: a figure only with -o, 3.5 in × 2.6 in.
 inline constexpr FigureDefaults kSpinupFigureDefaults{
     nullptr, figure::kSingleColumnIn, figure::kSpinUpHeightIn, false, 0.0, 0.0};

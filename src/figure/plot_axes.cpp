@@ -248,8 +248,8 @@ double TextWidthPt(const FontSet& fonts, Font font, const std::string& utf8, dou
 
 namespace {
 
-constexpr double kLegendGapPt = 4.0;         // sample to text
-constexpr double kLegendColumnGapPt = 9.0;   // between the entries of a row
+constexpr double kLegendGapPt = 4.0;        // sample to text
+constexpr double kLegendColumnGapPt = 9.0;  // between the entries of a row
 double LegendRowPt(const FigureStyle& style) { return 1.35 * style.text.tick_label_pt; }
 
 std::vector<double> LegendEntryWidths(const std::vector<LegendEntry>& entries,

@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <iomanip>
 #include <limits>
 #include <numbers>
-#include <iomanip>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -192,10 +192,10 @@ class PortraitBuilder {
     if (options_.class_labels) AddClassLabels(curves);
     AddLegends(legends, plan);
     if (plan.left_out) {
-      figure_.notes.push_back(
-          "the legend does not fit beside the sphere on a " + FormatInches(options_.width_in) +
-          " x " + FormatInches(options_.height_in) +
-          " in page and is left out (a larger page has room for it)");
+      figure_.notes.push_back("the legend does not fit beside the sphere on a " +
+                              FormatInches(options_.width_in) + " x " +
+                              FormatInches(options_.height_in) +
+                              " in page and is left out (a larger page has room for it)");
     }
     return std::move(figure_);
   }
@@ -492,9 +492,9 @@ class PortraitBuilder {
   static constexpr double kMinViewFraction = 0.6;
 
   View SphereView(double height_pt) const {
-    return {Camera{options_.azimuth_deg, options_.elevation_deg, Point::Zero(),
-                   kPortraitHalfExtent},
-            Rect{0.0, 0.0, figure_.page.WidthPt(), height_pt}};
+    return {
+        Camera{options_.azimuth_deg, options_.elevation_deg, Point::Zero(), kPortraitHalfExtent},
+        Rect{0.0, 0.0, figure_.page.WidthPt(), height_pt}};
   }
 
   // Whether a page-frame box keeps clear of the sphere's silhouette and of the body axes and d

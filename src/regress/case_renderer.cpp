@@ -124,7 +124,8 @@ class FigureCaseRenderer final : public CaseRenderer {
 
  private:
   // As `gyrophase portrait SCENE -o F.png [--orbits N] [--style S] [--size Z] [--dpi D]
-  // [--view AZ,EL] [--no-legend] [--no-labels]`: PortraitFigureOfScene, rendered as FigureOutput does (RenderOptions{}).
+  // [--view AZ,EL] [--no-legend] [--no-labels]`: PortraitFigureOfScene, rendered as
+  // FigureOutput does (RenderOptions{}).
   Image RenderPortrait(const Case& c, const std::optional<std::filesystem::path>& scene_file) {
     RequireKnownOptions(c, {"style", "size", "dpi", "view", "orbits", "legend", "labels"});
     PortraitOptions portrait;

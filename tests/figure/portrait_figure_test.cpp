@@ -301,23 +301,23 @@ TEST(PortraitFigure, LegendIsInTheTopCornersOutsideTheSphere) {
 // no legend text may touch the sphere's silhouette, leave the page or overlap another, and the
 // view keeps at least 60 % of the page height. On pages too small even for that (the default
 // scene's legends need a band of ~37 pt side by side, ~75 pt stacked) the legend is left out,
-// the view is the whole page and the figure's notes say so. The silhouette is recomputed from figure.h's
-// projection (disc of radius min(Wv, Hv)/(2 · half extent) about the viewport's centre), the
-// text boxes from the glyph advances and the font size (a line of text spans ±0.6 em about
-// its middle: DejaVu's ascender 0.76 em and descender 0.24 em about a middle at 0.5 em of the
-// x-height line, rounded up).
+// the view is the whole page and the figure's notes say so. The silhouette is recomputed from
+// figure.h's projection (a disc of radius min(Wv, Hv)/(2 · half extent) about the viewport's
+// centre), the text boxes from the glyph advances and the font size: 1.2 em tall about the
+// vertically centred anchor, which holds DejaVu's capitals and descenders (ascender 0.93 em,
+// descender 0.24 em, so ±0.58 em about their middle).
 TEST(PortraitFigure, LegendNeverCoversTheSphereOnSmallPages) {
   const FontSet fonts;
-  const std::vector<std::string> legend_texts = {
-      "separatrix (1)", "about a centre (2)", "seam orbit (3)", "minimum of U₂", "maximum of U₂",
-      "saddle"};
+  const std::vector<std::string> legend_texts = {"separatrix (1)", "about a centre (2)",
+                                                 "seam orbit (3)", "minimum of U₂",
+                                                 "maximum of U₂",  "saddle"};
   struct Case {
     double width_in, height_in;
     bool legend_fits;
   };
-  for (const Case page : {Case{2.4, 2.4, true}, Case{2.5, 2.5, true}, Case{2.0, 3.5, true},
-                          Case{3.5, 2.0, true}, Case{3.0, 3.0, true}, Case{2.0, 2.0, false},
-                          Case{1.5, 1.5, false}}) {
+  for (const Case page :
+       {Case{2.4, 2.4, true}, Case{2.5, 2.5, true}, Case{2.0, 3.5, true}, Case{3.5, 2.0, true},
+        Case{3.0, 3.0, true}, Case{2.0, 2.0, false}, Case{1.5, 1.5, false}}) {
     PortraitFigureOptions options = SmallOptions(StyleName::kPaper);
     options.width_in = page.width_in;
     options.height_in = page.height_in;
