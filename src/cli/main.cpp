@@ -9,7 +9,8 @@
 int main(int argc, char** argv) {
   CLI::App app{
       "gyrophase: angular motion of an unbalanced rotor in a non-contact gyroscope suspension\n"
-      "(Linkov & Urman 1985). Without SCENE every command uses the built-in default scene."};
+      "(Linkov & Urman 1985). Without SCENE every command uses the built-in default scene.",
+      "gyrophase"};  // the name in usage lines, whatever path the binary was run by
   app.set_version_flag("--version", std::string("gyrophase ") + GYROPHASE_VERSION);
   app.require_subcommand(1);
   app.fallthrough(false);
