@@ -226,7 +226,9 @@ figure::Figure Animation::Frame(int k, const figure::FontSet& fonts) const {
           std::lower_bound(times_.begin(), times_.begin() + static_cast<long>(i), trail_start);
       for (auto j = static_cast<size_t>(first - times_.begin()); j <= i; ++j)
         s.trail.push_back(run.samples[j].n.normalized());
-      return figure::NutationFigure(s, fo);
+      figure::AnimationFigureOptions layered = fo;
+      layered.static_layer_key = static_layer_key_;
+      return figure::NutationFigure(s, layered);
     }
     case AnimationView::kDrift:
       return figure::DriftFigure(DriftStateAt(runs_.front(), rho_, times_, i), fo, fonts);

@@ -23,6 +23,7 @@
 // without a stable stationary speed and no t_end.
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -83,6 +84,8 @@ class Animation {
   SpinUpAnalysis analysis_;                 // spinup
   std::vector<double> omegas_;              // spinup: Ω at the frame times
   double omega_lo_ = 0.0, omega_hi_ = 0.0;  // spinup: the Ω(t) panel's range
+  // The key of the frames' static layer (figure.h StaticLayer: the nutation view's portrait).
+  std::uint64_t static_layer_key_ = figure::NewStaticLayerKey();
 };
 
 Animation MakeAnimation(const Scene& scene, const AnimationOptions& options);

@@ -112,6 +112,8 @@ Figure NutationFigure(const NutationState& s, const AnimationFigureOptions& o) {
   po.class_labels = false;
   po.legend = false;
   Figure f = PortraitFigure(*s.portrait, po);
+  f.static_layer = {o.static_layer_key != 0 ? o.static_layer_key : NewStaticLayerKey(),
+                    f.items.size()};
 
   const Rgba accent = Accent(o.style);
   const size_t n = s.trail.size();

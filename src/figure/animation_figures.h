@@ -14,6 +14,7 @@
 // - SpinUpPanel: Ω(t) approaching the stationary speed (the left panel of the spin-up view;
 //   the right one is the spin-up figure with a marker, figure/spinup_figure.h).
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,10 @@ struct AnimationFigureOptions {
   double dpi = 200.0;
   double azimuth_deg = 35.0;  // camera of the 3D views
   double elevation_deg = 22.0;
+  // The nutation view's portrait (sphere, orbit, equilibria, axes) is the figure's static layer
+  // (figure.h StaticLayer) under this key; 0: a new key. Frames of one animation share a key,
+  // so the renderer draws the portrait once.
+  std::uint64_t static_layer_key = 0;
 };
 
 struct NutationState {

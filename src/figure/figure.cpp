@@ -1,5 +1,6 @@
 #include "figure/figure.h"
 
+#include <atomic>
 #include <cmath>
 #include <sstream>
 
@@ -134,6 +135,25 @@ void ValidateFigure(const Figure& figure) {
   for (std::size_t i = 0; i < figure.items.size(); ++i) {
     std::visit([&](const auto& item) { validator.Check(i, item); }, figure.items[i]);
   }
+  const StaticLayer& layer = figure.static_layer;
+  if (layer.key == 0) return;
+  if (layer.items > figure.items.size()) {
+    throw InputError("figure: the static layer has " + std::to_string(layer.items) +
+                     " items, the figure " + std::to_string(figure.items.size()));
+  }
+  for (std::size_t i = layer.items; i < figure.items.size(); ++i) {
+    const Item& item = figure.items[i];
+    if (std::holds_alternative<Sphere>(item) || std::holds_alternative<Mesh>(item)) {
+      throw InputError("figure: item " + std::to_string(i) +
+                       " after the static layer is a sphere or mesh (allowed: lines, markers, "
+                       "text)");
+    }
+  }
+}
+
+std::uint64_t NewStaticLayerKey() {
+  static std::atomic<std::uint64_t> next{1};
+  return next.fetch_add(1);
 }
 
 }  // namespace gyrophase::figure

@@ -160,6 +160,21 @@ struct Mesh {
 
 using Item = std::variant<Polyline, MarkerSet, Text, Sphere, Mesh>;
 
+// Items that stay the same from figure to figure (an animation's background), so that a
+// renderer may draw them once: every figure with the same nonzero `key` has the same page, the
+// same views and the same first `items` items, and the items after them add no Sphere or Mesh
+// (they do not change what hides what). A figure with a layer is drawn as two layers — its
+// first `items` items, then the rest — whether the renderer reuses the first layer's samples
+// or draws them anew, so its pixels do not depend on what the renderer drew before. Keys come
+// from NewStaticLayerKey(), one per family of figures (one per animation).
+struct StaticLayer {
+  std::uint64_t key = 0;  // 0: no layer
+  std::size_t items = 0;
+};
+
+// A key no other StaticLayer of this process has (thread-safe).
+std::uint64_t NewStaticLayerKey();
+
 struct Figure {
   Page page;
   std::vector<View> views;
@@ -167,12 +182,14 @@ struct Figure {
   // What the builder had to leave out or change for the page (e.g. a legend with no room),
   // in words for the user; the CLI prints each as a note on stderr. Not drawn.
   std::vector<std::string> notes;
+  StaticLayer static_layer;
 };
 
 // Throws InputError naming the offending field when the description cannot be drawn: a page
 // size or dpi that is not positive and finite, a view index out of range, non-finite
 // coordinates, negative widths or sizes, a dash pattern with an odd count or non-positive
-// lengths, a mesh with missing normals or triangle indices out of range.
+// lengths, a mesh with missing normals or triangle indices out of range, a static layer of more
+// items than the figure has or followed by a Sphere or Mesh.
 void ValidateFigure(const Figure& figure);
 
 }  // namespace gyrophase::figure

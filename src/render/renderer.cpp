@@ -63,6 +63,7 @@ double ThinnestStrokePx(const figure::Figure& figure) {
 
 int ChooseSupersample(const figure::Figure& figure, const RenderOptions& options, PixelSize size) {
   const std::size_t limit = options.max_framebuffer_mib * static_cast<std::size_t>(kMiB);
+  const bool layer = figure.static_layer.key != 0;
   int factor = options.supersample;
   if (factor == 0) {
     const double thinnest = ThinnestStrokePx(figure);
@@ -70,9 +71,10 @@ int ChooseSupersample(const figure::Figure& figure, const RenderOptions& options
                  ? std::clamp(static_cast<int>(std::ceil(kAutoSupersampleStrokePx / thinnest)), 1,
                               kMaxSupersample)
                  : 1;
-    while (factor > 1 && FramebufferBytes(size, options.msaa_samples, factor) > limit) --factor;
+    while (factor > 1 && FramebufferBytes(size, options.msaa_samples, factor, layer) > limit)
+      --factor;
   }
-  const std::size_t needed = FramebufferBytes(size, options.msaa_samples, factor);
+  const std::size_t needed = FramebufferBytes(size, options.msaa_samples, factor, layer);
   if (needed > limit) {
     std::ostringstream message;
     message << "a figure of " << size.width << " x " << size.height << " px ("
@@ -122,13 +124,15 @@ PixelSize PagePixels(const figure::Page& page) {
           static_cast<int>(std::lround(page.height_in * page.dpi))};
 }
 
-std::size_t FramebufferBytes(PixelSize size, int msaa_samples, int supersample) {
+std::size_t FramebufferBytes(PixelSize size, int msaa_samples, int supersample, bool static_layer) {
   const auto page = static_cast<std::size_t>(size.width) * static_cast<std::size_t>(size.height);
   const std::size_t target = page * static_cast<std::size_t>(supersample * supersample);
-  // Per target pixel: MSAA colour and depth-stencil (4 + 4 bytes per sample), the occluder
-  // depth texture and the resolved colour (4 + 4). Per page pixel: the down-sampled colour
-  // (when supersampling), the read-back buffer and the flipped image (4 + 4 + 4).
-  return target * (8 * static_cast<std::size_t>(msaa_samples) + 8) +
+  // Per target pixel: MSAA colour and depth-stencil (4 + 4 bytes per sample; twice with a
+  // static layer), the occluder depth texture and the resolved colour (4 + 4). Per page pixel:
+  // the down-sampled colour (when supersampling), the read-back buffer and the flipped image
+  // (4 + 4 + 4).
+  const std::size_t msaa_pairs = static_layer ? 2 : 1;
+  return target * (8 * msaa_pairs * static_cast<std::size_t>(msaa_samples) + 8) +
          page * (supersample > 1 ? 12 : 8);
 }
 
@@ -156,6 +160,14 @@ struct Renderer::Impl {
     GlName occluder, occluder_depth;
     GlName resolved, resolved_color;
     GlName reduced, reduced_color;
+    GlName layer, layer_color, layer_depth;  // a static layer's samples (made on first use)
+  };
+
+  // The static layer whose samples `buffers.layer` holds (key 0: none).
+  struct KeptLayer {
+    std::uint64_t key = 0;
+    std::size_t items = 0;
+    int stencil_ref = 0;  // stencil_ref after drawing the layer
   };
 
   void EnsureFramebuffers(PixelSize page, int samples, int factor);
@@ -179,7 +191,13 @@ struct Renderer::Impl {
   void Draw(const figure::Text& text, const TargetFrame& frame, const GlyphAtlas& atlas);
   void Draw(const figure::Sphere& sphere, const figure::Figure& figure, const TargetFrame& frame);
   void Draw(const figure::Mesh& mesh, const TargetFrame& frame);
-  GlyphAtlas BuildAtlas(const figure::Figure& figure, double px_per_pt);
+  GlyphAtlas BuildAtlas(const figure::Figure& figure, std::size_t first, std::size_t last,
+                        double px_per_pt);
+  void DrawItems(const figure::Figure& figure, const TargetFrame& frame, std::size_t first,
+                 std::size_t last);
+  void KeepLayer(const figure::StaticLayer& layer);
+  void RestoreLayer();
+  void CopySamples(const GlName& from, const GlName& to);
   figure::Image ReadBack();
 
   RenderContext& context;
@@ -189,6 +207,7 @@ struct Renderer::Impl {
   GlName vertex_array, vertex_buffer, index_buffer;
   GlName atlas_texture;
   Framebuffers buffers;
+  KeptLayer kept_layer;
   double px_per_pt = 1.0;
   int stencil_ref = 0;
 };
@@ -211,6 +230,7 @@ void Renderer::Impl::EnsureFramebuffers(PixelSize page, int samples, int factor)
     return;
   }
   buffers = Framebuffers{};
+  kept_layer = {};
   const int width = page.width * factor, height = page.height * factor;
   const GLint max_size =
       std::min(gl.Integer(GL_MAX_RENDERBUFFER_SIZE), gl.Integer(GL_MAX_TEXTURE_SIZE));
@@ -441,10 +461,11 @@ void Renderer::Impl::Draw(const figure::MarkerSet& markers, const figure::Figure
   Scissor(std::nullopt);
 }
 
-GlyphAtlas Renderer::Impl::BuildAtlas(const figure::Figure& figure, double scale) {
+GlyphAtlas Renderer::Impl::BuildAtlas(const figure::Figure& figure, std::size_t first,
+                                      std::size_t last, double scale) {
   std::set<GlyphKey> keys;
-  for (const figure::Item& item : figure.items) {
-    if (const auto* t = std::get_if<figure::Text>(&item)) {
+  for (std::size_t i = first; i < last; ++i) {
+    if (const auto* t = std::get_if<figure::Text>(&figure.items[i])) {
       const long size = std::lround(t->size_pt * scale * 64.0);
       for (const figure::PlacedGlyph& g : fonts.Layout(t->font, t->utf8).glyphs) {
         keys.insert({t->font, g.glyph_index, size});
@@ -558,6 +579,74 @@ std::string Renderer::Environment() const {
          impl_->fonts.Describe();
 }
 
+// Items [first, last) in order, premultiplied-alpha blending, with an atlas of their glyphs.
+void Renderer::Impl::DrawItems(const figure::Figure& figure, const TargetFrame& frame,
+                               std::size_t first, std::size_t last) {
+  const GlyphAtlas atlas = BuildAtlas(figure, first, last, px_per_pt);
+  gl.Enable(GL_BLEND);
+  gl.BlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);  // premultiplied colour
+  for (std::size_t i = first; i < last; ++i) {
+    std::visit(
+        [&](const auto& it) {
+          using T = std::decay_t<decltype(it)>;
+          if constexpr (std::is_same_v<T, figure::Text>) {
+            Draw(it, frame, atlas);
+          } else if constexpr (std::is_same_v<T, figure::Mesh>) {
+            Draw(it, frame);
+          } else {
+            Draw(it, figure, frame);
+          }
+        },
+        figure.items[i]);
+  }
+  gl.Disable(GL_BLEND);
+}
+
+// Every sample (colour, depth, stencil) of one multisampled framebuffer into another of the
+// same size and format: an exact copy. Leaves `to` bound as GL_FRAMEBUFFER.
+void Renderer::Impl::CopySamples(const GlName& from, const GlName& to) {
+  const int width = buffers.page.width * buffers.factor,
+            height = buffers.page.height * buffers.factor;
+  gl.Disable(GL_SCISSOR_TEST);
+  gl.BindFramebuffer(GL_READ_FRAMEBUFFER, from.get());
+  gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, to.get());
+  gl.BlitFramebuffer(0, 0, width, height, 0, 0, width, height,
+                     GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT, GL_NEAREST);
+  gl.BindFramebuffer(GL_FRAMEBUFFER, to.get());
+}
+
+void Renderer::Impl::KeepLayer(const figure::StaticLayer& layer) {
+  if (buffers.layer.get() == 0) {
+    const int width = buffers.page.width * buffers.factor,
+              height = buffers.page.height * buffers.factor;
+    const GLsizei samples = buffers.samples > 1 ? buffers.samples : 0;
+    buffers.layer = MakeFramebuffer(gl);
+    buffers.layer_color = MakeRenderbuffer(gl);
+    buffers.layer_depth = MakeRenderbuffer(gl);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, buffers.layer.get());
+    gl.BindRenderbuffer(GL_RENDERBUFFER, buffers.layer_color.get());
+    gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, width, height);
+    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
+                               buffers.layer_color.get());
+    gl.BindRenderbuffer(GL_RENDERBUFFER, buffers.layer_depth.get());
+    gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH24_STENCIL8, width, height);
+    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
+                               buffers.layer_depth.get());
+    if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+      throw std::runtime_error("the static-layer framebuffer is incomplete");
+  }
+  CopySamples(buffers.msaa, buffers.layer);
+  gl.BindFramebuffer(GL_FRAMEBUFFER, buffers.msaa.get());
+  gl.Check("keeping the static layer");
+  kept_layer = {layer.key, layer.items, stencil_ref};
+}
+
+void Renderer::Impl::RestoreLayer() {
+  CopySamples(buffers.layer, buffers.msaa);
+  stencil_ref = kept_layer.stencil_ref;
+  gl.Check("restoring the static layer");
+}
+
 figure::Image Renderer::Render(const figure::Figure& figure, const RenderOptions& options,
                                RenderTimings* timings) {
   figure::ValidateFigure(figure);
@@ -584,35 +673,39 @@ figure::Image Renderer::Render(const figure::Figure& figure, const RenderOptions
   gl.Disable(GL_STENCIL_TEST);
   gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   gl.DepthMask(GL_TRUE);
-  r.DrawOccluders(figure, frame);
-  gl.Check("drawing the occluders");
+  const figure::StaticLayer& layer = figure.static_layer;
+  const bool reuse_layer =
+      layer.key != 0 && r.kept_layer.key == layer.key && r.kept_layer.items == layer.items;
+  if (!reuse_layer) {
+    r.kept_layer = {};
+    // The items after a static layer add no occluders (ValidateFigure): a kept layer's
+    // occluder depth is this figure's.
+    r.DrawOccluders(figure, frame);
+    gl.Check("drawing the occluders");
+  }
 
-  const GlyphAtlas atlas = r.BuildAtlas(figure, r.px_per_pt);
   gl.BindFramebuffer(GL_FRAMEBUFFER, r.buffers.msaa.get());
-  const Rgba& bg = figure.page.background;
-  gl.ClearColor(static_cast<float>(bg.r * bg.a), static_cast<float>(bg.g * bg.a),
-                static_cast<float>(bg.b * bg.a), static_cast<float>(bg.a));
-  gl.ClearDepth(1.0);
-  gl.ClearStencil(0);
-  gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
-  r.stencil_ref = 0;
-  gl.Enable(GL_BLEND);
-  gl.BlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);  // premultiplied colour
+  if (reuse_layer) {
+    r.RestoreLayer();
+  } else {
+    const Rgba& bg = figure.page.background;
+    gl.ClearColor(static_cast<float>(bg.r * bg.a), static_cast<float>(bg.g * bg.a),
+                  static_cast<float>(bg.b * bg.a), static_cast<float>(bg.a));
+    gl.ClearDepth(1.0);
+    gl.ClearStencil(0);
+    gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+    r.stencil_ref = 0;
+  }
   gl.ActiveTexture(GL_TEXTURE0);
   gl.BindTexture(GL_TEXTURE_2D, r.buffers.occluder_depth.get());
-  for (const figure::Item& item : figure.items) {
-    std::visit(
-        [&](const auto& it) {
-          using T = std::decay_t<decltype(it)>;
-          if constexpr (std::is_same_v<T, figure::Text>) {
-            r.Draw(it, frame, atlas);
-          } else if constexpr (std::is_same_v<T, figure::Mesh>) {
-            r.Draw(it, frame);
-          } else {
-            r.Draw(it, figure, frame);
-          }
-        },
-        item);
+  if (layer.key == 0) {
+    r.DrawItems(figure, frame, 0, figure.items.size());
+  } else {
+    if (!reuse_layer) {
+      r.DrawItems(figure, frame, 0, layer.items);
+      r.KeepLayer(layer);
+    }
+    r.DrawItems(figure, frame, layer.items, figure.items.size());
   }
   gl.Check("drawing the figure");
   gl.Disable(GL_BLEND);
@@ -637,7 +730,8 @@ figure::Image Renderer::Render(const figure::Figure& figure, const RenderOptions
   figure::Image image = r.ReadBack();
   const Clock::time_point read = Clock::now();
   if (timings != nullptr) {
-    *timings = {Seconds(start, drawn), Seconds(drawn, read), factor, page.width, page.height};
+    *timings = {Seconds(start, drawn), Seconds(drawn, read), factor,
+                reuse_layer,           page.width,           page.height};
   }
   return image;
 }

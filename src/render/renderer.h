@@ -12,6 +12,12 @@
 //      resolution;
 //   3. MSAA resolve, box-filter down-sampling, read-back to an RGBA8 Image (top row first).
 //
+// A figure with a static layer (figure.h StaticLayer) is drawn in two layers, each with its own
+// glyph atlas: the layer's items, whose samples (colour, depth, stencil) are kept, then the
+// rest. When the next figure has the same layer key and the same framebuffers, its layer's
+// samples are copied back instead of drawn (an animation draws its background once); the
+// pixels are the same either way, since the copy is exact.
+//
 // Failure: InputError for a figure that cannot be drawn (ValidateFigure) or that needs more
 // framebuffer memory than RenderOptions::max_framebuffer_mib or a larger framebuffer than the
 // GL allows; std::runtime_error for GL errors.
@@ -48,9 +54,10 @@ inline constexpr double kAutoSupersampleStrokePx = 2.0;
 
 // Where the time of one render went (seconds, steady clock, GL work finished in each phase).
 struct RenderTimings {
-  double draw_s = 0.0;      // upload, rasterisation, MSAA resolve and down-sampling
-  double readback_s = 0.0;  // glReadPixels and row flip
-  int supersample = 1;      // the factor used
+  double draw_s = 0.0;               // upload, rasterisation, MSAA resolve and down-sampling
+  double readback_s = 0.0;           // glReadPixels and row flip
+  int supersample = 1;               // the factor used
+  bool static_layer_reused = false;  // the static layer's samples were copied, not drawn
   int width_px = 0;
   int height_px = 0;
 };
@@ -62,8 +69,11 @@ struct PixelSize {
 };
 PixelSize PagePixels(const figure::Page& page);
 
-// Framebuffer bytes for a render of `size` at the given MSAA and supersampling factors.
-std::size_t FramebufferBytes(PixelSize size, int msaa_samples, int supersample);
+// Framebuffer bytes for a render of `size` at the given MSAA and supersampling factors; a
+// figure with a static layer (figure.h) keeps one more multisampled colour and depth-stencil
+// pair, the layer's samples.
+std::size_t FramebufferBytes(PixelSize size, int msaa_samples, int supersample,
+                             bool static_layer = false);
 
 class Renderer {
  public:

@@ -213,6 +213,75 @@ TEST(Render, TextIsPresentWhereItIsAnchoredAndNowhereElse) {
   EXPECT_GT(inside, 0.1 * (x1 - x0) * (bottom - top));
 }
 
+// A frame of a synthetic animation: the demo figure (sphere, curves, markers, text) as the
+// static layer, then a translucent curve (it uses the stencil) and a marker that move with
+// `t`. No text after the layer, so the layered figure must draw exactly the pixels of the
+// same figure without a layer (the layer's glyph atlas is then the whole figure's).
+Figure LayeredFrame(double t, std::uint64_t key) {
+  Figure figure = figure::DemoFigure(2.0, 2.0, 100.0);
+  figure.static_layer = {key, figure.items.size()};
+  figure::Polyline curve;
+  for (int k = 0; k <= 60; ++k) {
+    const double a = t + 0.05 * k;
+    curve.points.push_back(Point(std::cos(a), std::sin(a), 0.3).normalized());
+  }
+  curve.view = 0;
+  curve.stroke = {figure::WithAlpha(figure::Rgb8(200, 30, 30), 0.6), 2.5, {}, 0.0};
+  curve.behind = figure::Stroke{figure::WithAlpha(figure::Rgb8(200, 30, 30), 0.2), 2.5, {}, 0.0};
+  figure.items.emplace_back(curve);
+  figure::MarkerSet marker;
+  marker.positions = {curve.points.back()};
+  marker.view = 0;
+  marker.style = {figure::MarkerShape::kCircle, 6.0, figure::Rgb8(200, 30, 30), kInk, 0.6};
+  figure.items.emplace_back(marker);
+  return figure;
+}
+
+// The renderer keeps a static layer's samples and copies them into the next frame with the
+// same key instead of drawing them: the frames have exactly the pixels of the same figures
+// drawn from scratch (no layer), the layer is reused from the second frame on, and a render
+// of anything else in between (or another key, or another item count) draws it anew.
+TEST(Render, StaticLayerIsReusedWithExactlyThePixelsOfAFullDraw) {
+  Renderer& renderer = RendererFor(Backend::kOsmesa);
+  const std::uint64_t key = figure::NewStaticLayerKey();
+  std::vector<Image> frames;
+  std::vector<bool> reused;
+  for (int k = 0; k < 3; ++k) {
+    RenderTimings timings;
+    frames.push_back(renderer.Render(LayeredFrame(0.7 * k, key), {}, &timings));
+    reused.push_back(timings.static_layer_reused);
+  }
+  EXPECT_EQ(reused, (std::vector<bool>{false, true, true}));
+  for (int k = 0; k < 3; ++k) {
+    Figure plain = LayeredFrame(0.7 * k, key);
+    plain.static_layer = {};
+    RenderTimings timings;
+    EXPECT_TRUE(renderer.Render(plain, {}, &timings) == frames[static_cast<std::size_t>(k)])
+        << "frame " << k;
+    EXPECT_FALSE(timings.static_layer_reused);
+  }
+  // After the plain renders the kept layer is gone; another key or item count never reuses it.
+  RenderTimings timings;
+  EXPECT_TRUE(renderer.Render(LayeredFrame(1.4, key), {}, &timings) == frames[2]);
+  EXPECT_FALSE(timings.static_layer_reused);
+  Figure other_key = LayeredFrame(1.4, figure::NewStaticLayerKey());
+  EXPECT_TRUE(renderer.Render(other_key, {}, &timings) == frames[2]);
+  EXPECT_FALSE(timings.static_layer_reused);
+  Figure fewer = LayeredFrame(1.4, other_key.static_layer.key);
+  fewer.static_layer.items -= 1;
+  EXPECT_TRUE(renderer.Render(fewer, {}, &timings) == frames[2]);
+  EXPECT_FALSE(timings.static_layer_reused);
+}
+
+TEST(Render, StaticLayerPromisesAreChecked) {
+  Figure too_many = LayeredFrame(0.0, figure::NewStaticLayerKey());
+  too_many.static_layer.items = too_many.items.size() + 1;
+  EXPECT_THROW(figure::ValidateFigure(too_many), InputError);
+  Figure sphere_after = LayeredFrame(0.0, figure::NewStaticLayerKey());
+  sphere_after.items.emplace_back(figure::Sphere{});
+  EXPECT_THROW(figure::ValidateFigure(sphere_after), InputError);
+}
+
 TEST(Render, OsmesaAndEglGiveIdenticalPixels) {
   const Figure figure = figure::DemoFigure(2.0, 2.0, 150.0);
   const Image osmesa = RendererFor(Backend::kOsmesa).Render(figure);
