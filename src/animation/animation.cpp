@@ -211,7 +211,14 @@ figure::DriftState DriftStateAt(const DriftRun& run, double rho, const std::vect
 figure::Figure Animation::Frame(int k, const figure::FontSet& fonts) const {
   if (k < 0 || k >= FrameCount())
     throw std::out_of_range("Animation::Frame: no frame " + std::to_string(k));
-  const size_t i = static_cast<size_t>(k);
+  figure::Figure f = FrameFigure(static_cast<size_t>(k), fonts);
+  // The builders put what does not move first (figure.h StaticLayer); the frames of this
+  // animation share it, so the renderer draws it once.
+  f.static_layer.key = static_layer_key_;
+  return f;
+}
+
+figure::Figure Animation::FrameFigure(size_t i, const figure::FontSet& fonts) const {
   const auto& fo = options_.figure;
   switch (options_.view) {
     case AnimationView::kNutation: {
@@ -226,9 +233,7 @@ figure::Figure Animation::Frame(int k, const figure::FontSet& fonts) const {
           std::lower_bound(times_.begin(), times_.begin() + static_cast<long>(i), trail_start);
       for (auto j = static_cast<size_t>(first - times_.begin()); j <= i; ++j)
         s.trail.push_back(run.samples[j].n.normalized());
-      figure::AnimationFigureOptions layered = fo;
-      layered.static_layer_key = static_layer_key_;
-      return figure::NutationFigure(s, layered);
+      return figure::NutationFigure(s, fo);
     }
     case AnimationView::kDrift:
       return figure::DriftFigure(DriftStateAt(runs_.front(), rho_, times_, i), fo, fonts);

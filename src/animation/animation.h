@@ -76,6 +76,7 @@ class Animation {
 
  private:
   friend Animation MakeAnimation(const Scene& scene, const AnimationOptions& options);
+  figure::Figure FrameFigure(size_t i, const figure::FontSet& fonts) const;
   AnimationOptions options_;
   std::vector<double> times_;
   Portrait portrait_;           // nutation: equilibria, separatrices, orbits = {followed orbit}
@@ -84,7 +85,7 @@ class Animation {
   SpinUpAnalysis analysis_;                 // spinup
   std::vector<double> omegas_;              // spinup: Ω at the frame times
   double omega_lo_ = 0.0, omega_hi_ = 0.0;  // spinup: the Ω(t) panel's range
-  // The key of the frames' static layer (figure.h StaticLayer: the nutation view's portrait).
+  // The key of the frames' static layer (figure.h StaticLayer).
   std::uint64_t static_layer_key_ = figure::NewStaticLayerKey();
 };
 

@@ -112,8 +112,7 @@ Figure NutationFigure(const NutationState& s, const AnimationFigureOptions& o) {
   po.class_labels = false;
   po.legend = false;
   Figure f = PortraitFigure(*s.portrait, po);
-  f.static_layer = {o.static_layer_key != 0 ? o.static_layer_key : NewStaticLayerKey(),
-                    f.items.size()};
+  f.static_layer.items = f.items.size();  // the portrait; the trail, marker and clock move
 
   const Rgba accent = Accent(o.style);
   const size_t n = s.trail.size();
@@ -180,16 +179,7 @@ Figure DriftFigure(const DriftState& s, const AnimationFigureOptions& o, const F
   for (int k = 0; k < 4; ++k)
     f.items.push_back(
         WorldLine({Point::Zero(), ConeTip(s.rho, k * std::numbers::pi / 2)}, Pen(muted, 0.5)));
-  // The trace of the tip of l(t) and l itself.
-  if (!s.sigmas.empty()) {
-    std::vector<Point> trace;
-    for (double sigma : s.sigmas) trace.push_back(ConeTip(s.rho, sigma));
-    f.items.push_back(WorldLine(trace, Pen(accent, 2.4)));
-    const Point now = ConeTip(s.rho, s.sigmas.back());
-    f.items.push_back(WorldLine({Point::Zero(), now}, Pen(st.ink, 1.5)));
-    f.items.push_back(Marker(now, 0, accent, st.ink));
-  }
-  // Text: the title, the mean drift rate, the time.
+  // Text that stays: the title and the mean drift rate; then the inset σ(t)'s axes.
   const double text_pt = st.text.label_pt + 1.0;
   double y = H - kMarginPt;
   if (!s.title.empty()) {
@@ -200,10 +190,6 @@ Figure DriftFigure(const DriftState& s, const AnimationFigureOptions& o, const F
   f.items.push_back(PageText("mean \u03C3\u0307 = " + Number(s.mean_rate, 3) + " rad/s", kMarginPt,
                              y, st.text.tick_label_pt + 1.0, st.ink, HAlign::kLeft, VAlign::kTop));
   y -= 1.5 * text_pt;
-  if (!s.times.empty())
-    f.items.push_back(PageText("t = " + Number(s.times.back(), 4) + " s", kMarginPt, y,
-                               st.text.tick_label_pt + 1.0, st.ink, HAlign::kLeft, VAlign::kTop));
-  // The inset σ(t).
   const auto [lo, hi] = Drawable(s.sigma_lo, s.sigma_hi);
   const Axis x{0.0, s.t_end, AxisScale::kLinear, "t (s)"};
   const Axis yaxis{lo, hi, AxisScale::kLinear, "\u03C3 (rad)"};
@@ -211,6 +197,20 @@ Figure DriftFigure(const DriftState& s, const AnimationFigureOptions& o, const F
   inset_page.height_in = inset_h / 72.0;
   const PlotAxes axes(PlotAreaFor(inset_page, x, yaxis, st, fonts, 4.0), x, yaxis);
   axes.Draw(f, st, fonts);
+  f.static_layer.items = f.items.size();  // what follows moves with t
+
+  // The trace of the tip of l(t) and l itself, the time, the history σ(t).
+  if (!s.sigmas.empty()) {
+    std::vector<Point> trace;
+    for (double sigma : s.sigmas) trace.push_back(ConeTip(s.rho, sigma));
+    f.items.push_back(WorldLine(trace, Pen(accent, 2.4)));
+    const Point now = ConeTip(s.rho, s.sigmas.back());
+    f.items.push_back(WorldLine({Point::Zero(), now}, Pen(st.ink, 1.5)));
+    f.items.push_back(Marker(now, 0, accent, st.ink));
+  }
+  if (!s.times.empty())
+    f.items.push_back(PageText("t = " + Number(s.times.back(), 4) + " s", kMarginPt, y,
+                               st.text.tick_label_pt + 1.0, st.ink, HAlign::kLeft, VAlign::kTop));
   AddHistory(f, axes, s.times, s.sigmas, st);
   return f;
 }
@@ -229,6 +229,7 @@ Figure SpinUpPanel(const SpinUpHistory& h, const AnimationFigureOptions& o, cons
   const Axis x{0.0, h.t_end, AxisScale::kLinear, "t (s)"};
   const Axis y{lo, hi, AxisScale::kLinear, "\u03A9 (rad/s)"};
   const PlotAxes axes(PlotAreaFor(f.page, x, y, o.style, fonts, 16.0), x, y);
+  // The stationary speeds and the axes stay; Ω(t) and the readout move.
   for (double w : h.stationary_speeds) {
     if (w < lo || w > hi) continue;
     Polyline line;
@@ -237,6 +238,7 @@ Figure SpinUpPanel(const SpinUpHistory& h, const AnimationFigureOptions& o, cons
     f.items.push_back(line);
   }
   axes.Draw(f, o.style, fonts);
+  f.static_layer.items = f.items.size();
   AddHistory(f, axes, h.times, h.omegas, o.style);
   const Rect& a = axes.area();
   if (!h.times.empty())

@@ -32,10 +32,6 @@ struct AnimationFigureOptions {
   double dpi = 200.0;
   double azimuth_deg = 35.0;  // camera of the 3D views
   double elevation_deg = 22.0;
-  // The nutation view's portrait (sphere, orbit, equilibria, axes) is the figure's static layer
-  // (figure.h StaticLayer) under this key; 0: a new key. Frames of one animation share a key,
-  // so the renderer draws the portrait once.
-  std::uint64_t static_layer_key = 0;
 };
 
 struct NutationState {

@@ -47,20 +47,33 @@ Figure SideBySide(const std::vector<Figure>& panels) {
       throw std::invalid_argument("SideBySide: panels must share one dpi");
     out.page.height_in = std::max(out.page.height_in, panel.page.height_in);
   }
+  // Where each panel's page and views start.
+  std::vector<double> offsets;
+  std::vector<int> bases;
   double dx = 0.0;
   for (const Figure& panel : panels) {
-    const int base = static_cast<int>(out.views.size());
+    offsets.push_back(dx);
+    bases.push_back(static_cast<int>(out.views.size()));
     for (View view : panel.views) {
-      view.viewport.x += dx;
+      view.viewport.x += offsets.back();
       out.views.push_back(view);
-    }
-    for (Item item : panel.items) {
-      std::visit([&](auto& it) { Place(it, dx, base); }, item);
-      out.items.push_back(std::move(item));
     }
     dx += panel.page.WidthPt();
     out.page.width_in += panel.page.width_in;
+    out.notes.insert(out.notes.end(), panel.notes.begin(), panel.notes.end());
   }
+  const auto place = [&](std::size_t k, std::size_t first, std::size_t last) {
+    for (std::size_t i = first; i < last; ++i) {
+      Item item = panels[k].items[i];
+      std::visit([&](auto& it) { Place(it, offsets[k], bases[k]); }, item);
+      out.items.push_back(std::move(item));
+    }
+  };
+  // Every panel's static items first, then the rest (the panels do not overlap).
+  for (std::size_t k = 0; k < panels.size(); ++k) place(k, 0, panels[k].static_layer.items);
+  out.static_layer.items = out.items.size();
+  for (std::size_t k = 0; k < panels.size(); ++k)
+    place(k, panels[k].static_layer.items, panels[k].items.size());
   return out;
 }
 

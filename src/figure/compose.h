@@ -5,7 +5,10 @@
 // result's page is Σ widths × max height at the common dpi, with the first panel's background.
 // Every page-frame coordinate (points, anchors, clip rectangles) and every viewport of panel k
 // is shifted right by the widths of the panels before it; view indices are renumbered. World
-// coordinates are unchanged. Throws std::invalid_argument for panels of different dpi.
+// coordinates are unchanged. The panels' static items (figure.h StaticLayer::items) come first,
+// in panel order, then the rest, so the result's static layer is all of them (its key is left
+// 0, for the owner of the figures to give); the notes are the panels' notes in order. Throws
+// std::invalid_argument for panels of different dpi.
 
 #include <vector>
 

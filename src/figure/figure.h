@@ -161,15 +161,17 @@ struct Mesh {
 using Item = std::variant<Polyline, MarkerSet, Text, Sphere, Mesh>;
 
 // Items that stay the same from figure to figure (an animation's background), so that a
-// renderer may draw them once: every figure with the same nonzero `key` has the same page, the
-// same views and the same first `items` items, and the items after them add no Sphere or Mesh
-// (they do not change what hides what). A figure with a layer is drawn as two layers — its
-// first `items` items, then the rest — whether the renderer reuses the first layer's samples
-// or draws them anew, so its pixels do not depend on what the renderer drew before. Keys come
-// from NewStaticLayerKey(), one per family of figures (one per animation).
+// renderer may draw them once. A builder of such figures puts those items first and says how
+// many there are (`items`); the owner of the family of figures (an animation) gives them a
+// nonzero `key`, promising that every figure with that key has the same page, the same views
+// and the same first `items` items, and that the items after them add no Sphere or Mesh (they
+// do not change what hides what). A figure with a key is drawn as two layers — its first
+// `items` items, then the rest — whether the renderer reuses the first layer's samples or
+// draws them anew, so its pixels do not depend on what the renderer drew before. Keys come
+// from NewStaticLayerKey(), one per family.
 struct StaticLayer {
-  std::uint64_t key = 0;  // 0: no layer
-  std::size_t items = 0;
+  std::uint64_t key = 0;  // 0: no promise, drawn in one layer
+  std::size_t items = 0;  // the leading items that stay the same
 };
 
 // A key no other StaticLayer of this process has (thread-safe).

@@ -223,7 +223,9 @@ Figure SpinUpFigure(const SpinUpAnalysis& analysis, const SpinUpFigureOptions& o
              {"unstable speed", std::nullopt, style.plot.unstable_speed}},
             above, Corner::kBottomRight, style, fonts, LegendLayout::kRow);
 
-  // The current state of an animation (figure/animation_figures.h): a marker on the curve.
+  // The current state of an animation (figure/animation_figures.h): a marker on the curve,
+  // after the items that stay (figure.h StaticLayer).
+  figure.static_layer.items = figure.items.size();
   if (options.current_omega) {
     MarkerSet now;
     now.positions = {

@@ -7,9 +7,11 @@
 #include <sstream>
 
 #include "cli_test.h"
+#include "figure/demo_figure.h"
 #include "io/png.h"
 #include "io/scene_file.h"
 #include "model/error.h"
+#include "render/renderer.h"
 #include "video_decode.h"
 
 namespace gyrophase {
@@ -157,6 +159,42 @@ TEST(Animation, FramesSampleUniformPhysicalTimes) {
   ASSERT_EQ(a.FrameCount(), 10);
   const double dt = a.FrameTime(9) / 9.0;
   for (int k = 0; k < 10; ++k) EXPECT_NEAR(a.FrameTime(k), k * dt, 1e-12 * a.FrameTime(9));
+}
+
+// Every view puts what does not move first and the animation keys it (figure.h StaticLayer):
+// the renderer reuses that layer from the second frame on, and a reused frame has exactly the
+// pixels a fresh renderer (nothing kept) draws for it.
+TEST(Animation, EveryViewsFramesShareAStaticLayerTheRendererReuses) {
+  const auto context = render::MakeContext(render::Backend::kOsmesa);
+  render::Renderer animator(*context), fresh(*context);
+  const figure::FontSet fonts;
+  for (AnimationView view : {AnimationView::kNutation, AnimationView::kDrift,
+                             AnimationView::kCompare, AnimationView::kSpinUp}) {
+    AnimationOptions o;
+    o.view = view;
+    o.fps = 10;
+    o.duration_s = 0.3;
+    o.figure.width_in = 320.0 / 50.0;
+    o.figure.height_in = 180.0 / 50.0;
+    o.figure.dpi = 50.0;
+    const Animation a = MakeAnimation(LoadScene(std::nullopt), o);
+    ASSERT_EQ(a.FrameCount(), 3);
+    const figure::Figure first = a.Frame(0, fonts), last = a.Frame(2, fonts);
+    const std::string name = ToString(view);
+    EXPECT_NE(first.static_layer.key, 0u) << name;
+    EXPECT_EQ(first.static_layer.key, last.static_layer.key) << name;
+    EXPECT_EQ(first.static_layer.items, last.static_layer.items) << name;
+    EXPECT_GT(first.static_layer.items, 0u) << name;
+    EXPECT_LT(last.static_layer.items, last.items.size()) << name;  // something moves
+    render::RenderTimings timings;
+    animator.Render(first, {}, &timings);
+    EXPECT_FALSE(timings.static_layer_reused) << name;
+    const figure::Image reused = animator.Render(last, {}, &timings);
+    EXPECT_TRUE(timings.static_layer_reused) << name;
+    fresh.Render(figure::DemoFigure(1.0, 1.0, 50.0));  // whatever it kept is gone
+    EXPECT_TRUE(fresh.Render(last, {}, &timings) == reused) << name;
+    EXPECT_FALSE(timings.static_layer_reused) << name;
+  }
 }
 
 TEST(Animation, CompareNeedsSeamOrbitsOrStartPoints) {

@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 
+#include "figure/compose.h"
 #include "figure/demo_figure.h"
 #include "figure/text_layout.h"
 #include "figure/view.h"
@@ -64,6 +65,43 @@ TEST(Text, MissingFontNamesThePackage) {
   } catch (const InputError& error) {
     EXPECT_NE(std::string(error.what()).find("fonts-dejavu-core"), std::string::npos);
   }
+}
+
+// SideBySide: panel k's page-frame items shift right by the widths before it, its views are
+// renumbered, the static items of all panels come first (panel order), then the rest; the
+// result's static layer counts them and has no key yet; notes are kept in order.
+TEST(Compose, SideBySidePutsEveryPanelsStaticItemsFirst) {
+  const auto panel = [](double width_in, const std::string& name, std::size_t static_items) {
+    Figure f;
+    f.page = {width_in, 1.0, 72.0, kWhite};
+    f.views.push_back(
+        {Camera{0.0, 0.0, Point::Zero(), 1.0}, Rect{0.0, 0.0, 72.0 * width_in, 72.0}});
+    for (int i = 0; i < 3; ++i) {
+      Text t;
+      t.utf8 = name + std::to_string(i);
+      t.anchor = Point(10.0 * i, 5.0, 0.0);
+      f.items.emplace_back(t);
+    }
+    Text in_view;
+    in_view.utf8 = name + "v";
+    in_view.view = 0;
+    f.items.emplace_back(in_view);
+    f.static_layer.items = static_items;
+    f.notes.push_back(name);
+    return f;
+  };
+  const Figure out = SideBySide({panel(2.0, "a", 2), panel(1.0, "b", 1)});
+  EXPECT_DOUBLE_EQ(out.page.width_in, 3.0);
+  ASSERT_EQ(out.views.size(), 2u);
+  EXPECT_DOUBLE_EQ(out.views[1].viewport.x, 144.0);
+  std::vector<std::string> order;
+  for (const Item& item : out.items) order.push_back(std::get<Text>(item).utf8);
+  EXPECT_EQ(order, (std::vector<std::string>{"a0", "a1", "b0", "a2", "av", "b1", "b2", "bv"}));
+  EXPECT_EQ(out.static_layer.items, 3u);
+  EXPECT_EQ(out.static_layer.key, 0u);
+  EXPECT_DOUBLE_EQ(std::get<Text>(out.items[2]).anchor.x(), 144.0);  // b0 shifted by 2 in
+  EXPECT_EQ(std::get<Text>(out.items[7]).view, 1);                   // bv in b's view
+  EXPECT_EQ(out.notes, (std::vector<std::string>{"a", "b"}));
 }
 
 }  // namespace
