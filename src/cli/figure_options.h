@@ -134,6 +134,8 @@ class FigureOutput {
  public:
   explicit FigureOutput(const FigureSettings& settings);
   void Write(const figure::Figure& figure, const std::vector<io::PngText>& text);
+  // After Write: "Figure: FILE (W x H px, w x h in at D dpi)\n", for the command's report.
+  std::string Written() const;
 
  private:
   const FigureSettings& settings_;

@@ -98,7 +98,10 @@ void RegisterPortraitCommand(CLI::App& app) {
                  FigureProvenance("portrait", args->scene, settings));
     }
     if (args->json) WriteTextOutput(*args->json, ToJson(portrait).dump(2) + "\n");
-    if (args->json != "-") std::cout << Report(scene, portrait);
+    if (args->json != "-") {
+      std::cout << Report(scene, portrait);
+      if (png) std::cout << "\n" << png->Written();
+    }
   });
 }
 

@@ -98,7 +98,10 @@ void RegisterSpinupCommand(CLI::App& app) {
                  FigureProvenance("spinup", args->scene, settings));
     }
     if (args->json) WriteTextOutput(*args->json, ToJson(analysis).dump(2) + "\n");
-    if (args->json != "-") std::cout << Report(scene, analysis);
+    if (args->json != "-") {
+      std::cout << Report(scene, analysis);
+      if (png) std::cout << "\n" << png->Written();
+    }
   });
 }
 
