@@ -106,6 +106,9 @@ TEST_F(FigureCli, PortraitWithoutArgumentsWritesPortraitPng) {
   auto r = RunGyrophase("portrait", dir_.string());
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_EQ(Files(), std::vector<std::string>{"portrait.png"});
+  EXPECT_NE(r.output.find("Figure: portrait.png (1050 x 1050 px, 3.5 x 3.5 in at 300 dpi)"),
+            std::string::npos)
+      << r.output;
   const io::DecodedPng png = io::ReadPng((dir_ / "portrait.png").string());
   EXPECT_EQ(png.image.width, 1050);
   EXPECT_EQ(png.image.height, 1050);
