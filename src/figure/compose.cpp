@@ -70,10 +70,12 @@ Figure SideBySide(const std::vector<Figure>& panels) {
     }
   };
   // Every panel's static items first, then the rest (the panels do not overlap).
-  for (std::size_t k = 0; k < panels.size(); ++k) place(k, 0, panels[k].static_layer.items);
+  const auto static_items = [&](std::size_t k) {
+    return std::min(panels[k].static_layer.items, panels[k].items.size());
+  };
+  for (std::size_t k = 0; k < panels.size(); ++k) place(k, 0, static_items(k));
   out.static_layer.items = out.items.size();
-  for (std::size_t k = 0; k < panels.size(); ++k)
-    place(k, panels[k].static_layer.items, panels[k].items.size());
+  for (std::size_t k = 0; k < panels.size(); ++k) place(k, static_items(k), panels[k].items.size());
   return out;
 }
 

@@ -446,20 +446,25 @@ class PortraitBuilder {
     };
     Legends legends;
     std::vector<LegendEntry>& classes = legends.classes;
+    // The class numbers refer to the labels 1, 2, 3 on the figure, when it has them.
+    const auto numbered = [&](const char* text, const char* number) {
+      return options_.class_labels ? std::string(text) + " (" + number + ")" : std::string(text);
+    };
     if (has(CurveClass::kSeparatrix))
-      classes.push_back({"separatrix (1)", look_.separatrix.front, {}});
+      classes.push_back({numbered("separatrix", "1"), look_.separatrix.front, {}});
     const bool same_centre_style = look_.about_min.front.color.r == look_.about_max.front.color.r &&
                                    look_.about_min.front.color.g == look_.about_max.front.color.g &&
                                    look_.about_min.front.color.b == look_.about_max.front.color.b;
     if (same_centre_style && (has(CurveClass::kAboutMin) || has(CurveClass::kAboutMax))) {
-      classes.push_back({"about a centre (2)", look_.about_min.front, {}});
+      classes.push_back({numbered("about a centre", "2"), look_.about_min.front, {}});
     } else {
       if (has(CurveClass::kAboutMin))
-        classes.push_back({"about a minimum (2)", look_.about_min.front, {}});
+        classes.push_back({numbered("about a minimum", "2"), look_.about_min.front, {}});
       if (has(CurveClass::kAboutMax))
-        classes.push_back({"about a maximum (2)", look_.about_max.front, {}});
+        classes.push_back({numbered("about a maximum", "2"), look_.about_max.front, {}});
     }
-    if (has(CurveClass::kSeam)) classes.push_back({"seam orbit (3)", look_.seam.front, {}});
+    if (has(CurveClass::kSeam))
+      classes.push_back({numbered("seam orbit", "3"), look_.seam.front, {}});
 
     const auto has_type = [&](EquilibriumType t) {
       const auto& eq = portrait_.equilibria.equilibria;
@@ -480,8 +485,8 @@ class PortraitBuilder {
   // body axes and their labels (by kLegendClearancePt) with the view on the whole page (the
   // default 3.5 in square page), the view is the whole page; else it is the part of the page
   // below the legends, lowered further until the axes clear them, but never below
-  // kMinViewFraction of the page height; if even that does not clear them, the legends are
-  // left out (and the figure says so in its notes).
+  // kMinViewFraction of the page height; if even that does not clear them, or a legend does
+  // not fit on the page at all, the legends are left out (and the figure says so in its notes).
   struct LegendPlan {
     std::optional<Rect> classes, markers;  // page-frame boxes
     double viewport_height_pt = 0.0;       // the view is the page's lower part of this height
@@ -554,6 +559,12 @@ class PortraitBuilder {
       const Rect below{0.0, 0.0, W, plan.classes->y};
       plan.markers = LegendBox(*markers, below, Corner::kTopLeft);
     }
+    const auto on_page = [&](const std::optional<Rect>& box) {
+      return !box || (box->x >= 0.0 && box->y >= 0.0 && box->x + box->width <= W &&
+                      box->y + box->height <= H);
+    };
+    if (!on_page(plan.classes) || !on_page(plan.markers))  // too narrow or too short a page
+      return LegendPlan{std::nullopt, std::nullopt, H, true};
     const auto clear = [&](const View& view) {
       return (!plan.classes || KeepsClear(*plan.classes, view)) &&
              (!plan.markers || KeepsClear(*plan.markers, view));
@@ -564,7 +575,7 @@ class PortraitBuilder {
       if (box) band_bottom = std::min(band_bottom, box->y - kLegendMarginPt);
     const double floor = kMinViewFraction * H, step = 0.02 * H;
     double height = std::max(band_bottom, floor);
-    while (height - step >= floor && !clear(SphereView(height))) height -= step;
+    while (height > floor && !clear(SphereView(height))) height = std::max(floor, height - step);
     if (clear(SphereView(height))) {
       plan.viewport_height_pt = height;
       return plan;

@@ -21,8 +21,9 @@
 // - optional class labels "1", "2", "3" set into a figure-eight, a centre orbit and a seam
 //   orbit (as contour labels: the digit on a small disc of the background colour), placed at
 //   front-facing points away from markers, arrows and each other;
-// - a legend in two parts: the curve classes in the top-left corner of the page, the
-//   equilibrium markers in the top-right corner (only classes that occur are listed).
+// - a legend in two parts: the curve classes in the top-left corner of the page (numbered
+//   (1), (2), (3) when the class labels are drawn), the equilibrium markers in the top-right
+//   corner (only classes that occur are listed).
 //
 // Geometry (what tests can recompute from view.h): one view, camera at (azimuth_deg,
 // elevation_deg) looking at the origin, half extent kPortraitHalfExtent, so the sphere's

@@ -63,7 +63,6 @@ double ThinnestStrokePx(const figure::Figure& figure) {
 
 int ChooseSupersample(const figure::Figure& figure, const RenderOptions& options, PixelSize size) {
   const std::size_t limit = options.max_framebuffer_mib * static_cast<std::size_t>(kMiB);
-  const bool layer = figure.static_layer.key != 0;
   int factor = options.supersample;
   if (factor == 0) {
     const double thinnest = ThinnestStrokePx(figure);
@@ -71,10 +70,9 @@ int ChooseSupersample(const figure::Figure& figure, const RenderOptions& options
                  ? std::clamp(static_cast<int>(std::ceil(kAutoSupersampleStrokePx / thinnest)), 1,
                               kMaxSupersample)
                  : 1;
-    while (factor > 1 && FramebufferBytes(size, options.msaa_samples, factor, layer) > limit)
-      --factor;
+    while (factor > 1 && FramebufferBytes(size, options.msaa_samples, factor) > limit) --factor;
   }
-  const std::size_t needed = FramebufferBytes(size, options.msaa_samples, factor, layer);
+  const std::size_t needed = FramebufferBytes(size, options.msaa_samples, factor);
   if (needed > limit) {
     std::ostringstream message;
     message << "a figure of " << size.width << " x " << size.height << " px ("
@@ -197,6 +195,7 @@ struct Renderer::Impl {
                  std::size_t last);
   void KeepLayer(const figure::StaticLayer& layer);
   void RestoreLayer();
+  void ReleaseLayer();
   void CopySamples(const GlName& from, const GlName& to);
   figure::Image ReadBack();
 
@@ -632,13 +631,22 @@ void Renderer::Impl::KeepLayer(const figure::StaticLayer& layer) {
     gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH24_STENCIL8, width, height);
     gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
                                buffers.layer_depth.get());
-    if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+    if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+      ReleaseLayer();
       throw std::runtime_error("the static-layer framebuffer is incomplete");
+    }
   }
   CopySamples(buffers.msaa, buffers.layer);
   gl.BindFramebuffer(GL_FRAMEBUFFER, buffers.msaa.get());
   gl.Check("keeping the static layer");
   kept_layer = {layer.key, layer.items, stencil_ref};
+}
+
+void Renderer::Impl::ReleaseLayer() {
+  kept_layer = {};
+  buffers.layer = {};
+  buffers.layer_color = {};
+  buffers.layer_depth = {};
 }
 
 void Renderer::Impl::RestoreLayer() {
@@ -660,6 +668,11 @@ figure::Image Renderer::Render(const figure::Figure& figure, const RenderOptions
     throw InputError(message.str());
   }
   const int factor = ChooseSupersample(figure, options, page);
+  // A static layer is kept when its framebuffers fit the limit too (the factor does not depend
+  // on it, so neither do the pixels of anything but the text's atlas split).
+  const bool layered = figure.static_layer.key != 0 &&
+                       FramebufferBytes(page, options.msaa_samples, factor, true) <=
+                           options.max_framebuffer_mib * static_cast<std::size_t>(kMiB);
   Impl& r = *impl_;
   r.context.MakeCurrent();
   const Clock::time_point start = Clock::now();
@@ -675,7 +688,8 @@ figure::Image Renderer::Render(const figure::Figure& figure, const RenderOptions
   gl.DepthMask(GL_TRUE);
   const figure::StaticLayer& layer = figure.static_layer;
   const bool reuse_layer =
-      layer.key != 0 && r.kept_layer.key == layer.key && r.kept_layer.items == layer.items;
+      layered && r.kept_layer.key == layer.key && r.kept_layer.items == layer.items;
+  if (!layered) r.ReleaseLayer();  // its memory is not counted for this render
   if (!reuse_layer) {
     r.kept_layer = {};
     // The items after a static layer add no occluders (ValidateFigure): a kept layer's
@@ -698,7 +712,7 @@ figure::Image Renderer::Render(const figure::Figure& figure, const RenderOptions
   }
   gl.ActiveTexture(GL_TEXTURE0);
   gl.BindTexture(GL_TEXTURE_2D, r.buffers.occluder_depth.get());
-  if (layer.key == 0) {
+  if (!layered) {
     r.DrawItems(figure, frame, 0, figure.items.size());
   } else {
     if (!reuse_layer) {

@@ -16,7 +16,9 @@
 // glyph atlas: the layer's items, whose samples (colour, depth, stencil) are kept, then the
 // rest. When the next figure has the same layer key and the same framebuffers, its layer's
 // samples are copied back instead of drawn (an animation draws its background once); the
-// pixels are the same either way, since the copy is exact.
+// pixels are the same either way, since the copy is exact. The kept samples take a second
+// multisampled colour and depth-stencil pair; where that would exceed max_framebuffer_mib the
+// figure is drawn in one layer, as without a key (the same choice for every figure of a size).
 //
 // Failure: InputError for a figure that cannot be drawn (ValidateFigure) or that needs more
 // framebuffer memory than RenderOptions::max_framebuffer_mib or a larger framebuffer than the

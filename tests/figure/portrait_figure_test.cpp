@@ -366,6 +366,28 @@ TEST(PortraitFigure, LegendNeverCoversTheSphereOnSmallPages) {
   }
 }
 
+// The legend's class numbers "(1)", "(2)", "(3)" name the labels on the figure: without the
+// labels (--no-labels) the legend does not mention them.
+TEST(PortraitFigure, LegendNumbersTheClassesOnlyWhenTheLabelsAreDrawn) {
+  for (bool labels : {true, false}) {
+    PortraitFigureOptions options = SmallOptions(StyleName::kPaper);
+    options.class_labels = labels;
+    options.width_in = options.height_in = 3.5;
+    const Figure figure = PortraitFigure(DefaultPortrait(1), options);
+    std::vector<std::string> texts;
+    for (const Item& item : figure.items)
+      if (const Text* text = std::get_if<Text>(&item)) texts.push_back(text->utf8);
+    const auto has = [&](const std::string& t) {
+      return std::find(texts.begin(), texts.end(), t) != texts.end();
+    };
+    EXPECT_EQ(has("separatrix (1)"), labels);
+    EXPECT_EQ(has("seam orbit (3)"), labels);
+    EXPECT_EQ(has("separatrix"), !labels);
+    EXPECT_EQ(has("seam orbit"), !labels);
+    EXPECT_EQ(has("1"), labels);  // the label itself
+  }
+}
+
 TEST(PortraitFigure, OsmesaAndEglGiveIdenticalPixels) {
   const Figure figure = PortraitFigure(DefaultPortrait(2), SmallOptions(StyleName::kColor));
   EXPECT_TRUE(Render(figure, render::Backend::kOsmesa) == Render(figure, render::Backend::kEgl));

@@ -273,6 +273,26 @@ TEST(Render, StaticLayerIsReusedWithExactlyThePixelsOfAFullDraw) {
   EXPECT_FALSE(timings.static_layer_reused);
 }
 
+// Where the kept samples would not fit max_framebuffer_mib, the figure is drawn in one layer
+// (nothing kept, nothing reused) instead of failing: 200 × 200 px at 4× MSAA needs 1.92 MB of
+// framebuffers, 3.2 MB with the layer's pair (FramebufferBytes), and the limit is 2 MiB.
+TEST(Render, StaticLayerThatDoesNotFitTheMemoryLimitIsDrawnInOneLayer) {
+  Renderer& renderer = RendererFor(Backend::kOsmesa);
+  RenderOptions options;
+  options.supersample = 1;
+  options.max_framebuffer_mib = 2;
+  ASSERT_LE(FramebufferBytes({200, 200}, 4, 1), 2u << 20);
+  ASSERT_GT(FramebufferBytes({200, 200}, 4, 1, true), 2u << 20);
+  const std::uint64_t key = figure::NewStaticLayerKey();
+  RenderTimings timings;
+  renderer.Render(LayeredFrame(0.0, key), options, &timings);
+  const Image second = renderer.Render(LayeredFrame(0.7, key), options, &timings);
+  EXPECT_FALSE(timings.static_layer_reused);
+  Figure plain = LayeredFrame(0.7, key);
+  plain.static_layer = {};
+  EXPECT_TRUE(renderer.Render(plain, options) == second);
+}
+
 TEST(Render, StaticLayerPromisesAreChecked) {
   Figure too_many = LayeredFrame(0.0, figure::NewStaticLayerKey());
   too_many.static_layer.items = too_many.items.size() + 1;
