@@ -14,7 +14,6 @@
 // - SpinUpPanel: Ω(t) approaching the stationary speed (the left panel of the spin-up view;
 //   the right one is the spin-up figure with a marker, figure/spinup_figure.h).
 
-#include <cstdint>
 #include <string>
 #include <vector>
 
