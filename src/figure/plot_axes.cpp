@@ -286,10 +286,16 @@ Rect LegendBox(const Rect& size, const Rect& area, Corner corner) {
 
 Rect AddLegend(Figure& figure, const std::vector<LegendEntry>& entries, const Rect& area,
                Corner corner, const FigureStyle& style, const FontSet& fonts, LegendLayout layout) {
+  const Rect box = LegendBox(LegendSize(entries, style, fonts, layout), area, corner);
+  DrawLegend(figure, entries, box, style, fonts, layout);
+  return box;
+}
+
+void DrawLegend(Figure& figure, const std::vector<LegendEntry>& entries, const Rect& box,
+                const FigureStyle& style, const FontSet& fonts, LegendLayout layout) {
   const double size_pt = style.text.tick_label_pt, row_pt = LegendRowPt(style);
   const std::vector<double> widths = LegendEntryWidths(entries, style, fonts);
   const bool row = layout == LegendLayout::kRow;
-  const Rect box = LegendBox(LegendSize(entries, style, fonts, layout), area, corner);
   AddFilledRect(figure, {box.x - 1.5, box.y - 1.5, box.width + 3.0, box.height + 3.0},
                 style.background);
   double x = box.x;
@@ -311,7 +317,6 @@ Rect AddLegend(Figure& figure, const std::vector<LegendEntry>& entries, const Re
                                        size_pt, style.ink, HAlign::kLeft, VAlign::kMiddle));
     x += widths[i] + kLegendColumnGapPt;
   }
-  return box;
 }
 
 Text PageText(std::string utf8, double x, double y, double size_pt, Rgba color, HAlign h, VAlign v,

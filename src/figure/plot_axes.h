@@ -104,6 +104,11 @@ Rect AddLegend(Figure& figure, const std::vector<LegendEntry>& entries, const Re
                Corner corner, const FigureStyle& style, const FontSet& fonts,
                LegendLayout layout = LegendLayout::kColumn);
 
+// The same legend drawn into a box placed by the caller (of LegendSize's size).
+void DrawLegend(Figure& figure, const std::vector<LegendEntry>& entries, const Rect& box,
+                const FigureStyle& style, const FontSet& fonts,
+                LegendLayout layout = LegendLayout::kColumn);
+
 // A page-frame text item at (x, y) points.
 Text PageText(std::string utf8, double x, double y, double size_pt, Rgba color, HAlign h, VAlign v,
               double rotation_deg = 0.0);

@@ -233,13 +233,18 @@ class PortraitBuilder {
     Rgba label_color;
   };
 
+  // The body axes and d, from the sphere outward, and the size of their labels.
+  std::array<AxisArrow, 4> AxisArrows() const {
+    return {{{Point::UnitX(), kAxisTo, "x", &look_.body_axis, options_.style.ink},
+             {Point::UnitY(), kAxisTo, "y", &look_.body_axis, options_.style.ink},
+             {Point::UnitZ(), kAxisTo, "z", &look_.body_axis, options_.style.ink},
+             {portrait_.energy.d.normalized(), kUnbalanceTo, "d", &look_.unbalance,
+              look_.unbalance_label}}};
+  }
+  double AxisLabelPt() const { return options_.style.text.label_pt + 1.0; }
+
   void AddAxes() {
-    const AxisArrow arrows[] = {
-        {Point::UnitX(), kAxisTo, "x", &look_.body_axis, options_.style.ink},
-        {Point::UnitY(), kAxisTo, "y", &look_.body_axis, options_.style.ink},
-        {Point::UnitZ(), kAxisTo, "z", &look_.body_axis, options_.style.ink},
-        {portrait_.energy.d.normalized(), kUnbalanceTo, "d", &look_.unbalance,
-         look_.unbalance_label}};
+    const std::array<AxisArrow, 4> arrows = AxisArrows();
     std::vector<std::array<double, 4>> segments;  // projected arrows: x0, y0, x1, y1 (points)
     for (const AxisArrow& arrow : arrows) {
       const PagePoint a = Project(view(), kAxisFrom * arrow.direction);
@@ -264,8 +269,8 @@ class PortraitBuilder {
       placed.push_back(PlaceAxisLabel(segments[k], others, placed));
     }
     for (std::size_t k = 0; k < std::size(arrows); ++k) {
-      AddPageLabel(arrows[k].name, placed[k], options_.style.text.label_pt + 1.0,
-                   arrows[k].label_color, Font::kSerifItalic);
+      AddPageLabel(arrows[k].name, placed[k], AxisLabelPt(), arrows[k].label_color,
+                   Font::kSerifItalic);
     }
   }
 
@@ -515,14 +520,10 @@ class PortraitBuilder {
     const double nx = std::clamp(centre.x_pt, r.x, r.x + r.width);
     const double ny = std::clamp(centre.y_pt, r.y, r.y + r.height);
     if (std::hypot(nx - centre.x_pt, ny - centre.y_pt) <= radius) return false;
-    const double label_reach_pt = kAxisLabelGapPt + options_.style.text.label_pt + 1.0;
-    const std::pair<Point, double> arrows[] = {{Point::UnitX(), kAxisTo},
-                                               {Point::UnitY(), kAxisTo},
-                                               {Point::UnitZ(), kAxisTo},
-                                               {portrait_.energy.d.normalized(), kUnbalanceTo}};
-    for (const auto& [direction, length] : arrows) {
-      const PagePoint a = Project(view, kAxisFrom * direction);
-      const PagePoint b = Project(view, length * direction);
+    const double label_reach_pt = kAxisLabelGapPt + AxisLabelPt();
+    for (const AxisArrow& arrow : AxisArrows()) {
+      const PagePoint a = Project(view, kAxisFrom * arrow.direction);
+      const PagePoint b = Project(view, arrow.length * arrow.direction);
       const double dx = b.x_pt - a.x_pt, dy = b.y_pt - a.y_pt;
       const double norm = std::max(std::hypot(dx, dy), 1e-9);
       const double reach = 1.0 + label_reach_pt / norm;  // past the tip, in arrow lengths
@@ -585,15 +586,8 @@ class PortraitBuilder {
   }
 
   void AddLegends(const Legends& legends, const LegendPlan& plan) {
-    const auto add = [&](const std::vector<LegendEntry>& entries, const std::optional<Rect>& box) {
-      if (!box) return;
-      // The box is the area itself, so the corner placement puts the legend exactly there.
-      const Rect area{box->x - kLegendMarginPt, box->y - kLegendMarginPt,
-                      box->width + 2 * kLegendMarginPt, box->height + 2 * kLegendMarginPt};
-      AddLegend(figure_, entries, area, Corner::kTopLeft, options_.style, fonts_);
-    };
-    add(legends.classes, plan.classes);
-    add(legends.markers, plan.markers);
+    if (plan.classes) DrawLegend(figure_, legends.classes, *plan.classes, options_.style, fonts_);
+    if (plan.markers) DrawLegend(figure_, legends.markers, *plan.markers, options_.style, fonts_);
   }
 
   const Portrait& portrait_;

@@ -169,6 +169,7 @@ struct Renderer::Impl {
   };
 
   void EnsureFramebuffers(PixelSize page, int samples, int factor);
+  void MakeMultisampled(GlName& framebuffer, GlName& color, GlName& depth, int width, int height);
   void AttachTexture(const GlName& framebuffer, const GlName& texture, GLenum internal_format,
                      GLenum format, GLenum type, GLenum attachment, int width, int height);
   void Upload(const std::vector<float>& vertices, std::initializer_list<int> attribute_sizes);
@@ -223,6 +224,24 @@ void Renderer::Impl::AttachTexture(const GlName& framebuffer, const GlName& text
   gl.FramebufferTexture2D(GL_FRAMEBUFFER, attachment, GL_TEXTURE_2D, texture.get(), 0);
 }
 
+// A framebuffer with multisampled (buffers.samples) RGBA8 colour and depth-stencil
+// renderbuffers of width × height; left bound as GL_FRAMEBUFFER.
+void Renderer::Impl::MakeMultisampled(GlName& framebuffer, GlName& color, GlName& depth, int width,
+                                      int height) {
+  framebuffer = MakeFramebuffer(gl);
+  color = MakeRenderbuffer(gl);
+  depth = MakeRenderbuffer(gl);
+  gl.BindFramebuffer(GL_FRAMEBUFFER, framebuffer.get());
+  const GLsizei samples = buffers.samples > 1 ? buffers.samples : 0;
+  gl.BindRenderbuffer(GL_RENDERBUFFER, color.get());
+  gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, width, height);
+  gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color.get());
+  gl.BindRenderbuffer(GL_RENDERBUFFER, depth.get());
+  gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH24_STENCIL8, width, height);
+  gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
+                             depth.get());
+}
+
 void Renderer::Impl::EnsureFramebuffers(PixelSize page, int samples, int factor) {
   if (buffers.page.width == page.width && buffers.page.height == page.height &&
       buffers.samples == samples && buffers.factor == factor) {
@@ -246,20 +265,8 @@ void Renderer::Impl::EnsureFramebuffers(PixelSize page, int samples, int factor)
       throw std::runtime_error(std::string("the ") + what + " framebuffer is incomplete");
     }
   };
-  buffers.msaa = MakeFramebuffer(gl);
-  buffers.msaa_color = MakeRenderbuffer(gl);
-  buffers.msaa_depth = MakeRenderbuffer(gl);
-  gl.BindFramebuffer(GL_FRAMEBUFFER, buffers.msaa.get());
-  const GLsizei gl_samples = samples > 1 ? samples : 0;
-  gl.BindRenderbuffer(GL_RENDERBUFFER, buffers.msaa_color.get());
-  gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, gl_samples, GL_RGBA8, width, height);
-  gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
-                             buffers.msaa_color.get());
-  gl.BindRenderbuffer(GL_RENDERBUFFER, buffers.msaa_depth.get());
-  gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, gl_samples, GL_DEPTH24_STENCIL8, width,
-                                    height);
-  gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
-                             buffers.msaa_depth.get());
+  buffers.samples = samples;
+  MakeMultisampled(buffers.msaa, buffers.msaa_color, buffers.msaa_depth, width, height);
   complete(buffers.msaa, "multisampled");
 
   buffers.occluder = MakeFramebuffer(gl);
@@ -284,7 +291,6 @@ void Renderer::Impl::EnsureFramebuffers(PixelSize page, int samples, int factor)
   }
   gl.Check("creating the framebuffers");
   buffers.page = page;
-  buffers.samples = samples;
   buffers.factor = factor;
 }
 
@@ -616,21 +622,8 @@ void Renderer::Impl::CopySamples(const GlName& from, const GlName& to) {
 
 void Renderer::Impl::KeepLayer(const figure::StaticLayer& layer) {
   if (buffers.layer.get() == 0) {
-    const int width = buffers.page.width * buffers.factor,
-              height = buffers.page.height * buffers.factor;
-    const GLsizei samples = buffers.samples > 1 ? buffers.samples : 0;
-    buffers.layer = MakeFramebuffer(gl);
-    buffers.layer_color = MakeRenderbuffer(gl);
-    buffers.layer_depth = MakeRenderbuffer(gl);
-    gl.BindFramebuffer(GL_FRAMEBUFFER, buffers.layer.get());
-    gl.BindRenderbuffer(GL_RENDERBUFFER, buffers.layer_color.get());
-    gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, width, height);
-    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
-                               buffers.layer_color.get());
-    gl.BindRenderbuffer(GL_RENDERBUFFER, buffers.layer_depth.get());
-    gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH24_STENCIL8, width, height);
-    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
-                               buffers.layer_depth.get());
+    MakeMultisampled(buffers.layer, buffers.layer_color, buffers.layer_depth,
+                     buffers.page.width * buffers.factor, buffers.page.height * buffers.factor);
     if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
       ReleaseLayer();
       throw std::runtime_error("the static-layer framebuffer is incomplete");
@@ -722,7 +715,6 @@ figure::Image Renderer::Render(const figure::Figure& figure, const RenderOptions
     r.DrawItems(figure, frame, layer.items, figure.items.size());
   }
   gl.Check("drawing the figure");
-  gl.Disable(GL_BLEND);
 
   const int width = page.width * factor, height = page.height * factor;
   gl.BindFramebuffer(GL_READ_FRAMEBUFFER, r.buffers.msaa.get());

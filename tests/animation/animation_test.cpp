@@ -7,7 +7,6 @@
 #include <sstream>
 
 #include "cli_test.h"
-#include "figure/demo_figure.h"
 #include "io/png.h"
 #include "io/scene_file.h"
 #include "model/error.h"
@@ -163,7 +162,8 @@ TEST(Animation, FramesSampleUniformPhysicalTimes) {
 
 // Every view puts what does not move first and the animation keys it (figure.h StaticLayer):
 // the renderer reuses that layer from the second frame on, and a reused frame has exactly the
-// pixels a fresh renderer (nothing kept) draws for it.
+// pixels a second renderer draws for it from scratch (each view's frames have their own key,
+// so `fresh` never holds the layer it is asked for).
 TEST(Animation, EveryViewsFramesShareAStaticLayerTheRendererReuses) {
   const auto context = render::MakeContext(render::Backend::kOsmesa);
   render::Renderer animator(*context), fresh(*context);
@@ -191,7 +191,6 @@ TEST(Animation, EveryViewsFramesShareAStaticLayerTheRendererReuses) {
     EXPECT_FALSE(timings.static_layer_reused) << name;
     const figure::Image reused = animator.Render(last, {}, &timings);
     EXPECT_TRUE(timings.static_layer_reused) << name;
-    fresh.Render(figure::DemoFigure(1.0, 1.0, 50.0));  // whatever it kept is gone
     EXPECT_TRUE(fresh.Render(last, {}, &timings) == reused) << name;
     EXPECT_FALSE(timings.static_layer_reused) << name;
   }
