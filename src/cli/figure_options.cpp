@@ -206,8 +206,8 @@ std::vector<io::PngText> FigureProvenance(const std::string& command,
 }
 
 std::string FigureOutput::Written() const {
-  const render::PixelSize px = render::PagePixels(
-      {settings_.width_in, settings_.height_in, settings_.dpi, figure::kWhite});
+  const render::PixelSize px =
+      render::PagePixels({settings_.width_in, settings_.height_in, settings_.dpi, figure::kWhite});
   std::ostringstream out;
   out << "Figure: " << file_.Target() << " (" << px.width << " x " << px.height << " px, "
       << settings_.width_in << " x " << settings_.height_in << " in at " << settings_.dpi
