@@ -1,6 +1,14 @@
-# One library per module; the data flow runs one way: model -> spinup -> portrait -> dynamics
-# -> figure -> render; io and cli sit on top.
-foreach(module model spinup portrait dynamics io figure render pipeline animation regress cli)
+# One library per room; arrows run one way (each room links only rooms listed before it):
+#   model                      scene types, polynomials, regulators, channels, stability
+#   spinup, portrait, dynamics numerics (spinup and portrait link model only; dynamics links
+#                              model and portrait's U2)
+#   figure                     the figure core: plain-data figures, styles, views, text, Image
+#   plot                       figure builders: results of the numerics -> figures
+#   render, io                 GL renderer (figure core only); files in and out
+#   pipeline                   scene -> inputs of each computation, scene -> figures, requests
+#   regress                    image-hash regression testing
+#   cli                        the gyrophase executable
+foreach(module model spinup portrait dynamics figure plot render io pipeline regress cli)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt" AND NOT module IN_LIST GYROPHASE_SKIP_MODULES)
     add_subdirectory(${module})
   endif()

@@ -7,7 +7,7 @@ function(gyrophase_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${name})
 endfunction()
 
-foreach(module model spinup portrait dynamics io figure render animation regress cli)
+foreach(module model spinup portrait dynamics figure plot render io pipeline regress cli)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt" AND NOT module IN_LIST GYROPHASE_SKIP_MODULES)
     add_subdirectory(${module})
   endif()

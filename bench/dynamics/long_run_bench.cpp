@@ -5,9 +5,9 @@
 
 #include <benchmark/benchmark.h>
 
-#include "dynamics/scene_problem.h"
 #include "dynamics/simulation.h"
 #include "io/scene_file.h"
+#include "pipeline/scene_problem.h"
 
 namespace gyrophase {
 namespace {

@@ -3,5 +3,5 @@ target_link_libraries(bench_render PRIVATE gyrophase_render gyrophase_io benchma
                                            gyrophase_warnings)
 # The default portrait from the scene to a PNG on disk, timed per phase.
 add_executable(bench_portrait_png portrait_png_bench.cpp)
-target_link_libraries(bench_portrait_png PRIVATE gyrophase_render gyrophase_figure gyrophase_io
+target_link_libraries(bench_portrait_png PRIVATE gyrophase_render gyrophase_pipeline gyrophase_io
                                                  benchmark::benchmark gyrophase_warnings)

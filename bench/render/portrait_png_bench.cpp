@@ -14,11 +14,11 @@
 #include <filesystem>
 #include <fstream>
 
-#include "figure/portrait_figure.h"
 #include "io/atomic_output.h"
 #include "io/png.h"
 #include "io/scene_file.h"
-#include "portrait/scene_energy.h"
+#include "pipeline/scene_energy.h"
+#include "plot/portrait_figure.h"
 #include "render/renderer.h"
 
 namespace gyrophase {
@@ -44,15 +44,15 @@ void BM_DefaultPortraitToPng2048(benchmark::State& state, render::Backend backen
     start = Clock::now();
     const Scene scene = LoadScene(std::nullopt);
     PortraitOptions portrait_options;
-    portrait_options.orbits_per_family = figure::kFigureOrbitsPerFamily;
+    portrait_options.orbits_per_family = plot::kFigureOrbitsPerFamily;
     const Portrait portrait = TracePortrait(EnergyFromScene(scene), portrait_options);
     solve += Since(start);
 
     start = Clock::now();
-    figure::PortraitFigureOptions options;
+    plot::PortraitFigureOptions options;
     options.dpi = 2048.0 / options.width_in;
     options.style = figure::MakeStyle(figure::StyleName::kColor);
-    const figure::Figure figure = figure::PortraitFigure(portrait, options);
+    const figure::Figure figure = plot::PortraitFigure(portrait, options);
     build += Since(start);
 
     render::RenderTimings timings;

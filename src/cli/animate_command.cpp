@@ -17,13 +17,13 @@
 #include <optional>
 #include <sstream>
 
-#include "animation/animation.h"
-#include "animation/frame_output.h"
 #include "cli/command.h"
 #include "cli/figure_options.h"
+#include "io/frame_output.h"
 #include "io/png.h"
 #include "io/scene_file.h"
 #include "model/error.h"
+#include "pipeline/animation.h"
 #include "render/context.h"
 #include "render/renderer.h"
 
@@ -115,8 +115,6 @@ void Run(const AnimateArguments& args) {
   settings.elevation_deg = o.figure.elevation_deg;
   settings.backend = backend;
   settings.render.supersample = 1;  // 4× MSAA alone: video frames are viewed at 1:1
-  const auto provenance = FigureProvenance("animate --view " + args.view, args.scene, settings);
-
   // Claim the output before the work, so that a bad path fails fast.
   std::optional<AtomicFile> still_file;
   std::optional<FrameOutput> frames_out;
@@ -128,6 +126,7 @@ void Run(const AnimateArguments& args) {
 
   const auto t0 = Clock::now();
   const Scene scene = LoadScene(args.scene);
+  const auto provenance = FigureProvenance("animate --view " + args.view, scene, settings);
   const Animation animation = MakeAnimation(scene, o);
   const double simulate_s = Since(t0);
   if (args.still && (*args.still < 0 || *args.still >= animation.FrameCount()))

@@ -11,9 +11,7 @@
 #include <sstream>
 
 #include "figure/view.h"
-#include "io/scene_file.h"
 #include "model/error.h"
-#include "regress/sha256.h"
 
 namespace gyrophase::cli {
 namespace {
@@ -160,8 +158,8 @@ std::string FigureSettings::Describe() const {
   return out.str();
 }
 
-figure::PortraitFigureOptions PortraitFigureOptionsFrom(const FigureSettings& settings) {
-  figure::PortraitFigureOptions options;
+plot::PortraitFigureOptions PortraitFigureOptionsFrom(const FigureSettings& settings) {
+  plot::PortraitFigureOptions options;
   options.style = settings.style;
   options.width_in = settings.width_in;
   options.height_in = settings.height_in;
@@ -173,8 +171,8 @@ figure::PortraitFigureOptions PortraitFigureOptionsFrom(const FigureSettings& se
   return options;
 }
 
-figure::SpinUpFigureOptions SpinUpFigureOptionsFrom(const FigureSettings& settings) {
-  figure::SpinUpFigureOptions options;
+plot::SpinUpFigureOptions SpinUpFigureOptionsFrom(const FigureSettings& settings) {
+  plot::SpinUpFigureOptions options;
   options.style = settings.style;
   options.width_in = settings.width_in;
   options.height_in = settings.height_in;
@@ -182,24 +180,12 @@ figure::SpinUpFigureOptions SpinUpFigureOptionsFrom(const FigureSettings& settin
   return options;
 }
 
-std::vector<io::PngText> FigureProvenance(const std::string& command,
-                                          const std::optional<std::string>& scene_path,
+std::vector<io::PngText> FigureProvenance(const std::string& command, const Scene& scene,
                                           const FigureSettings& settings) {
-  std::string scene_text;
-  if (scene_path) {
-    std::ifstream in(*scene_path, std::ios::binary);
-    scene_text.assign(std::istreambuf_iterator<char>(in), {});
-  } else {
-    scene_text = std::string(DefaultSceneText());
-  }
-  const std::string scene_name =
-      scene_path ? std::filesystem::path(*scene_path).filename().string() : "default";
   return {{"Software", std::string("gyrophase ") + GYROPHASE_VERSION},
           {"gyrophase command", command},
-          {"gyrophase scene", scene_name},
-          {"gyrophase scene sha256",
-           regress::Sha256Hex(std::span<const std::uint8_t>(
-               reinterpret_cast<const std::uint8_t*>(scene_text.data()), scene_text.size()))},
+          {"gyrophase scene", scene.name},
+          {"gyrophase scene sha256", scene.sha256},
           {"gyrophase figure", settings.Describe()},
           {"gyrophase render", std::string("backend=") + render::BackendName(settings.backend) +
                                    " " + settings.render.Describe()}};

@@ -25,7 +25,7 @@
 //   const FigureSettings settings = ResolveFigureOptions(*figure_args, kPortraitFigureDefaults);
 //   FigureOutput output(settings);   // checks that the target can be written
 //   ... then
-//   output.Write(figure::PortraitFigure(portrait, PortraitFigureOptionsFrom(settings)),
+//   output.Write(plot::PortraitFigure(portrait, PortraitFigureOptionsFrom(settings)),
 //                FigureProvenance("portrait", scene_path, settings));
 //
 // Errors: every bad value throws InputError (exit status 2) naming the option, the value and
@@ -39,10 +39,11 @@
 
 #include "figure/figure.h"
 #include "figure/figure_style.h"
-#include "figure/portrait_figure.h"
-#include "figure/spinup_figure.h"
 #include "io/atomic_output.h"
 #include "io/png.h"
+#include "model/scene.h"
+#include "plot/portrait_figure.h"
+#include "plot/spinup_figure.h"
 #include "render/context.h"
 #include "render/renderer.h"
 
@@ -64,12 +65,12 @@ inline constexpr FigureDefaults kPortraitFigureDefaults{"portrait.png",
                                                         figure::kSingleColumnIn,
                                                         figure::kSingleColumnIn,
                                                         true,
-                                                        figure::kPortraitAzimuthDeg,
-                                                        figure::kPortraitElevationDeg,
+                                                        plot::kPortraitAzimuthDeg,
+                                                        plot::kPortraitElevationDeg,
                                                         true};
 // `gyrophase spinup`: a figure only with -o, 3.5 in × 2.6 in.
 inline constexpr FigureDefaults kSpinupFigureDefaults{
-    nullptr, figure::kSingleColumnIn, figure::kSpinUpHeightIn, false, 0.0, 0.0};
+    nullptr, figure::kSingleColumnIn, plot::kSpinUpHeightIn, false, 0.0, 0.0};
 
 // The options as parsed (unvalidated).
 struct FigureCliOptions {
@@ -116,14 +117,14 @@ FigureSettings ResolveFigureOptions(const FigureCliOptions& options,
                                     const FigureDefaults& defaults);
 
 // Builder options with the settings' style, page and view.
-figure::PortraitFigureOptions PortraitFigureOptionsFrom(const FigureSettings& settings);
-figure::SpinUpFigureOptions SpinUpFigureOptionsFrom(const FigureSettings& settings);
+plot::PortraitFigureOptions PortraitFigureOptionsFrom(const FigureSettings& settings);
+plot::SpinUpFigureOptions SpinUpFigureOptionsFrom(const FigureSettings& settings);
 
 // PNG text chunks: Software (gyrophase version), the command, the scene's name and the SHA-256
-// of its text (the file's bytes, or the built-in default scene), the figure settings and the
+// of its text (Scene::sha256: the file's bytes, or the built-in default scene's), the figure
+// settings and the
 // render options. Never a timestamp or a host name.
-std::vector<io::PngText> FigureProvenance(const std::string& command,
-                                          const std::optional<std::string>& scene_path,
+std::vector<io::PngText> FigureProvenance(const std::string& command, const Scene& scene,
                                           const FigureSettings& settings);
 
 // The target of a figure, claimed before the work: the constructor checks that the output can

@@ -25,7 +25,7 @@ struct HashArguments {
   int threshold = regress::kDefaultDifferenceThreshold;
 };
 
-void PrintHashes(const std::string& path, const regress::Image& image) {
+void PrintHashes(const std::string& path, const figure::Image& image) {
   const regress::PerceptualHash perceptual = regress::ComputePerceptualHash(image);
   std::cout << path << ": " << image.width << " x " << image.height << " px\n"
             << "  pixel hash:      " << regress::PixelHash(image) << "\n"
@@ -38,7 +38,7 @@ void Run(const HashArguments& args) {
     throw InputError("--compare: " + std::to_string(args.images.size()) +
                      " images given; allowed: exactly two (NEW GOLDEN)");
   if (args.diff && !args.compare) throw InputError("--diff FILE: allowed only with --compare");
-  std::vector<regress::Image> images;
+  std::vector<figure::Image> images;
   for (const std::string& path : args.images) {
     images.push_back(io::ReadPng(path).image);
     PrintHashes(path, images.back());

@@ -13,8 +13,8 @@
 #include "io/portrait_json.h"
 #include "io/scene_file.h"
 #include "model/error.h"
+#include "pipeline/scene_energy.h"
 #include "portrait/portrait.h"
-#include "portrait/scene_energy.h"
 
 namespace gyrophase::cli {
 namespace {

@@ -23,7 +23,7 @@ namespace {
 struct PortraitArguments {
   std::optional<std::string> scene;
   std::optional<std::string> json;
-  int orbits_per_family = figure::kFigureOrbitsPerFamily;  // 4: legible on a 3.5 in page
+  int orbits_per_family = plot::kFigureOrbitsPerFamily;  // 4: legible on a 3.5 in page
   std::vector<double> levels;
   FigureCliOptions figure;
 };
@@ -94,8 +94,8 @@ void RegisterPortraitCommand(CLI::App& app) {
     options.levels = args->levels;
     const Portrait portrait = PortraitOfScene(scene, options);
     if (png) {
-      png->Write(figure::PortraitFigure(portrait, PortraitFigureOptionsFrom(settings)),
-                 FigureProvenance("portrait", args->scene, settings));
+      png->Write(plot::PortraitFigure(portrait, PortraitFigureOptionsFrom(settings)),
+                 FigureProvenance("portrait", scene, settings));
     }
     if (args->json) WriteTextOutput(*args->json, ToJson(portrait).dump(2) + "\n");
     if (args->json != "-") {

@@ -9,12 +9,12 @@
 #include <sstream>
 
 #include "cli/command.h"
-#include "dynamics/scene_problem.h"
 #include "dynamics/simulation.h"
 #include "io/atomic_output.h"
 #include "io/scene_file.h"
 #include "io/trajectory_output.h"
 #include "model/error.h"
+#include "pipeline/scene_problem.h"
 
 namespace gyrophase::cli {
 namespace {

@@ -14,7 +14,7 @@
 #include "io/scene_file.h"
 #include "io/spinup_json.h"
 #include "pipeline/scene_figures.h"
-#include "spinup/resolve_spin.h"
+#include "pipeline/scene_suspension.h"
 
 namespace gyrophase::cli {
 namespace {
@@ -90,12 +90,12 @@ void RegisterSpinupCommand(CLI::App& app) {
     const Scene scene = LoadScene(args->scene);
     const SpinUpAnalysis analysis = SpinUpOfScene(scene);
     if (png) {
-      figure::SpinUpFigureOptions options = SpinUpFigureOptionsFrom(settings);
+      plot::SpinUpFigureOptions options = SpinUpFigureOptionsFrom(settings);
       options.log_omega = args->log_omega;
       options.omega_min = args->omega_min;
       options.omega_max = args->omega_max;
-      png->Write(figure::SpinUpFigure(analysis, options),
-                 FigureProvenance("spinup", args->scene, settings));
+      png->Write(plot::SpinUpFigure(analysis, options),
+                 FigureProvenance("spinup", scene, settings));
     }
     if (args->json) WriteTextOutput(*args->json, ToJson(analysis).dump(2) + "\n");
     if (args->json != "-") {

@@ -4,11 +4,10 @@ add_library(gyrophase_dynamics STATIC
   averaged_equations.cpp
   cvode_integrator.cpp
   simulation.cpp
-  scene_problem.cpp
   stationary_regime.cpp)
 target_include_directories(gyrophase_dynamics PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(gyrophase_dynamics
-  PUBLIC gyrophase_spinup gyrophase_portrait
+  PUBLIC gyrophase_model gyrophase_portrait
   PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense
           SUNDIALS::sunlinsoldense SUNDIALS::sunnonlinsolfixedpoint
           SUNDIALS::sunnonlinsolnewton gyrophase_warnings)

@@ -4,13 +4,17 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <numbers>
+#include <span>
 #include <sstream>
 #include <vector>
 
 #include "embedded/gyrophase_scenes.h"
+#include "io/sha256.h"
 
 namespace gyrophase {
 namespace {
@@ -307,7 +311,10 @@ Scene ParseScene(std::string_view text, const std::string& source_name) {
     throw SceneError(msg.str());
   }
   Scene scene;
-  scene.name = source_name;
+  scene.source = source_name;
+  scene.name = std::filesystem::path(source_name).filename().string();
+  scene.sha256 =
+      io::Sha256Hex(std::span(reinterpret_cast<const std::uint8_t*>(text.data()), text.size()));
   const Table top(root, "", source_name);
   for (auto&& [key, node] : root)
     if (!node.is_table())

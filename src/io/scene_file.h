@@ -22,7 +22,8 @@ class SceneError : public InputError {
 // The built-in default scene (assets/scenes/default.toml, embedded at build time).
 std::string_view DefaultSceneText();
 
-// Parses scene text; `source_name` is the file name used in messages and in Scene::name.
+// Parses scene text; `source_name` is the path used in messages (Scene::source; its file name
+// is Scene::name).
 Scene ParseScene(std::string_view text, const std::string& source_name);
 
 // Reads and parses a scene file; no path means the built-in default scene.

@@ -40,7 +40,12 @@ struct PortraitOverrides {
 };
 
 struct Scene {
-  std::string name = "default";  // file name, or "default" for the built-in scene
+  // Where the scene came from (io/scene_file.h sets all three): its name is the file name
+  // ("free_body.toml"; "default" for the built-in scene), `source` the path as given (for
+  // messages), `sha256` the SHA-256 of its source text (the file's bytes), for provenance.
+  std::string name = "default";
+  std::string source = "default";
+  std::string sha256;
   RotorParameters rotor;
   SpinParameters spin;
   std::array<ChannelParameters, 3> suspension;  // axes ξ1, ξ2, ξ3

@@ -1,6 +1,9 @@
-# From a scene to a figure (numerics, then the figure builder): shared by the commands and the
-# golden sets.
-add_library(gyrophase_pipeline STATIC scene_figures.cpp)
+# The one room that turns a scene into the inputs of each computation (the suspension and spin,
+# U2's coefficients, the simulation problem, animation samples) and into figures. The numerics
+# rooms never see a Scene's adapters; the commands and the golden sets share these.
+add_library(gyrophase_pipeline STATIC
+  scene_suspension.cpp scene_energy.cpp scene_problem.cpp scene_figures.cpp animation.cpp)
 target_include_directories(gyrophase_pipeline PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(gyrophase_pipeline PUBLIC gyrophase_figure gyrophase_portrait gyrophase_spinup
-                                          PRIVATE gyrophase_warnings)
+target_link_libraries(gyrophase_pipeline
+  PUBLIC gyrophase_plot gyrophase_dynamics gyrophase_portrait gyrophase_spinup
+  PRIVATE gyrophase_warnings)

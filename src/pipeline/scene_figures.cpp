@@ -1,7 +1,7 @@
 #include "pipeline/scene_figures.h"
 
-#include "portrait/scene_energy.h"
-#include "spinup/resolve_spin.h"
+#include "pipeline/scene_energy.h"
+#include "pipeline/scene_suspension.h"
 
 namespace gyrophase {
 
@@ -14,12 +14,12 @@ SpinUpAnalysis SpinUpOfScene(const Scene& scene) {
 }
 
 figure::Figure PortraitFigureOfScene(const Scene& scene, const PortraitOptions& portrait,
-                                     const figure::PortraitFigureOptions& options) {
-  return figure::PortraitFigure(PortraitOfScene(scene, portrait), options);
+                                     const plot::PortraitFigureOptions& options) {
+  return plot::PortraitFigure(PortraitOfScene(scene, portrait), options);
 }
 
-figure::Figure SpinUpFigureOfScene(const Scene& scene, const figure::SpinUpFigureOptions& options) {
-  return figure::SpinUpFigure(SpinUpOfScene(scene), options);
+figure::Figure SpinUpFigureOfScene(const Scene& scene, const plot::SpinUpFigureOptions& options) {
+  return plot::SpinUpFigure(SpinUpOfScene(scene), options);
 }
 
 }  // namespace gyrophase

@@ -4,9 +4,9 @@
 // sets of `gyrophase check` (regress/case_renderer.h), so a checked image is exactly what the
 // command draws.
 
-#include "figure/portrait_figure.h"
-#include "figure/spinup_figure.h"
 #include "model/scene.h"
+#include "plot/portrait_figure.h"
+#include "plot/spinup_figure.h"
 #include "portrait/portrait.h"
 #include "spinup/spinup_analysis.h"
 
@@ -19,8 +19,8 @@ Portrait PortraitOfScene(const Scene& scene, const PortraitOptions& options);
 SpinUpAnalysis SpinUpOfScene(const Scene& scene);
 
 figure::Figure PortraitFigureOfScene(const Scene& scene, const PortraitOptions& portrait,
-                                     const figure::PortraitFigureOptions& options);
+                                     const plot::PortraitFigureOptions& options);
 
-figure::Figure SpinUpFigureOfScene(const Scene& scene, const figure::SpinUpFigureOptions& options);
+figure::Figure SpinUpFigureOfScene(const Scene& scene, const plot::SpinUpFigureOptions& options);
 
 }  // namespace gyrophase

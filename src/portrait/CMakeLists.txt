@@ -11,9 +11,7 @@ add_library(gyrophase_portrait STATIC
   separatrix.cpp
   reeb_graph.cpp
   orbit_family.cpp
-  portrait.cpp
-  scene_energy.cpp)
+  portrait.cpp)
 target_include_directories(gyrophase_portrait PUBLIC ${PROJECT_SOURCE_DIR}/src)
-# The coefficients of U2 from a scene need the spin-up analysis ("stationary" Ω).
-target_link_libraries(gyrophase_portrait PUBLIC gyrophase_model gyrophase_spinup Eigen3::Eigen
+target_link_libraries(gyrophase_portrait PUBLIC gyrophase_model Eigen3::Eigen
                                          PRIVATE gyrophase_warnings)

@@ -8,16 +8,16 @@
 #include <tuple>
 #include <utility>
 
-#include "animation/animation.h"
 #include "figure/demo_figure.h"
 #include "figure/figure_style.h"
-#include "figure/portrait_figure.h"
-#include "figure/spinup_figure.h"
 #include "figure/text_layout.h"
 #include "figure/view.h"
 #include "io/scene_file.h"
 #include "model/error.h"
+#include "pipeline/animation.h"
 #include "pipeline/scene_figures.h"
+#include "plot/portrait_figure.h"
+#include "plot/spinup_figure.h"
 #include "regress/case_options.h"
 #include "render/context.h"
 #include "render/renderer.h"
@@ -106,7 +106,8 @@ class FigureCaseRenderer final : public CaseRenderer {
     return in;
   }
 
-  Image Render(const Case& c, const std::optional<std::filesystem::path>& scene_file) override {
+  figure::Image Render(const Case& c,
+                       const std::optional<std::filesystem::path>& scene_file) override {
     if (c.kind == "demo") {
       RequireKnownOptions(c, {"width_in", "height_in", "dpi"});
       const figure::Figure demo =
@@ -126,19 +127,20 @@ class FigureCaseRenderer final : public CaseRenderer {
   // As `gyrophase portrait SCENE -o F.png [--orbits N] [--style S] [--size Z] [--dpi D]
   // [--view AZ,EL] [--no-legend] [--no-labels]`: PortraitFigureOfScene, rendered as
   // FigureOutput does (RenderOptions{}).
-  Image RenderPortrait(const Case& c, const std::optional<std::filesystem::path>& scene_file) {
+  figure::Image RenderPortrait(const Case& c,
+                               const std::optional<std::filesystem::path>& scene_file) {
     RequireKnownOptions(c, {"style", "size", "dpi", "view", "orbits", "legend", "labels"});
     PortraitOptions portrait;
     portrait.orbits_per_family =
-        static_cast<int>(IntegerOption(c, "orbits", figure::kFigureOrbitsPerFamily, 0, 1000));
-    figure::PortraitFigureOptions o;
+        static_cast<int>(IntegerOption(c, "orbits", plot::kFigureOrbitsPerFamily, 0, 1000));
+    plot::PortraitFigureOptions o;
     o.style = StyleOption(c, "paper");
     const CasePage page = PageOptions(c, figure::kSingleColumnIn, figure::kSingleColumnIn);
     o.width_in = page.width_in;
     o.height_in = page.height_in;
     o.dpi = page.dpi;
     std::tie(o.azimuth_deg, o.elevation_deg) =
-        ViewOption(c, "view", figure::kPortraitAzimuthDeg, figure::kPortraitElevationDeg);
+        ViewOption(c, "view", plot::kPortraitAzimuthDeg, plot::kPortraitElevationDeg);
     o.legend = BooleanOption(c, "legend", true);
     o.class_labels = BooleanOption(c, "labels", true);
     const figure::Figure f = PortraitFigureOfScene(CaseScene(scene_file), portrait, o);
@@ -147,11 +149,12 @@ class FigureCaseRenderer final : public CaseRenderer {
   }
 
   // As `gyrophase spinup SCENE -o F.png [--style S] [--size Z] [--dpi D] [--log-omega]`.
-  Image RenderSpinUp(const Case& c, const std::optional<std::filesystem::path>& scene_file) {
+  figure::Image RenderSpinUp(const Case& c,
+                             const std::optional<std::filesystem::path>& scene_file) {
     RequireKnownOptions(c, {"style", "size", "dpi", "log_omega"});
-    figure::SpinUpFigureOptions o;
+    plot::SpinUpFigureOptions o;
     o.style = StyleOption(c, "paper");
-    const CasePage page = PageOptions(c, figure::kSingleColumnIn, figure::kSpinUpHeightIn);
+    const CasePage page = PageOptions(c, figure::kSingleColumnIn, plot::kSpinUpHeightIn);
     o.width_in = page.width_in;
     o.height_in = page.height_in;
     o.dpi = page.dpi;
@@ -164,8 +167,8 @@ class FigureCaseRenderer final : public CaseRenderer {
   // As `gyrophase animate SCENE --view V --still FRAME [--fps F] [--duration S] [--periods N]
   // [--width W --height H] [--dpi D] [--style S] [--camera AZ,EL]` (option `camera`): frame
   // FRAME of MakeAnimation, rendered as animate_command.cpp does (supersample 1).
-  Image RenderAnimationFrame(const Case& c,
-                             const std::optional<std::filesystem::path>& scene_file) {
+  figure::Image RenderAnimationFrame(const Case& c,
+                                     const std::optional<std::filesystem::path>& scene_file) {
     RequireKnownOptions(c, {"view", "frame", "fps", "duration", "periods", "width", "height", "dpi",
                             "style", "camera"});
     AnimationOptions o;

@@ -22,7 +22,8 @@ class CaseRenderer {
   // Renders one case. `scene_file` is the case's scene resolved against the manifest's
   // directory (none: the built-in default scene). Bad options or scene: InputError (see
   // case_options.h); a failed render: std::runtime_error.
-  virtual Image Render(const Case& c, const std::optional<std::filesystem::path>& scene_file) = 0;
+  virtual figure::Image Render(const Case& c,
+                               const std::optional<std::filesystem::path>& scene_file) = 0;
 };
 
 // gyrophase's own figures, by case kind (manifest.h kCaseKinds):

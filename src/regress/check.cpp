@@ -61,8 +61,8 @@ const Baseline* ReferenceBaseline(const Case& c, const CheckResult& r) {
 struct Rendered {
   const Case* c = nullptr;
   std::size_t index = 0;  // of the case in the manifest
-  Image image;
-  std::optional<Image> golden;
+  figure::Image image;
+  std::optional<figure::Image> golden;
   CaseOutcome outcome;
 };
 
@@ -139,7 +139,7 @@ void CreateDirectories(const std::filesystem::path& directory) {
 
 // Encodes `image` and writes it as dir/name; returns the encoded bytes for the page.
 std::vector<std::uint8_t> Store(const std::filesystem::path& dir, const std::string& name,
-                                const Image& image) {
+                                const figure::Image& image) {
   std::vector<std::uint8_t> png = io::EncodePng(image, {});
   WriteBytes(dir / name, png);
   return png;
@@ -155,7 +155,7 @@ ReportCase WriteCaseFiles(const std::filesystem::path& report_dir, const Rendere
   if (rc.golden && rc.outcome.comparison) {
     const ImageComparison& cmp = *rc.outcome.comparison;
     im.golden = Store(dir, "golden.png", *rc.golden);
-    const Image diff = DiffImage(rc.image, *rc.golden, cmp);
+    const figure::Image diff = DiffImage(rc.image, *rc.golden, cmp);
     im.diff = Store(dir, "diff.png", diff);
     const Zoom zoom = ZoomOnChange(cmp);
     if (zoom.factor > 1) {

@@ -7,8 +7,8 @@
 #include <cctype>
 #include <stdexcept>
 
+#include "io/sha256.h"
 #include "model/error.h"
-#include "regress/sha256.h"
 
 namespace gyrophase::regress {
 namespace {
@@ -41,9 +41,9 @@ std::string Slug(const std::string& text) {
 std::string FontDigest(std::vector<std::filesystem::path> files) {
   std::sort(files.begin(), files.end(),
             [](const auto& a, const auto& b) { return a.filename() < b.filename(); });
-  Sha256 sha;
+  io::Sha256 sha;
   for (const auto& file : files)
-    sha.Update(file.filename().string() + ": " + Sha256OfFile(file) + "\n");
+    sha.Update(file.filename().string() + ": " + io::Sha256OfFile(file) + "\n");
   return sha.Finish();
 }
 
@@ -73,7 +73,7 @@ std::vector<EnvironmentComponent> CanonicalOrder(std::vector<EnvironmentComponen
 }
 
 std::string EnvironmentKey(const std::vector<EnvironmentComponent>& components) {
-  Sha256 sha;
+  io::Sha256 sha;
   for (const auto& c : components) sha.Update(c.name + "=" + c.value + "\n");
   const std::string digest = sha.Finish();
   const std::string renderer = Value(components, "gl_renderer");

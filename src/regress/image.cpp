@@ -7,7 +7,7 @@
 
 namespace gyrophase::regress {
 
-void ValidateImage(const Image& image, const std::string& what) {
+void ValidateImage(const figure::Image& image, const std::string& what) {
   const std::size_t expected =
       4 * static_cast<std::size_t>(std::max(image.width, 0)) * std::max(image.height, 0);
   if (image.width < 1 || image.height < 1 || image.rgba.size() != expected)

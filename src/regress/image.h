@@ -1,5 +1,5 @@
 #pragma once
-// The raster that regression checks compare: the renderer's RGBA8 image (figure/image.h).
+// Checks on the raster that regression checks compare (figure::Image, figure/image.h).
 
 #include <string>
 
@@ -7,9 +7,7 @@
 
 namespace gyrophase::regress {
 
-using figure::Image;
-
 // Throws InputError naming `what` unless width, height >= 1 and rgba holds 4·width·height bytes.
-void ValidateImage(const Image& image, const std::string& what);
+void ValidateImage(const figure::Image& image, const std::string& what);
 
 }  // namespace gyrophase::regress

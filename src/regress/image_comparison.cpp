@@ -18,16 +18,18 @@ constexpr std::array<std::uint8_t, 4> kBoxColour = {0, 110, 255, 255};
 constexpr double kFadedContrast = 0.25;  // faded grey = 255 − 0.25 (255 − Y)
 constexpr int kBoxMargin = 2;            // px between the changed box and its outline
 
-bool Inside(const Image& image, int x, int y) { return x < image.width && y < image.height; }
+bool Inside(const figure::Image& image, int x, int y) {
+  return x < image.width && y < image.height;
+}
 
-std::array<int, 4> Canonical(const Image& image, int x, int y) {
+std::array<int, 4> Canonical(const figure::Image& image, int x, int y) {
   const std::uint8_t* p = image.Pixel(x, y);
   if (p[3] == 0) return {0, 0, 0, 0};
   return {p[0], p[1], p[2], p[3]};
 }
 
 // 0..255; 255 where only one of the images has the pixel.
-int Difference(const Image& a, const Image& b, int x, int y) {
+int Difference(const figure::Image& a, const figure::Image& b, int x, int y) {
   if (!Inside(a, x, y) || !Inside(b, x, y)) return 255;
   const auto pa = Canonical(a, x, y);
   const auto pb = Canonical(b, x, y);
@@ -36,14 +38,14 @@ int Difference(const Image& a, const Image& b, int x, int y) {
   return d;
 }
 
-void Put(Image& image, int x, int y, const std::array<std::uint8_t, 4>& colour) {
+void Put(figure::Image& image, int x, int y, const std::array<std::uint8_t, 4>& colour) {
   std::copy(colour.begin(), colour.end(),
             image.rgba.begin() + 4 * (std::size_t(y) * image.width + x));
 }
 
 }  // namespace
 
-ImageComparison CompareImages(const Image& fresh, const Image& golden,
+ImageComparison CompareImages(const figure::Image& fresh, const figure::Image& golden,
                               const CompareOptions& options) {
   ValidateImage(fresh, "new image");
   ValidateImage(golden, "golden image");
@@ -84,14 +86,15 @@ ImageComparison CompareImages(const Image& fresh, const Image& golden,
   return r;
 }
 
-Image DiffImage(const Image& fresh, const Image& golden, const ImageComparison& comparison) {
-  Image diff;
+figure::Image DiffImage(const figure::Image& fresh, const figure::Image& golden,
+                        const ImageComparison& comparison) {
+  figure::Image diff;
   diff.width = std::max(fresh.width, golden.width);
   diff.height = std::max(fresh.height, golden.height);
   diff.rgba.assign(4 * std::size_t(diff.width) * diff.height, 255);
   for (int y = 0; y < diff.height; ++y)
     for (int x = 0; x < diff.width; ++x) {
-      const Image& base = Inside(golden, x, y) ? golden : fresh;
+      const figure::Image& base = Inside(golden, x, y) ? golden : fresh;
       if (Inside(base, x, y)) {
         const std::uint8_t* p = base.Pixel(x, y);
         const double alpha = p[3] / 255.0;
@@ -162,8 +165,8 @@ Zoom ZoomOnChange(const ImageComparison& c) {
   return zoom;
 }
 
-Image CropAndMagnify(const Image& image, const PixelBox& box, int factor) {
-  Image out;
+figure::Image CropAndMagnify(const figure::Image& image, const PixelBox& box, int factor) {
+  figure::Image out;
   out.width = (box.x1 - box.x0) * factor;
   out.height = (box.y1 - box.y0) * factor;
   out.rgba.assign(4 * std::size_t(out.width) * out.height, 255);

@@ -52,14 +52,15 @@ struct ImageComparison {
 };
 
 // Throws InputError for an invalid image or a threshold outside 0..254.
-ImageComparison CompareImages(const Image& fresh, const Image& golden,
+ImageComparison CompareImages(const figure::Image& fresh, const figure::Image& golden,
                               const CompareOptions& options = {});
 
 // The diff image, of the larger extent of the two: a faded grey copy of the golden image
 // (new image where the golden has no pixel), changed pixels over the threshold in magenta,
 // changed pixels within it in light orange, and the changed box outlined in blue 2 px outside it
 // (so that a single changed pixel is easy to find).
-Image DiffImage(const Image& fresh, const Image& golden, const ImageComparison& comparison);
+figure::Image DiffImage(const figure::Image& fresh, const figure::Image& golden,
+                        const ImageComparison& comparison);
 
 // Several lines, "  name: value", for terminals and reports.
 std::string Describe(const ImageComparison& comparison);
@@ -77,6 +78,6 @@ struct Zoom {
 Zoom ZoomOnChange(const ImageComparison& comparison);
 
 // The pixels of `box` magnified `factor` times (nearest neighbour); white outside the image.
-Image CropAndMagnify(const Image& image, const PixelBox& box, int factor);
+figure::Image CropAndMagnify(const figure::Image& image, const PixelBox& box, int factor);
 
 }  // namespace gyrophase::regress

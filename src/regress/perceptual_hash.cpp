@@ -38,7 +38,7 @@ std::vector<std::vector<Tap>> AreaWeights(int length) {
 
 // A channel of the image composited over white, area-resampled to kN × kN (row-major).
 template <typename ChannelOf>
-std::vector<double> Resample(const Image& image, ChannelOf channel_of) {
+std::vector<double> Resample(const figure::Image& image, ChannelOf channel_of) {
   const auto x_taps = AreaWeights(image.width);
   const auto y_taps = AreaWeights(image.height);
   std::vector<double> rows(static_cast<std::size_t>(image.height) * kN, 0.0);
@@ -103,7 +103,7 @@ DctHash HashOfSamples(const std::vector<double>& s) {
 
 }  // namespace
 
-PerceptualHash ComputePerceptualHash(const Image& image) {
+PerceptualHash ComputePerceptualHash(const figure::Image& image) {
   ValidateImage(image, "perceptual hash");
   PerceptualHash hash;
   hash.luma = HashOfSamples(Resample(image, [](const std::uint8_t* p) {

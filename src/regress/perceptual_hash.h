@@ -44,7 +44,7 @@ struct PerceptualHash {
   std::array<DctHash, 3> colour{};  // R, G, B
 };
 
-PerceptualHash ComputePerceptualHash(const Image& image);
+PerceptualHash ComputePerceptualHash(const figure::Image& image);
 
 int HammingDistance(const DctHash& a, const DctHash& b);
 // Sum over R, G, B: 0..768.

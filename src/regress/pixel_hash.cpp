@@ -3,8 +3,8 @@
 #include <array>
 #include <vector>
 
+#include "io/sha256.h"
 #include "model/error.h"
-#include "regress/sha256.h"
 
 namespace gyrophase::regress {
 namespace {
@@ -15,7 +15,7 @@ void AppendBigEndian32(std::vector<std::uint8_t>& out, std::uint32_t value) {
 
 }  // namespace
 
-std::string PixelHash(const Image& image) {
+std::string PixelHash(const figure::Image& image) {
   ValidateImage(image, "pixel hash");
   std::vector<std::uint8_t> header;
   const std::string_view version = "gyrophase-pixels-v1\n";
@@ -25,7 +25,7 @@ std::string PixelHash(const Image& image) {
   const std::string_view layout = "RGBA8";
   header.insert(header.end(), layout.begin(), layout.end());
 
-  Sha256 sha;
+  io::Sha256 sha;
   sha.Update(header);
   // Pixels in chunks of rows, with transparent pixels normalised.
   const std::size_t row_bytes = 4 * static_cast<std::size_t>(image.width);

@@ -20,7 +20,7 @@
 namespace gyrophase::regress {
 
 // 64 lower-case hex digits.
-std::string PixelHash(const Image& image);
+std::string PixelHash(const figure::Image& image);
 
 // True for 64 lower-case hex digits (the form PixelHash returns and manifests store).
 bool IsPixelHash(std::string_view text);

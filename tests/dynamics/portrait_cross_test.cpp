@@ -7,9 +7,9 @@
 
 #include <iostream>
 
+#include "pipeline/scene_energy.h"
 #include "portrait/orbit_family.h"
 #include "portrait/portrait.h"
-#include "portrait/scene_energy.h"
 #include "test_scenes.h"
 
 namespace gyrophase {

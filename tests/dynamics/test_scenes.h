@@ -6,10 +6,10 @@
 #include <cmath>
 #include <string>
 
-#include "dynamics/scene_problem.h"
 #include "dynamics/simulation.h"
 #include "io/scene_file.h"
-#include "spinup/resolve_spin.h"
+#include "pipeline/scene_problem.h"
+#include "pipeline/scene_suspension.h"
 
 namespace gyrophase::testing {
 

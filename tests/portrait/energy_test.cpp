@@ -9,7 +9,7 @@
 #include "model/error.h"
 #include "model/scene.h"
 #include "model/suspension.h"
-#include "portrait/scene_energy.h"
+#include "pipeline/scene_energy.h"
 
 namespace gyrophase {
 namespace {

@@ -104,7 +104,7 @@ TEST_F(CheckTest, UpdateRecordsTheEnvironmentThenEverythingMatches) {
 TEST_F(CheckTest, EveryKindOfChangeFailsAndIsLocatedInTheReport) {
   SyntheticRenderer r = Renderer();
   Update(r);
-  Image poked = TestFigure();
+  figure::Image poked = TestFigure();
   poked.rgba[4 * (200 * poked.width + 250) + 2] = 0;
   r.images["one-pixel"] = poked;
   r.variants["recoloured"] = {.orbit_colour = {30, 160, 60}};

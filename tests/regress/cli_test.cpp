@@ -55,7 +55,7 @@ TEST_F(CliTest, CompareOfAReencodedImagePasses) {
 }
 
 TEST_F(CliTest, CompareOfAChangedImageFailsAndLocatesTheChange) {
-  Image poked = TestFigure();
+  figure::Image poked = TestFigure();
   poked.rgba[4 * (200 * poked.width + 250) + 2] = 0;
   const std::string a = Write("a.png", io::EncodePng(poked, {}));
   const std::string b = Write("b.png", io::EncodePng(TestFigure(), {}));

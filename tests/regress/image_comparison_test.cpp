@@ -29,7 +29,7 @@ PixelBox OrbitBox(double dx_min, double dx_max) {
 }
 
 TEST(CompareImages, IdenticalImages) {
-  const Image a = TestFigure();
+  const figure::Image a = TestFigure();
   const ImageComparison c = CompareImages(a, a);
   EXPECT_TRUE(c.pixels_equal);
   EXPECT_TRUE(c.same_size);
@@ -42,8 +42,8 @@ TEST(CompareImages, IdenticalImages) {
 }
 
 TEST(CompareImages, OnePixelChangeIsFoundExactly) {
-  const Image golden = TestFigure();
-  Image fresh = golden;
+  const figure::Image golden = TestFigure();
+  figure::Image fresh = golden;
   const int x = 250, y = 200;  // a white pixel away from every stroke
   ASSERT_EQ(golden.Pixel(x, y)[0], 255);
   fresh.rgba[4 * (y * fresh.width + x) + 2] = 0;  // white -> yellow
@@ -57,8 +57,8 @@ TEST(CompareImages, OnePixelChangeIsFoundExactly) {
 }
 
 TEST(CompareImages, SmallDifferencesAreChangedButNotOverTheThreshold) {
-  const Image golden = TestFigure();
-  Image fresh = golden;
+  const figure::Image golden = TestFigure();
+  figure::Image fresh = golden;
   fresh.rgba[4 * (5 * fresh.width + 5)] -= kDefaultDifferenceThreshold;  // exactly the threshold
   const ImageComparison c = CompareImages(fresh, golden);
   EXPECT_FALSE(c.pixels_equal);
@@ -70,8 +70,8 @@ TEST(CompareImages, SmallDifferencesAreChangedButNotOverTheThreshold) {
 }
 
 TEST(CompareImages, RecolouredOrbitFailsAndIsLocated) {
-  const Image golden = TestFigure();
-  const Image fresh = TestFigure({.orbit_colour = {30, 160, 60}});
+  const figure::Image golden = TestFigure();
+  const figure::Image fresh = TestFigure({.orbit_colour = {30, 160, 60}});
   const ImageComparison c = CompareImages(fresh, golden);
   EXPECT_FALSE(c.pixels_equal);
   EXPECT_GT(c.pixels_over_threshold, 0u);
@@ -81,8 +81,8 @@ TEST(CompareImages, RecolouredOrbitFailsAndIsLocated) {
 }
 
 TEST(CompareImages, OrbitMovedByOnePixelFailsAndIsLocated) {
-  const Image golden = TestFigure();
-  const Image fresh = TestFigure({.orbit_dx = 1.0});
+  const figure::Image golden = TestFigure();
+  const figure::Image fresh = TestFigure({.orbit_dx = 1.0});
   const ImageComparison c = CompareImages(fresh, golden);
   EXPECT_FALSE(c.pixels_equal);
   EXPECT_TRUE(Contains(OrbitBox(0, 1), c.changed_box));
@@ -94,8 +94,8 @@ TEST(CompareImages, OrbitMovedByOnePixelFailsAndIsLocated) {
 }
 
 TEST(CompareImages, ChangedLabelFailsAndIsLocated) {
-  const Image golden = TestFigure();
-  const Image fresh = TestFigure({.label = "U = 0.60"});
+  const figure::Image golden = TestFigure();
+  const figure::Image fresh = TestFigure({.label = "U = 0.60"});
   const ImageComparison c = CompareImages(fresh, golden);
   EXPECT_FALSE(c.pixels_equal);
   EXPECT_GT(c.pixels_over_threshold, 0u);
@@ -107,8 +107,8 @@ TEST(CompareImages, ChangedLabelFailsAndIsLocated) {
 }
 
 TEST(CompareImages, DifferentSizesCountTheMissingArea) {
-  const Image golden = Canvas(10, 10);
-  const Image fresh = Canvas(12, 10);
+  const figure::Image golden = Canvas(10, 10);
+  const figure::Image fresh = Canvas(12, 10);
   const ImageComparison c = CompareImages(fresh, golden);
   EXPECT_FALSE(c.same_size);
   EXPECT_FALSE(c.pixels_equal);
@@ -117,18 +117,18 @@ TEST(CompareImages, DifferentSizesCountTheMissingArea) {
 }
 
 TEST(CompareImages, RejectsBadThreshold) {
-  const Image a = Canvas(2, 2);
+  const figure::Image a = Canvas(2, 2);
   EXPECT_THROW(CompareImages(a, a, {.threshold = 255}), InputError);
   EXPECT_THROW(CompareImages(a, a, {.threshold = -1}), InputError);
 }
 
 TEST(DiffImage, HighlightsChangesOverAFadedCopy) {
-  const Image golden = TestFigure();
-  Image fresh = golden;
+  const figure::Image golden = TestFigure();
+  figure::Image fresh = golden;
   const int x = 250, y = 200;
   fresh.rgba[4 * (y * fresh.width + x) + 2] = 0;
   const ImageComparison c = CompareImages(fresh, golden);
-  const Image diff = DiffImage(fresh, golden, c);
+  const figure::Image diff = DiffImage(fresh, golden, c);
   ASSERT_EQ(diff.width, golden.width);
   const std::uint8_t* changed = diff.Pixel(x, y);
   EXPECT_EQ((std::array{changed[0], changed[1], changed[2]}),
@@ -144,14 +144,14 @@ TEST(DiffImage, HighlightsChangesOverAFadedCopy) {
 }
 
 TEST(Zoom, MagnifiesASmallChange) {
-  const Image golden = TestFigure();
-  Image fresh = golden;
+  const figure::Image golden = TestFigure();
+  figure::Image fresh = golden;
   fresh.rgba[4 * (200 * fresh.width + 250) + 2] = 0;
   const ImageComparison c = CompareImages(fresh, golden);
   const Zoom zoom = ZoomOnChange(c);
   EXPECT_EQ(zoom.box, (PixelBox{246, 196, 255, 205}));  // 4 px margin each side
   EXPECT_EQ(zoom.factor, kMaxZoomFactor);
-  const Image crop = CropAndMagnify(fresh, zoom.box, zoom.factor);
+  const figure::Image crop = CropAndMagnify(fresh, zoom.box, zoom.factor);
   EXPECT_EQ(crop.width, 9 * kMaxZoomFactor);
   EXPECT_EQ(crop.Pixel(4 * kMaxZoomFactor, 4 * kMaxZoomFactor)[2], 0);  // the changed pixel
 }

@@ -28,7 +28,7 @@ TEST(PerceptualHash, FlatImagesHashToZero) {
 
 TEST(PerceptualHash, SmallChangesMoveItLittle) {
   const PerceptualHash base = ComputePerceptualHash(TestFigure());
-  Image poked = TestFigure();
+  figure::Image poked = TestFigure();
   poked.rgba[4 * (200 * poked.width + 250) + 2] = 0;
   const PerceptualHash one_pixel = ComputePerceptualHash(poked);
   const PerceptualHash moved = ComputePerceptualHash(TestFigure({.orbit_dx = 1.0}));
@@ -38,7 +38,7 @@ TEST(PerceptualHash, SmallChangesMoveItLittle) {
 }
 
 TEST(PerceptualHash, UnrelatedImagesAreFarApart) {
-  Image other = Canvas(kFigureWidth, kFigureHeight);
+  figure::Image other = Canvas(kFigureWidth, kFigureHeight);
   DrawCircle(other, 60, 60, 40, 8, kBlack);
   DrawLine(other, 150, 200, 300, 20, 6, kBlack);
   EXPECT_GE(
@@ -62,7 +62,7 @@ TEST(PerceptualHash, ColourVariantSeesEqualLuminanceRecolouring) {
 
 TEST(PerceptualHash, DoesNotDependOnResolution) {
   // The same drawing at twice the resolution: area resampling to 64 × 64 sees nearly the same.
-  Image small = Canvas(160, 120), large = Canvas(320, 240);
+  figure::Image small = Canvas(160, 120), large = Canvas(320, 240);
   DrawCircle(small, 80, 60, 30, 4, kBlack);
   DrawCircle(large, 160, 120, 60, 8, kBlack);
   EXPECT_LE(HammingDistance(ComputePerceptualHash(small).luma, ComputePerceptualHash(large).luma),

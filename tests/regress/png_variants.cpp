@@ -6,7 +6,7 @@
 
 namespace gyrophase::regress::testing {
 
-std::vector<std::uint8_t> EncodeWithLibpng(const Image& image, const PngEncoding& e) {
+std::vector<std::uint8_t> EncodeWithLibpng(const figure::Image& image, const PngEncoding& e) {
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
   png_infop info = png_create_info_struct(png);
   std::vector<std::uint8_t> bytes;

@@ -21,6 +21,6 @@ struct PngEncoding {
   bool gamma_chunk = false;  // a gAMA chunk (decoders here ignore it)
 };
 
-std::vector<std::uint8_t> EncodeWithLibpng(const Image& image, const PngEncoding& encoding);
+std::vector<std::uint8_t> EncodeWithLibpng(const figure::Image& image, const PngEncoding& encoding);
 
 }  // namespace gyrophase::regress::testing

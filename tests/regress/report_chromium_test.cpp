@@ -60,7 +60,7 @@ class ChromiumReport : public ::testing::Test {
                                         "[[case]]\nname = \"same\"\nkind = \"spinup\"\n";
     SyntheticRenderer r(TestEnvironment(dir_ / "fonts"));
     RunCheck(dir_ / "set.toml", r, {.update = true});
-    Image poked = TestFigure();
+    figure::Image poked = TestFigure();
     poked.rgba[4 * (200 * poked.width + 250) + 2] = 0;
     r.images["pixel"] = poked;
     r.variants["orbit"] = {.orbit_dx = 1.0};
@@ -113,7 +113,7 @@ TEST_F(ChromiumReport, PaintsTheDiffHighlight) {
       Shell(Chromium(dir_ / "profile-shot") + " --window-size=1280,6000 --screenshot='" +
             shot.string() + "' 'file://" + Index().string() + "'");
   ASSERT_EQ(r.status, 0);
-  const Image image = io::ReadPng(shot.string()).image;
+  const figure::Image image = io::ReadPng(shot.string()).image;
   // The over-threshold colour of the diff images (image_comparison.cpp: 230, 0, 200).
   std::size_t highlighted = 0;
   for (int y = 0; y < image.height; ++y)

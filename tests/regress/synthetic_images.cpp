@@ -10,7 +10,7 @@
 namespace gyrophase::regress::testing {
 namespace {
 
-void Blend(Image& image, int x, int y, double coverage, const Colour& colour) {
+void Blend(figure::Image& image, int x, int y, double coverage, const Colour& colour) {
   if (x < 0 || y < 0 || x >= image.width || y >= image.height || coverage <= 0) return;
   coverage = std::min(coverage, 1.0);
   std::uint8_t* p = image.rgba.data() + 4 * (std::size_t(y) * image.width + x);
@@ -19,8 +19,8 @@ void Blend(Image& image, int x, int y, double coverage, const Colour& colour) {
 }
 
 template <typename Distance>
-void Stroke(Image& image, double x_min, double y_min, double x_max, double y_max, double width_px,
-            const Colour& colour, Distance distance) {
+void Stroke(figure::Image& image, double x_min, double y_min, double x_max, double y_max,
+            double width_px, const Colour& colour, Distance distance) {
   const double reach = width_px / 2 + 1;
   for (int y = std::max(0, int(std::floor(y_min - reach)));
        y <= std::min(image.height - 1, int(y_max + reach)); ++y)
@@ -31,15 +31,15 @@ void Stroke(Image& image, double x_min, double y_min, double x_max, double y_max
 
 }  // namespace
 
-Image Canvas(int width, int height) {
-  Image image;
+figure::Image Canvas(int width, int height) {
+  figure::Image image;
   image.width = width;
   image.height = height;
   image.rgba.assign(4 * std::size_t(width) * height, 255);
   return image;
 }
 
-void DrawLine(Image& image, double x0, double y0, double x1, double y1, double width_px,
+void DrawLine(figure::Image& image, double x0, double y0, double x1, double y1, double width_px,
               const Colour& colour) {
   const double dx = x1 - x0, dy = y1 - y0, length2 = dx * dx + dy * dy;
   Stroke(image, std::min(x0, x1), std::min(y0, y1), std::max(x0, x1), std::max(y0, y1), width_px,
@@ -49,13 +49,13 @@ void DrawLine(Image& image, double x0, double y0, double x1, double y1, double w
          });
 }
 
-void DrawCircle(Image& image, double cx, double cy, double r, double width_px,
+void DrawCircle(figure::Image& image, double cx, double cy, double r, double width_px,
                 const Colour& colour) {
   Stroke(image, cx - r, cy - r, cx + r, cy + r, width_px, colour,
          [&](double px, double py) { return std::abs(std::hypot(px - cx, py - cy) - r); });
 }
 
-void DrawText(Image& image, const std::string& text, int x, int y, int size_px,
+void DrawText(figure::Image& image, const std::string& text, int x, int y, int size_px,
               const Colour& colour) {
   FT_Library library = nullptr;
   FT_Face face = nullptr;
@@ -78,8 +78,8 @@ void DrawText(Image& image, const std::string& text, int x, int y, int size_px,
   FT_Done_FreeType(library);
 }
 
-Image TestFigure(const FigureVariant& v) {
-  Image image = Canvas(kFigureWidth, kFigureHeight);
+figure::Image TestFigure(const FigureVariant& v) {
+  figure::Image image = Canvas(kFigureWidth, kFigureHeight);
   DrawLine(image, 10, 10, 310, 10, 1, kBlack);  // frame
   DrawLine(image, 10, 230, 310, 230, 1, kBlack);
   DrawLine(image, 10, 10, 10, 230, 1, kBlack);

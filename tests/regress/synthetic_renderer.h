@@ -17,7 +17,7 @@ class SyntheticRenderer final : public CaseRenderer {
       : environment_(std::move(environment)) {}
 
   EnvironmentInputs Environment() override { return environment_; }
-  Image Render(const Case& c, const std::optional<std::filesystem::path>&) override {
+  figure::Image Render(const Case& c, const std::optional<std::filesystem::path>&) override {
     ++renders;
     if (c.name == fail_on) throw std::runtime_error("synthetic render failure of " + c.name);
     if (auto it = images.find(c.name); it != images.end()) return it->second;
@@ -26,7 +26,7 @@ class SyntheticRenderer final : public CaseRenderer {
   }
 
   std::map<std::string, FigureVariant> variants;  // default: the base figure
-  std::map<std::string, Image> images;            // overrides variants
+  std::map<std::string, figure::Image> images;    // overrides variants
   std::string fail_on;                            // a case whose render throws
   int renders = 0;
 

@@ -7,7 +7,7 @@
 #include <random>
 
 #include "model/error.h"
-#include "spinup/resolve_spin.h"
+#include "pipeline/scene_suspension.h"
 #include "spinup/spinup_analysis.h"
 
 namespace gyrophase {

@@ -1,4 +1,4 @@
-#include "animation/animation.h"
+#include "pipeline/animation.h"
 
 #include <gtest/gtest.h>
 

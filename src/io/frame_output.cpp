@@ -1,4 +1,4 @@
-#include "animation/frame_output.h"
+#include "io/frame_output.h"
 
 #include <unistd.h>
 

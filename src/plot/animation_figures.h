@@ -22,10 +22,10 @@
 #include "figure/text_layout.h"
 #include "portrait/portrait.h"
 
-namespace gyrophase::figure {
+namespace gyrophase::plot {
 
 struct AnimationFigureOptions {
-  FigureStyle style = MakeStyle(StyleName::kColor);
+  figure::FigureStyle style = figure::MakeStyle(figure::StyleName::kColor);
   double width_in = 1280.0 / 200.0;  // 1280 × 720 px at 200 dpi
   double height_in = 720.0 / 200.0;
   double dpi = 200.0;
@@ -36,14 +36,14 @@ struct AnimationFigureOptions {
 struct NutationState {
   // Equilibria and separatrices of the portrait, and in `orbits` the orbit n(t) follows.
   const Portrait* portrait = nullptr;
-  std::vector<Point> trail;  // past positions of n, oldest first, ending at n
-  Point n = Point::UnitZ();  // now
-  double t = 0.0;            // s
-  double period = 0.0;       // s, the nutation period of the orbit (0: not shown)
+  std::vector<figure::Point> trail;          // past positions of n, oldest first, ending at n
+  figure::Point n = figure::Point::UnitZ();  // now
+  double t = 0.0;                            // s
+  double period = 0.0;                       // s, the nutation period of the orbit (0: not shown)
 };
 
 // The portrait builder lays out its own text (portrait_figure.h), so no FontSet is needed.
-Figure NutationFigure(const NutationState& state, const AnimationFigureOptions& options);
+figure::Figure NutationFigure(const NutationState& state, const AnimationFigureOptions& options);
 
 struct DriftState {
   double rho = 0.0;            // rad, polar angle of L from ξ3 (constant in the regime)
@@ -56,12 +56,12 @@ struct DriftState {
   std::string title;
 };
 
-Figure DriftFigure(const DriftState& state, const AnimationFigureOptions& options,
-                   const FontSet& fonts);
+figure::Figure DriftFigure(const DriftState& state, const AnimationFigureOptions& options,
+                           const figure::FontSet& fonts);
 
 // Two DriftFigures, each on half the page width.
-Figure CompareFigure(const DriftState& left, const DriftState& right,
-                     const AnimationFigureOptions& options, const FontSet& fonts);
+figure::Figure CompareFigure(const DriftState& left, const DriftState& right,
+                             const AnimationFigureOptions& options, const figure::FontSet& fonts);
 
 struct SpinUpHistory {
   std::vector<double> times;   // s, so far
@@ -73,7 +73,7 @@ struct SpinUpHistory {
 };
 
 // Ω(t) on a page of `options`' size.
-Figure SpinUpPanel(const SpinUpHistory& history, const AnimationFigureOptions& options,
-                   const FontSet& fonts);
+figure::Figure SpinUpPanel(const SpinUpHistory& history, const AnimationFigureOptions& options,
+                           const figure::FontSet& fonts);
 
-}  // namespace gyrophase::figure
+}  // namespace gyrophase::plot

@@ -1,5 +1,5 @@
 // Styles, page sizes, ticks and the data-to-page map of the 2D plot axes.
-#include "figure/plot_axes.h"
+#include "plot/plot_axes.h"
 
 #include <gtest/gtest.h>
 
@@ -8,14 +8,14 @@
 #include "figure/figure_style.h"
 #include "model/error.h"
 
-namespace gyrophase::figure {
+namespace gyrophase::plot {
 namespace {
 
 TEST(FigureStyle, NamesParseAndUnknownOnesAreClearErrors) {
-  EXPECT_EQ(ParseStyleName("paper"), StyleName::kPaper);
-  EXPECT_EQ(ParseStyleName("color"), StyleName::kColor);
+  EXPECT_EQ(figure::ParseStyleName("paper"), figure::StyleName::kPaper);
+  EXPECT_EQ(figure::ParseStyleName("color"), figure::StyleName::kColor);
   try {
-    ParseStyleName("neon");
+    figure::ParseStyleName("neon");
     ADD_FAILURE() << "no error for an unknown style";
   } catch (const InputError& e) {
     const std::string message = e.what();
@@ -26,9 +26,9 @@ TEST(FigureStyle, NamesParseAndUnknownOnesAreClearErrors) {
 }
 
 TEST(FigureStyle, PaperIsMonochromeAndClassesDifferByDashOrWeight) {
-  const FigureStyle paper = MakeStyle(StyleName::kPaper);
-  const PortraitLook& p = paper.portrait;
-  for (const CurveStyle* c : {&p.separatrix, &p.about_min, &p.about_max, &p.seam}) {
+  const figure::FigureStyle paper = figure::MakeStyle(figure::StyleName::kPaper);
+  const figure::PortraitLook& p = paper.portrait;
+  for (const figure::CurveStyle* c : {&p.separatrix, &p.about_min, &p.about_max, &p.seam}) {
     EXPECT_EQ(c->front.color.r, c->front.color.g);
     EXPECT_EQ(c->front.color.g, c->front.color.b);
     ASSERT_TRUE(c->behind.has_value());  // the far side is drawn, subdued
@@ -41,20 +41,20 @@ TEST(FigureStyle, PaperIsMonochromeAndClassesDifferByDashOrWeight) {
 
 TEST(PageSize, AcceptsJournalSizesInCommonUnits) {
   constexpr double kExact = 1e-12;
-  const PageSizeIn single = ParsePageSize("3.5in");
+  const figure::PageSizeIn single = figure::ParsePageSize("3.5in");
   EXPECT_NEAR(single.width_in, 3.5, kExact);
   EXPECT_NEAR(single.height_in, 3.5, kExact);
-  const PageSizeIn wide = ParsePageSize("7x5in");
+  const figure::PageSizeIn wide = figure::ParsePageSize("7x5in");
   EXPECT_NEAR(wide.width_in, 7.0, kExact);
   EXPECT_NEAR(wide.height_in, 5.0, kExact);
-  const PageSizeIn both = ParsePageSize("7inx127mm");
+  const figure::PageSizeIn both = figure::ParsePageSize("7inx127mm");
   EXPECT_NEAR(both.height_in, 5.0, kExact);
-  EXPECT_NEAR(ParsePageSize("180x120mm").width_in, 180.0 / 25.4, kExact);
-  EXPECT_NEAR(ParsePageSize("8.9cm").width_in, 8.9 / 2.54, kExact);
-  EXPECT_NEAR(ParsePageSize("252pt").width_in, 3.5, kExact);
+  EXPECT_NEAR(figure::ParsePageSize("180x120mm").width_in, 180.0 / 25.4, kExact);
+  EXPECT_NEAR(figure::ParsePageSize("8.9cm").width_in, 8.9 / 2.54, kExact);
+  EXPECT_NEAR(figure::ParsePageSize("252pt").width_in, 3.5, kExact);
   for (const char* bad :
        {"0in", "-1in", "3.5", "in", "3.5furlong", "7x", "x5in", "nanin", "infin", "3.5 in"}) {
-    EXPECT_THROW(ParsePageSize(bad), InputError) << bad;
+    EXPECT_THROW(figure::ParsePageSize(bad), InputError) << bad;
   }
 }
 
@@ -84,7 +84,7 @@ TEST(Ticks, LogarithmicAtDecadesWithMinorsBetween) {
 }
 
 TEST(PlotAxes, MapsDataToThePlotArea) {
-  const Rect area{40.0, 30.0, 200.0, 100.0};
+  const figure::Rect area{40.0, 30.0, 200.0, 100.0};
   const PlotAxes linear(area, {0.0, 100.0, AxisScale::kLinear, "Ω"},
                         {-1.0, 1.0, AxisScale::kLinear, "y"});
   constexpr double kExact = 1e-12;
@@ -103,4 +103,4 @@ TEST(PlotAxes, MapsDataToThePlotArea) {
 }
 
 }  // namespace
-}  // namespace gyrophase::figure
+}  // namespace gyrophase::plot

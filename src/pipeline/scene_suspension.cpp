@@ -1,4 +1,4 @@
-#include "spinup/resolve_spin.h"
+#include "pipeline/scene_suspension.h"
 
 #include <cmath>
 #include <sstream>
@@ -23,7 +23,7 @@ double ResolveSpinSpeed(const Scene& scene, const SpinUpAnalysis& analysis) {
   if (stable.empty()) {
     std::ostringstream msg;
     msg.precision(10);
-    msg << scene.name << ": [spin] omega = \"stationary\", but the suspension has no stable "
+    msg << scene.source << ": [spin] omega = \"stationary\", but the suspension has no stable "
         << "stationary speed at rho = " << analysis.options.rho
         << " rad, sigma = " << analysis.options.sigma << " rad; ";
     if (analysis.torque_vanishes)

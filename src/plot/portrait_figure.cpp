@@ -1,4 +1,4 @@
-#include "figure/portrait_figure.h"
+#include "plot/portrait_figure.h"
 
 #include <algorithm>
 #include <array>
@@ -11,10 +11,10 @@
 #include <string>
 #include <utility>
 
-#include "figure/plot_axes.h"
 #include "figure/view.h"
+#include "plot/plot_axes.h"
 
-namespace gyrophase::figure {
+namespace gyrophase::plot {
 namespace {
 
 constexpr double kAxisFrom = 1.0;        // body axes start on the sphere ...
@@ -29,7 +29,7 @@ constexpr double kAxisLabelSeparationPt = 7.0;    // axis label centres from oth
 
 enum class CurveClass { kSeparatrix, kAboutMin, kAboutMax, kSeam };
 
-const CurveStyle& StyleOf(const PortraitLook& look, CurveClass c) {
+const figure::CurveStyle& StyleOf(const figure::PortraitLook& look, CurveClass c) {
   switch (c) {
     case CurveClass::kSeparatrix:
       return look.separatrix;
@@ -45,7 +45,7 @@ const CurveStyle& StyleOf(const PortraitLook& look, CurveClass c) {
 
 // A curve of the portrait to draw: its polyline in flow order and its class.
 struct PortraitCurve {
-  std::vector<Point> points;
+  std::vector<figure::Point> points;
   bool closed = true;
   CurveClass curve_class = CurveClass::kSeam;
   int family = -1;  // Reeb-graph family of an orbit, -1 for separatrices
@@ -87,8 +87,9 @@ std::vector<PortraitCurve> CurvesOf(const Portrait& portrait) {
   return curves;
 }
 
-Polyline WorldLine(std::vector<Point> points, bool closed, const CurveStyle& style) {
-  Polyline line;
+figure::Polyline WorldLine(std::vector<figure::Point> points, bool closed,
+                           const figure::CurveStyle& style) {
+  figure::Polyline line;
   line.points = std::move(points);
   line.view = 0;
   line.closed = closed;
@@ -97,46 +98,50 @@ Polyline WorldLine(std::vector<Point> points, bool closed, const CurveStyle& sty
   return line;
 }
 
-Text WorldText(std::string utf8, const Point& anchor, double size_pt, Rgba color, Font font) {
-  Text text;
+figure::Text WorldText(std::string utf8, const figure::Point& anchor, double size_pt,
+                       figure::Rgba color, figure::Font font) {
+  figure::Text text;
   text.utf8 = std::move(utf8);
   text.anchor = anchor;
   text.view = 0;
   text.size_pt = size_pt;
   text.color = color;
-  text.halign = HAlign::kCenter;
-  text.valign = VAlign::kMiddle;
+  text.halign = figure::HAlign::kCenter;
+  text.valign = figure::VAlign::kMiddle;
   text.font = font;
   return text;
 }
 
-MarkerSet WorldMarkers(const MarkerLook& look) {
-  MarkerSet set;
+figure::MarkerSet WorldMarkers(const figure::MarkerLook& look) {
+  figure::MarkerSet set;
   set.view = 0;
   set.style = look.front;
   set.behind = look.behind;
   return set;
 }
 
-double PageDistance(const View& view, const Point& a, const Point& b) {
-  const PagePoint p = Project(view, a), q = Project(view, b);
+double PageDistance(const figure::View& view, const figure::Point& a, const figure::Point& b) {
+  const figure::PagePoint p = figure::Project(view, a), q = figure::Project(view, b);
   return std::hypot(p.x_pt - q.x_pt, p.y_pt - q.y_pt);
 }
 
 // Index of the polyline point nearest the viewer among those (skipping `skip` points at each
 // end) at least `clearance` points away on the page from every point of `avoid` and at least
 // `separation` from every point of `far_from`; -1 when there is none.
-int FrontPointAwayFrom(const View& view, const std::vector<Point>& points,
-                       const std::vector<Point>& avoid, double clearance, std::size_t skip = 0,
-                       const std::vector<Point>& far_from = {}, double separation = 0.0) {
-  const auto keeps = [&](const Point& p, const std::vector<Point>& others, double distance) {
-    return std::all_of(others.begin(), others.end(),
-                       [&](const Point& a) { return PageDistance(view, p, a) >= distance; });
+int FrontPointAwayFrom(const figure::View& view, const std::vector<figure::Point>& points,
+                       const std::vector<figure::Point>& avoid, double clearance,
+                       std::size_t skip = 0, const std::vector<figure::Point>& far_from = {},
+                       double separation = 0.0) {
+  const auto keeps = [&](const figure::Point& p, const std::vector<figure::Point>& others,
+                         double distance) {
+    return std::all_of(others.begin(), others.end(), [&](const figure::Point& a) {
+      return PageDistance(view, p, a) >= distance;
+    });
   };
   int best = -1;
   double best_depth = -std::numeric_limits<double>::infinity();
   for (std::size_t i = skip; i + skip < points.size(); ++i) {
-    const double depth = Project(view, points[i]).depth;
+    const double depth = figure::Project(view, points[i]).depth;
     if (depth <= best_depth) continue;
     if (keeps(points[i], avoid, clearance) && keeps(points[i], far_from, separation)) {
       best = static_cast<int>(i);
@@ -146,7 +151,7 @@ int FrontPointAwayFrom(const View& view, const std::vector<Point>& points,
   return best;
 }
 
-Point Direction(const std::vector<Point>& points, std::size_t i) {
+figure::Point Direction(const std::vector<figure::Point>& points, std::size_t i) {
   const std::size_t next = std::min(i + 1, points.size() - 1), prev = next - 1;
   return points[next] - points[prev];
 }
@@ -168,12 +173,12 @@ class PortraitBuilder {
     for (const Equilibrium& e : portrait.equilibria.equilibria) equilibria_.push_back(e.n);
   }
 
-  Figure Build() {
+  figure::Figure Build() {
     const std::vector<PortraitCurve> curves = CurvesOf(portrait_);
     const Legends legends = options_.legend ? LegendsOf(curves) : Legends{};
     const LegendPlan plan = PlanLegends(legends);
     figure_.views.push_back(SphereView(plan.viewport_height_pt));
-    Sphere sphere;
+    figure::Sphere sphere;
     sphere.fill = look_.sphere_fill;
     sphere.shading = look_.sphere_shading;
     sphere.outline = look_.sphere_outline;
@@ -201,15 +206,15 @@ class PortraitBuilder {
   }
 
  private:
-  const View& view() const { return figure_.views[0]; }
+  const figure::View& view() const { return figure_.views[0]; }
 
   void AddFlowArrows(const std::vector<PortraitCurve>& curves) {
     for (CurveClass c : {CurveClass::kAboutMin, CurveClass::kAboutMax, CurveClass::kSeam,
                          CurveClass::kSeparatrix}) {
-      MarkerSet arrows = WorldMarkers(look_.flow_arrow);
-      const Rgba color = StyleOf(look_, c).front.color;
+      figure::MarkerSet arrows = WorldMarkers(look_.flow_arrow);
+      const figure::Rgba color = StyleOf(look_, c).front.color;
       arrows.style.fill = arrows.style.edge = color;
-      if (arrows.behind) arrows.behind->fill = arrows.behind->edge = WithAlpha(color, 0.45);
+      if (arrows.behind) arrows.behind->fill = arrows.behind->edge = figure::WithAlpha(color, 0.45);
       for (const PortraitCurve& curve : curves) {
         if (curve.curve_class != c || curve.points.size() < 4) continue;
         // Orbits: the point nearest the viewer; separatrix loops: mid-way along the loop.
@@ -226,18 +231,18 @@ class PortraitBuilder {
   }
 
   struct AxisArrow {
-    Point direction;
+    figure::Point direction;
     double length;
     const char* name;
-    const CurveStyle* style;
-    Rgba label_color;
+    const figure::CurveStyle* style;
+    figure::Rgba label_color;
   };
 
   // The body axes and d, from the sphere outward, and the size of their labels.
   std::array<AxisArrow, 4> AxisArrows() const {
-    return {{{Point::UnitX(), kAxisTo, "x", &look_.body_axis, options_.style.ink},
-             {Point::UnitY(), kAxisTo, "y", &look_.body_axis, options_.style.ink},
-             {Point::UnitZ(), kAxisTo, "z", &look_.body_axis, options_.style.ink},
+    return {{{figure::Point::UnitX(), kAxisTo, "x", &look_.body_axis, options_.style.ink},
+             {figure::Point::UnitY(), kAxisTo, "y", &look_.body_axis, options_.style.ink},
+             {figure::Point::UnitZ(), kAxisTo, "z", &look_.body_axis, options_.style.ink},
              {portrait_.energy.d.normalized(), kUnbalanceTo, "d", &look_.unbalance,
               look_.unbalance_label}}};
   }
@@ -247,22 +252,22 @@ class PortraitBuilder {
     const std::array<AxisArrow, 4> arrows = AxisArrows();
     std::vector<std::array<double, 4>> segments;  // projected arrows: x0, y0, x1, y1 (points)
     for (const AxisArrow& arrow : arrows) {
-      const PagePoint a = Project(view(), kAxisFrom * arrow.direction);
-      const PagePoint b = Project(view(), arrow.length * arrow.direction);
+      const figure::PagePoint a = figure::Project(view(), kAxisFrom * arrow.direction);
+      const figure::PagePoint b = figure::Project(view(), arrow.length * arrow.direction);
       segments.push_back({a.x_pt, a.y_pt, b.x_pt, b.y_pt});
     }
     std::vector<std::array<double, 2>> placed;
     for (std::size_t k = 0; k < std::size(arrows); ++k) {
       const AxisArrow& arrow = arrows[k];
-      const Point tip = arrow.length * arrow.direction;
+      const figure::Point tip = arrow.length * arrow.direction;
       figure_.items.emplace_back(
           WorldLine({kAxisFrom * arrow.direction, tip}, false, *arrow.style));
-      MarkerSet head;
+      figure::MarkerSet head;
       head.view = 0;
       head.positions = {tip};
       head.directions = {arrow.direction};
-      const Rgba color = arrow.style->front.color;
-      head.style = {MarkerShape::kArrowHead, kAxisArrowPt, color, color, 0.0};
+      const figure::Rgba color = arrow.style->front.color;
+      head.style = {figure::MarkerShape::kArrowHead, kAxisArrowPt, color, color, 0.0};
       figure_.items.emplace_back(std::move(head));
       std::vector<std::array<double, 4>> others = segments;
       others.erase(others.begin() + static_cast<std::ptrdiff_t>(k));
@@ -270,7 +275,7 @@ class PortraitBuilder {
     }
     for (std::size_t k = 0; k < std::size(arrows); ++k) {
       AddPageLabel(arrows[k].name, placed[k], AxisLabelPt(), arrows[k].label_color,
-                   Font::kSerifItalic);
+                   figure::Font::kSerifItalic);
     }
   }
 
@@ -315,31 +320,31 @@ class PortraitBuilder {
   // A label in the page frame; inside the sphere's silhouette it gets a background disc so that
   // it reads over the orbits.
   void AddPageLabel(const std::string& utf8, const std::array<double, 2>& at, double size_pt,
-                    Rgba color, Font font) {
-    const PagePoint centre = Project(view(), Point::Zero());
-    const double radius = PointsPerWorldUnit(view());
+                    figure::Rgba color, figure::Font font) {
+    const figure::PagePoint centre = figure::Project(view(), figure::Point::Zero());
+    const double radius = figure::PointsPerWorldUnit(view());
     if (std::hypot(at[0] - centre.x_pt, at[1] - centre.y_pt) < radius + 0.5 * kLabelDiscPt) {
-      MarkerSet disc;
-      disc.positions = {Point(at[0], at[1], 0.0)};
-      disc.style = {MarkerShape::kCircle, kLabelDiscPt, options_.style.background,
+      figure::MarkerSet disc;
+      disc.positions = {figure::Point(at[0], at[1], 0.0)};
+      disc.style = {figure::MarkerShape::kCircle, kLabelDiscPt, options_.style.background,
                     options_.style.background, 0.0};
       figure_.items.emplace_back(std::move(disc));
     }
-    Text text = WorldText(utf8, Point(at[0], at[1], 0.0), size_pt, color, font);
-    text.view = kPageFrame;
+    figure::Text text = WorldText(utf8, figure::Point(at[0], at[1], 0.0), size_pt, color, font);
+    text.view = figure::kPageFrame;
     figure_.items.emplace_back(std::move(text));
   }
 
   void AddEquilibria() {
-    MarkerSet minima = WorldMarkers(look_.minimum), maxima = WorldMarkers(look_.maximum),
-              saddles = WorldMarkers(look_.saddle);
+    figure::MarkerSet minima = WorldMarkers(look_.minimum), maxima = WorldMarkers(look_.maximum),
+                      saddles = WorldMarkers(look_.saddle);
     for (const Equilibrium& e : portrait_.equilibria.equilibria) {
-      MarkerSet& set = e.type == EquilibriumType::kSaddle    ? saddles
-                       : e.type == EquilibriumType::kMinimum ? minima
-                                                             : maxima;
+      figure::MarkerSet& set = e.type == EquilibriumType::kSaddle    ? saddles
+                               : e.type == EquilibriumType::kMinimum ? minima
+                                                                     : maxima;
       set.positions.push_back(e.n);
     }
-    for (MarkerSet* set : {&minima, &maxima, &saddles}) {
+    for (figure::MarkerSet* set : {&minima, &maxima, &saddles}) {
       if (!set->positions.empty()) figure_.items.emplace_back(std::move(*set));
     }
   }
@@ -350,9 +355,9 @@ class PortraitBuilder {
   // a candidate the label goes to the front-most point that keeps clear of markers, arrows and
   // the other labels; a candidate without such a point on the near side is skipped.
   void AddClassLabels(const std::vector<PortraitCurve>& curves) {
-    std::vector<Point> avoid = equilibria_;
+    std::vector<figure::Point> avoid = equilibria_;
     avoid.insert(avoid.end(), arrow_positions_.begin(), arrow_positions_.end());
-    std::vector<Point> labels;
+    std::vector<figure::Point> labels;
     const auto place = [&](const char* digit, const std::vector<const PortraitCurve*>& candidates) {
       for (const PortraitCurve* curve : candidates) {
         // Keep labels of separatrices off the saddle ends of the loop.
@@ -360,16 +365,16 @@ class PortraitBuilder {
         const int i = FrontPointAwayFrom(view(), curve->points, avoid, kLabelClearancePt, skip,
                                          labels, kClassLabelSeparationPt);
         if (i < 0) continue;
-        const Point& at = curve->points[static_cast<std::size_t>(i)];
-        if (Project(view(), at).depth <= 0.0) continue;
-        MarkerSet disc;
+        const figure::Point& at = curve->points[static_cast<std::size_t>(i)];
+        if (figure::Project(view(), at).depth <= 0.0) continue;
+        figure::MarkerSet disc;
         disc.view = 0;
         disc.positions = {at};
-        disc.style = {MarkerShape::kCircle, kLabelDiscPt, options_.style.background,
+        disc.style = {figure::MarkerShape::kCircle, kLabelDiscPt, options_.style.background,
                       options_.style.background, 0.0};
         figure_.items.emplace_back(std::move(disc));
-        figure_.items.emplace_back(
-            WorldText(digit, at, options_.style.text.number_pt, options_.style.ink, Font::kSerif));
+        figure_.items.emplace_back(WorldText(digit, at, options_.style.text.number_pt,
+                                             options_.style.ink, figure::Font::kSerif));
         labels.push_back(at);
         return;
       }
@@ -386,11 +391,11 @@ class PortraitBuilder {
   }
 
   // Depth of the front-most point of a separatrix loop clear of `avoid` (−inf: none).
-  double FrontDepth(const PortraitCurve& curve, const std::vector<Point>& avoid) const {
+  double FrontDepth(const PortraitCurve& curve, const std::vector<figure::Point>& avoid) const {
     const int i =
         FrontPointAwayFrom(view(), curve.points, avoid, kLabelClearancePt, curve.points.size() / 8);
     return i < 0 ? -std::numeric_limits<double>::infinity()
-                 : Project(view(), curve.points[static_cast<std::size_t>(i)]).depth;
+                 : figure::Project(view(), curve.points[static_cast<std::size_t>(i)]).depth;
   }
 
   static std::vector<const PortraitCurve*> CurvesOfClass(const std::vector<PortraitCurve>& curves,
@@ -422,7 +427,7 @@ class PortraitBuilder {
         continue;
       }
       const double depth =
-          Project(view(), equilibria_[static_cast<std::size_t>(curve.centre)]).depth;
+          figure::Project(view(), equilibria_[static_cast<std::size_t>(curve.centre)]).depth;
       if (std::none_of(families.begin(), families.end(),
                        [&](const auto& f) { return f.second == curve.family; })) {
         families.push_back({-depth, curve.family});
@@ -493,37 +498,37 @@ class PortraitBuilder {
   // kMinViewFraction of the page height; if even that does not clear them, or a legend does
   // not fit on the page at all, the legends are left out (and the figure says so in its notes).
   struct LegendPlan {
-    std::optional<Rect> classes, markers;  // page-frame boxes
-    double viewport_height_pt = 0.0;       // the view is the page's lower part of this height
-    bool left_out = false;                 // no room for the legends: none drawn
+    std::optional<figure::Rect> classes, markers;  // page-frame boxes
+    double viewport_height_pt = 0.0;  // the view is the page's lower part of this height
+    bool left_out = false;            // no room for the legends: none drawn
   };
 
   static constexpr double kLegendClearancePt = 2.0;
   static constexpr double kMinViewFraction = 0.6;
 
-  View SphereView(double height_pt) const {
-    return {
-        Camera{options_.azimuth_deg, options_.elevation_deg, Point::Zero(), kPortraitHalfExtent},
-        Rect{0.0, 0.0, figure_.page.WidthPt(), height_pt}};
+  figure::View SphereView(double height_pt) const {
+    return {figure::Camera{options_.azimuth_deg, options_.elevation_deg, figure::Point::Zero(),
+                           kPortraitHalfExtent},
+            figure::Rect{0.0, 0.0, figure_.page.WidthPt(), height_pt}};
   }
 
   // Whether a page-frame box keeps clear of the sphere's silhouette and of the body axes and d
   // with their labels (approximated by the arrows extended by the label gap and size) in `view`.
-  bool KeepsClear(const Rect& box, const View& view) const {
+  bool KeepsClear(const figure::Rect& box, const figure::View& view) const {
     const double c = kLegendClearancePt;
-    const Rect r{box.x - c, box.y - c, box.width + 2 * c, box.height + 2 * c};
+    const figure::Rect r{box.x - c, box.y - c, box.width + 2 * c, box.height + 2 * c};
     const auto inside = [&](double x, double y) {
       return x >= r.x && x <= r.x + r.width && y >= r.y && y <= r.y + r.height;
     };
-    const PagePoint centre = Project(view, Point::Zero());
-    const double radius = PointsPerWorldUnit(view);
+    const figure::PagePoint centre = figure::Project(view, figure::Point::Zero());
+    const double radius = figure::PointsPerWorldUnit(view);
     const double nx = std::clamp(centre.x_pt, r.x, r.x + r.width);
     const double ny = std::clamp(centre.y_pt, r.y, r.y + r.height);
     if (std::hypot(nx - centre.x_pt, ny - centre.y_pt) <= radius) return false;
     const double label_reach_pt = kAxisLabelGapPt + AxisLabelPt();
     for (const AxisArrow& arrow : AxisArrows()) {
-      const PagePoint a = Project(view, kAxisFrom * arrow.direction);
-      const PagePoint b = Project(view, arrow.length * arrow.direction);
+      const figure::PagePoint a = figure::Project(view, kAxisFrom * arrow.direction);
+      const figure::PagePoint b = figure::Project(view, arrow.length * arrow.direction);
       const double dx = b.x_pt - a.x_pt, dy = b.y_pt - a.y_pt;
       const double norm = std::max(std::hypot(dx, dy), 1e-9);
       const double reach = 1.0 + label_reach_pt / norm;  // past the tip, in arrow lengths
@@ -544,35 +549,36 @@ class PortraitBuilder {
     LegendPlan plan;
     plan.viewport_height_pt = H;
     if (legends.classes.empty() && legends.markers.empty()) return plan;
-    const Rect page{0.0, 0.0, W, H};
-    const auto size_of = [&](const std::vector<LegendEntry>& entries) -> std::optional<Rect> {
+    const figure::Rect page{0.0, 0.0, W, H};
+    const auto size_of =
+        [&](const std::vector<LegendEntry>& entries) -> std::optional<figure::Rect> {
       if (entries.empty()) return std::nullopt;
       return LegendSize(entries, options_.style, fonts_);
     };
-    const std::optional<Rect> classes = size_of(legends.classes),
-                              markers = size_of(legends.markers);
+    const std::optional<figure::Rect> classes = size_of(legends.classes),
+                                      markers = size_of(legends.markers);
     if (classes) plan.classes = LegendBox(*classes, page, Corner::kTopLeft);
     if (markers) plan.markers = LegendBox(*markers, page, Corner::kTopRight);
     const bool side_by_side =
         !classes || !markers ||
         plan.classes->x + plan.classes->width + kLegendMarginPt <= plan.markers->x;
     if (!side_by_side) {  // the markers below the classes, left-aligned
-      const Rect below{0.0, 0.0, W, plan.classes->y};
+      const figure::Rect below{0.0, 0.0, W, plan.classes->y};
       plan.markers = LegendBox(*markers, below, Corner::kTopLeft);
     }
-    const auto on_page = [&](const std::optional<Rect>& box) {
+    const auto on_page = [&](const std::optional<figure::Rect>& box) {
       return !box || (box->x >= 0.0 && box->y >= 0.0 && box->x + box->width <= W &&
                       box->y + box->height <= H);
     };
     if (!on_page(plan.classes) || !on_page(plan.markers))  // too narrow or too short a page
       return LegendPlan{std::nullopt, std::nullopt, H, true};
-    const auto clear = [&](const View& view) {
+    const auto clear = [&](const figure::View& view) {
       return (!plan.classes || KeepsClear(*plan.classes, view)) &&
              (!plan.markers || KeepsClear(*plan.markers, view));
     };
     if (clear(SphereView(H))) return plan;
     double band_bottom = H;
-    for (const std::optional<Rect>& box : {plan.classes, plan.markers})
+    for (const std::optional<figure::Rect>& box : {plan.classes, plan.markers})
       if (box) band_bottom = std::min(band_bottom, box->y - kLegendMarginPt);
     const double floor = kMinViewFraction * H, step = 0.02 * H;
     double height = std::max(band_bottom, floor);
@@ -592,17 +598,17 @@ class PortraitBuilder {
 
   const Portrait& portrait_;
   const PortraitFigureOptions& options_;
-  const PortraitLook& look_;
-  FontSet fonts_;
-  Figure figure_;
-  std::vector<Point> equilibria_;
-  std::vector<Point> arrow_positions_;
+  const figure::PortraitLook& look_;
+  figure::FontSet fonts_;
+  figure::Figure figure_;
+  std::vector<figure::Point> equilibria_;
+  std::vector<figure::Point> arrow_positions_;
 };
 
 }  // namespace
 
-Figure PortraitFigure(const Portrait& portrait, const PortraitFigureOptions& options) {
+figure::Figure PortraitFigure(const Portrait& portrait, const PortraitFigureOptions& options) {
   return PortraitBuilder(portrait, options).Build();
 }
 
-}  // namespace gyrophase::figure
+}  // namespace gyrophase::plot

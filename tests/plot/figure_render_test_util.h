@@ -13,7 +13,7 @@
 #include "figure/image.h"
 #include "render/renderer.h"
 
-namespace gyrophase::figure::testing {
+namespace gyrophase::plot::testing {
 
 inline render::Renderer& RendererFor(render::Backend backend) {
   static std::unique_ptr<render::RenderContext> osmesa, egl;
@@ -60,7 +60,7 @@ inline PixelPoint ProjectToPixel(const Camera3& c, const Eigen::Vector3d& p, dou
   return ToPixel(c.cx_pt + c.s_pt * p.dot(c.r), c.cy_pt + c.s_pt * p.dot(c.u), dpi, height_px);
 }
 
-inline bool Near(const std::uint8_t* p, Rgba c, int tolerance) {
+inline bool Near(const std::uint8_t* p, figure::Rgba c, int tolerance) {
   return std::abs(p[0] - std::lround(255 * c.r)) <= tolerance &&
          std::abs(p[1] - std::lround(255 * c.g)) <= tolerance &&
          std::abs(p[2] - std::lround(255 * c.b)) <= tolerance;
@@ -69,7 +69,7 @@ inline bool Near(const std::uint8_t* p, Rgba c, int tolerance) {
 // Coverage a of colour `c` composited over `under` (a pixel or a colour) that best explains
 // `pixel` (least squares of pixel = under + a·(c − under)), or 0 when the residual shows another
 // colour (> 24 per channel on average).
-inline double CoverageOf(const std::uint8_t* pixel, Rgba c, const double under[3]) {
+inline double CoverageOf(const std::uint8_t* pixel, figure::Rgba c, const double under[3]) {
   const double target[3] = {255 * c.r, 255 * c.g, 255 * c.b};
   double num = 0.0, den = 0.0;
   for (int k = 0; k < 3; ++k) {
@@ -82,11 +82,11 @@ inline double CoverageOf(const std::uint8_t* pixel, Rgba c, const double under[3
     residual += std::abs(pixel[k] - under[k] - a * (target[k] - under[k]));
   return residual / 3.0 > 24.0 ? 0.0 : a;
 }
-inline double CoverageOf(const std::uint8_t* pixel, Rgba c, Rgba under) {
+inline double CoverageOf(const std::uint8_t* pixel, figure::Rgba c, figure::Rgba under) {
   const double base[3] = {255 * under.r, 255 * under.g, 255 * under.b};
   return CoverageOf(pixel, c, base);
 }
-inline double CoverageOf(const std::uint8_t* pixel, Rgba c, const std::uint8_t* under) {
+inline double CoverageOf(const std::uint8_t* pixel, figure::Rgba c, const std::uint8_t* under) {
   const double base[3] = {double(under[0]), double(under[1]), double(under[2])};
   return CoverageOf(pixel, c, base);
 }
@@ -97,7 +97,8 @@ struct Blob {
   double x = 0.0, y = 0.0;
   int count = 0;
 };
-inline Blob BlobNear(const Image& image, PixelPoint at, double radius, Rgba c, int tolerance) {
+inline Blob BlobNear(const figure::Image& image, PixelPoint at, double radius, figure::Rgba c,
+                     int tolerance) {
   Blob blob;
   for (int y = std::max(0, int(at.y - radius)); y <= std::min(image.height - 1, int(at.y + radius));
        ++y) {
@@ -117,4 +118,4 @@ inline Blob BlobNear(const Image& image, PixelPoint at, double radius, Rgba c, i
   return blob;
 }
 
-}  // namespace gyrophase::figure::testing
+}  // namespace gyrophase::plot::testing

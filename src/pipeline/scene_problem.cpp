@@ -1,16 +1,16 @@
-#include "dynamics/scene_problem.h"
+#include "pipeline/scene_problem.h"
 
 #include <cmath>
 
 #include "model/error.h"
-#include "spinup/resolve_spin.h"
+#include "pipeline/scene_suspension.h"
 
 namespace gyrophase {
 namespace {
 
 AveragedState InitialState(const Scene& scene, double omega) {
   if (!scene.spin.n)
-    throw InputError(scene.name +
+    throw InputError(scene.source +
                      ": [spin] n is missing; a simulation starts from the direction of L in "
                      "body axes; allowed: n = [x, y, z], three finite numbers, not all zero");
   const double L = scene.rotor.mean_inertia * omega;

@@ -1,4 +1,4 @@
-#include "figure/animation_figures.h"
+#include "plot/animation_figures.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,10 +6,10 @@
 #include <numbers>
 
 #include "figure/compose.h"
-#include "figure/plot_axes.h"
-#include "figure/portrait_figure.h"
+#include "plot/plot_axes.h"
+#include "plot/portrait_figure.h"
 
-namespace gyrophase::figure {
+namespace gyrophase::plot {
 namespace {
 
 constexpr int kTrailChunks = 24;  // a fading trail in this many steps of opacity
@@ -19,14 +19,14 @@ constexpr double kInsetFraction = 0.34;  // of the drift panel's height
 constexpr double kMarginPt = 8.0;
 constexpr double kTitleSpacePt = 24.0;  // drift panel: room for the title lines
 
-Rgba Accent(const FigureStyle& style) {
-  return style.name == StyleName::kColor ? kOkabeIto[5] : style.ink;  // vermillion
+figure::Rgba Accent(const figure::FigureStyle& style) {
+  return style.name == figure::StyleName::kColor ? figure::kOkabeIto[5] : style.ink;  // vermillion
 }
 
-Rgba Muted(const FigureStyle& style) { return WithAlpha(style.ink, 0.35); }
+figure::Rgba Muted(const figure::FigureStyle& style) { return figure::WithAlpha(style.ink, 0.35); }
 
-Stroke Pen(Rgba color, double width_pt, std::vector<double> dash_pt = {}) {
-  Stroke s;
+figure::Stroke Pen(figure::Rgba color, double width_pt, std::vector<double> dash_pt = {}) {
+  figure::Stroke s;
   s.color = color;
   s.width_pt = width_pt;
   s.dash_pt = std::move(dash_pt);
@@ -43,8 +43,9 @@ std::string Number(double value, int digits) {
   return out;
 }
 
-Polyline WorldLine(std::vector<Point> points, Stroke stroke, bool closed = false) {
-  Polyline line;
+figure::Polyline WorldLine(std::vector<figure::Point> points, figure::Stroke stroke,
+                           bool closed = false) {
+  figure::Polyline line;
   line.points = std::move(points);
   line.view = 0;
   line.stroke = std::move(stroke);
@@ -52,11 +53,11 @@ Polyline WorldLine(std::vector<Point> points, Stroke stroke, bool closed = false
   return line;
 }
 
-MarkerSet Marker(const Point& at, int view, Rgba fill, Rgba edge) {
-  MarkerSet m;
+figure::MarkerSet Marker(const figure::Point& at, int view, figure::Rgba fill, figure::Rgba edge) {
+  figure::MarkerSet m;
   m.positions = {at};
   m.view = view;
-  m.style.shape = MarkerShape::kCircle;
+  m.style.shape = figure::MarkerShape::kCircle;
   m.style.size_pt = kMarkerPt;
   m.style.fill = fill;
   m.style.edge = edge;
@@ -64,8 +65,8 @@ MarkerSet Marker(const Point& at, int view, Rgba fill, Rgba edge) {
   return m;
 }
 
-std::vector<Point> Circle(double z, double radius, int segments = 180) {
-  std::vector<Point> points;
+std::vector<figure::Point> Circle(double z, double radius, int segments = 180) {
+  std::vector<figure::Point> points;
   for (int k = 0; k < segments; ++k) {
     const double a = 2.0 * std::numbers::pi * k / segments;
     points.push_back({radius * std::cos(a), radius * std::sin(a), z});
@@ -73,7 +74,7 @@ std::vector<Point> Circle(double z, double radius, int segments = 180) {
   return points;
 }
 
-Point ConeTip(double rho, double sigma) {
+figure::Point ConeTip(double rho, double sigma) {
   return {std::sin(rho) * std::cos(sigma), std::sin(rho) * std::sin(sigma), std::cos(rho)};
 }
 
@@ -85,15 +86,16 @@ std::pair<double, double> Drawable(double lo, double hi) {
 }
 
 // A time-history curve in a 2D plot, clipped to its area, with a marker at its last point.
-void AddHistory(Figure& f, const PlotAxes& axes, const std::vector<double>& x,
-                const std::vector<double>& y, const FigureStyle& style) {
+void AddHistory(figure::Figure& f, const PlotAxes& axes, const std::vector<double>& x,
+                const std::vector<double>& y, const figure::FigureStyle& style) {
   if (x.empty()) return;
-  Polyline curve;
+  figure::Polyline curve;
   for (size_t i = 0; i < x.size(); ++i) curve.points.push_back(axes.ToPage(x[i], y[i]));
   curve.stroke = Pen(Accent(style), 1.4);
   curve.clip = axes.area();
   f.items.push_back(curve);
-  MarkerSet now = Marker(axes.ToPage(x.back(), y.back()), kPageFrame, Accent(style), style.ink);
+  figure::MarkerSet now =
+      Marker(axes.ToPage(x.back(), y.back()), figure::kPageFrame, Accent(style), style.ink);
   now.style.size_pt = 5.0;
   now.clip = axes.area();
   f.items.push_back(now);
@@ -101,7 +103,7 @@ void AddHistory(Figure& f, const PlotAxes& axes, const std::vector<double>& x,
 
 }  // namespace
 
-Figure NutationFigure(const NutationState& s, const AnimationFigureOptions& o) {
+figure::Figure NutationFigure(const NutationState& s, const AnimationFigureOptions& o) {
   PortraitFigureOptions po;
   po.style = o.style;
   po.width_in = o.width_in;
@@ -111,89 +113,91 @@ Figure NutationFigure(const NutationState& s, const AnimationFigureOptions& o) {
   po.elevation_deg = o.elevation_deg;
   po.class_labels = false;
   po.legend = false;
-  Figure f = PortraitFigure(*s.portrait, po);
+  figure::Figure f = PortraitFigure(*s.portrait, po);
   f.static_layer.items = f.items.size();  // the portrait; the trail, marker and clock move
 
-  const Rgba accent = Accent(o.style);
+  const figure::Rgba accent = Accent(o.style);
   const size_t n = s.trail.size();
   const size_t chunks = std::min<size_t>(kTrailChunks, n > 1 ? n - 1 : 0);
   for (size_t c = 0; c < chunks; ++c) {
     const size_t i0 = c * (n - 1) / chunks, i1 = (c + 1) * (n - 1) / chunks;
     const double alpha = 0.1 + 0.9 * static_cast<double>(c + 1) / static_cast<double>(chunks);
-    Polyline piece = WorldLine(
+    figure::Polyline piece = WorldLine(
         {s.trail.begin() + static_cast<long>(i0), s.trail.begin() + static_cast<long>(i1) + 1},
-        Pen(WithAlpha(accent, alpha), kTrailWidthPt));
-    piece.behind = Pen(WithAlpha(accent, 0.35 * alpha), kTrailWidthPt);
+        Pen(figure::WithAlpha(accent, alpha), kTrailWidthPt));
+    piece.behind = Pen(figure::WithAlpha(accent, 0.35 * alpha), kTrailWidthPt);
     f.items.push_back(std::move(piece));
   }
-  MarkerSet marker = Marker(s.n, 0, accent, o.style.ink);
+  figure::MarkerSet marker = Marker(s.n, 0, accent, o.style.ink);
   marker.behind = marker.style;
-  marker.behind->fill = WithAlpha(accent, 0.4);
-  marker.behind->edge = WithAlpha(o.style.ink, 0.4);
+  marker.behind->fill = figure::WithAlpha(accent, 0.4);
+  marker.behind->edge = figure::WithAlpha(o.style.ink, 0.4);
   f.items.push_back(marker);
 
   std::string clock = "t = " + Number(s.t, 4) + " s";
   if (s.period > 0) clock += "  (" + Number(s.t / s.period, 3) + " T)";
   f.items.push_back(PageText(clock, kMarginPt, f.page.HeightPt() - kMarginPt,
-                             o.style.text.label_pt + 1.0, o.style.ink, HAlign::kLeft,
-                             VAlign::kTop));
+                             o.style.text.label_pt + 1.0, o.style.ink, figure::HAlign::kLeft,
+                             figure::VAlign::kTop));
   return f;
 }
 
-Figure DriftFigure(const DriftState& s, const AnimationFigureOptions& o, const FontSet& fonts) {
-  Figure f;
+figure::Figure DriftFigure(const DriftState& s, const AnimationFigureOptions& o,
+                           const figure::FontSet& fonts) {
+  figure::Figure f;
   f.page = {o.width_in, o.height_in, o.dpi, o.style.background};
   const double W = f.page.WidthPt(), H = f.page.HeightPt(), inset_h = kInsetFraction * H;
-  View view;
-  view.camera = {o.azimuth_deg, o.elevation_deg, Point(0.0, 0.0, 0.45), 0.95};
+  figure::View view;
+  view.camera = {o.azimuth_deg, o.elevation_deg, figure::Point(0.0, 0.0, 0.45), 0.95};
   view.viewport = {0.0, inset_h, W, H - inset_h - kTitleSpacePt};  // the text block above
   f.views.push_back(view);
 
-  const FigureStyle& st = o.style;
-  const Rgba accent = Accent(st), muted = Muted(st);
+  const figure::FigureStyle& st = o.style;
+  const figure::Rgba accent = Accent(st), muted = Muted(st);
   // The suspension axes, ξ3 up.
   const char* names[] = {"\u03BE\u2081", "\u03BE\u2082", "\u03BE\u2083"};
   for (int i = 0; i < 3; ++i) {
-    const Point tip = 1.15 * Point::Unit(i);
-    f.items.push_back(WorldLine({Point::Zero(), tip}, Pen(st.ink, 0.8)));
-    MarkerSet head;
+    const figure::Point tip = 1.15 * figure::Point::Unit(i);
+    f.items.push_back(WorldLine({figure::Point::Zero(), tip}, Pen(st.ink, 0.8)));
+    figure::MarkerSet head;
     head.positions = {tip};
-    head.directions = {Point::Unit(i)};
+    head.directions = {figure::Point::Unit(i)};
     head.view = 0;
-    head.style = {MarkerShape::kArrowHead, 5.0, st.ink, st.ink, 0.0};
+    head.style = {figure::MarkerShape::kArrowHead, 5.0, st.ink, st.ink, 0.0};
     f.items.push_back(head);
-    Text label;
+    figure::Text label;
     label.utf8 = names[i];
-    label.anchor = 1.27 * Point::Unit(i);
+    label.anchor = 1.27 * figure::Point::Unit(i);
     label.view = 0;
     label.size_pt = st.text.label_pt;
     label.color = st.ink;
-    label.halign = HAlign::kCenter;
-    label.valign = VAlign::kMiddle;
+    label.halign = figure::HAlign::kCenter;
+    label.valign = figure::VAlign::kMiddle;
     f.items.push_back(label);
   }
-  Polyline equator = WorldLine(Circle(0.0, 1.0), Pen(muted, 0.5, {2.0, 2.0}), true);
+  figure::Polyline equator = WorldLine(Circle(0.0, 1.0), Pen(muted, 0.5, {2.0, 2.0}), true);
   f.items.push_back(equator);
   // The cone of half-angle ρ swept by L: its rim and four generators.
   f.items.push_back(WorldLine(Circle(std::cos(s.rho), std::sin(s.rho)), Pen(muted, 0.7), true));
   for (int k = 0; k < 4; ++k)
-    f.items.push_back(
-        WorldLine({Point::Zero(), ConeTip(s.rho, k * std::numbers::pi / 2)}, Pen(muted, 0.5)));
+    f.items.push_back(WorldLine({figure::Point::Zero(), ConeTip(s.rho, k * std::numbers::pi / 2)},
+                                Pen(muted, 0.5)));
   // Text that stays: the title and the mean drift rate; then the inset σ(t)'s axes.
   const double text_pt = st.text.label_pt + 1.0;
   double y = H - kMarginPt;
   if (!s.title.empty()) {
-    f.items.push_back(
-        PageText(s.title, kMarginPt, y, text_pt, st.ink, HAlign::kLeft, VAlign::kTop));
+    f.items.push_back(PageText(s.title, kMarginPt, y, text_pt, st.ink, figure::HAlign::kLeft,
+                               figure::VAlign::kTop));
     y -= 1.5 * text_pt;
   }
   f.items.push_back(PageText("mean \u03C3\u0307 = " + Number(s.mean_rate, 3) + " rad/s", kMarginPt,
-                             y, st.text.tick_label_pt + 1.0, st.ink, HAlign::kLeft, VAlign::kTop));
+                             y, st.text.tick_label_pt + 1.0, st.ink, figure::HAlign::kLeft,
+                             figure::VAlign::kTop));
   y -= 1.5 * text_pt;
   const auto [lo, hi] = Drawable(s.sigma_lo, s.sigma_hi);
   const Axis x{0.0, s.t_end, AxisScale::kLinear, "t (s)"};
   const Axis yaxis{lo, hi, AxisScale::kLinear, "\u03C3 (rad)"};
-  Page inset_page = f.page;
+  figure::Page inset_page = f.page;
   inset_page.height_in = inset_h / 72.0;
   const PlotAxes axes(PlotAreaFor(inset_page, x, yaxis, st, fonts, 4.0), x, yaxis);
   axes.Draw(f, st, fonts);
@@ -201,29 +205,31 @@ Figure DriftFigure(const DriftState& s, const AnimationFigureOptions& o, const F
 
   // The trace of the tip of l(t) and l itself, the time, the history σ(t).
   if (!s.sigmas.empty()) {
-    std::vector<Point> trace;
+    std::vector<figure::Point> trace;
     for (double sigma : s.sigmas) trace.push_back(ConeTip(s.rho, sigma));
     f.items.push_back(WorldLine(trace, Pen(accent, 2.4)));
-    const Point now = ConeTip(s.rho, s.sigmas.back());
-    f.items.push_back(WorldLine({Point::Zero(), now}, Pen(st.ink, 1.5)));
+    const figure::Point now = ConeTip(s.rho, s.sigmas.back());
+    f.items.push_back(WorldLine({figure::Point::Zero(), now}, Pen(st.ink, 1.5)));
     f.items.push_back(Marker(now, 0, accent, st.ink));
   }
   if (!s.times.empty())
     f.items.push_back(PageText("t = " + Number(s.times.back(), 4) + " s", kMarginPt, y,
-                               st.text.tick_label_pt + 1.0, st.ink, HAlign::kLeft, VAlign::kTop));
+                               st.text.tick_label_pt + 1.0, st.ink, figure::HAlign::kLeft,
+                               figure::VAlign::kTop));
   AddHistory(f, axes, s.times, s.sigmas, st);
   return f;
 }
 
-Figure CompareFigure(const DriftState& left, const DriftState& right,
-                     const AnimationFigureOptions& options, const FontSet& fonts) {
+figure::Figure CompareFigure(const DriftState& left, const DriftState& right,
+                             const AnimationFigureOptions& options, const figure::FontSet& fonts) {
   AnimationFigureOptions half = options;
   half.width_in = options.width_in / 2.0;
-  return SideBySide({DriftFigure(left, half, fonts), DriftFigure(right, half, fonts)});
+  return figure::SideBySide({DriftFigure(left, half, fonts), DriftFigure(right, half, fonts)});
 }
 
-Figure SpinUpPanel(const SpinUpHistory& h, const AnimationFigureOptions& o, const FontSet& fonts) {
-  Figure f;
+figure::Figure SpinUpPanel(const SpinUpHistory& h, const AnimationFigureOptions& o,
+                           const figure::FontSet& fonts) {
+  figure::Figure f;
   f.page = {o.width_in, o.height_in, o.dpi, o.style.background};
   const auto [lo, hi] = Drawable(h.omega_lo, h.omega_hi);
   const Axis x{0.0, h.t_end, AxisScale::kLinear, "t (s)"};
@@ -232,7 +238,7 @@ Figure SpinUpPanel(const SpinUpHistory& h, const AnimationFigureOptions& o, cons
   // The stationary speeds and the axes stay; Ω(t) and the readout move.
   for (double w : h.stationary_speeds) {
     if (w < lo || w > hi) continue;
-    Polyline line;
+    figure::Polyline line;
     line.points = {axes.ToPage(0.0, w), axes.ToPage(h.t_end, w)};
     line.stroke = Pen(Muted(o.style), 0.8, {3.0, 2.0});
     f.items.push_back(line);
@@ -240,13 +246,13 @@ Figure SpinUpPanel(const SpinUpHistory& h, const AnimationFigureOptions& o, cons
   axes.Draw(f, o.style, fonts);
   f.static_layer.items = f.items.size();
   AddHistory(f, axes, h.times, h.omegas, o.style);
-  const Rect& a = axes.area();
+  const figure::Rect& a = axes.area();
   if (!h.times.empty())
     f.items.push_back(PageText("t = " + Number(h.times.back(), 4) +
                                    " s,  \u03A9 = " + Number(h.omegas.back(), 6) + " rad/s",
                                a.x, f.page.HeightPt() - 4.0, o.style.text.tick_label_pt + 1.0,
-                               o.style.ink, HAlign::kLeft, VAlign::kTop));
+                               o.style.ink, figure::HAlign::kLeft, figure::VAlign::kTop));
   return f;
 }
 
-}  // namespace gyrophase::figure
+}  // namespace gyrophase::plot

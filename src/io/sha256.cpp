@@ -1,4 +1,4 @@
-#include "regress/sha256.h"
+#include "io/sha256.h"
 
 #include <openssl/evp.h>
 
@@ -8,7 +8,7 @@
 
 #include "model/error.h"
 
-namespace gyrophase::regress {
+namespace gyrophase::io {
 namespace {
 
 EVP_MD_CTX* Context(void* context) { return static_cast<EVP_MD_CTX*>(context); }
@@ -66,4 +66,4 @@ std::string Sha256OfFile(const std::filesystem::path& path) {
   return sha.Finish();
 }
 
-}  // namespace gyrophase::regress
+}  // namespace gyrophase::io

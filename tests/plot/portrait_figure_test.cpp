@@ -2,7 +2,7 @@
 // orbits, four centres). Expected pixel positions come from the projection formulas of figure.h
 // written out in figure_render_test_util.h, never from the builder. Figures are small (3 in at
 // 100 dpi, 300 px) to keep the tests quick.
-#include "figure/portrait_figure.h"
+#include "plot/portrait_figure.h"
 
 #include <gtest/gtest.h>
 
@@ -10,13 +10,13 @@
 #include <filesystem>
 #include <map>
 
-#include "figure/plot_axes.h"
 #include "figure_render_test_util.h"
 #include "io/png.h"
 #include "io/scene_file.h"
-#include "portrait/scene_energy.h"
+#include "pipeline/scene_energy.h"
+#include "plot/plot_axes.h"
 
-namespace gyrophase::figure {
+namespace gyrophase::plot {
 namespace {
 
 using testing::BlobNear;
@@ -46,9 +46,9 @@ const Portrait& DefaultPortrait(int orbits_per_family) {
 // `legend` false for the tests of the sphere's geometry: without a legend the view is the whole
 // page on every page (portrait_figure.h), so DefaultCamera() is its projection; with the
 // legend, a 3 in page in the colour style (four class rows) moves the view below the legends.
-PortraitFigureOptions SmallOptions(StyleName style, bool legend = true) {
+PortraitFigureOptions SmallOptions(figure::StyleName style, bool legend = true) {
   PortraitFigureOptions options;
-  options.style = MakeStyle(style);
+  options.style = figure::MakeStyle(style);
   options.legend = legend;
   options.width_in = options.height_in = kSizeIn;
   options.dpi = kDpi;
@@ -60,7 +60,8 @@ Camera3 DefaultCamera() {
                  kPortraitHalfExtent);
 }
 
-Image Render(const Figure& figure, render::Backend backend = render::Backend::kOsmesa) {
+figure::Image Render(const figure::Figure& figure,
+                     render::Backend backend = render::Backend::kOsmesa) {
   return RendererFor(backend).Render(figure);
 }
 
@@ -76,8 +77,8 @@ TEST(PortraitFigure, DefaultSceneHasEveryClassOfTheNotedFigure) {
 }
 
 TEST(PortraitFigure, SphereSilhouetteHasTheProjectedRadiusAndCentre) {
-  const PortraitFigureOptions options = SmallOptions(StyleName::kColor, false);
-  const Image image = Render(PortraitFigure(DefaultPortrait(2), options));
+  const PortraitFigureOptions options = SmallOptions(figure::StyleName::kColor, false);
+  const figure::Image image = Render(PortraitFigure(DefaultPortrait(2), options));
   ASSERT_EQ(image.width, kSizePx);
   ASSERT_EQ(image.height, kSizePx);
   const Camera3 camera = DefaultCamera();
@@ -149,26 +150,26 @@ TEST(PortraitFigure, EachEquilibriumMarkerIsDrawnAtItsProjectedPosition) {
   // the same figure with invisible markers: per pixel, the marker's coverage a follows from
   // compositing, pixel = under + a·(colour − under), so the coverage-weighted centroid locates
   // the marker to a fraction of a pixel whatever lies beneath it.
-  const Rgba near_color = Rgb8(255, 0, 255), far_color = Rgb8(0, 255, 255);
+  const figure::Rgba near_color = figure::Rgb8(255, 0, 255), far_color = figure::Rgb8(0, 255, 255);
   const auto painted = [&](double alpha) {
-    PortraitFigureOptions o = SmallOptions(StyleName::kColor, false);
-    for (MarkerLook* look :
+    PortraitFigureOptions o = SmallOptions(figure::StyleName::kColor, false);
+    for (figure::MarkerLook* look :
          {&o.style.portrait.minimum, &o.style.portrait.maximum, &o.style.portrait.saddle}) {
-      look->front.fill = look->front.edge = WithAlpha(near_color, alpha);
-      look->behind->fill = look->behind->edge = WithAlpha(far_color, alpha);
+      look->front.fill = look->front.edge = figure::WithAlpha(near_color, alpha);
+      look->behind->fill = look->behind->edge = figure::WithAlpha(far_color, alpha);
     }
     return o;
   };
   const PortraitFigureOptions options = painted(1.0), hidden = painted(0.0);
   const Portrait& portrait = DefaultPortrait(2);
-  const Image image = Render(PortraitFigure(portrait, options));
-  const Image under = Render(PortraitFigure(portrait, hidden));
+  const figure::Image image = Render(PortraitFigure(portrait, options));
+  const figure::Image under = Render(PortraitFigure(portrait, hidden));
   const Camera3 camera = DefaultCamera();
   int checked = 0;
   for (const Equilibrium& e : portrait.equilibria.equilibria) {
     const PixelPoint expected = ProjectToPixel(camera, e.n, kDpi, kSizePx);
     const bool near_side = camera.Depth(e.n) > 0.0;
-    const Rgba c = near_side ? near_color : far_color;
+    const figure::Rgba c = near_side ? near_color : far_color;
     const double window = 12.0;  // px: holds a whole marker (at most 4.6 pt = 6.4 px)
     double mass = 0.0, sx = 0.0, sy = 0.0;
     for (int y = int(expected.y - window); y <= int(expected.y + window); ++y) {
@@ -187,7 +188,7 @@ TEST(PortraitFigure, EachEquilibriumMarkerIsDrawnAtItsProjectedPosition) {
     EXPECT_NEAR(sx / mass, expected.x, kMarkerCentreTolerancePx) << ToString(e.type);
     EXPECT_NEAR(sy / mass, expected.y, kMarkerCentreTolerancePx) << ToString(e.type);
     // Drawn in its side's colour: the other side's colour is not there.
-    const Rgba other = near_side ? far_color : near_color;
+    const figure::Rgba other = near_side ? far_color : near_color;
     EXPECT_EQ(BlobNear(image, expected, window, other, 40).count, 0) << ToString(e.type);
     ++checked;
   }
@@ -195,12 +196,13 @@ TEST(PortraitFigure, EachEquilibriumMarkerIsDrawnAtItsProjectedPosition) {
 }
 
 TEST(PortraitFigure, SeamOrbitShowsOnTheNearAndTheFarSide) {
-  PortraitFigureOptions options = SmallOptions(StyleName::kColor, false);
-  const Rgba near_color = Rgb8(255, 0, 0), far_color = Rgb8(0, 0, 255);
-  options.style.portrait.seam = {Stroke{near_color, 1.5, {}, 0.0}, Stroke{far_color, 1.5, {}, 0.0}};
+  PortraitFigureOptions options = SmallOptions(figure::StyleName::kColor, false);
+  const figure::Rgba near_color = figure::Rgb8(255, 0, 0), far_color = figure::Rgb8(0, 0, 255);
+  options.style.portrait.seam = {figure::Stroke{near_color, 1.5, {}, 0.0},
+                                 figure::Stroke{far_color, 1.5, {}, 0.0}};
   options.class_labels = false;
   const Portrait& portrait = DefaultPortrait(1);
-  const Image image = Render(PortraitFigure(portrait, options));
+  const figure::Image image = Render(PortraitFigure(portrait, options));
   const Camera3 camera = DefaultCamera();
   int near_total = 0, near_hits = 0, far_total = 0, far_hits = 0;
   for (const Orbit& orbit : portrait.orbits) {
@@ -227,10 +229,10 @@ TEST(PortraitFigure, SeamOrbitShowsOnTheNearAndTheFarSide) {
 }
 
 TEST(PortraitFigure, BackgroundIsTheStylesColour) {
-  for (StyleName name : {StyleName::kPaper, StyleName::kColor}) {
+  for (figure::StyleName name : {figure::StyleName::kPaper, figure::StyleName::kColor}) {
     PortraitFigureOptions options = SmallOptions(name);
-    const Image image = Render(PortraitFigure(DefaultPortrait(1), options));
-    const Rgba bg = options.style.background;
+    const figure::Image image = Render(PortraitFigure(DefaultPortrait(1), options));
+    const figure::Rgba bg = options.style.background;
     // The bottom corners hold nothing but the page.
     for (auto [x, y] :
          {std::pair{0, kSizePx - 1}, {kSizePx - 1, kSizePx - 1}, {kSizePx / 2, kSizePx - 1}}) {
@@ -244,16 +246,16 @@ TEST(PortraitFigure, BackgroundIsTheStylesColour) {
 }
 
 TEST(PortraitFigure, LegendIsInTheTopCornersOutsideTheSphere) {
-  const PortraitFigureOptions options = SmallOptions(StyleName::kColor);
-  const Image image = Render(PortraitFigure(DefaultPortrait(1), options));
+  const PortraitFigureOptions options = SmallOptions(figure::StyleName::kColor);
+  const figure::Image image = Render(PortraitFigure(DefaultPortrait(1), options));
   const Camera3 camera = DefaultCamera();
   const PixelPoint centre = ProjectToPixel(camera, Eigen::Vector3d::Zero(), kDpi, kSizePx);
   const double radius_px = camera.s_pt * kDpi / 72.0;
-  const PortraitLook& look = options.style.portrait;
+  const figure::PortraitLook& look = options.style.portrait;
   // Rows of the curve legend (top left): separatrix, about a minimum, about a maximum, seam.
   const double row_pt = 1.35 * options.style.text.tick_label_pt;
-  const Rgba samples[] = {look.separatrix.front.color, look.about_min.front.color,
-                          look.about_max.front.color, look.seam.front.color};
+  const figure::Rgba samples[] = {look.separatrix.front.color, look.about_min.front.color,
+                                  look.about_max.front.color, look.seam.front.color};
   const double page_pt = 72.0 * kSizeIn;
   for (std::size_t i = 0; i < std::size(samples); ++i) {
     const double y_pt = page_pt - kLegendMarginPt - row_pt * (static_cast<double>(i) + 0.5);
@@ -307,7 +309,7 @@ TEST(PortraitFigure, LegendIsInTheTopCornersOutsideTheSphere) {
 // vertically centred anchor, which holds DejaVu's capitals and descenders (ascender 0.93 em,
 // descender 0.24 em, so ±0.58 em about their middle).
 TEST(PortraitFigure, LegendNeverCoversTheSphereOnSmallPages) {
-  const FontSet fonts;
+  const figure::FontSet fonts;
   const std::vector<std::string> legend_texts = {"separatrix (1)", "about a centre (2)",
                                                  "seam orbit (3)", "minimum of U₂",
                                                  "maximum of U₂",  "saddle"};
@@ -318,15 +320,15 @@ TEST(PortraitFigure, LegendNeverCoversTheSphereOnSmallPages) {
   for (const Case page :
        {Case{2.4, 2.4, true}, Case{2.5, 2.5, true}, Case{2.0, 3.5, true}, Case{3.5, 2.0, true},
         Case{3.0, 3.0, true}, Case{2.0, 2.0, false}, Case{1.5, 1.5, false}}) {
-    PortraitFigureOptions options = SmallOptions(StyleName::kPaper);
+    PortraitFigureOptions options = SmallOptions(figure::StyleName::kPaper);
     options.width_in = page.width_in;
     options.height_in = page.height_in;
-    const Figure figure = PortraitFigure(DefaultPortrait(1), options);
+    const figure::Figure figure = PortraitFigure(DefaultPortrait(1), options);
     const double W = 72.0 * page.width_in, H = 72.0 * page.height_in;
     const std::string where =
         std::to_string(page.width_in) + " x " + std::to_string(page.height_in) + " in";
     ASSERT_EQ(figure.views.size(), 1u);
-    const Rect& viewport = figure.views[0].viewport;
+    const figure::Rect& viewport = figure.views[0].viewport;
     EXPECT_GE(viewport.height, 0.6 * H - 1e-9) << where;
     EXPECT_EQ(figure.notes.empty(), page.legend_fits) << where;
     if (!page.legend_fits) {
@@ -338,24 +340,24 @@ TEST(PortraitFigure, LegendNeverCoversTheSphereOnSmallPages) {
     EXPECT_LE(cx + radius, W) << where;
     EXPECT_GE(cy - radius, 0.0) << where;
     EXPECT_LE(cy + radius, H) << where;
-    std::vector<Rect> boxes;
-    for (const Item& item : figure.items) {
-      const Text* text = std::get_if<Text>(&item);
-      if (!text || text->view != kPageFrame ||
+    std::vector<figure::Rect> boxes;
+    for (const figure::Item& item : figure.items) {
+      const figure::Text* text = std::get_if<figure::Text>(&item);
+      if (!text || text->view != figure::kPageFrame ||
           std::find(legend_texts.begin(), legend_texts.end(), text->utf8) == legend_texts.end())
         continue;
-      ASSERT_EQ(text->halign, HAlign::kLeft);
-      ASSERT_EQ(text->valign, VAlign::kMiddle);
+      ASSERT_EQ(text->halign, figure::HAlign::kLeft);
+      ASSERT_EQ(text->valign, figure::VAlign::kMiddle);
       const double width = TextWidthPt(fonts, text->font, text->utf8, text->size_pt);
-      const Rect box{text->anchor.x(), text->anchor.y() - 0.6 * text->size_pt, width,
-                     1.2 * text->size_pt};
+      const figure::Rect box{text->anchor.x(), text->anchor.y() - 0.6 * text->size_pt, width,
+                             1.2 * text->size_pt};
       const double nx = std::clamp(cx, box.x, box.x + box.width);
       const double ny = std::clamp(cy, box.y, box.y + box.height);
       EXPECT_GT(std::hypot(nx - cx, ny - cy), radius) << where << ": '" << text->utf8 << "'";
       EXPECT_GE(box.x, 0.0) << where << ": '" << text->utf8 << "'";
       EXPECT_LE(box.x + box.width, W) << where << ": '" << text->utf8 << "'";
       EXPECT_LE(box.y + box.height, H) << where << ": '" << text->utf8 << "'";
-      for (const Rect& other : boxes) {
+      for (const figure::Rect& other : boxes) {
         const bool apart = box.x + box.width <= other.x || other.x + other.width <= box.x ||
                            box.y + box.height <= other.y || other.y + other.height <= box.y;
         EXPECT_TRUE(apart) << where << ": '" << text->utf8 << "' overlaps another entry";
@@ -370,13 +372,13 @@ TEST(PortraitFigure, LegendNeverCoversTheSphereOnSmallPages) {
 // labels (--no-labels) the legend does not mention them.
 TEST(PortraitFigure, LegendNumbersTheClassesOnlyWhenTheLabelsAreDrawn) {
   for (bool labels : {true, false}) {
-    PortraitFigureOptions options = SmallOptions(StyleName::kPaper);
+    PortraitFigureOptions options = SmallOptions(figure::StyleName::kPaper);
     options.class_labels = labels;
     options.width_in = options.height_in = 3.5;
-    const Figure figure = PortraitFigure(DefaultPortrait(1), options);
+    const figure::Figure figure = PortraitFigure(DefaultPortrait(1), options);
     std::vector<std::string> texts;
-    for (const Item& item : figure.items)
-      if (const Text* text = std::get_if<Text>(&item)) texts.push_back(text->utf8);
+    for (const figure::Item& item : figure.items)
+      if (const figure::Text* text = std::get_if<figure::Text>(&item)) texts.push_back(text->utf8);
     const auto has = [&](const std::string& t) {
       return std::find(texts.begin(), texts.end(), t) != texts.end();
     };
@@ -389,20 +391,23 @@ TEST(PortraitFigure, LegendNumbersTheClassesOnlyWhenTheLabelsAreDrawn) {
 }
 
 TEST(PortraitFigure, OsmesaAndEglGiveIdenticalPixels) {
-  const Figure figure = PortraitFigure(DefaultPortrait(2), SmallOptions(StyleName::kColor));
+  const figure::Figure figure =
+      PortraitFigure(DefaultPortrait(2), SmallOptions(figure::StyleName::kColor));
   EXPECT_TRUE(Render(figure, render::Backend::kOsmesa) == Render(figure, render::Backend::kEgl));
 }
 
 TEST(PortraitFigure, TwoRunsGiveIdenticalPixels) {
   // Built twice from the same portrait, and rendered with another figure in between.
   const Portrait& portrait = DefaultPortrait(2);
-  const Image first = Render(PortraitFigure(portrait, SmallOptions(StyleName::kPaper)));
-  Render(PortraitFigure(portrait, SmallOptions(StyleName::kColor)));
-  EXPECT_TRUE(first == Render(PortraitFigure(portrait, SmallOptions(StyleName::kPaper))));
+  const figure::Image first =
+      Render(PortraitFigure(portrait, SmallOptions(figure::StyleName::kPaper)));
+  Render(PortraitFigure(portrait, SmallOptions(figure::StyleName::kColor)));
+  EXPECT_TRUE(first == Render(PortraitFigure(portrait, SmallOptions(figure::StyleName::kPaper))));
 }
 
 TEST(PortraitFigure, PngDecodesToTheRenderedPixels) {
-  const Image image = Render(PortraitFigure(DefaultPortrait(2), SmallOptions(StyleName::kColor)));
+  const figure::Image image =
+      Render(PortraitFigure(DefaultPortrait(2), SmallOptions(figure::StyleName::kColor)));
   const std::string path =
       (std::filesystem::path(::testing::TempDir()) / "portrait_figure.png").string();
   const std::vector<io::PngText> text = {{"Software", "gyrophase"}, {"gyrophase figure", "test"}};
@@ -415,16 +420,16 @@ TEST(PortraitFigure, PngDecodesToTheRenderedPixels) {
 TEST(PortraitFigure, LinesAndTextScaleWithDpi) {
   // The same page at 100 and 200 dpi: twice the pixels each way, and the ink covers four
   // times the pixel area (the look is resolution independent) up to anti-aliasing of edges.
-  PortraitFigureOptions options = SmallOptions(StyleName::kPaper);
+  PortraitFigureOptions options = SmallOptions(figure::StyleName::kPaper);
   options.width_in = options.height_in = 1.5;
-  const auto ink = [](const Image& image) {
+  const auto ink = [](const figure::Image& image) {
     double sum = 0.0;
     for (std::size_t i = 0; i < image.rgba.size(); i += 4) sum += (255.0 - image.rgba[i]) / 255.0;
     return sum;
   };
-  const Image low = Render(PortraitFigure(DefaultPortrait(1), options));
+  const figure::Image low = Render(PortraitFigure(DefaultPortrait(1), options));
   options.dpi = 2 * kDpi;
-  const Image high = Render(PortraitFigure(DefaultPortrait(1), options));
+  const figure::Image high = Render(PortraitFigure(DefaultPortrait(1), options));
   ASSERT_EQ(high.width, 2 * low.width);
   // Coverage is conserved by anti-aliasing; the tolerance covers glyph hinting-free raster
   // differences and the finer tessellation at 200 dpi (measured ~1 %).
@@ -433,4 +438,4 @@ TEST(PortraitFigure, LinesAndTextScaleWithDpi) {
 }
 
 }  // namespace
-}  // namespace gyrophase::figure
+}  // namespace gyrophase::plot

@@ -30,8 +30,8 @@
 #include <vector>
 
 #include "dynamics/stationary_regime.h"
-#include "figure/animation_figures.h"
 #include "model/scene.h"
+#include "plot/animation_figures.h"
 #include "portrait/portrait.h"
 #include "spinup/spinup_analysis.h"
 
@@ -52,7 +52,7 @@ struct AnimationOptions {
   std::optional<double> t_end;                 // spinup: physical span, s
   std::optional<Eigen::Vector3d> from, from2;  // compare (and nutation/drift: from)
   double trail_periods = 0.35;                 // nutation: trail length in periods
-  figure::AnimationFigureOptions figure;
+  plot::AnimationFigureOptions figure;
 };
 
 // One drift history: the motion from one start point.

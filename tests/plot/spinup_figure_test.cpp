@@ -1,7 +1,7 @@
 // Render tests of the spin-up figure of the built-in default scene (three stationary speeds:
 // unstable, stable near 1/T4 = 50 rad/s, unstable). Marker positions are checked against the
 // axis map written out here (Ω enters linearly, or through log Ω), not against the builder.
-#include "figure/spinup_figure.h"
+#include "plot/spinup_figure.h"
 
 #include <gtest/gtest.h>
 
@@ -10,9 +10,9 @@
 
 #include "figure_render_test_util.h"
 #include "io/scene_file.h"
-#include "spinup/resolve_spin.h"
+#include "pipeline/scene_suspension.h"
 
-namespace gyrophase::figure {
+namespace gyrophase::plot {
 namespace {
 
 using testing::BlobNear;
@@ -29,15 +29,15 @@ const SpinUpAnalysis& DefaultAnalysis() {
 // Stable speeds magenta discs, unstable ones cyan discs: colours that occur nowhere else.
 SpinUpFigureOptions MarkedOptions(bool log_omega) {
   SpinUpFigureOptions options;
-  options.style = MakeStyle(StyleName::kColor);
+  options.style = figure::MakeStyle(figure::StyleName::kColor);
   options.width_in = 4.0;
   options.height_in = 3.0;
   options.dpi = 100.0;
   options.log_omega = log_omega;
-  options.style.plot.stable_speed = {MarkerShape::kCircle, 7.0, Rgb8(255, 0, 255),
-                                     Rgb8(255, 0, 255), 0.0};
-  options.style.plot.unstable_speed = {MarkerShape::kCircle, 7.0, Rgb8(0, 255, 255),
-                                       Rgb8(0, 255, 255), 0.0};
+  options.style.plot.stable_speed = {figure::MarkerShape::kCircle, 7.0, figure::Rgb8(255, 0, 255),
+                                     figure::Rgb8(255, 0, 255), 0.0};
+  options.style.plot.unstable_speed = {figure::MarkerShape::kCircle, 7.0, figure::Rgb8(0, 255, 255),
+                                       figure::Rgb8(0, 255, 255), 0.0};
   return options;
 }
 
@@ -50,11 +50,11 @@ struct FoundSpeed {
 // Finds the speed markers as connected blobs of their unique colours. The legend above the plot
 // shows the same markers: the speed markers are the blobs on the row most blobs share (the zero
 // line holds three, the legend row two).
-std::vector<FoundSpeed> FindMarkers(const Image& image, const SpinUpAnalysis& analysis,
+std::vector<FoundSpeed> FindMarkers(const figure::Image& image, const SpinUpAnalysis& analysis,
                                     const SpinUpFigureOptions& options) {
   std::vector<FoundSpeed> found;
   for (const bool stable : {true, false}) {
-    const Rgba c =
+    const figure::Rgba c =
         stable ? options.style.plot.stable_speed.fill : options.style.plot.unstable_speed.fill;
     std::vector<char> seen(static_cast<std::size_t>(image.width * image.height), 0);
     for (int y0 = 0; y0 < image.height; ++y0) {
@@ -99,7 +99,8 @@ void ExpectMarkersOnTheAxisMap(bool log_omega) {
   const SpinUpAnalysis& analysis = DefaultAnalysis();
   ASSERT_EQ(analysis.speeds.size(), 3u);
   const SpinUpFigureOptions options = MarkedOptions(log_omega);
-  const Image image = RendererFor(render::Backend::kOsmesa).Render(SpinUpFigure(analysis, options));
+  const figure::Image image =
+      RendererFor(render::Backend::kOsmesa).Render(SpinUpFigure(analysis, options));
   const std::vector<FoundSpeed> found = FindMarkers(image, analysis, options);
   ASSERT_EQ(found.size(), 3u);
   const auto t = [&](double omega) { return log_omega ? std::log(omega) : omega; };
@@ -118,8 +119,9 @@ void ExpectMarkersOnTheAxisMap(bool log_omega) {
   // In the real style (same layout: marker colours do not move anything) a stable speed is
   // filled with ink and an unstable one hollow (white at its centre).
   SpinUpFigureOptions real = options;
-  real.style = MakeStyle(StyleName::kColor);
-  const Image styled = RendererFor(render::Backend::kOsmesa).Render(SpinUpFigure(analysis, real));
+  real.style = figure::MakeStyle(figure::StyleName::kColor);
+  const figure::Image styled =
+      RendererFor(render::Backend::kOsmesa).Render(SpinUpFigure(analysis, real));
   for (const FoundSpeed& f : found) {
     const std::uint8_t* centre =
         styled.Pixel(int(std::lround(f.blob.x)), int(std::lround(f.blob.y)));
@@ -135,10 +137,10 @@ TEST(SpinUpFigure, SpeedMarkersLieOnTheLogAxisMap) { ExpectMarkersOnTheAxisMap(t
 
 TEST(SpinUpFigure, SpeedsAreLabelledWithTheirValuesAndTheAxesSayWhatIsPlotted) {
   const SpinUpAnalysis& analysis = DefaultAnalysis();
-  const Figure figure = SpinUpFigure(analysis, {});
+  const figure::Figure figure = SpinUpFigure(analysis, {});
   std::vector<std::string> texts;
-  for (const Item& item : figure.items)
-    if (const auto* text = std::get_if<Text>(&item)) texts.push_back(text->utf8);
+  for (const figure::Item& item : figure.items)
+    if (const auto* text = std::get_if<figure::Text>(&item)) texts.push_back(text->utf8);
   for (const StationarySpeed& s : analysis.speeds) {
     // A label whose number is the speed to the 4 significant digits shown.
     const bool labelled = std::any_of(texts.begin(), texts.end(), [&](const std::string& t) {
@@ -166,4 +168,4 @@ TEST(SpinUpFigure, BadRangesAreClearErrors) {
 }
 
 }  // namespace
-}  // namespace gyrophase::figure
+}  // namespace gyrophase::plot

@@ -1,16 +1,16 @@
-#include "animation/animation.h"
+#include "pipeline/animation.h"
 
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
 
-#include "dynamics/scene_problem.h"
 #include "dynamics/simulation.h"
 #include "figure/compose.h"
-#include "figure/spinup_figure.h"
 #include "model/error.h"
-#include "portrait/scene_energy.h"
+#include "pipeline/scene_energy.h"
+#include "pipeline/scene_problem.h"
+#include "plot/spinup_figure.h"
 
 namespace gyrophase {
 
@@ -137,7 +137,7 @@ Animation MakeAnimation(const Scene& scene, const AnimationOptions& o) {
       const auto centre = RepresentativeStart(energy, a.portrait_, OrbitClass::kCenter);
       const auto seam = RepresentativeStart(energy, a.portrait_, OrbitClass::kSeam);
       if (!centre || !seam)
-        throw InputError(scene.name + ": the portrait has no " +
+        throw InputError(scene.source + ": the portrait has no " +
                          std::string(seam ? "centre" : "seam") +
                          " orbits to compare (the unbalance lies along a major or minor axis?); "
                          "give both start points with --from and --from2");
@@ -190,9 +190,9 @@ std::string Animation::Summary() const {
 
 namespace {
 
-figure::DriftState DriftStateAt(const DriftRun& run, double rho, const std::vector<double>& times,
-                                size_t k) {
-  figure::DriftState d;
+plot::DriftState DriftStateAt(const DriftRun& run, double rho, const std::vector<double>& times,
+                              size_t k) {
+  plot::DriftState d;
   d.rho = rho;
   d.t_end = times.back();
   d.mean_rate = run.orbit.mean_sigma_rate;
@@ -223,7 +223,7 @@ figure::Figure Animation::FrameFigure(size_t i, const figure::FontSet& fonts) co
   switch (options_.view) {
     case AnimationView::kNutation: {
       const DriftRun& run = runs_.front();
-      figure::NutationState s;
+      plot::NutationState s;
       s.portrait = &portrait_;
       s.t = times_[i];
       s.period = run.orbit.period;
@@ -233,31 +233,31 @@ figure::Figure Animation::FrameFigure(size_t i, const figure::FontSet& fonts) co
           std::lower_bound(times_.begin(), times_.begin() + static_cast<long>(i), trail_start);
       for (auto j = static_cast<size_t>(first - times_.begin()); j <= i; ++j)
         s.trail.push_back(run.samples[j].n.normalized());
-      return figure::NutationFigure(s, fo);
+      return plot::NutationFigure(s, fo);
     }
     case AnimationView::kDrift:
-      return figure::DriftFigure(DriftStateAt(runs_.front(), rho_, times_, i), fo, fonts);
+      return plot::DriftFigure(DriftStateAt(runs_.front(), rho_, times_, i), fo, fonts);
     case AnimationView::kCompare:
-      return figure::CompareFigure(DriftStateAt(runs_[0], rho_, times_, i),
-                                   DriftStateAt(runs_[1], rho_, times_, i), fo, fonts);
+      return plot::CompareFigure(DriftStateAt(runs_[0], rho_, times_, i),
+                                 DriftStateAt(runs_[1], rho_, times_, i), fo, fonts);
     case AnimationView::kSpinUp: {
-      figure::AnimationFigureOptions half = fo;
+      plot::AnimationFigureOptions half = fo;
       half.width_in = fo.width_in / 2.0;
-      figure::SpinUpHistory h;
+      plot::SpinUpHistory h;
       h.times.assign(times_.begin(), times_.begin() + static_cast<long>(i) + 1);
       h.omegas.assign(omegas_.begin(), omegas_.begin() + static_cast<long>(i) + 1);
       h.t_end = times_.back();
       h.omega_lo = omega_lo_;
       h.omega_hi = omega_hi_;
       for (const StationarySpeed& s : analysis_.speeds) h.stationary_speeds.push_back(s.omega);
-      figure::SpinUpFigureOptions so;
+      plot::SpinUpFigureOptions so;
       so.style = fo.style;
       so.width_in = half.width_in;
       so.height_in = fo.height_in;
       so.dpi = fo.dpi;
       so.current_omega = omegas_[i];
       return figure::SideBySide(
-          {figure::SpinUpPanel(h, half, fonts), figure::SpinUpFigure(analysis_, so)});
+          {plot::SpinUpPanel(h, half, fonts), plot::SpinUpFigure(analysis_, so)});
     }
   }
   throw std::logic_error("Animation::Frame: unknown view");

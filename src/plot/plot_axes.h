@@ -20,7 +20,7 @@
 #include "figure/figure_style.h"
 #include "figure/text_layout.h"
 
-namespace gyrophase::figure {
+namespace gyrophase::plot {
 
 enum class AxisScale { kLinear, kLog };
 
@@ -50,38 +50,41 @@ void ValidateAxis(const Axis& axis, const char* name);
 
 class PlotAxes {
  public:
-  PlotAxes(Rect area, Axis x, Axis y);
+  PlotAxes(figure::Rect area, Axis x, Axis y);
 
   double PageX(double x) const;
   double PageY(double y) const;
-  Point ToPage(double x, double y) const { return {PageX(x), PageY(y), 0.0}; }
-  const Rect& area() const { return area_; }
+  figure::Point ToPage(double x, double y) const { return {PageX(x), PageY(y), 0.0}; }
+  const figure::Rect& area() const { return area_; }
   const Axis& x() const { return x_; }
   const Axis& y() const { return y_; }
   Ticks XTicks() const;
   Ticks YTicks() const;
 
   // The frame, inward ticks on all four sides, tick labels below and left, axis labels.
-  void Draw(Figure& figure, const FigureStyle& style, const FontSet& fonts) const;
+  void Draw(figure::Figure& figure, const figure::FigureStyle& style,
+            const figure::FontSet& fonts) const;
 
  private:
-  Rect area_;
+  figure::Rect area_;
   Axis x_, y_;
 };
 
 // The plot area inside `page` that leaves room for the tick and axis labels of `x` and `y`
 // (measured with `fonts`) and a top margin of `top_pt` (for annotations above the plot).
-Rect PlotAreaFor(const Page& page, const Axis& x, const Axis& y, const FigureStyle& style,
-                 const FontSet& fonts, double top_pt);
+figure::Rect PlotAreaFor(const figure::Page& page, const Axis& x, const Axis& y,
+                         const figure::FigureStyle& style, const figure::FontSet& fonts,
+                         double top_pt);
 
 // An axis-aligned filled rectangle (drawn as one stroke with butt caps as wide as the rect).
-void AddFilledRect(Figure& figure, const Rect& rect, Rgba color,
-                   const std::optional<Rect>& clip = std::nullopt);
+void AddFilledRect(figure::Figure& figure, const figure::Rect& rect, figure::Rgba color,
+                   const std::optional<figure::Rect>& clip = std::nullopt);
 
 struct LegendEntry {
   std::string text;
-  std::optional<Stroke> line;         // a line sample
-  std::optional<MarkerStyle> marker;  // a marker sample (drawn over the line sample, if any)
+  std::optional<figure::Stroke> line;  // a line sample
+  std::optional<figure::MarkerStyle>
+      marker;  // a marker sample (drawn over the line sample, if any)
 };
 
 enum class Corner { kTopLeft, kTopRight, kBottomLeft, kBottomRight };
@@ -92,28 +95,29 @@ inline constexpr double kLegendSampleWidthPt = 15.0;
 enum class LegendLayout { kColumn, kRow };
 
 // The size (x = y = 0) of the box a legend of these entries occupies.
-Rect LegendSize(const std::vector<LegendEntry>& entries, const FigureStyle& style,
-                const FontSet& fonts, LegendLayout layout = LegendLayout::kColumn);
+figure::Rect LegendSize(const std::vector<LegendEntry>& entries, const figure::FigureStyle& style,
+                        const figure::FontSet& fonts, LegendLayout layout = LegendLayout::kColumn);
 
 // Where a box of `size` goes in a corner of `area`, kLegendMarginPt inside its edges.
-Rect LegendBox(const Rect& size, const Rect& area, Corner corner);
+figure::Rect LegendBox(const figure::Rect& size, const figure::Rect& area, Corner corner);
 
 // The entries in a column (or a row) at LegendBox(LegendSize(...), area, corner), on a
 // background-coloured box; returns the box the legend occupies.
-Rect AddLegend(Figure& figure, const std::vector<LegendEntry>& entries, const Rect& area,
-               Corner corner, const FigureStyle& style, const FontSet& fonts,
-               LegendLayout layout = LegendLayout::kColumn);
+figure::Rect AddLegend(figure::Figure& figure, const std::vector<LegendEntry>& entries,
+                       const figure::Rect& area, Corner corner, const figure::FigureStyle& style,
+                       const figure::FontSet& fonts, LegendLayout layout = LegendLayout::kColumn);
 
 // The same legend drawn into a box placed by the caller (of LegendSize's size).
-void DrawLegend(Figure& figure, const std::vector<LegendEntry>& entries, const Rect& box,
-                const FigureStyle& style, const FontSet& fonts,
-                LegendLayout layout = LegendLayout::kColumn);
+void DrawLegend(figure::Figure& figure, const std::vector<LegendEntry>& entries,
+                const figure::Rect& box, const figure::FigureStyle& style,
+                const figure::FontSet& fonts, LegendLayout layout = LegendLayout::kColumn);
 
 // A page-frame text item at (x, y) points.
-Text PageText(std::string utf8, double x, double y, double size_pt, Rgba color, HAlign h, VAlign v,
-              double rotation_deg = 0.0);
+figure::Text PageText(std::string utf8, double x, double y, double size_pt, figure::Rgba color,
+                      figure::HAlign h, figure::VAlign v, double rotation_deg = 0.0);
 
 // Width of a text in points.
-double TextWidthPt(const FontSet& fonts, Font font, const std::string& utf8, double size_pt);
+double TextWidthPt(const figure::FontSet& fonts, figure::Font font, const std::string& utf8,
+                   double size_pt);
 
-}  // namespace gyrophase::figure
+}  // namespace gyrophase::plot

@@ -1,4 +1,4 @@
-#include "figure/plot_axes.h"
+#include "plot/plot_axes.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 
 #include "model/error.h"
 
-namespace gyrophase::figure {
+namespace gyrophase::plot {
 namespace {
 
 constexpr double kTickLabelGapPt = 2.5;  // between a tick label and the frame
@@ -49,21 +49,22 @@ Ticks TicksOf(const Axis& axis) {
                                        : LinearTicks(axis.min, axis.max);
 }
 
-double MaxLabelWidth(const Ticks& ticks, const FontSet& fonts, double size_pt) {
+double MaxLabelWidth(const Ticks& ticks, const figure::FontSet& fonts, double size_pt) {
   double width = 0.0;
   for (const std::string& label : ticks.labels)
-    width = std::max(width, TextWidthPt(fonts, Font::kSans, label, size_pt));
+    width = std::max(width, TextWidthPt(fonts, figure::Font::kSans, label, size_pt));
   return width;
 }
 
 // Height of a line of text from its descender to its ascender, points.
-double LineHeightPt(const FontSet& fonts, double size_pt) {
-  const FontMetrics m = fonts.Layout(Font::kSans, "0").metrics;
+double LineHeightPt(const figure::FontSet& fonts, double size_pt) {
+  const figure::FontMetrics m = fonts.Layout(figure::Font::kSans, "0").metrics;
   return (m.ascender - m.descender) * size_pt;
 }
 
-Polyline PageLine(std::vector<Point> points, const Stroke& stroke, bool closed = false) {
-  Polyline line;
+figure::Polyline PageLine(std::vector<figure::Point> points, const figure::Stroke& stroke,
+                          bool closed = false) {
+  figure::Polyline line;
   line.points = std::move(points);
   line.stroke = stroke;
   line.closed = closed;
@@ -147,7 +148,8 @@ void ValidateAxis(const Axis& axis, const char* name) {
   throw InputError(message.str());
 }
 
-PlotAxes::PlotAxes(Rect area, Axis x, Axis y) : area_(area), x_(std::move(x)), y_(std::move(y)) {
+PlotAxes::PlotAxes(figure::Rect area, Axis x, Axis y)
+    : area_(area), x_(std::move(x)), y_(std::move(y)) {
   ValidateAxis(x_, "x");
   ValidateAxis(y_, "y");
 }
@@ -157,26 +159,28 @@ double PlotAxes::PageY(double y) const { return area_.y + area_.height * Fractio
 Ticks PlotAxes::XTicks() const { return TicksOf(x_); }
 Ticks PlotAxes::YTicks() const { return TicksOf(y_); }
 
-void PlotAxes::Draw(Figure& figure, const FigureStyle& style, const FontSet& fonts) const {
-  const PlotLook& look = style.plot;
+void PlotAxes::Draw(figure::Figure& figure, const figure::FigureStyle& style,
+                    const figure::FontSet& fonts) const {
+  const figure::PlotLook& look = style.plot;
   const double x0 = area_.x, x1 = area_.x + area_.width;
   const double y0 = area_.y, y1 = area_.y + area_.height;
-  figure.items.emplace_back(PageLine(
-      {Point(x0, y0, 0), Point(x1, y0, 0), Point(x1, y1, 0), Point(x0, y1, 0)}, look.frame, true));
+  figure.items.emplace_back(PageLine({figure::Point(x0, y0, 0), figure::Point(x1, y0, 0),
+                                      figure::Point(x1, y1, 0), figure::Point(x0, y1, 0)},
+                                     look.frame, true));
   const auto tick_marks = [&](const std::vector<double>& values, bool along_x, double length) {
     for (double v : values) {
       if (along_x) {
         const double X = PageX(v);
         figure.items.emplace_back(
-            PageLine({Point(X, y0, 0), Point(X, y0 + length, 0)}, look.frame));
+            PageLine({figure::Point(X, y0, 0), figure::Point(X, y0 + length, 0)}, look.frame));
         figure.items.emplace_back(
-            PageLine({Point(X, y1, 0), Point(X, y1 - length, 0)}, look.frame));
+            PageLine({figure::Point(X, y1, 0), figure::Point(X, y1 - length, 0)}, look.frame));
       } else {
         const double Y = PageY(v);
         figure.items.emplace_back(
-            PageLine({Point(x0, Y, 0), Point(x0 + length, Y, 0)}, look.frame));
+            PageLine({figure::Point(x0, Y, 0), figure::Point(x0 + length, Y, 0)}, look.frame));
         figure.items.emplace_back(
-            PageLine({Point(x1, Y, 0), Point(x1 - length, Y, 0)}, look.frame));
+            PageLine({figure::Point(x1, Y, 0), figure::Point(x1 - length, Y, 0)}, look.frame));
       }
     }
   };
@@ -189,36 +193,39 @@ void PlotAxes::Draw(Figure& figure, const FigureStyle& style, const FontSet& fon
   const double tick_pt = style.text.tick_label_pt, label_pt = style.text.label_pt;
   for (std::size_t i = 0; i < xt.major.size(); ++i) {
     figure.items.emplace_back(PageText(xt.labels[i], PageX(xt.major[i]), y0 - kTickLabelGapPt,
-                                       tick_pt, style.ink, HAlign::kCenter, VAlign::kTop));
+                                       tick_pt, style.ink, figure::HAlign::kCenter,
+                                       figure::VAlign::kTop));
   }
   for (std::size_t i = 0; i < yt.major.size(); ++i) {
     figure.items.emplace_back(PageText(yt.labels[i], x0 - kTickLabelGapPt, PageY(yt.major[i]),
-                                       tick_pt, style.ink, HAlign::kRight, VAlign::kMiddle));
+                                       tick_pt, style.ink, figure::HAlign::kRight,
+                                       figure::VAlign::kMiddle));
   }
   // x label below the tick labels (cap height ≈ 0.73 em), y label left of the widest one.
-  figure.items.emplace_back(PageText(x_.label, 0.5 * (x0 + x1),
-                                     y0 - kTickLabelGapPt - 0.73 * tick_pt - kAxisLabelGapPt,
-                                     label_pt, style.ink, HAlign::kCenter, VAlign::kTop));
+  figure.items.emplace_back(
+      PageText(x_.label, 0.5 * (x0 + x1), y0 - kTickLabelGapPt - 0.73 * tick_pt - kAxisLabelGapPt,
+               label_pt, style.ink, figure::HAlign::kCenter, figure::VAlign::kTop));
   const double y_label_x =
       x0 - kTickLabelGapPt - MaxLabelWidth(yt, fonts, tick_pt) - kAxisLabelGapPt;
   figure.items.emplace_back(PageText(y_.label, y_label_x, 0.5 * (y0 + y1), label_pt, style.ink,
-                                     HAlign::kCenter, VAlign::kBottom, 90.0));
+                                     figure::HAlign::kCenter, figure::VAlign::kBottom, 90.0));
   for (const auto& [ticks, vertical] : {std::pair{&xt, false}, std::pair{&yt, true}}) {
     if (ticks->power_of_ten == 0) continue;
     const std::string factor = "×10" + Superscript(ticks->power_of_ten);
     if (vertical) {
-      figure.items.emplace_back(
-          PageText(factor, x0, y1 + 2.0, tick_pt, style.ink, HAlign::kLeft, VAlign::kBottom));
+      figure.items.emplace_back(PageText(factor, x0, y1 + 2.0, tick_pt, style.ink,
+                                         figure::HAlign::kLeft, figure::VAlign::kBottom));
     } else {
-      figure.items.emplace_back(PageText(factor, x1,
-                                         y0 - kTickLabelGapPt - 0.73 * tick_pt - kAxisLabelGapPt,
-                                         tick_pt, style.ink, HAlign::kRight, VAlign::kTop));
+      figure.items.emplace_back(
+          PageText(factor, x1, y0 - kTickLabelGapPt - 0.73 * tick_pt - kAxisLabelGapPt, tick_pt,
+                   style.ink, figure::HAlign::kRight, figure::VAlign::kTop));
     }
   }
 }
 
-Rect PlotAreaFor(const Page& page, const Axis& x, const Axis& y, const FigureStyle& style,
-                 const FontSet& fonts, double top_pt) {
+figure::Rect PlotAreaFor(const figure::Page& page, const Axis& x, const Axis& y,
+                         const figure::FigureStyle& style, const figure::FontSet& fonts,
+                         double top_pt) {
   ValidateAxis(x, "x");
   ValidateAxis(y, "y");
   const double tick_pt = style.text.tick_label_pt, label_pt = style.text.label_pt;
@@ -228,21 +235,23 @@ Rect PlotAreaFor(const Page& page, const Axis& x, const Axis& y, const FigureSty
   const double bottom = kPageMarginPt + LineHeightPt(fonts, label_pt) + kAxisLabelGapPt +
                         0.73 * tick_pt + kTickLabelGapPt;
   const double last_label =
-      xt.labels.empty() ? 0.0 : TextWidthPt(fonts, Font::kSans, xt.labels.back(), tick_pt);
+      xt.labels.empty() ? 0.0 : TextWidthPt(fonts, figure::Font::kSans, xt.labels.back(), tick_pt);
   const double right = kPageMarginPt + std::max(4.0, 0.5 * last_label);
   return {left, bottom, page.WidthPt() - left - right, page.HeightPt() - bottom - top_pt};
 }
 
-void AddFilledRect(Figure& figure, const Rect& rect, Rgba color, const std::optional<Rect>& clip) {
-  Polyline band;
+void AddFilledRect(figure::Figure& figure, const figure::Rect& rect, figure::Rgba color,
+                   const std::optional<figure::Rect>& clip) {
+  figure::Polyline band;
   const double mid = rect.y + 0.5 * rect.height;
-  band.points = {Point(rect.x, mid, 0.0), Point(rect.x + rect.width, mid, 0.0)};
+  band.points = {figure::Point(rect.x, mid, 0.0), figure::Point(rect.x + rect.width, mid, 0.0)};
   band.stroke = {color, rect.height, {}, 0.0};
   band.clip = clip;
   figure.items.emplace_back(std::move(band));
 }
 
-double TextWidthPt(const FontSet& fonts, Font font, const std::string& utf8, double size_pt) {
+double TextWidthPt(const figure::FontSet& fonts, figure::Font font, const std::string& utf8,
+                   double size_pt) {
   return fonts.Layout(font, utf8).advance_em * size_pt;
 }
 
@@ -250,23 +259,24 @@ namespace {
 
 constexpr double kLegendGapPt = 4.0;        // sample to text
 constexpr double kLegendColumnGapPt = 9.0;  // between the entries of a row
-double LegendRowPt(const FigureStyle& style) { return 1.35 * style.text.tick_label_pt; }
+double LegendRowPt(const figure::FigureStyle& style) { return 1.35 * style.text.tick_label_pt; }
 
 std::vector<double> LegendEntryWidths(const std::vector<LegendEntry>& entries,
-                                      const FigureStyle& style, const FontSet& fonts) {
+                                      const figure::FigureStyle& style,
+                                      const figure::FontSet& fonts) {
   std::vector<double> widths;
   for (const LegendEntry& entry : entries)
     widths.push_back(kLegendSampleWidthPt + kLegendGapPt +
-                     TextWidthPt(fonts, Font::kSans, entry.text, style.text.tick_label_pt));
+                     TextWidthPt(fonts, figure::Font::kSans, entry.text, style.text.tick_label_pt));
   return widths;
 }
 
 }  // namespace
 
-Rect LegendSize(const std::vector<LegendEntry>& entries, const FigureStyle& style,
-                const FontSet& fonts, LegendLayout layout) {
+figure::Rect LegendSize(const std::vector<LegendEntry>& entries, const figure::FigureStyle& style,
+                        const figure::FontSet& fonts, LegendLayout layout) {
   const bool row = layout == LegendLayout::kRow;
-  Rect box;
+  figure::Rect box;
   const std::vector<double> widths = LegendEntryWidths(entries, style, fonts);
   for (double w : widths) box.width = row ? box.width + w : std::max(box.width, w);
   if (row && !widths.empty())
@@ -275,24 +285,26 @@ Rect LegendSize(const std::vector<LegendEntry>& entries, const FigureStyle& styl
   return box;
 }
 
-Rect LegendBox(const Rect& size, const Rect& area, Corner corner) {
+figure::Rect LegendBox(const figure::Rect& size, const figure::Rect& area, Corner corner) {
   const bool left = corner == Corner::kTopLeft || corner == Corner::kBottomLeft;
   const bool top = corner == Corner::kTopLeft || corner == Corner::kTopRight;
-  Rect box = size;
+  figure::Rect box = size;
   box.x = left ? area.x + kLegendMarginPt : area.x + area.width - kLegendMarginPt - box.width;
   box.y = top ? area.y + area.height - kLegendMarginPt - box.height : area.y + kLegendMarginPt;
   return box;
 }
 
-Rect AddLegend(Figure& figure, const std::vector<LegendEntry>& entries, const Rect& area,
-               Corner corner, const FigureStyle& style, const FontSet& fonts, LegendLayout layout) {
-  const Rect box = LegendBox(LegendSize(entries, style, fonts, layout), area, corner);
+figure::Rect AddLegend(figure::Figure& figure, const std::vector<LegendEntry>& entries,
+                       const figure::Rect& area, Corner corner, const figure::FigureStyle& style,
+                       const figure::FontSet& fonts, LegendLayout layout) {
+  const figure::Rect box = LegendBox(LegendSize(entries, style, fonts, layout), area, corner);
   DrawLegend(figure, entries, box, style, fonts, layout);
   return box;
 }
 
-void DrawLegend(Figure& figure, const std::vector<LegendEntry>& entries, const Rect& box,
-                const FigureStyle& style, const FontSet& fonts, LegendLayout layout) {
+void DrawLegend(figure::Figure& figure, const std::vector<LegendEntry>& entries,
+                const figure::Rect& box, const figure::FigureStyle& style,
+                const figure::FontSet& fonts, LegendLayout layout) {
   const double size_pt = style.text.tick_label_pt, row_pt = LegendRowPt(style);
   const std::vector<double> widths = LegendEntryWidths(entries, style, fonts);
   const bool row = layout == LegendLayout::kRow;
@@ -305,25 +317,27 @@ void DrawLegend(Figure& figure, const std::vector<LegendEntry>& entries, const R
     if (!row) x = box.x;
     if (entries[i].line) {
       figure.items.emplace_back(
-          PageLine({Point(x, y, 0.0), Point(x + kLegendSampleWidthPt, y, 0.0)}, *entries[i].line));
+          PageLine({figure::Point(x, y, 0.0), figure::Point(x + kLegendSampleWidthPt, y, 0.0)},
+                   *entries[i].line));
     }
     if (entries[i].marker) {
-      MarkerSet marker;
-      marker.positions = {Point(x + 0.5 * kLegendSampleWidthPt, y, 0.0)};
+      figure::MarkerSet marker;
+      marker.positions = {figure::Point(x + 0.5 * kLegendSampleWidthPt, y, 0.0)};
       marker.style = *entries[i].marker;
       figure.items.emplace_back(std::move(marker));
     }
     figure.items.emplace_back(PageText(entries[i].text, x + kLegendSampleWidthPt + kLegendGapPt, y,
-                                       size_pt, style.ink, HAlign::kLeft, VAlign::kMiddle));
+                                       size_pt, style.ink, figure::HAlign::kLeft,
+                                       figure::VAlign::kMiddle));
     x += widths[i] + kLegendColumnGapPt;
   }
 }
 
-Text PageText(std::string utf8, double x, double y, double size_pt, Rgba color, HAlign h, VAlign v,
-              double rotation_deg) {
-  Text text;
+figure::Text PageText(std::string utf8, double x, double y, double size_pt, figure::Rgba color,
+                      figure::HAlign h, figure::VAlign v, double rotation_deg) {
+  figure::Text text;
   text.utf8 = std::move(utf8);
-  text.anchor = Point(x, y, 0.0);
+  text.anchor = figure::Point(x, y, 0.0);
   text.size_pt = size_pt;
   text.color = color;
   text.halign = h;
@@ -332,4 +346,4 @@ Text PageText(std::string utf8, double x, double y, double size_pt, Rgba color, 
   return text;
 }
 
-}  // namespace gyrophase::figure
+}  // namespace gyrophase::plot

@@ -44,7 +44,7 @@
 #include "figure/text_layout.h"
 #include "portrait/portrait.h"
 
-namespace gyrophase::figure {
+namespace gyrophase::plot {
 
 inline constexpr double kPortraitHalfExtent = 1.5;   // world units fitting the shorter side
 inline constexpr double kPortraitAzimuthDeg = 50.0;  // default camera
@@ -54,18 +54,18 @@ inline constexpr double kPortraitElevationDeg = 20.0;
 inline constexpr int kFigureOrbitsPerFamily = 4;
 
 struct PortraitFigureOptions {
-  FigureStyle style = MakeStyle(StyleName::kPaper);
-  double width_in = kSingleColumnIn;
-  double height_in = kSingleColumnIn;
-  double dpi = kDefaultDpi;
+  figure::FigureStyle style = figure::MakeStyle(figure::StyleName::kPaper);
+  double width_in = figure::kSingleColumnIn;
+  double height_in = figure::kSingleColumnIn;
+  double dpi = figure::kDefaultDpi;
   double azimuth_deg = kPortraitAzimuthDeg;
   double elevation_deg = kPortraitElevationDeg;
   bool flow_arrows = true;
   bool class_labels = true;  // "1", "2", "3"
   bool legend = true;
-  std::filesystem::path font_directory = kDejaVuDirectory;  // for measuring legend text
+  std::filesystem::path font_directory = figure::kDejaVuDirectory;  // for measuring legend text
 };
 
-Figure PortraitFigure(const Portrait& portrait, const PortraitFigureOptions& options = {});
+figure::Figure PortraitFigure(const Portrait& portrait, const PortraitFigureOptions& options = {});
 
-}  // namespace gyrophase::figure
+}  // namespace gyrophase::plot

@@ -1,10 +1,10 @@
-#include "portrait/scene_energy.h"
+#include "pipeline/scene_energy.h"
 
 #include <cmath>
 #include <optional>
 
 #include "model/suspension.h"
-#include "spinup/resolve_spin.h"
+#include "pipeline/scene_suspension.h"
 
 namespace gyrophase {
 

@@ -10,7 +10,7 @@
 #include <string>
 #include <string_view>
 
-namespace gyrophase::regress {
+namespace gyrophase::io {
 
 // Incremental digest: Update() any number of times, then Finish() once.
 class Sha256 {
@@ -32,4 +32,4 @@ class Sha256 {
 std::string Sha256Hex(std::span<const std::uint8_t> bytes);
 std::string Sha256OfFile(const std::filesystem::path& path);
 
-}  // namespace gyrophase::regress
+}  // namespace gyrophase::io

@@ -1,14 +1,14 @@
-#include "figure/spinup_figure.h"
+#include "plot/spinup_figure.h"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
 
-#include "figure/plot_axes.h"
 #include "model/error.h"
+#include "plot/plot_axes.h"
 
-namespace gyrophase::figure {
+namespace gyrophase::plot {
 namespace {
 
 constexpr double kHeadRoom = 0.08;         // of the Im N1 range, above and below the curve
@@ -63,15 +63,15 @@ OmegaRange SpinUpOmegaRange(const SpinUpAnalysis& analysis, const SpinUpFigureOp
   return range;
 }
 
-Figure SpinUpFigure(const SpinUpAnalysis& analysis, const SpinUpFigureOptions& options) {
+figure::Figure SpinUpFigure(const SpinUpAnalysis& analysis, const SpinUpFigureOptions& options) {
   if (analysis.torque_vanishes) {
     throw InputError(
         "spin-up figure: Im N1(jΩ) vanishes identically (no spin torque, e.g. a passive "
         "suspension): there is no curve to plot");
   }
-  const FigureStyle& style = options.style;
-  const FontSet fonts(options.font_directory);
-  Figure figure;
+  const figure::FigureStyle& style = options.style;
+  const figure::FontSet fonts(options.font_directory);
+  figure::Figure figure;
   figure.page = {options.width_in, options.height_in, options.dpi, style.background};
 
   const OmegaRange range = SpinUpOmegaRange(analysis, options);
@@ -92,7 +92,7 @@ Figure SpinUpFigure(const SpinUpAnalysis& analysis, const SpinUpFigureOptions& o
                "Ω (rad/s)"};
   const Axis y{lo - pad, hi + pad, AxisScale::kLinear, "Im N₁(jΩ) (N/m)"};
   const PlotAxes axes(PlotAreaFor(figure.page, x, y, style, fonts, kTopMarginPt), x, y);
-  const Rect& area = axes.area();
+  const figure::Rect& area = axes.area();
 
   // Bands, named at the top of the plot where there is room.
   for (const SpeedBand& band : analysis.bands) {
@@ -106,25 +106,25 @@ Figure SpinUpFigure(const SpinUpAnalysis& analysis, const SpinUpFigureOptions& o
                   spin_up ? style.plot.spin_up_band : style.plot.braking_band);
     const std::string name = spin_up ? "spin-up" : "braking";
     const double size_pt = style.text.tick_label_pt - 0.5;
-    if (TextWidthPt(fonts, Font::kSansOblique, name, size_pt) + 4.0 < x1 - x0) {
-      Text text = PageText(name, 0.5 * (x0 + x1), area.y + area.height - 3.0, size_pt,
-                           style.muted_ink, HAlign::kCenter, VAlign::kTop);
-      text.font = Font::kSansOblique;
+    if (TextWidthPt(fonts, figure::Font::kSansOblique, name, size_pt) + 4.0 < x1 - x0) {
+      figure::Text text = PageText(name, 0.5 * (x0 + x1), area.y + area.height - 3.0, size_pt,
+                                   style.muted_ink, figure::HAlign::kCenter, figure::VAlign::kTop);
+      text.font = figure::Font::kSansOblique;
       figure.items.emplace_back(std::move(text));
     }
   }
 
-  Polyline zero;
+  figure::Polyline zero;
   zero.points = {axes.ToPage(range.min, 0.0), axes.ToPage(range.max, 0.0)};
   zero.stroke = style.plot.zero_line;
   figure.items.emplace_back(std::move(zero));
 
-  Polyline curve;
+  figure::Polyline curve;
   curve.stroke = style.plot.curve;
   curve.clip = area;
   for (std::size_t i = 0; i < omegas.size(); ++i)
     if (std::isfinite(values[i])) curve.points.push_back(axes.ToPage(omegas[i], values[i]));
-  const std::vector<Point> curve_page = curve.points;
+  const std::vector<figure::Point> curve_page = curve.points;
   figure.items.emplace_back(std::move(curve));
 
   axes.Draw(figure, style, fonts);
@@ -133,22 +133,22 @@ Figure SpinUpFigure(const SpinUpAnalysis& analysis, const SpinUpFigureOptions& o
   // side where the curve is below the line (upper left of a stable speed, upper right of an
   // unstable one), else the first of the other corners that overlaps neither the curve nor an
   // earlier label and stays inside the plot.
-  MarkerSet stable, unstable;
+  figure::MarkerSet stable, unstable;
   stable.style = style.plot.stable_speed;
   unstable.style = style.plot.unstable_speed;
-  std::vector<Rect> taken;
+  std::vector<figure::Rect> taken;
   for (const StationarySpeed& s : analysis.speeds) {
     if (s.omega < range.min || s.omega > range.max) continue;
-    const Point at = axes.ToPage(s.omega, 0.0);
+    const figure::Point at = axes.ToPage(s.omega, 0.0);
     (s.stable ? stable : unstable).positions.push_back(at);
     const std::string text = SpeedLabel(s.omega);
     const double size_pt = style.text.tick_label_pt;
-    const double w = TextWidthPt(fonts, Font::kSans, text, size_pt), h = 0.73 * size_pt;
+    const double w = TextWidthPt(fonts, figure::Font::kSans, text, size_pt), h = 0.73 * size_pt;
     const bool prefer_left = s.slope > 0.0;
     // Candidates: the four corners beside the marker, then centred one and two rows further
     // above or below it (joined to the marker by a leader line).
     struct Candidate {
-      Rect box;
+      figure::Rect box;
       bool leader = false;
     };
     std::vector<Candidate> candidates;
@@ -167,18 +167,18 @@ Figure SpinUpFigure(const SpinUpAnalysis& analysis, const SpinUpFigureOptions& o
         candidates.push_back(
             {{at.x() - 0.5 * w, above ? at.y() + dy : at.y() - dy - h, w, h}, true});
     }
-    const auto overlaps_label = [&](const Rect& box) {
-      return std::any_of(taken.begin(), taken.end(), [&](const Rect& other) {
+    const auto overlaps_label = [&](const figure::Rect& box) {
+      return std::any_of(taken.begin(), taken.end(), [&](const figure::Rect& other) {
         return box.x < other.x + other.width + 2.0 && other.x < box.x + box.width + 2.0 &&
                box.y < other.y + other.height + 2.0 && other.y < box.y + box.height + 2.0;
       });
     };
-    const auto inside = [&](const Rect& box) {
+    const auto inside = [&](const figure::Rect& box) {
       return box.x >= area.x && box.x + box.width <= area.x + area.width && box.y >= area.y &&
              box.y + box.height <= area.y + area.height;
     };
-    const auto on_curve = [&](const Rect& box) {
-      return std::any_of(curve_page.begin(), curve_page.end(), [&](const Point& p) {
+    const auto on_curve = [&](const figure::Rect& box) {
+      return std::any_of(curve_page.begin(), curve_page.end(), [&](const figure::Point& p) {
         return p.x() > box.x - 1.0 && p.x() < box.x + box.width + 1.0 && p.y() > box.y - 1.0 &&
                p.y() < box.y + box.height + 1.0;
       });
@@ -197,27 +197,27 @@ Figure SpinUpFigure(const SpinUpAnalysis& analysis, const SpinUpFigureOptions& o
       return false;
     };
     if (!pick(true, true)) pick(false, false);
-    const Rect box = chosen->box;
+    const figure::Rect box = chosen->box;
     if (chosen->leader) {
       const bool above = box.y > at.y();
       const double r =
           0.5 * (s.stable ? style.plot.stable_speed : style.plot.unstable_speed).size_pt;
-      Polyline leader;
-      leader.points = {Point(at.x(), at.y() + (above ? r + 0.5 : -r - 0.5), 0.0),
-                       Point(at.x(), above ? box.y - 1.5 : box.y + box.height + 1.5, 0.0)};
+      figure::Polyline leader;
+      leader.points = {figure::Point(at.x(), at.y() + (above ? r + 0.5 : -r - 0.5), 0.0),
+                       figure::Point(at.x(), above ? box.y - 1.5 : box.y + box.height + 1.5, 0.0)};
       leader.stroke = {style.muted_ink, 0.4, {}, 0.0};
       figure.items.emplace_back(std::move(leader));
     }
     taken.push_back(box);
-    figure.items.emplace_back(
-        PageText(text, box.x, box.y, size_pt, style.ink, HAlign::kLeft, VAlign::kBaseline));
+    figure.items.emplace_back(PageText(text, box.x, box.y, size_pt, style.ink,
+                                       figure::HAlign::kLeft, figure::VAlign::kBaseline));
   }
-  for (MarkerSet* set : {&stable, &unstable})
+  for (figure::MarkerSet* set : {&stable, &unstable})
     if (!set->positions.empty()) figure.items.emplace_back(std::move(*set));
 
   // The marker legend in a row above the plot, right-aligned with it, 3 pt above the frame.
-  const Rect above{area.x, area.y + area.height + 3.0 - kLegendMarginPt,
-                   area.width + kLegendMarginPt, kTopMarginPt};
+  const figure::Rect above{area.x, area.y + area.height + 3.0 - kLegendMarginPt,
+                           area.width + kLegendMarginPt, kTopMarginPt};
   AddLegend(figure,
             {{"stable speed", std::nullopt, style.plot.stable_speed},
              {"unstable speed", std::nullopt, style.plot.unstable_speed}},
@@ -227,15 +227,16 @@ Figure SpinUpFigure(const SpinUpAnalysis& analysis, const SpinUpFigureOptions& o
   // after the items that stay (figure.h StaticLayer).
   figure.static_layer.items = figure.items.size();
   if (options.current_omega) {
-    MarkerSet now;
+    figure::MarkerSet now;
     now.positions = {
         axes.ToPage(*options.current_omega, analysis.torque.ImN1(*options.current_omega))};
-    now.style = {MarkerShape::kCircle, 6.0,
-                 style.name == StyleName::kColor ? kOkabeIto[5] : style.ink, style.ink, 0.8};
+    now.style = {figure::MarkerShape::kCircle, 6.0,
+                 style.name == figure::StyleName::kColor ? figure::kOkabeIto[5] : style.ink,
+                 style.ink, 0.8};
     now.clip = area;
     figure.items.emplace_back(std::move(now));
   }
   return figure;
 }
 
-}  // namespace gyrophase::figure
+}  // namespace gyrophase::plot

@@ -27,21 +27,21 @@
 #include "figure/text_layout.h"
 #include "spinup/spinup_analysis.h"
 
-namespace gyrophase::figure {
+namespace gyrophase::plot {
 
 inline constexpr double kSpinUpHeightIn = 2.6;  // default page: 3.5 in × 2.6 in
 
 struct SpinUpFigureOptions {
-  FigureStyle style = MakeStyle(StyleName::kPaper);
-  double width_in = kSingleColumnIn;
+  figure::FigureStyle style = figure::MakeStyle(figure::StyleName::kPaper);
+  double width_in = figure::kSingleColumnIn;
   double height_in = kSpinUpHeightIn;
-  double dpi = kDefaultDpi;
+  double dpi = figure::kDefaultDpi;
   bool log_omega = false;
   std::optional<double> omega_min;      // rad/s
   std::optional<double> omega_max;      // rad/s
   int samples = 1200;                   // points of the curve
   std::optional<double> current_omega;  // rad/s: a marker on the curve (animation frames)
-  std::filesystem::path font_directory = kDejaVuDirectory;
+  std::filesystem::path font_directory = figure::kDejaVuDirectory;
 };
 
 struct OmegaRange {
@@ -51,6 +51,7 @@ struct OmegaRange {
 // The Ω range the figure shows (see above), after the options' overrides.
 OmegaRange SpinUpOmegaRange(const SpinUpAnalysis& analysis, const SpinUpFigureOptions& options);
 
-Figure SpinUpFigure(const SpinUpAnalysis& analysis, const SpinUpFigureOptions& options = {});
+figure::Figure SpinUpFigure(const SpinUpAnalysis& analysis,
+                            const SpinUpFigureOptions& options = {});
 
-}  // namespace gyrophase::figure
+}  // namespace gyrophase::plot
