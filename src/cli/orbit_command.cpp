@@ -1,5 +1,5 @@
 // gyrophase orbit [SCENE] (--from x,y,z | --level U [--family K]) [--json FILE|-] [--points]:
-// one closed orbit of the portrait (physics.md §4): its class, family, period, ⟨h⟩ and σ drift.
+// one closed orbit of the portrait (docs/model.md §4): its class, family, period, ⟨h⟩ and σ drift.
 
 #include <iomanip>
 #include <iostream>

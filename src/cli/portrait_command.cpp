@@ -1,5 +1,5 @@
 // gyrophase portrait [SCENE] [-o FILE.png] [--json FILE|-] [--orbits N | --levels U,...]
-// [figure options]: the phase portrait on the kinetic-moment sphere (physics.md §4, the paper's
+// [figure options]: the phase portrait on the kinetic-moment sphere (docs/model.md §4, the paper's
 // section 3) as a report, JSON and a figure (portrait.png by default, unless only --json).
 
 #include <iomanip>

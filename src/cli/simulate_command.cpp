@@ -1,6 +1,6 @@
 // gyrophase simulate [SCENE] --t-end T [--dt DT] [--csv FILE|-] [--json FILE|-]
 //                    [--rtol R] [--atol A] [--method adams|bdf] [--stationary-tol TOL]
-// Time history of the averaged equations (physics.md §3) from the scene's [spin] state.
+// Time history of the averaged equations (docs/model.md §3) from the scene's [spin] state.
 
 #include <iomanip>
 #include <iostream>

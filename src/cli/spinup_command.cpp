@@ -62,7 +62,7 @@ std::string Report(const Scene& scene, const SpinUpAnalysis& a) {
     out << " rad/s  " << ToString(b.effect) << "\n";
   }
   if (!a.closed_forms.empty()) {
-    out << "\nClosed forms of the paper (corrected, physics.md §2):\n";
+    out << "\nClosed forms of the paper (corrected, docs/model.md §2):\n";
     for (const auto& c : a.closed_forms)
       out << "  " << c.formula << ": Ω " << (c.approximate ? "≈ " : "= ") << c.omega << " rad/s\n";
   }

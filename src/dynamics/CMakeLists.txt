@@ -1,4 +1,4 @@
-# Dynamics: the averaged equations (physics.md §3) in vector form, a RAII wrapper of SUNDIALS
+# Dynamics: the averaged equations (docs/model.md §3) in vector form, a RAII wrapper of SUNDIALS
 # CVODE, time histories with events. Only cvode_integrator.cpp includes SUNDIALS headers.
 add_library(gyrophase_dynamics STATIC
   averaged_equations.cpp

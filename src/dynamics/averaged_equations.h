@@ -1,5 +1,5 @@
 #pragma once
-// The averaged equations of motion of the unbalanced rotor (physics.md §3, the corrected form
+// The averaged equations of motion of the unbalanced rotor (docs/model.md §3, the corrected form
 // of paper (1.12)), written for integration in singularity-free vector variables.
 //
 // State (AveragedState):
@@ -8,7 +8,7 @@
 //   n        the unit vector of L in the body (principal) axes x, y, z
 //
 // Inertial part. With W̃ = diag(W1, W2, W3)(jΩ) (model/channel.h) and h = n·d, the lines of
-// physics.md §3
+// docs/model.md §3
 //   L'  = −e²(1 − h²) Im N1
 //   Lρ' = (e²/2)(1 − h²) sinρ [cosρ Im N2 − ½ sin2σ Re N3]
 //   Lσ' = −Mge h + (e²/2)(1 − h²) [cosρ Re N2 + ½ sin2σ Im N3]
@@ -83,7 +83,7 @@ class AveragedEquations {
 
   AveragedObservables Observe(const AveragedState& state) const;
 
-  // The coefficients of U2 (physics.md §4) with the state's L, cosρ and e² Re N1(jΩ).
+  // The coefficients of U2 (docs/model.md §4) with the state's L, cosρ and e² Re N1(jΩ).
   EnergyCoefficients FrozenEnergy(const AveragedState& state) const;
 
  private:

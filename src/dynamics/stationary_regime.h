@@ -1,5 +1,5 @@
 #pragma once
-// The motion in the stable stationary regime of an isotropic suspension (physics.md §4, the
+// The motion in the stable stationary regime of an isotropic suspension (docs/model.md §4, the
 // paper's section 3), integrated with CVODE: Ω, L and ρ are constant (Im N1 = 0), the body
 // part moves along a level curve of U2 and the kinetic moment drifts in σ:
 //

@@ -2,7 +2,7 @@
 // Regulators of the suspension channels, paper §2.
 //
 // The regulator transfer function is v(p) = G(p)/P(p) (paper (2.1); the print's −G/P has the
-// wrong sign, physics.md errata 1). Kinds (2.4):
+// wrong sign, docs/model.md §5 erratum 1). Kinds (2.4):
 //   static:   v = (1+τp)(1+T1 p) / [(1+ετp)(1+εT1 p)(1+Tp)]
 //   astatic:  the static v times (1+T3 p)/(T3 p)
 //   passive:  v = 0 (the channel is the passive stiffness k0 alone)

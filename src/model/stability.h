@@ -1,6 +1,6 @@
 #pragma once
 // Closed-loop stability of a suspension channel from the roots of its characteristic
-// polynomial (1 + T0²p²)P + κG (with the filter: P', G'), physics.md §2. The stability
+// polynomial (1 + T0²p²)P + κG (with the filter: P', G'), docs/model.md §2. The stability
 // conditions printed in the paper ((2.15), with its sign error) are not used to decide.
 
 #include <complex>

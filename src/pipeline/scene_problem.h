@@ -1,5 +1,5 @@
 #pragma once
-// The simulation problem a scene states (physics.md §3 with the scene's rotor, suspension
+// The simulation problem a scene states (docs/model.md §3 with the scene's rotor, suspension
 // and [spin]):
 //   Ω0 = [spin] omega, or for "stationary" the stable stationary speed of the spin-up
 //        analysis at the scene's (ρ, σ) (spinup/resolve_spin.h);

@@ -1,5 +1,5 @@
 #pragma once
-// The spin-up figure: Im N1(jΩ) against Ω (paper §2, physics.md §2), from a SpinUpAnalysis.
+// The spin-up figure: Im N1(jΩ) against Ω (paper §2, docs/model.md §2), from a SpinUpAnalysis.
 //
 // The averaged spin torque is L' = −e²(1 − h²) Im N1(jΩ), so the rotor spins up where
 // Im N1 < 0 and is braked where Im N1 > 0. The plot shows

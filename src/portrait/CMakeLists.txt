@@ -1,4 +1,4 @@
-# The phase portrait on the kinetic-moment sphere (physics.md §4): the energy U2, its
+# The phase portrait on the kinetic-moment sphere (docs/model.md §4): the energy U2, its
 # equilibria (secular equation, CGAL root isolation through gyrophase_model), separatrices,
 # the Reeb graph of orbit families, and closed orbits with their periods and σ drift.
 add_library(gyrophase_portrait STATIC

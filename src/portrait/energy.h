@@ -1,11 +1,11 @@
 #pragma once
-// The energy U2 of the averaged body motion at a stationary speed, physics.md §4 (paper (3.1),
+// The energy U2 of the averaged body motion at a stationary speed, docs/model.md §4 (paper (3.1),
 // corrected as in errata 8–9), in true body axes (x, y, z = principal axes with moments A, B, C):
 //
 //   U2(n) = nᵀQn + bᵀn   on the unit sphere |n| = 1 (paper (3.2)),
 //   Q = (L²/2) J⁻¹ − (e²/2) Re N1(jΩ) d dᵀ,   b = −M g e cosρ d,   J = diag(A, B, C),
 //
-// and the flow n' = (1/L) n × ∇U2, ∇U2 = 2Qn + b (physics.md §3 with Im N1 = 0). The σ drift
+// and the flow n' = (1/L) n × ∇U2, ∇U2 = 2Qn + b (docs/model.md §3 with Im N1 = 0). The σ drift
 // rate is σ' = −(M g e / L) h with h = n·d (§4).
 
 #include <Eigen/Core>

@@ -1,5 +1,5 @@
 #pragma once
-// Equilibria of the flow on the sphere, physics.md §4: the critical points of U2(n) = nᵀQn + bᵀn
+// Equilibria of the flow on the sphere, docs/model.md §4: the critical points of U2(n) = nᵀQn + bᵀn
 // restricted to |n| = 1, i.e. the solutions of the Lagrange system
 //
 //   2Qn + b = 2λn,   |n| = 1.

@@ -1,5 +1,5 @@
 #pragma once
-// Geometry of the level curves U2(n) = U on the unit sphere (physics.md §4: the intersection of
+// Geometry of the level curves U2(n) = U on the unit sphere (docs/model.md §4: the intersection of
 // the sphere (3.2) with the quadric (3.1)), shared by the orbit and separatrix tracers.
 
 #include <Eigen/Core>

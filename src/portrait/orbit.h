@@ -1,6 +1,6 @@
 #pragma once
-// One closed orbit of n' = (1/L) n × ∇U2 on the sphere (physics.md §4): the level curve through a
-// start point, traced in time by the Taylor integrator (portrait/taylor_flow.h), each step
+// One closed orbit of n' = (1/L) n × ∇U2 on the sphere (docs/model.md §4): the level curve through
+// a start point, traced in time by the Taylor integrator (portrait/taylor_flow.h), each step
 // projected back onto both surfaces |n| = 1 and U2 = U. The orbit is closed exactly by the
 // Poincaré section through the start point normal to the velocity there, its crossing solved by
 // Newton on the dense output. Along with the curve the tracer integrates

@@ -1,6 +1,6 @@
 #pragma once
 // Orbits placed in the portrait's topology: the closed orbit through a point, or at a level in
-// a given family (physics.md §4), with its class (center "2" / seam "3"), its family in the Reeb
+// a given family (docs/model.md §4), with its class (center "2" / seam "3"), its family in the Reeb
 // graph and the centres it surrounds.
 
 #include <Eigen/Core>

@@ -1,6 +1,6 @@
 #pragma once
 // The phase portrait of the body motion on the kinetic-moment sphere at a stationary speed
-// (physics.md §4, the paper's section 3 and Fig. 2): equilibria, separatrices, the Reeb graph
+// (docs/model.md §4, the paper's section 3 and Fig. 2): equilibria, separatrices, the Reeb graph
 // of orbit families, and representative orbits of every family, ready for a figure.
 //
 //   Portrait p = TracePortrait(MakeEnergy(coefficients), PortraitOptions{});

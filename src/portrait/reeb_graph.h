@@ -1,5 +1,5 @@
 #pragma once
-// The Reeb graph of U2 on the sphere (physics.md §4, "Topology"): its nodes are the critical
+// The Reeb graph of U2 on the sphere (docs/model.md §4, "Topology"): its nodes are the critical
 // level components (centres, single saddles with their figure-eight, heteroclinic groups of
 // saddles, circles of equilibria), its edges the families of closed orbits between them. On the
 // sphere it is a tree; with at most six equilibria its shapes are

@@ -1,5 +1,5 @@
 #pragma once
-// Separatrices of the portrait (physics.md §4): the level curve U2 = U_s through each saddle s.
+// Separatrices of the portrait (docs/model.md §4): the level curve U2 = U_s through each saddle s.
 // Near s the level set is the cross ξᵀ(Q − λI)ξ = 0 in the tangent plane; its four branches leave
 // along ±(e1 cosθ ± e0 sinθ), tanθ = sqrt(μ1 / −μ0) (μ0 < 0 < μ1 the tangent-Hessian eigenvalues
 // with eigenvectors e0, e1). Each branch is traced in arc length (RK4 on the unit tangent, each

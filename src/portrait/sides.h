@@ -1,6 +1,6 @@
 #pragma once
 // Which side of a closed curve on the unit sphere a point lies on: the topology behind orbit
-// classes (physics.md §4: an orbit around one centre, type "2", or a seam separating two centres
+// classes (docs/model.md §4: an orbit around one centre, type "2", or a seam separating two centres
 // from two others, type "3").
 //
 // The winding number of the curve around a query point x is computed in the stereographic

@@ -1,5 +1,5 @@
 #pragma once
-// The Taylor series of the flow n' = (1/L) n × (2Qn + b) (physics.md §3–§4) about a point, to a
+// The Taylor series of the flow n' = (1/L) n × (2Qn + b) (docs/model.md §3–§4) about a point, to a
 // fixed high order: the time integrator of the orbit tracer. The right side is quadratic, so the
 // coefficients follow from Cauchy products:
 //

@@ -1,6 +1,6 @@
 #pragma once
 // Closed forms of the paper for the stationary speeds of an isotropic suspension (zeros of
-// Im PḠ), corrected as in physics.md §2 and §5. They are reported beside the numeric result;
+// Im PḠ), corrected as in docs/model.md §2 and §5. They are reported beside the numeric result;
 // the numeric result never depends on them.
 //   (2.10) static, T1 = 0:  Ω1² = (τ(1−ε) − T)/(τ²Tε)                        (from (2.7))
 //   (2.10) static, T1 = T:  Ω1² = (τ(1−ε) − εT)/(τ²Tε²)                      (from (2.6))

@@ -31,7 +31,7 @@ SpinTorque MakeSpinTorque(const Suspension& suspension, double rho, double sigma
     weight[c] += w;
   }
   SpinTorque torque;
-  // Im(Num Den̄) = −k0 κ T0⁴ Ω⁴ Im(PḠ) (physics.md §2): the identical cancellation of the
+  // Im(Num Den̄) = −k0 κ T0⁴ Ω⁴ Im(PḠ) (docs/model.md §2): the identical cancellation of the
   // |P|² and κ²|G|² terms is done algebraically, so no rounding residue can leave spurious
   // coefficients (and spurious roots) behind.
   std::vector<Polynomial> im_cross;

@@ -1,11 +1,11 @@
 #pragma once
-// The spin torque of the averaged equations, L' = −e²(1 − h²) Im N1(jΩ) (physics.md §3,
+// The spin torque of the averaged equations, L' = −e²(1 − h²) Im N1(jΩ) (docs/model.md §3,
 // paper (1.12)), reduced to a real polynomial in Ω so that its zeros can be isolated exactly.
 //
 // With W_i = g_i Num_i/Den_i (src/model/channel.h) and the N1 weights a_i(ρ, σ) of (1.10),
 //
 //   Im N1(jΩ) = Σ_i a_i g_i Im(Num_i Den̄_i) / |Den_i|²  =  TorqueNumerator(Ω) / Π_c |Den_c|²
-//   Im(Num_i Den̄_i) = −k0 κ T0⁴ Ω⁴ Im(P_i Ḡ_i)      (physics.md §2)
+//   Im(Num_i Den̄_i) = −k0 κ T0⁴ Ω⁴ Im(P_i Ḡ_i)      (docs/model.md §2)
 //
 // where the product runs over the distinct channel dynamics c (channels with identical
 // polynomials share one denominator, so an isotropic suspension keeps the lowest degree).

@@ -49,7 +49,7 @@ TorqueEffect EffectOfSign(int sign_of_im_n1) {
 }
 
 // The positive roots of p, with the signs of p between them on (0, inf). Im N1(jΩ) is odd in
-// Ω (physics.md §2: Im PḠ is odd, |Den|² even), so with the origin factored out p is even:
+// Ω (docs/model.md §2: Im PḠ is odd, |Den|² even), so with the origin factored out p is even:
 // p(Ω) = q(Ω²) exactly (its odd coefficients are exact zeros), and isolating the roots of q
 // halves the degree.
 RealRootIsolation PositiveRoots(const Polynomial& p) {

@@ -1,5 +1,5 @@
 #pragma once
-// Spin-up analysis of the suspension, paper §2 and §4 (physics.md §2).
+// Spin-up analysis of the suspension, paper §2 and §4 (docs/model.md §2).
 //
 // L' = −e²(1 − h²) Im N1(jΩ): the control system spins the rotor up where Im N1 < 0 and brakes
 // it where Im N1 > 0. A stationary speed is a positive zero of Im N1(jΩ) at the given (ρ, σ);

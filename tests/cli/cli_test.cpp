@@ -93,7 +93,7 @@ namespace gyrophase {
 namespace {
 
 // The default scene's portrait (the paper's Fig. 2 case: d close to the middle axis) through
-// the command line: the topology that physics.md §4 predicts.
+// the command line: the topology that docs/model.md §4 predicts.
 TEST_F(Cli, PortraitJsonOfTheDefaultScene) {
   const auto r = RunGyrophase("portrait --json out.json", dir_.string());
   ASSERT_EQ(r.status, 0) << r.output;

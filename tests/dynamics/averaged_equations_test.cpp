@@ -1,5 +1,5 @@
 // The vector form of the averaged equations (dynamics/averaged_equations.h) against the
-// lines of physics.md §3 written with N1, N2, N3 of model/suspension.h.
+// lines of docs/model.md §3 written with N1, N2, N3 of model/suspension.h.
 
 #include "dynamics/averaged_equations.h"
 

@@ -1,5 +1,5 @@
 // The free body (e = 0: no suspension torque, no gravity torque): Euler–Poinsot motion of n
-// with the classical nutation period (Landau–Lifshitz §37, physics.md §4).
+// with the classical nutation period (Landau–Lifshitz §37, docs/model.md §4).
 
 #include <gtest/gtest.h>
 
@@ -55,7 +55,7 @@ std::vector<double> MeasuredPeriods(const FreeBodyCase& c, double L) {
 constexpr double kPeriodTolerance = 1e-9;  // relative
 
 TEST(FreeBody, OraclesAreTheClassicalValues) {
-  // physics.md §4's example, given to 12 digits.
+  // docs/model.md §4's example, given to 12 digits.
   const Eigen::Vector3d n0(std::sin(0.5), 0.0, std::cos(0.5));
   EXPECT_NEAR(LandauLifshitzPeriod({1.0, 1.05, 1.1}, 10.0, n0), 12.57550716502, 1e-11);
 }

@@ -1,4 +1,4 @@
-// Section 4 integrals (physics.md §3, paper (4.1), (4.2)) over long runs in which the
+// Section 4 integrals (docs/model.md §3, paper (4.1), (4.2)) over long runs in which the
 // control system changes L by more than 10 %.
 
 #include <gtest/gtest.h>

@@ -25,7 +25,7 @@ Scene StationaryScene() {
 }
 
 // A nearly spherical rotor whose gravity term is comparable to its inertia splitting, the
-// unbalance close to the middle axis: the portrait has seam orbits (physics.md §4, Fig. 2).
+// unbalance close to the middle axis: the portrait has seam orbits (docs/model.md §4, Fig. 2).
 Scene SeamScene() {
   Scene scene = StationaryScene();
   scene.rotor.inertia = {1.0, 1.0002, 1.0004};  // kg·m²
@@ -34,7 +34,7 @@ Scene SeamScene() {
   return scene;
 }
 
-// seam iff nx, ny, nz and h all change sign along the run (physics.md §4).
+// seam iff nx, ny, nz and h all change sign along the run (docs/model.md §4).
 OrbitClass ClassOfTheRun(const Trajectory& trajectory) {
   Eigen::Vector4d lo = Eigen::Vector4d::Constant(1.0), hi = Eigen::Vector4d::Constant(-1.0);
   for (const TrajectorySample& s : trajectory.samples) {

@@ -1,4 +1,4 @@
-// Spin-up and braking by the control system (physics.md §2, §3): the averaged equations
+// Spin-up and braking by the control system (docs/model.md §2, §3): the averaged equations
 // against the stationary speeds of the spin-up analysis (spinup/spinup_analysis.h).
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// The stationary regime of an isotropic suspension (physics.md §4): at the stable
+// The stationary regime of an isotropic suspension (docs/model.md §4): at the stable
 // stationary speed Im N1 = 0, L and ρ stay put and n moves on a level curve of U2, with
 // Adams and with BDF. The orbit itself is checked against the portrait solver in
 // portrait_cross_test.cpp.

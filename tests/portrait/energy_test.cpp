@@ -1,4 +1,4 @@
-// U2's coefficients (physics.md §4) from plain coefficients and from scenes; bad input.
+// U2's coefficients (docs/model.md §4) from plain coefficients and from scenes; bad input.
 
 #include "portrait/energy.h"
 

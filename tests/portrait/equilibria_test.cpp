@@ -1,4 +1,4 @@
-// Equilibria of U2 on the sphere (physics.md §4): secular equation, hard case, circles, types.
+// Equilibria of U2 on the sphere (docs/model.md §4): secular equation, hard case, circles, types.
 
 #include "portrait/equilibria.h"
 

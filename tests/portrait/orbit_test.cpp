@@ -1,4 +1,4 @@
-// Closed orbits: periods and ⟨h⟩ against the free body's closed forms (physics.md §4, Landau &
+// Closed orbits: periods and ⟨h⟩ against the free body's closed forms (docs/model.md §4, Landau &
 // Lifshitz §37), points on both surfaces, closing, bad start points.
 
 #include "portrait/orbit.h"
@@ -37,7 +37,7 @@ Eigen::Vector3d PointAtLevel(const Eigen::Vector3d& I, double L, double U) {
   return {std::sqrt(s2), 0.0, std::sqrt(1.0 - s2)};
 }
 
-// physics.md §4: A = 1, B = 1.05, C = 1.1, L = 10, n0 = (sin 0.5, 0, cos 0.5) → 12.57550716502.
+// docs/model.md §4: A = 1, B = 1.05, C = 1.1, L = 10, n0 = (sin 0.5, 0, cos 0.5) → 12.57550716502.
 TEST(Orbit, FreeBodyExampleOfThePhysicsNote) {
   const Energy energy = FreeBody({1.0, 1.05, 1.1}, 10.0);
   const Eigen::Vector3d n0(std::sin(0.5), 0.0, std::cos(0.5));

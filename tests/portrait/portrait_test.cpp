@@ -1,4 +1,4 @@
-// The portrait's topology (physics.md §4, the paper's Fig. 2): separatrices, the Reeb graph of
+// The portrait's topology (docs/model.md §4, the paper's Fig. 2): separatrices, the Reeb graph of
 // orbit families, orbit classes, periods near a separatrix, bad levels.
 
 #include "portrait/portrait.h"

@@ -1,5 +1,5 @@
 // The general implementation of Im PḠ (regulator polynomials evaluated at jΩ) against the
-// paper's closed forms (2.5)–(2.9), corrected as in physics.md §2 — formulas restated here,
+// paper's closed forms (2.5)–(2.9), corrected as in docs/model.md §2 — formulas restated here,
 // independently of src/spinup/closed_forms.cpp.
 
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
 // Stationary speeds of the spin-up analysis against the paper's closed forms (2.10), (2.9),
-// (2.11), (2.14) (corrected, physics.md §2), the anisotropic cases of §4, and degeneracies.
+// (2.11), (2.14) (corrected, docs/model.md §2), the anisotropic cases of §4, and degeneracies.
 
 #include <gtest/gtest.h>
 
