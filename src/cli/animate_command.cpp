@@ -1,17 +1,15 @@
-// gyrophase animate [SCENE] --view nutation|drift|spinup|compare -o OUT [--fps 30]
-//   [--duration S] [--periods N | --t-end T] [--width W --height H] [--dpi D]
-//   [--style paper|color] [--camera AZ,EL] [--from x,y,z [--from2 x,y,z]] [--still K]
-//   [--backend B]
-// Animations of the nutation, the σ drift and the spin-up (animation/animation.h), written as
-// MP4, GIF or a directory of PNG frames (animation/frame_output.h); --still K writes frame K
-// alone as a PNG, with exactly the pixels of frame K of the animation.
+// gyrophase animate [SCENE] -o OUT [--view nutation|drift|spinup|compare] [--still K]
+//   [figure options]
+// Animations of the nutation, the σ drift and the spin-up (pipeline/animation.h), written as
+// MP4, GIF or a directory of PNG frames (io/frame_output.h); --still K writes frame K alone as
+// a PNG, with exactly the pixels of frame K of the animation. The options are the figure
+// vocabulary of pipeline/figure_request.h.
 
 #include <unistd.h>
 
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -24,6 +22,7 @@
 #include "io/scene_file.h"
 #include "model/error.h"
 #include "pipeline/animation.h"
+#include "pipeline/scene_figures.h"
 #include "render/context.h"
 #include "render/renderer.h"
 
@@ -38,23 +37,9 @@ double Since(Clock::time_point start) {
 
 struct AnimateArguments {
   std::optional<std::string> scene;
-  std::string view = "nutation";
   std::optional<std::string> output;
-  int fps = 30;
-  double duration = 10.0;
-  std::optional<double> periods;
-  std::optional<double> t_end;
-  int width = 1280;
-  int height = 720;
-  double dpi = 200.0;
-  std::string style = "color";
-  std::vector<double> camera;
-  std::vector<double> from, from2;
-  std::optional<int> still;
-  std::string backend = "auto";
+  std::unique_ptr<FigureCliOptions> figure;
 };
-
-Eigen::Vector3d Vector(const std::vector<double>& v) { return {v[0], v[1], v[2]}; }
 
 // Progress on a terminal: a bar with frames, frames per second and the time left.
 class Progress {
@@ -82,73 +67,37 @@ class Progress {
 
 void Run(const AnimateArguments& args) {
   if (!args.output) throw InputError("animate: -o OUT is required (OUT.mp4, OUT.gif or OUT/)");
-  if (args.width <= 0 || args.height <= 0)
-    throw InputError("--width/--height " + std::to_string(args.width) + "x" +
-                     std::to_string(args.height) + ": allowed: positive pixel sizes");
-  if (!(args.dpi > 0) || !std::isfinite(args.dpi)) throw InputError("--dpi: allowed: a number > 0");
-  AnimationOptions o;
-  o.view = ParseAnimationView(args.view);
-  o.fps = args.fps;
-  o.duration_s = args.duration;
-  o.periods = args.periods;
-  o.t_end = args.t_end;
-  if (!args.from.empty()) o.from = Vector(args.from);
-  if (!args.from2.empty()) o.from2 = Vector(args.from2);
-  o.figure.style = figure::MakeStyle(figure::ParseStyleName(args.style));
-  o.figure.width_in = args.width / args.dpi;
-  o.figure.height_in = args.height / args.dpi;
-  o.figure.dpi = args.dpi;
-  if (!args.camera.empty()) {
-    o.figure.azimuth_deg = args.camera[0];
-    o.figure.elevation_deg = args.camera[1];
-  }
-  const render::Backend backend = render::ParseBackend(args.backend);
+  const FigureRequest request = args.figure->Request();
+  const AnimationOptions o = AnimationOptionsOf(request);
+  const render::RenderOptions render_options = RenderOptionsOf(request);
 
-  // Provenance for PNG frames and stills (never a timestamp or a host name).
-  FigureSettings settings;
-  settings.style_name = o.figure.style.name;
-  settings.style = o.figure.style;
-  settings.width_in = o.figure.width_in;
-  settings.height_in = o.figure.height_in;
-  settings.dpi = o.figure.dpi;
-  settings.azimuth_deg = o.figure.azimuth_deg;
-  settings.elevation_deg = o.figure.elevation_deg;
-  settings.backend = backend;
-  settings.render.supersample = 1;  // 4× MSAA alone: video frames are viewed at 1:1
   // Claim the output before the work, so that a bad path fails fast.
-  std::optional<AtomicFile> still_file;
+  std::optional<FigureOutput> still_file;
   std::optional<FrameOutput> frames_out;
-  if (args.still) {
-    still_file.emplace(*args.output);
+  if (request.still) {
+    still_file.emplace(*args.output, request);
   } else {
     FrameOutputKindOf(*args.output);
   }
 
   const auto t0 = Clock::now();
   const Scene scene = LoadScene(args.scene);
-  const auto provenance = FigureProvenance("animate --view " + args.view, scene, settings);
+  const auto provenance = FigureProvenance(scene, request);
   const Animation animation = MakeAnimation(scene, o);
   const double simulate_s = Since(t0);
-  if (args.still && (*args.still < 0 || *args.still >= animation.FrameCount()))
-    throw InputError("--still " + std::to_string(*args.still) + ": allowed: a frame in [0, " +
-                     std::to_string(animation.FrameCount() - 1) + "]");
+  CheckStill(request, animation.FrameCount(), {"", true});
 
-  const auto context = render::MakeContext(backend);
-  render::Renderer renderer(*context);
-  if (args.still) {
-    const figure::Image image =
-        renderer.Render(animation.Frame(*args.still, renderer.fonts()), settings.render);
-    const std::vector<std::uint8_t> png = io::EncodePng(image, provenance);
-    std::ofstream(still_file->TemporaryPath(), std::ios::binary)
-        .write(reinterpret_cast<const char*>(png.data()), static_cast<std::streamsize>(png.size()));
-    still_file->Commit();
-    std::cout << "animate: frame " << *args.still << " of " << animation.FrameCount() << " -> "
+  if (request.still) {
+    const figure::FontSet fonts;
+    still_file->Write(animation.Frame(*request.still, fonts), provenance);
+    std::cout << "animate: frame " << *request.still << " of " << animation.FrameCount() << " -> "
               << *args.output << "\n";
     return;
   }
+  const auto context = render::MakeContext(request.backend);
+  render::Renderer renderer(*context);
 
-  const render::PixelSize size =
-      render::PagePixels({o.figure.width_in, o.figure.height_in, o.figure.dpi});
+  const render::PixelSize size = RequestPixels(request);
   frames_out.emplace(*args.output, size.width, size.height, o.fps, provenance);
   Progress progress(animation.FrameCount());
   double build_s = 0.0, draw_s = 0.0, readback_s = 0.0;
@@ -158,7 +107,7 @@ void Run(const AnimateArguments& args) {
     const figure::Figure frame = animation.Frame(k, renderer.fonts());
     build_s += Since(b);
     render::RenderTimings timings;
-    frames_out->Add(renderer.Render(frame, settings.render, &timings));
+    frames_out->Add(renderer.Render(frame, render_options, &timings));
     draw_s += timings.draw_s;
     readback_s += timings.readback_s;
     progress.Update(k + 1);
@@ -187,34 +136,10 @@ void RegisterAnimateCommand(CLI::App& app) {
       "Animations of the nutation (body frame), the sigma drift (suspension frame), the drift of "
       "a centre orbit against a seam orbit, and the spin-up, as MP4, GIF or PNG frames.");
   cmd->add_option("scene", args->scene, "Scene file (TOML); default: the built-in scene");
-  cmd->add_option("--view", args->view, "nutation | drift | spinup | compare")
-      ->capture_default_str();
   cmd->add_option(
       "-o,--output", args->output,
       "OUT.mp4 (H.264), OUT.gif, or OUT/ (PNG frames + frames.txt); with --still: a PNG");
-  cmd->add_option("--fps", args->fps, "Frames per second")->capture_default_str();
-  cmd->add_option("--duration", args->duration, "Length of the video, s")->capture_default_str();
-  auto* periods =
-      cmd->add_option("--periods", args->periods, "Physical span in nutation periods (default 2)");
-  auto* t_end = cmd->add_option("--t-end", args->t_end,
-                                "spinup: physical span, s (default: 5 spin-up time constants)");
-  periods->excludes(t_end);
-  cmd->add_option("--width", args->width, "Width, px")->capture_default_str();
-  cmd->add_option("--height", args->height, "Height, px")->capture_default_str();
-  cmd->add_option("--dpi", args->dpi, "Pixels per inch of the layout (line and text sizes)")
-      ->capture_default_str();
-  cmd->add_option("--style", args->style, "paper | color")->capture_default_str();
-  cmd->add_option("--camera", args->camera, "Camera azimuth,elevation in degrees")
-      ->delimiter(',')
-      ->expected(2);
-  cmd->add_option("--from", args->from, "Start point x,y,z of n (body axes)")
-      ->delimiter(',')
-      ->expected(3);
-  cmd->add_option("--from2", args->from2, "compare: the second start point")
-      ->delimiter(',')
-      ->expected(3);
-  cmd->add_option("--still", args->still, "Write frame K alone as a PNG to -o");
-  cmd->add_option("--backend", args->backend, "osmesa | egl | auto")->capture_default_str();
+  args->figure = std::make_unique<FigureCliOptions>(*cmd, FigureCommand::kAnimate);
   cmd->callback([args] { Run(*args); });
 }
 

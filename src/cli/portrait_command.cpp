@@ -23,9 +23,8 @@ namespace {
 struct PortraitArguments {
   std::optional<std::string> scene;
   std::optional<std::string> json;
-  int orbits_per_family = plot::kFigureOrbitsPerFamily;  // 4: legible on a 3.5 in page
-  std::vector<double> levels;
-  FigureCliOptions figure;
+  std::optional<std::string> output;
+  std::unique_ptr<FigureCliOptions> figure;
 };
 
 std::string Report(const Scene& scene, const Portrait& p) {
@@ -75,28 +74,24 @@ void RegisterPortraitCommand(CLI::App& app) {
       "families (Reeb graph) and representative orbits with periods and sigma drift.");
   cmd->add_option("scene", args->scene, "Scene file (TOML); default: the built-in scene");
   cmd->add_option("--json", args->json, "Write the portrait as JSON to FILE ('-': stdout)");
-  cmd->add_option("--orbits", args->orbits_per_family,
-                  "Representative orbits per family (default 4)")
-      ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--levels", args->levels,
-                  "Orbits at these levels U (comma-separated) in every family holding them, "
-                  "instead of --orbits")
-      ->delimiter(',');
-  AddFigureOptions(*cmd, args->figure, kPortraitFigureDefaults);
+  cmd->add_option(
+      "-o,--output", args->output,
+      "Write the figure as PNG to FILE.png (default: portrait.png, unless only --json)");
+  args->figure = std::make_unique<FigureCliOptions>(*cmd, FigureCommand::kPortrait);
   cmd->callback([args] {
-    FigureSettings settings = ResolveFigureOptions(args->figure, kPortraitFigureDefaults);
-    if (args->json && !args->figure.output) settings.output.reset();  // --json alone: no PNG
+    const FigureRequest request = args->figure->Request();
+    std::optional<std::string> target = args->output;
+    if (!target && !args->json) target = "portrait.png";
+    if (!target)  // --json alone: no PNG
+      args->figure->RequireNoneGiven(
+          "a figure option, but --json without -o writes no figure; allowed: add -o FILE.png");
     std::optional<FigureOutput> png;
-    if (settings.output) png.emplace(settings);  // a bad path fails before the solve
+    if (target) png.emplace(*target, request);  // a bad path fails before the solve
     const Scene scene = LoadScene(args->scene);
-    PortraitOptions options;
-    options.orbits_per_family = args->orbits_per_family;
-    options.levels = args->levels;
-    const Portrait portrait = PortraitOfScene(scene, options);
-    if (png) {
-      png->Write(plot::PortraitFigure(portrait, PortraitFigureOptionsFrom(settings)),
-                 FigureProvenance("portrait", scene, settings));
-    }
+    const Portrait portrait = PortraitOfScene(scene, PortraitOptionsOf(request));
+    if (png)
+      png->Write(plot::PortraitFigure(portrait, PortraitFigureOptionsOf(request)),
+                 FigureProvenance(scene, request));
     if (args->json) WriteTextOutput(*args->json, ToJson(portrait).dump(2) + "\n");
     if (args->json != "-") {
       std::cout << Report(scene, portrait);

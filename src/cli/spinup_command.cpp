@@ -22,9 +22,8 @@ namespace {
 struct SpinupArguments {
   std::optional<std::string> scene;
   std::optional<std::string> json;
-  FigureCliOptions figure;
-  bool log_omega = false;
-  std::optional<double> omega_min, omega_max;
+  std::optional<std::string> output;
+  std::unique_ptr<FigureCliOptions> figure;
 };
 
 std::string Report(const Scene& scene, const SpinUpAnalysis& a) {
@@ -79,24 +78,20 @@ void RegisterSpinupCommand(CLI::App& app) {
       "stability, spin-up and braking bands.");
   cmd->add_option("scene", args->scene, "Scene file (TOML); default: the built-in scene");
   cmd->add_option("--json", args->json, "Write the analysis as JSON to FILE ('-': stdout)");
-  AddFigureOptions(*cmd, args->figure, kSpinupFigureDefaults);
-  cmd->add_flag("--log-omega", args->log_omega, "Plot against a logarithmic Ω axis");
-  cmd->add_option("--omega-min", args->omega_min, "Left end of the Ω axis, rad/s");
-  cmd->add_option("--omega-max", args->omega_max, "Right end of the Ω axis, rad/s");
+  cmd->add_option("-o,--output", args->output,
+                  "Write the spin-up figure (Im N1 against Omega) as PNG to FILE.png");
+  args->figure = std::make_unique<FigureCliOptions>(*cmd, FigureCommand::kSpinUp);
   cmd->callback([args] {
-    const FigureSettings settings = ResolveFigureOptions(args->figure, kSpinupFigureDefaults);
+    if (!args->output)
+      args->figure->RequireNoneGiven("a figure option; allowed only with -o FILE.png");
+    const FigureRequest request = args->figure->Request();
     std::optional<FigureOutput> png;
-    if (settings.output) png.emplace(settings);  // a bad path fails before the analysis
+    if (args->output) png.emplace(*args->output, request);  // a bad path fails before the analysis
     const Scene scene = LoadScene(args->scene);
     const SpinUpAnalysis analysis = SpinUpOfScene(scene);
-    if (png) {
-      plot::SpinUpFigureOptions options = SpinUpFigureOptionsFrom(settings);
-      options.log_omega = args->log_omega;
-      options.omega_min = args->omega_min;
-      options.omega_max = args->omega_max;
-      png->Write(plot::SpinUpFigure(analysis, options),
-                 FigureProvenance("spinup", scene, settings));
-    }
+    if (png)
+      png->Write(plot::SpinUpFigure(analysis, SpinUpFigureOptionsOf(request)),
+                 FigureProvenance(scene, request));
     if (args->json) WriteTextOutput(*args->json, ToJson(analysis).dump(2) + "\n");
     if (args->json != "-") {
       std::cout << Report(scene, analysis);

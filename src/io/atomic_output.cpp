@@ -1,12 +1,12 @@
 #include "io/atomic_output.h"
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 
 #include "model/error.h"
@@ -40,19 +40,36 @@ void AtomicFile::Commit() {
   committed_ = true;
 }
 
+void AtomicFile::Write(std::string_view bytes) {
+  auto fail = [&] { throw InputError("cannot write '" + target_ + "': " + std::strerror(errno)); };
+  const int fd = ::open(temporary_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+  if (fd < 0) fail();
+  while (!bytes.empty()) {
+    const ssize_t n = ::write(fd, bytes.data(), bytes.size());
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      const int error = n < 0 ? errno : ENOSPC;
+      ::close(fd);
+      errno = error;
+      fail();
+    }
+    bytes.remove_prefix(static_cast<std::size_t>(n));
+  }
+  if (::close(fd) != 0) fail();
+}
+
+void WriteFileAtomically(const std::string& target, std::string_view bytes) {
+  AtomicFile file(target);
+  file.Write(bytes);
+  file.Commit();
+}
+
 void WriteTextOutput(const std::string& target, const std::string& text) {
   if (target == "-") {
     std::cout << text << std::flush;
     return;
   }
-  AtomicFile file(target);
-  {
-    std::ofstream out(file.TemporaryPath(), std::ios::binary);
-    out << text;
-    out.close();
-    if (!out) throw InputError("cannot write '" + target + "': " + std::strerror(errno));
-  }
-  file.Commit();
+  WriteFileAtomically(target, text);
 }
 
 }  // namespace gyrophase

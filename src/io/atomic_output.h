@@ -5,6 +5,7 @@
 // leaves no partial output. The target "-" means standard output (text writers only).
 
 #include <string>
+#include <string_view>
 
 namespace gyrophase {
 
@@ -20,6 +21,9 @@ class AtomicFile {
   const std::string& Target() const { return target_; }
   // Where the writer puts the bytes until Commit().
   const std::string& TemporaryPath() const { return temporary_; }
+  // Writes `bytes` as the whole content of the temporary file (every write and the close are
+  // checked: a full disk or a file-size limit throws InputError naming the target).
+  void Write(std::string_view bytes);
   // Renames the temporary file over the target. Throws InputError on failure.
   void Commit();
 
@@ -28,6 +32,10 @@ class AtomicFile {
   std::string temporary_;
   bool committed_ = false;
 };
+
+// Writes `bytes` to `target` atomically (AtomicFile: Write, then Commit): the one way gyrophase
+// writes a file whose content it holds in memory.
+void WriteFileAtomically(const std::string& target, std::string_view bytes);
 
 // Writes text to `target` atomically, or to standard output when target is "-".
 void WriteTextOutput(const std::string& target, const std::string& text);

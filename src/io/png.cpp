@@ -154,15 +154,7 @@ std::vector<std::uint8_t> EncodePng(const figure::Image& image, const std::vecto
 void WritePng(const std::string& path, const figure::Image& image,
               const std::vector<PngText>& text) {
   const std::vector<std::uint8_t> bytes = EncodePng(image, text);
-  AtomicFile file(path);
-  {
-    std::ofstream stream(file.TemporaryPath(), std::ios::binary | std::ios::trunc);
-    stream.write(reinterpret_cast<const char*>(bytes.data()),
-                 static_cast<std::streamsize>(bytes.size()));
-    stream.close();
-    if (!stream) throw InputError("cannot write '" + file.TemporaryPath() + "' (for " + path + ")");
-  }
-  file.Commit();
+  WriteFileAtomically(path, {reinterpret_cast<const char*>(bytes.data()), bytes.size()});
 }
 
 DecodedPng DecodePng(const std::vector<std::uint8_t>& bytes, const std::string& name) {

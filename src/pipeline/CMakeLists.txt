@@ -2,8 +2,9 @@
 # U2's coefficients, the simulation problem, animation samples) and into figures. The numerics
 # rooms never see a Scene's adapters; the commands and the golden sets share these.
 add_library(gyrophase_pipeline STATIC
-  scene_suspension.cpp scene_energy.cpp scene_problem.cpp scene_figures.cpp animation.cpp)
+  scene_suspension.cpp scene_energy.cpp scene_problem.cpp animation.cpp figure_request.cpp
+  scene_figures.cpp)
 target_include_directories(gyrophase_pipeline PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(gyrophase_pipeline
-  PUBLIC gyrophase_plot gyrophase_dynamics gyrophase_portrait gyrophase_spinup
+  PUBLIC gyrophase_plot gyrophase_render gyrophase_dynamics gyrophase_portrait gyrophase_spinup
   PRIVATE gyrophase_warnings)

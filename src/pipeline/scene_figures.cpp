@@ -1,5 +1,6 @@
 #include "pipeline/scene_figures.h"
 
+#include "figure/demo_figure.h"
 #include "pipeline/scene_energy.h"
 #include "pipeline/scene_suspension.h"
 
@@ -13,13 +14,73 @@ SpinUpAnalysis SpinUpOfScene(const Scene& scene) {
   return AnalyzeSpinUp(MakeSuspension(scene), {scene.spin.rho, scene.spin.sigma});
 }
 
-figure::Figure PortraitFigureOfScene(const Scene& scene, const PortraitOptions& portrait,
-                                     const plot::PortraitFigureOptions& options) {
-  return plot::PortraitFigure(PortraitOfScene(scene, portrait), options);
+PortraitOptions PortraitOptionsOf(const FigureRequest& request) {
+  PortraitOptions options;
+  options.orbits_per_family = request.orbits;
+  options.levels = request.levels;
+  return options;
 }
 
-figure::Figure SpinUpFigureOfScene(const Scene& scene, const plot::SpinUpFigureOptions& options) {
-  return plot::SpinUpFigure(SpinUpOfScene(scene), options);
+plot::PortraitFigureOptions PortraitFigureOptionsOf(const FigureRequest& request) {
+  plot::PortraitFigureOptions options;
+  options.style = figure::MakeStyle(request.style);
+  options.width_in = request.width_in;
+  options.height_in = request.height_in;
+  options.dpi = request.dpi;
+  options.azimuth_deg = request.azimuth_deg;
+  options.elevation_deg = request.elevation_deg;
+  options.legend = request.legend;
+  options.class_labels = request.class_labels;
+  return options;
+}
+
+plot::SpinUpFigureOptions SpinUpFigureOptionsOf(const FigureRequest& request) {
+  plot::SpinUpFigureOptions options;
+  options.style = figure::MakeStyle(request.style);
+  options.width_in = request.width_in;
+  options.height_in = request.height_in;
+  options.dpi = request.dpi;
+  options.log_omega = request.log_omega;
+  options.omega_min = request.omega_min;
+  options.omega_max = request.omega_max;
+  return options;
+}
+
+AnimationOptions AnimationOptionsOf(const FigureRequest& request) {
+  AnimationOptions options;
+  options.view = request.view;
+  options.fps = request.fps;
+  options.duration_s = request.duration_s;
+  options.periods = request.periods;
+  options.t_end = request.t_end;
+  options.from = request.from;
+  options.from2 = request.from2;
+  options.figure.style = figure::MakeStyle(request.style);
+  options.figure.width_in = request.width_in;
+  options.figure.height_in = request.height_in;
+  options.figure.dpi = request.dpi;
+  options.figure.azimuth_deg = request.azimuth_deg;
+  options.figure.elevation_deg = request.elevation_deg;
+  return options;
+}
+
+figure::Figure SceneFigure(const Scene& scene, const FigureRequest& request,
+                           const figure::FontSet& fonts, const RequestSource& source) {
+  switch (request.command) {
+    case FigureCommand::kPortrait:
+      return plot::PortraitFigure(PortraitOfScene(scene, PortraitOptionsOf(request)),
+                                  PortraitFigureOptionsOf(request));
+    case FigureCommand::kSpinUp:
+      return plot::SpinUpFigure(SpinUpOfScene(scene), SpinUpFigureOptionsOf(request));
+    case FigureCommand::kAnimate: {
+      const Animation animation = MakeAnimation(scene, AnimationOptionsOf(request));
+      CheckStill(request, animation.FrameCount(), source);
+      return animation.Frame(request.still.value_or(0), fonts);
+    }
+    case FigureCommand::kDemo:
+      return figure::DemoFigure(request.width_in, request.height_in, request.dpi);
+  }
+  return {};
 }
 
 }  // namespace gyrophase

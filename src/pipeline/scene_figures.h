@@ -1,10 +1,14 @@
 #pragma once
-// From a scene to a figure: the numerics a figure needs, then its builder. One function per
-// figure, shared by the commands (portrait -o, spinup -o, animate --still) and by the golden
-// sets of `gyrophase check` (regress/case_renderer.h), so a checked image is exactly what the
-// command draws.
+// From a scene and a figure request to a figure: the numerics a figure needs, then its builder.
+// Shared by the commands (portrait -o, spinup -o, animate --still) and by the golden sets of
+// `gyrophase check` (regress/case_renderer.h), so a checked image is exactly what the command
+// draws.
 
+#include "figure/figure.h"
+#include "figure/text_layout.h"
 #include "model/scene.h"
+#include "pipeline/animation.h"
+#include "pipeline/figure_request.h"
 #include "plot/portrait_figure.h"
 #include "plot/spinup_figure.h"
 #include "portrait/portrait.h"
@@ -12,15 +16,21 @@
 
 namespace gyrophase {
 
-// The portrait of a scene (portrait/scene_energy.h) with `options` (orbits per family, levels).
+// The portrait of a scene (pipeline/scene_energy.h) with `options` (orbits per family, levels).
 Portrait PortraitOfScene(const Scene& scene, const PortraitOptions& options);
 
 // The spin-up analysis at the scene's (ρ, σ).
 SpinUpAnalysis SpinUpOfScene(const Scene& scene);
 
-figure::Figure PortraitFigureOfScene(const Scene& scene, const PortraitOptions& portrait,
-                                     const plot::PortraitFigureOptions& options);
+// What the request asks of each computation and builder.
+PortraitOptions PortraitOptionsOf(const FigureRequest& request);
+plot::PortraitFigureOptions PortraitFigureOptionsOf(const FigureRequest& request);
+plot::SpinUpFigureOptions SpinUpFigureOptionsOf(const FigureRequest& request);
+AnimationOptions AnimationOptionsOf(const FigureRequest& request);
 
-figure::Figure SpinUpFigureOfScene(const Scene& scene, const plot::SpinUpFigureOptions& options);
+// The figure of the request: the portrait, the spin-up figure, frame `still` of the animation
+// (0 without one; CheckStill with `source`), or the demo figure.
+figure::Figure SceneFigure(const Scene& scene, const FigureRequest& request,
+                           const figure::FontSet& fonts, const RequestSource& source);
 
 }  // namespace gyrophase

@@ -14,7 +14,7 @@
 //
 //   [[case]]
 //   name = "portrait-free-body"      # [A-Za-z0-9_-]+, unique
-//   kind = "portrait"                # portrait | spinup | animation-frame | demo
+//   kind = "portrait"                # portrait | spinup | animate | demo
 //   scene = "../assets/scenes/free_body.toml"   # optional: the built-in default scene
 //   options = { style = "paper" }    # optional, kind-specific: strings, integers, floats, booleans
 //
@@ -43,7 +43,7 @@
 namespace gyrophase::regress {
 
 inline constexpr int kManifestVersion = 1;
-inline constexpr std::string_view kCaseKinds[] = {"portrait", "spinup", "animation-frame", "demo"};
+inline constexpr std::string_view kCaseKinds[] = {"portrait", "spinup", "animate", "demo"};
 
 using OptionValue = std::variant<bool, std::int64_t, double, std::string>;
 

@@ -73,16 +73,19 @@ TEST_F(FigureCli, BadFigureOptionsExitTwoAndLeaveNoFile) {
     const char* args;
     const char* message;  // a part of the error message
   } cases[] = {
-      {"--size 0in -o keep.png", "size '0in'"},
+      {"--size 0in -o keep.png", "--size 0in: allowed: a page size"},
       {"--width 0 -o keep.png", "--width 0"},
       {"--dpi -3 -o keep.png", "--dpi"},
-      {"--size 20in --dpi 1200 -o keep.png", "--max-framebuffer-mib"},
-      {"--style neon -o keep.png", "style 'neon'"},
+      {"--size 12in --dpi 1200 -o keep.png", "--max-framebuffer-mib"},
+      {"--size 20in --dpi 1200 -o keep.png", "24000 x 24000 px; allowed: 1 to 16384 px"},
+      {"--dpi 1e9 -o keep.png", "3500000000 x 2600000000 px; allowed: 1 to 16384 px"},
+      {"--style neon -o keep.png", "--style neon: allowed: paper, color"},
       {"--backend vulkan -o keep.png", "vulkan"},
       {"-o missing_dir/out.png", "does not exist"},
       {"-o plain_file/out.png", "does not exist"},
       {"-o out.jpg", ".png"},
-      {"--size 3in --width 300 -o keep.png", "excludes"},
+      {"--size 3in --width 300 -o keep.png", "not together with --size"},
+      {"--dpi 100", "allowed only with -o FILE.png"},
       // Passes every check before the analysis, fails in the figure builder after it.
       {"--omega-min 50 --omega-max 10 -o keep.png", "axis range"},
   };
@@ -113,7 +116,10 @@ TEST_F(FigureCli, PortraitWithoutArgumentsWritesPortraitPng) {
   EXPECT_EQ(png.image.width, 1050);
   EXPECT_EQ(png.image.height, 1050);
   EXPECT_EQ(Text(png, "gyrophase command"), "portrait");
-  r = RunGyrophase("portrait --view 10,95 -o v.png", dir_.string());
+  r = RunGyrophase("portrait --camera 10,95 -o v.png", dir_.string());
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("--camera 10,95: allowed: AZ,EL"), std::string::npos) << r.output;
+  r = RunGyrophase("portrait --view 10,20 -o v.png", dir_.string());  // the camera is --camera
   EXPECT_EQ(r.status, 2) << r.output;
   EXPECT_NE(r.output.find("--view"), std::string::npos) << r.output;
   r = RunGyrophase("portrait --json p.json", dir_.string());  // --json alone: no figure

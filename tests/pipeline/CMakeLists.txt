@@ -6,3 +6,5 @@ gyrophase_add_test(test_animation
 target_include_directories(test_animation PRIVATE ${PROJECT_SOURCE_DIR}/tests/io ${PROJECT_SOURCE_DIR}/tests/cli)
 target_compile_definitions(test_animation PRIVATE GYROPHASE_BINARY="$<TARGET_FILE:gyrophase>")
 add_dependencies(test_animation gyrophase)
+
+gyrophase_add_test(test_pipeline SOURCES figure_request_test.cpp LIBS gyrophase_pipeline)

@@ -34,8 +34,8 @@ options = { style = "paper" }
 
 [[case]]
 name = "moved"
-kind = "animation-frame"
-options = { frame = 3 }
+kind = "animate"
+options = { still = 3 }
 
 [[case]]
 name = "label"

@@ -124,8 +124,8 @@ TEST_F(CliTest, CheckFailsWhenAFigureOptionChanges) {
   const std::string manifest = (dir_ / "figures.toml").string();
   std::ofstream(manifest) << "version = 1\n[[case]]\nname = \"p\"\nkind = \"portrait\"\n"
                              "options = { dpi = 40, orbits = 2, style = \"paper\" }\n"
-                             "[[case]]\nname = \"f\"\nkind = \"animation-frame\"\n"
-                             "options = { fps = 5, duration = 1, frame = 2, width = 160, "
+                             "[[case]]\nname = \"f\"\nkind = \"animate\"\n"
+                             "options = { fps = 5, duration = 1, still = 2, width = 160, "
                              "height = 90, dpi = 25 }\n";
   const auto update = RunGyrophase("check '" + manifest + "' --update");
   ASSERT_EQ(update.status, 0) << update.output;
@@ -137,7 +137,7 @@ TEST_F(CliTest, CheckFailsWhenAFigureOptionChanges) {
   in.close();
   std::string edited = text.str();
   for (const auto& [from, to] : {std::pair<std::string, std::string>{"\"paper\"", "\"color\""},
-                                 {"frame = 2", "frame = 3"}}) {
+                                 {"still = 2", "still = 3"}}) {
     const std::size_t at = edited.find(from);
     ASSERT_NE(at, std::string::npos) << edited;
     edited.replace(at, from.size(), to);

@@ -6,7 +6,6 @@
 #include <gtest/gtest.h>
 
 #include "model/error.h"
-#include "regress/case_options.h"
 
 namespace gyrophase::regress {
 namespace {
@@ -93,7 +92,7 @@ TEST(Manifest, ErrorsNameThePositionTheValueAndWhatIsAllowed) {
             "environments, case");
   EXPECT_EQ(ErrorOf("version = 1\n[[case]]\nname = \"a\"\nkind = \"movie\"\n"),
             "set.toml:4:8: case[0].kind = \"movie\": unknown case kind; allowed: portrait, "
-            "spinup, animation-frame, demo");
+            "spinup, animate, demo");
   EXPECT_EQ(ErrorOf("version = 1\nthreshold = 300\n"),
             "set.toml:2:13: threshold = 300: out of range; allowed: an integer 0..254 (levels "
             "of 255)");
@@ -127,28 +126,6 @@ TEST(Manifest, ErrorsNameThePositionTheValueAndWhatIsAllowed) {
 
 TEST(Manifest, ReadingAMissingFileIsAnInputError) {
   EXPECT_THROW(ReadManifest("/nonexistent/set.toml"), InputError);
-}
-
-TEST(CaseOptions, TypedAccessWithMessages) {
-  const Manifest m = ParseManifest(kManifest, "set.toml");
-  const Case& c = m.cases[0];
-  EXPECT_EQ(StringOption(c, "style", "x"), "paper");
-  EXPECT_EQ(StringOption(c, "absent", "fallback"), "fallback");
-  EXPECT_EQ(IntegerOption(c, "frame", 0, 0, 100), 12);
-  EXPECT_EQ(NumberOption(c, "frame", 0.0), 12.0);
-  EXPECT_EQ(NumberOption(c, "scale", 0.0), 1.5);
-  EXPECT_TRUE(BooleanOption(c, "grid", false));
-  try {
-    IntegerOption(c, "frame", 0, 0, 10);
-    FAIL() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(),
-                 "set.toml:9:1: case 'portrait-free-body' option frame = 12: out of range; "
-                 "allowed: an integer 0..10");
-  }
-  EXPECT_THROW(StringOption(c, "frame", ""), InputError);
-  EXPECT_THROW(RequireKnownOptions(c, {"style", "frame"}), InputError);
-  EXPECT_NO_THROW(RequireKnownOptions(c, {"style", "frame", "scale", "grid", "odd key"}));
 }
 
 }  // namespace
