@@ -11,6 +11,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(GYROPHASE_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(GYROPHASE_BUILD_BENCHMARKS "Build the Google Benchmark suites" ON)
+option(GYROPHASE_WERROR "Treat compiler warnings as errors (CI builds with it)" OFF)
 set(GYROPHASE_SKIP_MODULES "" CACHE STRING "Modules (src/ folder names) to leave out of a partial build")
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
@@ -21,6 +22,9 @@ include(GyrophaseEmbed)
 add_library(gyrophase_warnings INTERFACE)
 target_compile_options(gyrophase_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
                                                     -Wnon-virtual-dtor)
+if(GYROPHASE_WERROR)
+  target_compile_options(gyrophase_warnings INTERFACE -Werror)
+endif()
 
 add_subdirectory(src)
 

@@ -11,7 +11,10 @@ mode=${1:-run}
 case "$mode" in run|test) ;; *) echo "usage: scripts/dev.sh run|test [args...]" >&2; exit 2 ;; esac
 
 bash scripts/setup.sh
-cmake --preset release >/dev/null
+# CI (CI=true) builds with -Werror: a warning fails the run there.
+werror=OFF
+[ "${CI:-}" = true ] && werror=ON
+cmake --preset release -DGYROPHASE_WERROR=$werror >/dev/null
 cmake --build --preset release
 
 if [ "$mode" = run ]; then

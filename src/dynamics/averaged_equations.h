@@ -39,9 +39,9 @@
 #include <array>
 #include <complex>
 
+#include "model/energy.h"
 #include "model/scene.h"
 #include "model/suspension.h"
-#include "portrait/energy.h"
 
 namespace gyrophase {
 

@@ -16,7 +16,7 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "portrait/energy.h"
+#include "model/energy.h"
 
 namespace gyrophase {
 

@@ -9,7 +9,8 @@ add_library(gyrophase_model STATIC
   regulator.cpp
   channel.cpp
   suspension.cpp
-  stability.cpp)
+  stability.cpp
+  energy.cpp)
 target_include_directories(gyrophase_model PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(gyrophase_model PUBLIC Eigen3::Eigen gyrophase_real_roots
                                       PRIVATE gyrophase_warnings)

@@ -6,8 +6,8 @@
 // gravity term of U2 is M g e cosρ with ρ from [spin]. Ω is resolved only when a coefficient
 // needs it. Throws InputError (no stable stationary speed, invalid coefficients).
 
+#include "model/energy.h"
 #include "model/scene.h"
-#include "portrait/energy.h"
 
 namespace gyrophase {
 

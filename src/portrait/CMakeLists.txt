@@ -1,8 +1,8 @@
-# The phase portrait on the kinetic-moment sphere (docs/model.md §4): the energy U2, its
-# equilibria (secular equation, CGAL root isolation through gyrophase_model), separatrices,
-# the Reeb graph of orbit families, and closed orbits with their periods and σ drift.
+# The phase portrait on the kinetic-moment sphere (docs/model.md §4) of the energy U2
+# (model/energy.h): its equilibria (secular equation, CGAL root isolation through
+# gyrophase_model), separatrices, the Reeb graph of orbit families, and closed orbits with
+# their periods and σ drift.
 add_library(gyrophase_portrait STATIC
-  energy.cpp
   equilibria.cpp
   level_set.cpp
   taylor_flow.cpp

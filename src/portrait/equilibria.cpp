@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "model/error.h"
+#include "model/option_check.h"
 #include "model/polynomial.h"
 #include "model/real_roots.h"
 
@@ -205,7 +206,23 @@ void TangentHessian(const Energy& energy, const Eigen::Vector3d& n, double lambd
   }
 }
 
+void Validate(const EquilibriumOptions& o) {
+  auto small = [](double v) { return std::isfinite(v) && v > 0.0 && v < 1.0; };
+  const std::string positive = "a positive number below 1";
+  RequireOption(small(o.hard_case_threshold), "EquilibriumOptions", "hard_case_threshold",
+                o.hard_case_threshold, positive);
+  RequireOption(small(o.newton_step_tolerance), "EquilibriumOptions", "newton_step_tolerance",
+                o.newton_step_tolerance, positive);
+  RequireOption(o.max_newton_iterations >= 1, "EquilibriumOptions", "max_newton_iterations",
+                o.max_newton_iterations, "at least 1");
+  RequireOption(small(o.merge_distance), "EquilibriumOptions", "merge_distance", o.merge_distance,
+                positive);
+  RequireOption(small(o.degeneracy_tolerance), "EquilibriumOptions", "degeneracy_tolerance",
+                o.degeneracy_tolerance, positive);
+}
+
 EquilibriumSet FindEquilibria(const Energy& energy, const EquilibriumOptions& options) {
+  Validate(options);
   const SecularProblem p = MakeSecularProblem(energy);
   EquilibriumSet result;
 

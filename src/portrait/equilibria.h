@@ -25,7 +25,7 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "portrait/energy.h"
+#include "model/energy.h"
 
 namespace gyrophase {
 
@@ -80,6 +80,10 @@ struct EquilibriumSet {
   int hard_case_indices = 0;  // eigen-directions of Q treated as the hard case
   double max_residual = 0.0;  // max over equilibria of |2Qn + b − 2λn| / scale
 };
+
+// Throws InputError naming the option unless every tolerance is positive and finite (the hard-
+// case threshold and the merge distance below 1) and max_newton_iterations >= 1.
+void Validate(const EquilibriumOptions& options);
 
 EquilibriumSet FindEquilibria(const Energy& energy, const EquilibriumOptions& options = {});
 

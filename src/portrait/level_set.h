@@ -4,7 +4,7 @@
 
 #include <Eigen/Core>
 
-#include "portrait/energy.h"
+#include "model/energy.h"
 
 namespace gyrophase {
 

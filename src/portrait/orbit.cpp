@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "model/error.h"
+#include "model/option_check.h"
 #include "portrait/level_set.h"
 #include "portrait/taylor_flow.h"
 
@@ -55,8 +56,20 @@ Eigen::Vector3d NormalizedStartPoint(const Eigen::Vector3d& start) {
   return start / length;
 }
 
+void Validate(const OrbitOptions& o) {
+  auto positive = [](double v, double below) { return std::isfinite(v) && v > 0.0 && v < below; };
+  RequireOption(positive(o.step_tolerance, 1e-3), "OrbitOptions", "step_tolerance",
+                o.step_tolerance, "a tolerance in (0, 1e-3)");
+  RequireOption(positive(o.max_point_spacing, 1.0), "OrbitOptions", "max_point_spacing",
+                o.max_point_spacing, "a spacing in (0, 1) rad");
+  RequireOption(positive(o.max_point_turn, 1.0), "OrbitOptions", "max_point_turn", o.max_point_turn,
+                "a turn in (0, 1) rad");
+  RequireOption(o.max_steps >= 1, "OrbitOptions", "max_steps", o.max_steps, "at least 1");
+}
+
 ClosedOrbit TraceClosedOrbit(const Energy& energy, const Eigen::Vector3d& start,
                              const OrbitOptions& options) {
+  Validate(options);
   const Eigen::Vector3d n0 = NormalizedStartPoint(start);
   const Eigen::Vector3d v0 = energy.Velocity(n0);
   if (v0.norm() <= 1e-12 * energy.Scale() / energy.L) {

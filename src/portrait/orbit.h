@@ -14,7 +14,7 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "portrait/energy.h"
+#include "model/energy.h"
 
 namespace gyrophase {
 
@@ -45,6 +45,10 @@ struct ClosedOrbit {
 
 // start / |start|; throws InputError for a start point of zero or non-finite length.
 Eigen::Vector3d NormalizedStartPoint(const Eigen::Vector3d& start);
+
+// Throws InputError naming the option unless step_tolerance, max_point_spacing and
+// max_point_turn are positive and finite (the last two below 1 rad) and max_steps >= 1.
+void Validate(const OrbitOptions& options);
 
 // Throws InputError for a start point of zero or non-finite length, and for a start point at an
 // equilibrium (no orbit: |n'| ≤ 1e-12 · scale / L). Throws std::runtime_error if the orbit does

@@ -6,7 +6,7 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "portrait/energy.h"
+#include "model/energy.h"
 #include "portrait/equilibria.h"
 #include "portrait/orbit.h"
 #include "portrait/reeb_graph.h"

@@ -7,7 +7,7 @@
 
 #include <vector>
 
-#include "portrait/energy.h"
+#include "model/energy.h"
 #include "portrait/equilibria.h"
 #include "portrait/orbit.h"
 #include "portrait/orbit_family.h"

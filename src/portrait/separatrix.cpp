@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "model/option_check.h"
 #include "portrait/level_set.h"
 
 namespace gyrophase {
@@ -63,8 +64,25 @@ SeparatrixBranch TraceBranch(const Energy& energy, const EquilibriumSet& set, in
 
 }  // namespace
 
+void Validate(const SeparatrixOptions& o) {
+  auto positive = [](double v, double below) { return std::isfinite(v) && v > 0.0 && v < below; };
+  const char* s = "SeparatrixOptions";
+  RequireOption(positive(o.start_distance, 0.5), s, "start_distance", o.start_distance,
+                "a distance in (0, 0.5) rad");
+  RequireOption(positive(o.end_distance, 0.5), s, "end_distance", o.end_distance,
+                "a distance in (0, 0.5) rad");
+  RequireOption(std::isfinite(o.level_tolerance) && o.level_tolerance >= 0.0, s, "level_tolerance",
+                o.level_tolerance, "a finite number >= 0");
+  RequireOption(positive(o.max_point_spacing, 1.0), s, "max_point_spacing", o.max_point_spacing,
+                "a spacing in (0, 1) rad");
+  RequireOption(positive(o.max_point_turn, 1.0), s, "max_point_turn", o.max_point_turn,
+                "a turn in (0, 1) rad");
+  RequireOption(o.max_steps >= 1, s, "max_steps", o.max_steps, "at least 1");
+}
+
 std::vector<Separatrix> TraceSeparatrices(const Energy& energy, const EquilibriumSet& set,
                                           const SeparatrixOptions& options) {
+  Validate(options);
   std::vector<Separatrix> result;
   for (size_t i = 0; i < set.equilibria.size(); ++i) {
     const Equilibrium& s = set.equilibria[i];

@@ -12,7 +12,7 @@
 #include <array>
 #include <vector>
 
-#include "portrait/energy.h"
+#include "model/energy.h"
 #include "portrait/equilibria.h"
 
 namespace gyrophase {
@@ -42,6 +42,10 @@ struct Separatrix {
   bool homoclinic = true;  // every branch returns to the saddle
   int to = -1;             // heteroclinic: the other saddle reached (-1 when homoclinic)
 };
+
+// Throws InputError naming the option unless the distances, the spacing and the turn are
+// positive and finite (the distances below 0.5 rad), level_tolerance >= 0 and max_steps >= 1.
+void Validate(const SeparatrixOptions& options);
 
 // One Separatrix per saddle of `equilibria`, in the order of the saddles. Throws
 // std::runtime_error if a branch does not end within max_steps.

@@ -14,7 +14,7 @@
 #include <Eigen/Core>
 #include <array>
 
-#include "portrait/energy.h"
+#include "model/energy.h"
 
 namespace gyrophase {
 

@@ -1,6 +1,6 @@
 // U2's coefficients (docs/model.md §4) from plain coefficients and from scenes; bad input.
 
-#include "portrait/energy.h"
+#include "model/energy.h"
 
 #include <gtest/gtest.h>
 

@@ -8,9 +8,9 @@
 #include <cmath>
 #include <numbers>
 
+#include "model/energy.h"
 #include "model/error.h"
 #include "oracles.h"
-#include "portrait/energy.h"
 
 namespace gyrophase {
 namespace {

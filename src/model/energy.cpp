@@ -1,4 +1,4 @@
-#include "portrait/energy.h"
+#include "model/energy.h"
 
 #include <Eigen/Dense>
 #include <cmath>
