@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdlib>
 #include <optional>
 #include <set>
 #include <sstream>
@@ -574,15 +573,6 @@ Renderer::Renderer(RenderContext& context, const std::filesystem::path& font_dir
 Renderer::~Renderer() = default;
 
 const figure::FontSet& Renderer::fonts() const { return impl_->fonts; }
-
-std::string Renderer::Environment() const {
-  const char* width = std::getenv("LP_NATIVE_VECTOR_WIDTH");
-  return std::string("backend=") + BackendName(impl_->context.backend()) +
-         "; GL_RENDERER=" + impl_->gl.String(GL_RENDERER) +
-         "; GL_VERSION=" + impl_->gl.String(GL_VERSION) +
-         "; LP_NATIVE_VECTOR_WIDTH=" + (width == nullptr ? "unset" : width) + "; " +
-         impl_->fonts.Describe();
-}
 
 // Items [first, last) in order, premultiplied-alpha blending, with an atlas of their glyphs.
 void Renderer::Impl::DrawItems(const figure::Figure& figure, const TargetFrame& frame,

@@ -89,10 +89,6 @@ class Renderer {
   figure::Image Render(const figure::Figure& figure, const RenderOptions& options = {},
                        RenderTimings* timings = nullptr);
 
-  // The rendering environment (backend, GL renderer and version, LP_NATIVE_VECTOR_WIDTH,
-  // FreeType and fonts): what golden pixel hashes must be keyed by.
-  std::string Environment() const;
-
   const figure::FontSet& fonts() const;
 
  private:
