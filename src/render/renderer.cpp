@@ -178,7 +178,7 @@ struct Renderer::Impl {
 
   void DrawOccluders(const figure::Figure& figure, const TargetFrame& frame);
   void DrawTriangles(const TriangleMesh& triangles, const figure::Rgba& fill,
-                     const figure::Shading& shading, const TargetFrame& frame, int view);
+                     const figure::Shading& shading);
   void Draw(const figure::Polyline& line, const figure::Figure& figure, const TargetFrame& frame);
   void DrawStroke(const figure::Stroke& stroke, GLsizei count, int occlusion, int part,
                   double px_per_pt);
@@ -344,14 +344,11 @@ void Renderer::Impl::Scissor(const std::optional<figure::Rect>& clip) const {
 }
 
 void Renderer::Impl::DrawTriangles(const TriangleMesh& triangles, const Rgba& fill,
-                                   const figure::Shading& shading, const TargetFrame& frame,
-                                   int view) {
+                                   const figure::Shading& shading) {
   if (triangles.indices.empty()) return;
   SetCommon(mesh, 0, 0);
   SetColor(mesh, "u_fill", fill);
   const Eigen::Vector3d light = shading.light_camera.normalized();
-  (void)frame;
-  (void)view;
   gl.Uniform3f(mesh.Uniform("u_light"), static_cast<float>(light.x()),
                static_cast<float>(light.y()), static_cast<float>(light.z()));
   gl.Uniform1f(mesh.Uniform("u_ambient"), static_cast<float>(shading.ambient));
@@ -374,7 +371,7 @@ void Renderer::Impl::DrawOccluders(const figure::Figure& figure, const TargetFra
   gl.Clear(GL_DEPTH_BUFFER_BIT);
   for (const figure::Item& item : figure.items) {
     if (const auto* m = std::get_if<figure::Mesh>(&item)) {
-      DrawTriangles(MeshTriangles(frame, *m), m->fill, m->shading, frame, m->view);
+      DrawTriangles(MeshTriangles(frame, *m), m->fill, m->shading);
     }
   }
 }
@@ -390,11 +387,11 @@ void Renderer::Impl::DrawStroke(const figure::Stroke& stroke, GLsizei count, int
   gl.Uniform1f(line.Uniform("u_quad_half_width_px"), static_cast<float>(half) + kAaFringePx);
   gl.Uniform1f(line.Uniform("u_alpha_scale"), static_cast<float>(std::min(1.0, width_px)));
   SetColor(line, "u_color", stroke.color);
-  float dash[8] = {};
-  const std::size_t dashes = std::min<std::size_t>(stroke.dash_pt.size(), 8);
+  float dash[figure::kMaxDashEntries] = {};
+  const std::size_t dashes = std::min(stroke.dash_pt.size(), figure::kMaxDashEntries);
   for (std::size_t i = 0; i < dashes; ++i) dash[i] = static_cast<float>(stroke.dash_pt[i] * scale);
   gl.Uniform1i(line.Uniform("u_dash_count"), static_cast<GLint>(dashes));
-  gl.Uniform1fv(line.Uniform("u_dash"), 8, dash);
+  gl.Uniform1fv(line.Uniform("u_dash"), static_cast<GLsizei>(figure::kMaxDashEntries), dash);
   gl.Uniform1f(line.Uniform("u_dash_offset"), static_cast<float>(stroke.dash_offset_pt * scale));
   // A translucent stroke covers each sample at most once (no darker joins): the stencil
   // marks what this stroke has drawn.
@@ -530,12 +527,12 @@ void Renderer::Impl::Draw(const figure::Text& label, const TargetFrame& frame,
 
 void Renderer::Impl::Draw(const figure::Sphere& sphere, const figure::Figure& figure,
                           const TargetFrame& frame) {
-  DrawTriangles(SphereTriangles(frame, sphere), sphere.fill, sphere.shading, frame, sphere.view);
+  DrawTriangles(SphereTriangles(frame, sphere), sphere.fill, sphere.shading);
   if (sphere.outline) Draw(SphereOutline(figure, frame, sphere), figure, frame);
 }
 
 void Renderer::Impl::Draw(const figure::Mesh& m, const TargetFrame& frame) {
-  DrawTriangles(MeshTriangles(frame, m), m.fill, m.shading, frame, m.view);
+  DrawTriangles(MeshTriangles(frame, m), m.fill, m.shading);
 }
 
 figure::Image Renderer::Impl::ReadBack() {
