@@ -18,72 +18,10 @@ namespace {
 using figure::Rgba;
 using Clock = std::chrono::steady_clock;
 
-constexpr double kMiB = 1024.0 * 1024.0;
-constexpr int kMaxSupersample = 4;
 constexpr float kAaFringePx = 1.0f;  // quads extend this far beyond a shape for edge coverage
 
 double Seconds(Clock::time_point from, Clock::time_point to) {
   return std::chrono::duration<double>(to - from).count();
-}
-
-void ValidateOptions(const RenderOptions& options) {
-  std::ostringstream message;
-  if (options.msaa_samples != 1 && options.msaa_samples != 2 && options.msaa_samples != 4) {
-    message << "render option msaa_samples is " << options.msaa_samples << "; use 1, 2 or 4";
-  } else if (options.supersample < 0 || options.supersample > kMaxSupersample) {
-    message << "render option supersample is " << options.supersample << "; use 0 (auto) or 1.."
-            << kMaxSupersample;
-  } else if (options.max_framebuffer_mib == 0) {
-    message << "render option max_framebuffer_mib is 0; it must be positive";
-  } else {
-    return;
-  }
-  throw InputError(message.str());
-}
-
-// Thinnest stroke of the figure in page pixels (infinity when there is none).
-double ThinnestStrokePx(const figure::Figure& figure) {
-  double thinnest = INFINITY;
-  auto consider = [&](double width_pt) {
-    if (width_pt > 0.0) thinnest = std::min(thinnest, width_pt * figure.page.PixelsPerPoint());
-  };
-  for (const figure::Item& item : figure.items) {
-    if (const auto* line = std::get_if<figure::Polyline>(&item)) {
-      consider(line->stroke.width_pt);
-      if (line->behind) consider(line->behind->width_pt);
-    } else if (const auto* sphere = std::get_if<figure::Sphere>(&item)) {
-      if (sphere->outline) consider(sphere->outline->width_pt);
-    } else if (const auto* markers = std::get_if<figure::MarkerSet>(&item)) {
-      consider(markers->style.edge_width_pt);
-    }
-  }
-  return thinnest;
-}
-
-int ChooseSupersample(const figure::Figure& figure, const RenderOptions& options, PixelSize size) {
-  const std::size_t limit = options.max_framebuffer_mib * static_cast<std::size_t>(kMiB);
-  int factor = options.supersample;
-  if (factor == 0) {
-    const double thinnest = ThinnestStrokePx(figure);
-    factor = std::isfinite(thinnest)
-                 ? std::clamp(static_cast<int>(std::ceil(kAutoSupersampleStrokePx / thinnest)), 1,
-                              kMaxSupersample)
-                 : 1;
-    while (factor > 1 && FramebufferBytes(size, options.msaa_samples, factor) > limit) --factor;
-  }
-  const std::size_t needed = FramebufferBytes(size, options.msaa_samples, factor);
-  if (needed > limit) {
-    std::ostringstream message;
-    message << "a figure of " << size.width << " x " << size.height << " px ("
-            << figure.page.width_in << " x " << figure.page.height_in << " in at "
-            << figure.page.dpi << " dpi) needs " << std::ceil(needed / kMiB)
-            << " MiB of framebuffers (msaa " << options.msaa_samples << ", supersample " << factor
-            << "), more than the limit of " << options.max_framebuffer_mib
-            << " MiB; lower the size, the dpi or the supersampling, or raise the limit "
-               "(RenderOptions::max_framebuffer_mib)";
-    throw InputError(message.str());
-  }
-  return factor;
 }
 
 // Which opaque surfaces a frame has: spheres are handled analytically on the CPU, meshes
@@ -107,31 +45,6 @@ Occlusion OcclusionIn(const figure::Figure& figure, int view) {
 }
 
 }  // namespace
-
-std::string RenderOptions::Describe() const {
-  std::ostringstream out;
-  out << "msaa=" << msaa_samples
-      << " supersample=" << (supersample == 0 ? std::string("auto") : std::to_string(supersample))
-      << " max_framebuffer_mib=" << max_framebuffer_mib;
-  return out.str();
-}
-
-PixelSize PagePixels(const figure::Page& page) {
-  return {static_cast<int>(std::lround(page.width_in * page.dpi)),
-          static_cast<int>(std::lround(page.height_in * page.dpi))};
-}
-
-std::size_t FramebufferBytes(PixelSize size, int msaa_samples, int supersample, bool static_layer) {
-  const auto page = static_cast<std::size_t>(size.width) * static_cast<std::size_t>(size.height);
-  const std::size_t target = page * static_cast<std::size_t>(supersample * supersample);
-  // Per target pixel: MSAA colour and depth-stencil (4 + 4 bytes per sample; twice with a
-  // static layer), the occluder depth texture and the resolved colour (4 + 4). Per page pixel:
-  // the down-sampled colour (when supersampling), the read-back buffer and the flipped image
-  // (4 + 4 + 4).
-  const std::size_t msaa_pairs = static_layer ? 2 : 1;
-  return target * (8 * msaa_pairs * static_cast<std::size_t>(msaa_samples) + 8) +
-         page * (supersample > 1 ? 12 : 8);
-}
 
 struct Renderer::Impl {
   Impl(RenderContext& ctx, const std::filesystem::path& font_directory)
@@ -638,21 +551,10 @@ void Renderer::Impl::RestoreLayer() {
 figure::Image Renderer::Render(const figure::Figure& figure, const RenderOptions& options,
                                RenderTimings* timings) {
   figure::ValidateFigure(figure);
-  ValidateOptions(options);
-  const PixelSize page = PagePixels(figure.page);
-  if (page.width < 1 || page.height < 1) {
-    std::ostringstream message;
-    message << "the page is " << page.width << " x " << page.height << " px ("
-            << figure.page.width_in << " x " << figure.page.height_in << " in at "
-            << figure.page.dpi << " dpi); it must be at least 1 px each way";
-    throw InputError(message.str());
-  }
-  const int factor = ChooseSupersample(figure, options, page);
-  // A static layer is kept when its framebuffers fit the limit too (the factor does not depend
-  // on it, so neither do the pixels of anything but the text's atlas split).
-  const bool layered = figure.static_layer.key != 0 &&
-                       FramebufferBytes(page, options.msaa_samples, factor, true) <=
-                           options.max_framebuffer_mib * static_cast<std::size_t>(kMiB);
+  const RenderPlan plan = PlanRender(figure, options);
+  const PixelSize page = plan.page;
+  const int factor = plan.supersample;
+  const bool layered = plan.static_layer;
   Impl& r = *impl_;
   r.context.MakeCurrent();
   const Clock::time_point start = Clock::now();

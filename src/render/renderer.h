@@ -20,39 +20,23 @@
 // multisampled colour and depth-stencil pair; where that would exceed max_framebuffer_mib the
 // figure is drawn in one layer, as without a key (the same choice for every figure of a size).
 //
+// The options, the supersampling factor and the framebuffer memory budget (and whether a
+// static layer fits it) are decided before any GL call: render_budget.h.
+//
 // Failure: InputError for a figure that cannot be drawn (ValidateFigure) or that needs more
 // framebuffer memory than RenderOptions::max_framebuffer_mib or a larger framebuffer than the
 // GL allows; std::runtime_error for GL errors.
 
-#include <cstddef>
 #include <filesystem>
 #include <memory>
-#include <string>
 
 #include "figure/figure.h"
 #include "figure/image.h"
 #include "figure/text_layout.h"
 #include "render/context.h"
+#include "render/render_budget.h"
 
 namespace gyrophase::render {
-
-struct RenderOptions {
-  // Multisample anti-aliasing samples per pixel: 1, 2 or 4 (llvmpipe's maximum is 4).
-  int msaa_samples = 4;
-  // Render at this many times the page resolution and box-filter down: 1..4; 0 chooses the
-  // smallest factor that makes the thinnest stroke at least kAutoSupersampleStrokePx wide,
-  // lowered until the framebuffers fit max_framebuffer_mib.
-  int supersample = 0;
-  // Limit on the framebuffer memory one render may allocate (MiB). At the defaults a
-  // 7 in × 600 dpi square figure (4200 px²) needs about 900 MiB. Raise it for larger figures
-  // (the CLI's --max-framebuffer-mib).
-  std::size_t max_framebuffer_mib = 1024;
-
-  // "msaa=4 supersample=auto max_framebuffer_mib=1024": for PNG text chunks.
-  std::string Describe() const;
-};
-
-inline constexpr double kAutoSupersampleStrokePx = 2.0;
 
 // Where the time of one render went (seconds, steady clock, GL work finished in each phase).
 struct RenderTimings {
@@ -63,19 +47,6 @@ struct RenderTimings {
   int width_px = 0;
   int height_px = 0;
 };
-
-// Pixel size of a page: round(width_in · dpi) × round(height_in · dpi).
-struct PixelSize {
-  int width = 0;
-  int height = 0;
-};
-PixelSize PagePixels(const figure::Page& page);
-
-// Framebuffer bytes for a render of `size` at the given MSAA and supersampling factors; a
-// figure with a static layer (figure.h) keeps one more multisampled colour and depth-stencil
-// pair, the layer's samples.
-std::size_t FramebufferBytes(PixelSize size, int msaa_samples, int supersample,
-                             bool static_layer = false);
 
 class Renderer {
  public:
