@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "model/error.h"
+#include "render/framebuffers.h"
 #include "render/gl_resources.h"
 #include "render/glyph_atlas.h"
 #include "render/target_geometry.h"
@@ -62,18 +63,7 @@ struct Renderer::Impl {
     gl.Check("compiling the shader programs");
   }
 
-  struct Framebuffers {
-    PixelSize page;
-    int samples = 0;
-    int factor = 0;
-    GlName msaa, msaa_color, msaa_depth;
-    GlName occluder, occluder_depth;
-    GlName resolved, resolved_color;
-    GlName reduced, reduced_color;
-    GlName layer, layer_color, layer_depth;  // a static layer's samples (made on first use)
-  };
-
-  // The static layer whose samples `buffers.layer` holds (key 0: none).
+  // The static layer whose samples `layer_samples` holds (key 0: none).
   struct KeptLayer {
     std::uint64_t key = 0;
     std::size_t items = 0;
@@ -81,9 +71,6 @@ struct Renderer::Impl {
   };
 
   void EnsureFramebuffers(PixelSize page, int samples, int factor);
-  void MakeMultisampled(GlName& framebuffer, GlName& color, GlName& depth, int width, int height);
-  void AttachTexture(const GlName& framebuffer, const GlName& texture, GLenum internal_format,
-                     GLenum format, GLenum type, GLenum attachment, int width, int height);
   void Upload(const std::vector<float>& vertices, std::initializer_list<int> attribute_sizes);
   void SetColor(const Program& program, const char* name, const Rgba& color) const;
   void SetCommon(const Program& program, int occlusion, int part) const;
@@ -119,91 +106,17 @@ struct Renderer::Impl {
   GlName vertex_array, vertex_buffer, index_buffer;
   GlName atlas_texture;
   Framebuffers buffers;
+  MultisampledTarget layer_samples;  // a static layer's samples (made on first use)
   KeptLayer kept_layer;
   double px_per_pt = 1.0;
   int stencil_ref = 0;
 };
 
-void Renderer::Impl::AttachTexture(const GlName& framebuffer, const GlName& texture,
-                                   GLenum internal_format, GLenum format, GLenum type,
-                                   GLenum attachment, int width, int height) {
-  gl.BindTexture(GL_TEXTURE_2D, texture.get());
-  gl.TexImage2D(GL_TEXTURE_2D, 0, static_cast<GLint>(internal_format), width, height, 0, format,
-                type, nullptr);
-  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-  gl.BindFramebuffer(GL_FRAMEBUFFER, framebuffer.get());
-  gl.FramebufferTexture2D(GL_FRAMEBUFFER, attachment, GL_TEXTURE_2D, texture.get(), 0);
-}
-
-// A framebuffer with multisampled (buffers.samples) RGBA8 colour and depth-stencil
-// renderbuffers of width × height; left bound as GL_FRAMEBUFFER.
-void Renderer::Impl::MakeMultisampled(GlName& framebuffer, GlName& color, GlName& depth, int width,
-                                      int height) {
-  framebuffer = MakeFramebuffer(gl);
-  color = MakeRenderbuffer(gl);
-  depth = MakeRenderbuffer(gl);
-  gl.BindFramebuffer(GL_FRAMEBUFFER, framebuffer.get());
-  const GLsizei samples = buffers.samples > 1 ? buffers.samples : 0;
-  gl.BindRenderbuffer(GL_RENDERBUFFER, color.get());
-  gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, width, height);
-  gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color.get());
-  gl.BindRenderbuffer(GL_RENDERBUFFER, depth.get());
-  gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH24_STENCIL8, width, height);
-  gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
-                             depth.get());
-}
-
 void Renderer::Impl::EnsureFramebuffers(PixelSize page, int samples, int factor) {
-  if (buffers.page.width == page.width && buffers.page.height == page.height &&
-      buffers.samples == samples && buffers.factor == factor) {
-    return;
-  }
-  buffers = Framebuffers{};
-  kept_layer = {};
-  const int width = page.width * factor, height = page.height * factor;
-  const GLint max_size =
-      std::min(gl.Integer(GL_MAX_RENDERBUFFER_SIZE), gl.Integer(GL_MAX_TEXTURE_SIZE));
-  if (width > max_size || height > max_size) {
-    std::ostringstream message;
-    message << "a render target of " << width << " x " << height << " px (page " << page.width
-            << " x " << page.height << " px, supersample " << factor << ") exceeds the GL limit of "
-            << max_size << " px per side; lower the size or dpi";
-    throw InputError(message.str());
-  }
-  auto complete = [&](const GlName& framebuffer, const char* what) {
-    gl.BindFramebuffer(GL_FRAMEBUFFER, framebuffer.get());
-    if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
-      throw std::runtime_error(std::string("the ") + what + " framebuffer is incomplete");
-    }
-  };
-  buffers.samples = samples;
-  MakeMultisampled(buffers.msaa, buffers.msaa_color, buffers.msaa_depth, width, height);
-  complete(buffers.msaa, "multisampled");
-
-  buffers.occluder = MakeFramebuffer(gl);
-  buffers.occluder_depth = MakeTexture(gl);
-  AttachTexture(buffers.occluder, buffers.occluder_depth, GL_DEPTH_COMPONENT32F, GL_DEPTH_COMPONENT,
-                GL_FLOAT, GL_DEPTH_ATTACHMENT, width, height);
-  gl.DrawBuffer(GL_NONE);
-  gl.ReadBuffer(GL_NONE);
-  complete(buffers.occluder, "occluder depth");
-
-  buffers.resolved = MakeFramebuffer(gl);
-  buffers.resolved_color = MakeTexture(gl);
-  AttachTexture(buffers.resolved, buffers.resolved_color, GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE,
-                GL_COLOR_ATTACHMENT0, width, height);
-  complete(buffers.resolved, "resolve");
-  if (factor > 1) {
-    buffers.reduced = MakeFramebuffer(gl);
-    buffers.reduced_color = MakeTexture(gl);
-    AttachTexture(buffers.reduced, buffers.reduced_color, GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE,
-                  GL_COLOR_ATTACHMENT0, page.width, page.height);
-    complete(buffers.reduced, "down-sampling");
-  }
-  gl.Check("creating the framebuffers");
-  buffers.page = page;
-  buffers.factor = factor;
+  if (buffers.Fit(page, samples, factor)) return;
+  buffers = {};  // before the new set: both would be in memory
+  ReleaseLayer();
+  buffers = MakeFramebuffers(gl, page, samples, factor);
 }
 
 void Renderer::Impl::Upload(const std::vector<float>& vertices,
@@ -233,10 +146,8 @@ void Renderer::Impl::SetColor(const Program& program, const char* name, const Rg
 
 void Renderer::Impl::SetCommon(const Program& program, int occlusion, int part) const {
   program.Use();
-  const int width = buffers.page.width * buffers.factor,
-            height = buffers.page.height * buffers.factor;
-  gl.Uniform2f(program.Uniform("u_target_px"), static_cast<float>(width),
-               static_cast<float>(height));
+  gl.Uniform2f(program.Uniform("u_target_px"), static_cast<float>(buffers.target_width()),
+               static_cast<float>(buffers.target_height()));
   gl.Uniform1i(program.Uniform("u_occluder_depth"), 0);
   gl.Uniform1i(program.Uniform("u_occlusion"), occlusion);
   gl.Uniform1i(program.Uniform("u_part"), part);
@@ -510,8 +421,7 @@ void Renderer::Impl::DrawItems(const figure::Figure& figure, const TargetFrame& 
 // Every sample (colour, depth, stencil) of one multisampled framebuffer into another of the
 // same size and format: an exact copy. Leaves `to` bound as GL_FRAMEBUFFER.
 void Renderer::Impl::CopySamples(const GlName& from, const GlName& to) {
-  const int width = buffers.page.width * buffers.factor,
-            height = buffers.page.height * buffers.factor;
+  const int width = buffers.target_width(), height = buffers.target_height();
   gl.Disable(GL_SCISSOR_TEST);
   gl.BindFramebuffer(GL_READ_FRAMEBUFFER, from.get());
   gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, to.get());
@@ -521,29 +431,25 @@ void Renderer::Impl::CopySamples(const GlName& from, const GlName& to) {
 }
 
 void Renderer::Impl::KeepLayer(const figure::StaticLayer& layer) {
-  if (buffers.layer.get() == 0) {
-    MakeMultisampled(buffers.layer, buffers.layer_color, buffers.layer_depth,
-                     buffers.page.width * buffers.factor, buffers.page.height * buffers.factor);
-    if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
-      ReleaseLayer();
-      throw std::runtime_error("the static-layer framebuffer is incomplete");
-    }
+  if (layer_samples.framebuffer.get() == 0) {
+    MultisampledTarget made =
+        MakeMultisampled(gl, buffers.samples, buffers.target_width(), buffers.target_height());
+    RequireComplete(gl, made.framebuffer, "static-layer");
+    layer_samples = std::move(made);
   }
-  CopySamples(buffers.msaa, buffers.layer);
-  gl.BindFramebuffer(GL_FRAMEBUFFER, buffers.msaa.get());
+  CopySamples(buffers.msaa.framebuffer, layer_samples.framebuffer);
+  gl.BindFramebuffer(GL_FRAMEBUFFER, buffers.msaa.framebuffer.get());
   gl.Check("keeping the static layer");
   kept_layer = {layer.key, layer.items, stencil_ref};
 }
 
 void Renderer::Impl::ReleaseLayer() {
   kept_layer = {};
-  buffers.layer = {};
-  buffers.layer_color = {};
-  buffers.layer_depth = {};
+  layer_samples = {};
 }
 
 void Renderer::Impl::RestoreLayer() {
-  CopySamples(buffers.layer, buffers.msaa);
+  CopySamples(layer_samples.framebuffer, buffers.msaa.framebuffer);
   stencil_ref = kept_layer.stencil_ref;
   gl.Check("restoring the static layer");
 }
@@ -580,7 +486,7 @@ figure::Image Renderer::Render(const figure::Figure& figure, const RenderOptions
     gl.Check("drawing the occluders");
   }
 
-  gl.BindFramebuffer(GL_FRAMEBUFFER, r.buffers.msaa.get());
+  gl.BindFramebuffer(GL_FRAMEBUFFER, r.buffers.msaa.framebuffer.get());
   if (reuse_layer) {
     r.RestoreLayer();
   } else {
@@ -606,7 +512,7 @@ figure::Image Renderer::Render(const figure::Figure& figure, const RenderOptions
   gl.Check("drawing the figure");
 
   const int width = page.width * factor, height = page.height * factor;
-  gl.BindFramebuffer(GL_READ_FRAMEBUFFER, r.buffers.msaa.get());
+  gl.BindFramebuffer(GL_READ_FRAMEBUFFER, r.buffers.msaa.framebuffer.get());
   gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, r.buffers.resolved.get());
   gl.BlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
   if (factor > 1) {
