@@ -11,6 +11,7 @@
 #include "render/framebuffers.h"
 #include "render/gl_resources.h"
 #include "render/glyph_atlas.h"
+#include "render/static_layer_cache.h"
 #include "render/target_geometry.h"
 
 namespace gyrophase::render {
@@ -63,13 +64,6 @@ struct Renderer::Impl {
     gl.Check("compiling the shader programs");
   }
 
-  // The static layer whose samples `layer_samples` holds (key 0: none).
-  struct KeptLayer {
-    std::uint64_t key = 0;
-    std::size_t items = 0;
-    int stencil_ref = 0;  // stencil_ref after drawing the layer
-  };
-
   void EnsureFramebuffers(PixelSize page, int samples, int factor);
   void Upload(const std::vector<float>& vertices, std::initializer_list<int> attribute_sizes);
   void SetColor(const Program& program, const char* name, const Rgba& color) const;
@@ -93,10 +87,6 @@ struct Renderer::Impl {
                         double px_per_pt);
   void DrawItems(const figure::Figure& figure, const TargetFrame& frame, std::size_t first,
                  std::size_t last);
-  void KeepLayer(const figure::StaticLayer& layer);
-  void RestoreLayer();
-  void ReleaseLayer();
-  void CopySamples(const GlName& from, const GlName& to);
   figure::Image ReadBack();
 
   RenderContext& context;
@@ -106,8 +96,7 @@ struct Renderer::Impl {
   GlName vertex_array, vertex_buffer, index_buffer;
   GlName atlas_texture;
   Framebuffers buffers;
-  MultisampledTarget layer_samples;  // a static layer's samples (made on first use)
-  KeptLayer kept_layer;
+  StaticLayerCache layer_cache;
   double px_per_pt = 1.0;
   int stencil_ref = 0;
 };
@@ -115,7 +104,7 @@ struct Renderer::Impl {
 void Renderer::Impl::EnsureFramebuffers(PixelSize page, int samples, int factor) {
   if (buffers.Fit(page, samples, factor)) return;
   buffers = {};  // before the new set: both would be in memory
-  ReleaseLayer();
+  layer_cache.Release();
   buffers = MakeFramebuffers(gl, page, samples, factor);
 }
 
@@ -418,42 +407,6 @@ void Renderer::Impl::DrawItems(const figure::Figure& figure, const TargetFrame& 
   gl.Disable(GL_BLEND);
 }
 
-// Every sample (colour, depth, stencil) of one multisampled framebuffer into another of the
-// same size and format: an exact copy. Leaves `to` bound as GL_FRAMEBUFFER.
-void Renderer::Impl::CopySamples(const GlName& from, const GlName& to) {
-  const int width = buffers.target_width(), height = buffers.target_height();
-  gl.Disable(GL_SCISSOR_TEST);
-  gl.BindFramebuffer(GL_READ_FRAMEBUFFER, from.get());
-  gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, to.get());
-  gl.BlitFramebuffer(0, 0, width, height, 0, 0, width, height,
-                     GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT, GL_NEAREST);
-  gl.BindFramebuffer(GL_FRAMEBUFFER, to.get());
-}
-
-void Renderer::Impl::KeepLayer(const figure::StaticLayer& layer) {
-  if (layer_samples.framebuffer.get() == 0) {
-    MultisampledTarget made =
-        MakeMultisampled(gl, buffers.samples, buffers.target_width(), buffers.target_height());
-    RequireComplete(gl, made.framebuffer, "static-layer");
-    layer_samples = std::move(made);
-  }
-  CopySamples(buffers.msaa.framebuffer, layer_samples.framebuffer);
-  gl.BindFramebuffer(GL_FRAMEBUFFER, buffers.msaa.framebuffer.get());
-  gl.Check("keeping the static layer");
-  kept_layer = {layer.key, layer.items, stencil_ref};
-}
-
-void Renderer::Impl::ReleaseLayer() {
-  kept_layer = {};
-  layer_samples = {};
-}
-
-void Renderer::Impl::RestoreLayer() {
-  CopySamples(layer_samples.framebuffer, buffers.msaa.framebuffer);
-  stencil_ref = kept_layer.stencil_ref;
-  gl.Check("restoring the static layer");
-}
-
 figure::Image Renderer::Render(const figure::Figure& figure, const RenderOptions& options,
                                RenderTimings* timings) {
   figure::ValidateFigure(figure);
@@ -475,11 +428,10 @@ figure::Image Renderer::Render(const figure::Figure& figure, const RenderOptions
   gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   gl.DepthMask(GL_TRUE);
   const figure::StaticLayer& layer = figure.static_layer;
-  const bool reuse_layer =
-      layered && r.kept_layer.key == layer.key && r.kept_layer.items == layer.items;
-  if (!layered) r.ReleaseLayer();  // its memory is not counted for this render
+  const bool reuse_layer = layered && r.layer_cache.Holds(layer);
+  if (!layered) r.layer_cache.Release();  // its memory is not counted for this render
   if (!reuse_layer) {
-    r.kept_layer = {};
+    r.layer_cache.Forget();
     // The items after a static layer add no occluders (ValidateFigure): a kept layer's
     // occluder depth is this figure's.
     r.DrawOccluders(figure, frame);
@@ -488,7 +440,7 @@ figure::Image Renderer::Render(const figure::Figure& figure, const RenderOptions
 
   gl.BindFramebuffer(GL_FRAMEBUFFER, r.buffers.msaa.framebuffer.get());
   if (reuse_layer) {
-    r.RestoreLayer();
+    r.stencil_ref = r.layer_cache.Restore(gl, r.buffers);
   } else {
     const Rgba& bg = figure.page.background;
     gl.ClearColor(static_cast<float>(bg.r * bg.a), static_cast<float>(bg.g * bg.a),
@@ -505,7 +457,7 @@ figure::Image Renderer::Render(const figure::Figure& figure, const RenderOptions
   } else {
     if (!reuse_layer) {
       r.DrawItems(figure, frame, 0, layer.items);
-      r.KeepLayer(layer);
+      r.layer_cache.Keep(gl, r.buffers, layer, r.stencil_ref);
     }
     r.DrawItems(figure, frame, layer.items, figure.items.size());
   }
