@@ -11,6 +11,7 @@
 #include "render/framebuffers.h"
 #include "render/gl_resources.h"
 #include "render/glyph_atlas.h"
+#include "render/readback.h"
 #include "render/static_layer_cache.h"
 #include "render/target_geometry.h"
 
@@ -57,10 +58,10 @@ struct Renderer::Impl {
         marker(gl, "marker_vertex.glsl", "marker_geometry.glsl", "marker_fragment.glsl"),
         mesh(gl, "mesh_vertex.glsl", "", "mesh_fragment.glsl"),
         text(gl, "text_vertex.glsl", "", "text_fragment.glsl"),
-        downsample(gl, "downsample_vertex.glsl", "", "downsample_fragment.glsl"),
         vertex_array(MakeVertexArray(gl)),
         vertex_buffer(MakeBuffer(gl)),
-        index_buffer(MakeBuffer(gl)) {
+        index_buffer(MakeBuffer(gl)),
+        resolver(gl) {
     gl.Check("compiling the shader programs");
   }
 
@@ -87,13 +88,13 @@ struct Renderer::Impl {
                         double px_per_pt);
   void DrawItems(const figure::Figure& figure, const TargetFrame& frame, std::size_t first,
                  std::size_t last);
-  figure::Image ReadBack();
 
   RenderContext& context;
   GlApi gl;
   figure::FontSet fonts;
-  Program line, marker, mesh, text, downsample;
+  Program line, marker, mesh, text;
   GlName vertex_array, vertex_buffer, index_buffer;
+  SampleResolver resolver;
   GlName atlas_texture;
   Framebuffers buffers;
   StaticLayerCache layer_cache;
@@ -348,35 +349,6 @@ void Renderer::Impl::Draw(const figure::Mesh& m, const TargetFrame& frame) {
   DrawTriangles(MeshTriangles(frame, m), m.fill, m.shading);
 }
 
-figure::Image Renderer::Impl::ReadBack() {
-  figure::Image image;
-  image.width = buffers.page.width;
-  image.height = buffers.page.height;
-  const std::size_t row = 4 * static_cast<std::size_t>(image.width);
-  image.rgba.resize(row * static_cast<std::size_t>(image.height));
-  gl.BindFramebuffer(GL_READ_FRAMEBUFFER,
-                     buffers.factor > 1 ? buffers.reduced.get() : buffers.resolved.get());
-  gl.ReadBuffer(GL_COLOR_ATTACHMENT0);
-  gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
-  gl.ReadPixels(0, 0, image.width, image.height, GL_RGBA, GL_UNSIGNED_BYTE, image.rgba.data());
-  gl.Check("reading the pixels back");
-  // GL rows run bottom-up; images top-down: flip in place (no second frame-sized buffer).
-  for (int y = 0, z = image.height - 1; y < z; ++y, --z)
-    std::swap_ranges(image.rgba.data() + row * static_cast<std::size_t>(y),
-                     image.rgba.data() + row * static_cast<std::size_t>(y + 1),
-                     image.rgba.data() + row * static_cast<std::size_t>(z));
-  // The framebuffer holds premultiplied colour; images hold straight alpha.
-  for (std::size_t i = 0; i < image.rgba.size(); i += 4) {
-    const unsigned alpha = image.rgba[i + 3];
-    if (alpha == 255 || alpha == 0) continue;
-    for (std::size_t c = 0; c < 3; ++c) {
-      image.rgba[i + c] =
-          static_cast<std::uint8_t>(std::min(255u, (image.rgba[i + c] * 255u + alpha / 2) / alpha));
-    }
-  }
-  return image;
-}
-
 Renderer::Renderer(RenderContext& context, const std::filesystem::path& font_directory)
     : impl_(std::make_unique<Impl>(context, font_directory)) {}
 
@@ -463,24 +435,11 @@ figure::Image Renderer::Render(const figure::Figure& figure, const RenderOptions
   }
   gl.Check("drawing the figure");
 
-  const int width = page.width * factor, height = page.height * factor;
-  gl.BindFramebuffer(GL_READ_FRAMEBUFFER, r.buffers.msaa.framebuffer.get());
-  gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, r.buffers.resolved.get());
-  gl.BlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-  if (factor > 1) {
-    gl.BindFramebuffer(GL_FRAMEBUFFER, r.buffers.reduced.get());
-    gl.Viewport(0, 0, page.width, page.height);
-    r.downsample.Use();
-    gl.BindTexture(GL_TEXTURE_2D, r.buffers.resolved_color.get());
-    gl.Uniform1i(r.downsample.Uniform("u_source"), 0);
-    gl.Uniform1i(r.downsample.Uniform("u_factor"), factor);
-    gl.BindVertexArray(r.vertex_array.get());
-    gl.DrawArrays(GL_TRIANGLES, 0, 3);
-  }
+  r.resolver.Resolve(r.buffers);
   gl.Finish();
   gl.Check("resolving the samples");
   const Clock::time_point drawn = Clock::now();
-  figure::Image image = r.ReadBack();
+  figure::Image image = ReadBack(gl, r.buffers);
   const Clock::time_point read = Clock::now();
   if (timings != nullptr) {
     *timings = {Seconds(start, drawn), Seconds(drawn, read), factor,

@@ -1,0 +1,36 @@
+#pragma once
+// From the drawn samples to an Image: MSAA resolve, box-filter down-sampling to the page size
+// (when supersampling) and read-back.
+
+#include "figure/image.h"
+#include "render/framebuffers.h"
+#include "render/gl_resources.h"
+
+namespace gyrophase::render {
+
+// The resolve pass, with the down-sampling program (shaders/downsample_*.glsl) and an empty
+// vertex array for its one triangle over the whole target.
+class SampleResolver {
+ public:
+  // Compiles the program in `gl`'s context (which must stay alive and current).
+  explicit SampleResolver(const GlApi& gl);
+
+  // Resolves buffers.msaa into buffers.resolved (the GL's multisample resolve); when
+  // buffers.factor > 1, then averages each factor × factor block of it into buffers.reduced,
+  // leaving the viewport at the page size and the resolved colour bound to the active texture
+  // unit.
+  void Resolve(const Framebuffers& buffers) const;
+
+ private:
+  const GlApi& gl_;
+  Program downsample_;
+  GlName vertex_array_;
+};
+
+// The page-size colour (buffers.reduced when supersampling, else buffers.resolved) as an RGBA8
+// Image, top row first, in straight alpha: the framebuffer holds premultiplied colour, so a
+// pixel of alpha a (0 < a < 255) has each channel c turned into min(255, round(255 · c / a)).
+// Throws std::runtime_error if GL reports an error.
+figure::Image ReadBack(const GlApi& gl, const Framebuffers& buffers);
+
+}  // namespace gyrophase::render
