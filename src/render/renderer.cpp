@@ -31,7 +31,7 @@ double Seconds(Clock::time_point from, Clock::time_point to) {
 // through the occluder depth texture.
 struct Occlusion {
   bool any = false;
-  int meshes = 0;  // 1: look up the occluder depth texture
+  bool meshes = false;  // look up the occluder depth texture
 };
 
 Occlusion OcclusionIn(const figure::Figure& figure, int view) {
@@ -41,11 +41,18 @@ Occlusion OcclusionIn(const figure::Figure& figure, int view) {
     if (const auto* s = std::get_if<figure::Sphere>(&item)) occlusion.any |= s->view == view;
     if (const auto* m = std::get_if<figure::Mesh>(&item); m != nullptr && m->view == view) {
       occlusion.any = true;
-      occlusion.meshes = 1;
+      occlusion.meshes = true;
     }
   }
   return occlusion;
 }
+
+// Which part of a line or marker set a pass draws: the shaders' u_part (common.glsl).
+enum class Part : GLint {
+  kAll = 0,      // the whole item (its view has no opaque surface)
+  kInFront = 1,  // what no opaque surface hides
+  kBehind = 2,   // what an opaque surface hides
+};
 
 }  // namespace
 
@@ -68,19 +75,23 @@ struct Renderer::Impl {
   void EnsureFramebuffers(PixelSize page, int samples, int factor);
   void Upload(const std::vector<float>& vertices, std::initializer_list<int> attribute_sizes);
   void SetColor(const Program& program, const char* name, const Rgba& color) const;
-  void SetCommon(const Program& program, int occlusion, int part) const;
+  void SetCommon(const Program& program, bool occluder_depth, Part part) const;
   void Scissor(const std::optional<figure::Rect>& clip) const;
 
   void DrawOccluders(const figure::Figure& figure, const TargetFrame& frame);
   void DrawTriangles(const TriangleMesh& triangles, const figure::Rgba& fill,
                      const figure::Shading& shading);
   void Draw(const figure::Polyline& line, const figure::Figure& figure, const TargetFrame& frame);
-  void DrawStroke(const figure::Stroke& stroke, GLsizei count, int occlusion, int part,
-                  double px_per_pt);
+  template <class Style>
+  void DrawInParts(const std::vector<float>& stream, int stride, int view, const Style& style,
+                   const std::optional<Style>& behind, const std::optional<figure::Rect>& clip,
+                   const figure::Figure& figure, double px_per_pt);
+  void DrawPass(const figure::Stroke& stroke, GLsizei count, bool occluder_depth, Part part,
+                double px_per_pt);
   void Draw(const figure::MarkerSet& markers, const figure::Figure& figure,
             const TargetFrame& frame);
-  void DrawMarkerStyle(const figure::MarkerStyle& style, GLsizei count, int occlusion, int part,
-                       double px_per_pt);
+  void DrawPass(const figure::MarkerStyle& style, GLsizei count, bool occluder_depth, Part part,
+                double px_per_pt);
   void Draw(const figure::Text& text, const TargetFrame& frame, const GlyphAtlas& atlas);
   void Draw(const figure::Sphere& sphere, const figure::Figure& figure, const TargetFrame& frame);
   void Draw(const figure::Mesh& mesh, const TargetFrame& frame);
@@ -134,13 +145,13 @@ void Renderer::Impl::SetColor(const Program& program, const char* name, const Rg
                static_cast<float>(c.b), static_cast<float>(c.a));
 }
 
-void Renderer::Impl::SetCommon(const Program& program, int occlusion, int part) const {
+void Renderer::Impl::SetCommon(const Program& program, bool occluder_depth, Part part) const {
   program.Use();
   gl.Uniform2f(program.Uniform("u_target_px"), static_cast<float>(buffers.target_width()),
                static_cast<float>(buffers.target_height()));
   gl.Uniform1i(program.Uniform("u_occluder_depth"), 0);
-  gl.Uniform1i(program.Uniform("u_occlusion"), occlusion);
-  gl.Uniform1i(program.Uniform("u_part"), part);
+  gl.Uniform1i(program.Uniform("u_occlusion"), occluder_depth ? 1 : 0);
+  gl.Uniform1i(program.Uniform("u_part"), static_cast<GLint>(part));
 }
 
 void Renderer::Impl::Scissor(const std::optional<figure::Rect>& clip) const {
@@ -160,7 +171,7 @@ void Renderer::Impl::Scissor(const std::optional<figure::Rect>& clip) const {
 void Renderer::Impl::DrawTriangles(const TriangleMesh& triangles, const Rgba& fill,
                                    const figure::Shading& shading) {
   if (triangles.indices.empty()) return;
-  SetCommon(mesh, 0, 0);
+  SetCommon(mesh, false, Part::kAll);
   SetColor(mesh, "u_fill", fill);
   const Eigen::Vector3d light = shading.light_camera.normalized();
   gl.Uniform3f(mesh.Uniform("u_light"), static_cast<float>(light.x()),
@@ -190,11 +201,33 @@ void Renderer::Impl::DrawOccluders(const figure::Figure& figure, const TargetFra
   }
 }
 
-void Renderer::Impl::DrawStroke(const figure::Stroke& stroke, GLsizei count, int occlusion,
-                                int part, double scale) {
+// A line strip or marker stream (`stride` floats a vertex, laid out as (4, 1)) of `view`,
+// inside `clip`: in one pass where the view has no opaque surface, else the part in front in
+// `style` and the part behind in `behind` (not drawn where empty).
+template <class Style>
+void Renderer::Impl::DrawInParts(const std::vector<float>& stream, int stride, int view,
+                                 const Style& style, const std::optional<Style>& behind,
+                                 const std::optional<figure::Rect>& clip,
+                                 const figure::Figure& figure, double scale) {
+  if (stream.empty()) return;
+  Upload(stream, {4, 1});
+  Scissor(clip);
+  const auto count = static_cast<GLsizei>(stream.size() / static_cast<std::size_t>(stride));
+  const Occlusion occlusion = OcclusionIn(figure, view);
+  if (!occlusion.any) {
+    DrawPass(style, count, false, Part::kAll, scale);
+  } else {
+    DrawPass(style, count, occlusion.meshes, Part::kInFront, scale);
+    if (behind) DrawPass(*behind, count, occlusion.meshes, Part::kBehind, scale);
+  }
+  Scissor(std::nullopt);
+}
+
+void Renderer::Impl::DrawPass(const figure::Stroke& stroke, GLsizei count, bool occluder_depth,
+                              Part part, double scale) {
   const double width_px = stroke.width_pt * scale;
   if (width_px <= 0.0 || stroke.color.a <= 0.0) return;
-  SetCommon(line, occlusion, part);
+  SetCommon(line, occluder_depth, part);
   // Lines thinner than a pixel are drawn one pixel wide with proportionally less alpha.
   const double half = std::max(0.5, 0.5 * width_px);
   gl.Uniform1f(line.Uniform("u_line_half_width_px"), static_cast<float>(half));
@@ -226,28 +259,16 @@ void Renderer::Impl::DrawStroke(const figure::Stroke& stroke, GLsizei count, int
 
 void Renderer::Impl::Draw(const figure::Polyline& polyline, const figure::Figure& figure,
                           const TargetFrame& frame) {
-  const std::vector<float> strip = LineStrip(frame, polyline);
-  if (strip.empty()) return;
-  Upload(strip, {4, 1});
-  Scissor(polyline.clip);
-  const auto count = static_cast<GLsizei>(strip.size() / kLineStride);
-  const double scale = frame.px_per_pt();
-  const Occlusion occlusion = OcclusionIn(figure, polyline.view);
-  if (!occlusion.any) {
-    DrawStroke(polyline.stroke, count, 0, 0, scale);
-  } else {
-    DrawStroke(polyline.stroke, count, occlusion.meshes, 1, scale);
-    if (polyline.behind) DrawStroke(*polyline.behind, count, occlusion.meshes, 2, scale);
-  }
-  Scissor(std::nullopt);
+  DrawInParts(LineStrip(frame, polyline), kLineStride, polyline.view, polyline.stroke,
+              polyline.behind, polyline.clip, figure, frame.px_per_pt());
 }
 
-void Renderer::Impl::DrawMarkerStyle(const figure::MarkerStyle& style, GLsizei count, int occlusion,
-                                     int part, double scale) {
+void Renderer::Impl::DrawPass(const figure::MarkerStyle& style, GLsizei count, bool occluder_depth,
+                              Part part, double scale) {
   const double radius = 0.5 * style.size_pt * scale;
   const double edge_half = 0.5 * style.edge_width_pt * scale;
   if (radius <= 0.0) return;
-  SetCommon(marker, occlusion, part);
+  SetCommon(marker, occluder_depth, part);
   gl.Uniform1i(marker.Uniform("u_shape"), static_cast<GLint>(style.shape));
   gl.Uniform1f(marker.Uniform("u_radius_px"), static_cast<float>(radius));
   gl.Uniform1f(marker.Uniform("u_edge_half_px"), static_cast<float>(edge_half));
@@ -260,20 +281,8 @@ void Renderer::Impl::DrawMarkerStyle(const figure::MarkerStyle& style, GLsizei c
 
 void Renderer::Impl::Draw(const figure::MarkerSet& markers, const figure::Figure& figure,
                           const TargetFrame& frame) {
-  const std::vector<float> points = MarkerPoints(frame, markers);
-  if (points.empty()) return;
-  Upload(points, {4, 1});
-  Scissor(markers.clip);
-  const auto count = static_cast<GLsizei>(points.size() / kMarkerStride);
-  const double scale = frame.px_per_pt();
-  const Occlusion occlusion = OcclusionIn(figure, markers.view);
-  if (!occlusion.any) {
-    DrawMarkerStyle(markers.style, count, 0, 0, scale);
-  } else {
-    DrawMarkerStyle(markers.style, count, occlusion.meshes, 1, scale);
-    if (markers.behind) DrawMarkerStyle(*markers.behind, count, occlusion.meshes, 2, scale);
-  }
-  Scissor(std::nullopt);
+  DrawInParts(MarkerPoints(frame, markers), kMarkerStride, markers.view, markers.style,
+              markers.behind, markers.clip, figure, frame.px_per_pt());
 }
 
 GlyphAtlas Renderer::Impl::BuildAtlas(const figure::Figure& figure, std::size_t first,
@@ -332,7 +341,7 @@ void Renderer::Impl::Draw(const figure::Text& label, const TargetFrame& frame,
     for (auto [cx, cy] : {std::pair{0, 0}, {1, 0}, {0, 1}, {1, 0}, {1, 1}, {0, 1}}) corner(cx, cy);
   }
   if (quads.empty()) return;
-  SetCommon(text, 0, 0);
+  SetCommon(text, false, Part::kAll);
   gl.Uniform1i(text.Uniform("u_atlas"), 1);
   SetColor(text, "u_color", label.color);
   Upload(quads, {4});
