@@ -20,8 +20,11 @@
 // multisampled colour and depth-stencil pair; where that would exceed max_framebuffer_mib the
 // figure is drawn in one layer, as without a key (the same choice for every figure of a size).
 //
-// The options, the supersampling factor and the framebuffer memory budget (and whether a
-// static layer fits it) are decided before any GL call: render_budget.h.
+// Render() conducts; each concept has its file: the options, the supersampling factor and the
+// framebuffer memory budget (and whether a static layer fits it), decided before any GL call
+// (render_budget.h); the framebuffers (framebuffers.h); drawing per item kind, steps 1 and 2
+// (item_painter.h); the kept static layer (static_layer_cache.h); resolve and read-back, step 3
+// (readback.h).
 //
 // Failure: InputError for a figure that cannot be drawn (ValidateFigure) or that needs more
 // framebuffer memory than RenderOptions::max_framebuffer_mib or a larger framebuffer than the

@@ -1,0 +1,312 @@
+#include "render/item_painter.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <set>
+#include <type_traits>
+#include <utility>
+#include <variant>
+
+namespace gyrophase::render {
+namespace {
+
+using figure::Rgba;
+
+constexpr float kAaFringePx = 1.0f;  // quads extend this far beyond a shape for edge coverage
+
+// Which opaque surfaces a frame has: spheres are handled analytically on the CPU, meshes
+// through the occluder depth texture.
+struct Occlusion {
+  bool any = false;
+  bool meshes = false;  // look up the occluder depth texture
+};
+
+Occlusion OcclusionIn(const figure::Figure& figure, int view) {
+  Occlusion occlusion;
+  if (view == figure::kPageFrame) return occlusion;
+  for (const figure::Item& item : figure.items) {
+    if (const auto* s = std::get_if<figure::Sphere>(&item)) occlusion.any |= s->view == view;
+    if (const auto* m = std::get_if<figure::Mesh>(&item); m != nullptr && m->view == view) {
+      occlusion.any = true;
+      occlusion.meshes = true;
+    }
+  }
+  return occlusion;
+}
+
+}  // namespace
+
+ItemPainter::ItemPainter(const GlApi& gl, const figure::FontSet& fonts)
+    : gl_(gl),
+      fonts_(fonts),
+      line_(gl, "line_vertex.glsl", "line_geometry.glsl", "line_fragment.glsl"),
+      marker_(gl, "marker_vertex.glsl", "marker_geometry.glsl", "marker_fragment.glsl"),
+      mesh_(gl, "mesh_vertex.glsl", "", "mesh_fragment.glsl"),
+      text_(gl, "text_vertex.glsl", "", "text_fragment.glsl"),
+      vertex_array_(MakeVertexArray(gl)),
+      vertex_buffer_(MakeBuffer(gl)),
+      index_buffer_(MakeBuffer(gl)) {}
+
+void ItemPainter::Upload(const std::vector<float>& vertices,
+                         std::initializer_list<int> attribute_sizes) {
+  gl_.BindVertexArray(vertex_array_.get());
+  gl_.BindBuffer(GL_ARRAY_BUFFER, vertex_buffer_.get());
+  gl_.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(float)),
+                 vertices.data(), GL_STREAM_DRAW);
+  int stride = 0;
+  for (int size : attribute_sizes) stride += size;
+  int offset = 0;
+  GLuint location = 0;
+  for (int size : attribute_sizes) {
+    gl_.EnableVertexAttribArray(location);
+    gl_.VertexAttribPointer(location, size, GL_FLOAT, GL_FALSE,
+                            static_cast<GLsizei>(stride * sizeof(float)),
+                            reinterpret_cast<const void*>(offset * sizeof(float)));
+    offset += size;
+    ++location;
+  }
+}
+
+void ItemPainter::SetColor(const Program& program, const char* name, const Rgba& c) const {
+  gl_.Uniform4f(program.Uniform(name), static_cast<float>(c.r), static_cast<float>(c.g),
+                static_cast<float>(c.b), static_cast<float>(c.a));
+}
+
+void ItemPainter::SetCommon(const Program& program, bool occluder_depth, Part part) const {
+  program.Use();
+  gl_.Uniform2f(program.Uniform("u_target_px"), static_cast<float>(target_width_),
+                static_cast<float>(target_height_));
+  gl_.Uniform1i(program.Uniform("u_occluder_depth"), 0);
+  gl_.Uniform1i(program.Uniform("u_occlusion"), occluder_depth ? 1 : 0);
+  gl_.Uniform1i(program.Uniform("u_part"), static_cast<GLint>(part));
+}
+
+void ItemPainter::Scissor(const std::optional<figure::Rect>& clip, double px_per_pt) const {
+  if (!clip) {
+    gl_.Disable(GL_SCISSOR_TEST);
+    return;
+  }
+  const auto x0 = std::lround(clip->x * px_per_pt), y0 = std::lround(clip->y * px_per_pt);
+  const auto x1 = std::lround((clip->x + clip->width) * px_per_pt);
+  const auto y1 = std::lround((clip->y + clip->height) * px_per_pt);
+  gl_.Enable(GL_SCISSOR_TEST);
+  gl_.Scissor(static_cast<GLint>(x0), static_cast<GLint>(y0),
+              static_cast<GLsizei>(std::max(0L, x1 - x0)),
+              static_cast<GLsizei>(std::max(0L, y1 - y0)));
+}
+
+void ItemPainter::DrawTriangles(const TriangleMesh& triangles, const Rgba& fill,
+                                const figure::Shading& shading) {
+  if (triangles.indices.empty()) return;
+  SetCommon(mesh_, false, Part::kAll);
+  SetColor(mesh_, "u_fill", fill);
+  const Eigen::Vector3d light = shading.light_camera.normalized();
+  gl_.Uniform3f(mesh_.Uniform("u_light"), static_cast<float>(light.x()),
+                static_cast<float>(light.y()), static_cast<float>(light.z()));
+  gl_.Uniform1f(mesh_.Uniform("u_ambient"), static_cast<float>(shading.ambient));
+  gl_.Uniform1f(mesh_.Uniform("u_diffuse"), static_cast<float>(shading.diffuse));
+  Upload(triangles.vertices, {3, 3});
+  gl_.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, index_buffer_.get());
+  gl_.BufferData(GL_ELEMENT_ARRAY_BUFFER,
+                 static_cast<GLsizeiptr>(triangles.indices.size() * sizeof(std::uint32_t)),
+                 triangles.indices.data(), GL_STREAM_DRAW);
+  gl_.Enable(GL_DEPTH_TEST);
+  gl_.DepthFunc(GL_LESS);
+  gl_.DrawElements(GL_TRIANGLES, static_cast<GLsizei>(triangles.indices.size()), GL_UNSIGNED_INT,
+                   nullptr);
+  gl_.Disable(GL_DEPTH_TEST);
+}
+
+void ItemPainter::DrawOccluders(const figure::Figure& figure, const TargetFrame& frame,
+                                const GlName& occluder) {
+  gl_.BindFramebuffer(GL_FRAMEBUFFER, occluder.get());
+  gl_.ClearDepth(1.0);
+  gl_.Clear(GL_DEPTH_BUFFER_BIT);
+  for (const figure::Item& item : figure.items) {
+    if (const auto* m = std::get_if<figure::Mesh>(&item)) {
+      DrawTriangles(MeshTriangles(frame, *m), m->fill, m->shading);
+    }
+  }
+}
+
+// A line strip or marker stream (`stride` floats a vertex, laid out as (4, 1)) of `view`,
+// inside `clip`: in one pass where the view has no opaque surface, else the part in front in
+// `style` and the part behind in `behind` (not drawn where empty).
+template <class Style>
+void ItemPainter::DrawInParts(const std::vector<float>& stream, int stride, int view,
+                              const Style& style, const std::optional<Style>& behind,
+                              const std::optional<figure::Rect>& clip, const figure::Figure& figure,
+                              double px_per_pt) {
+  if (stream.empty()) return;
+  Upload(stream, {4, 1});
+  Scissor(clip, px_per_pt);
+  const auto count = static_cast<GLsizei>(stream.size() / static_cast<std::size_t>(stride));
+  const Occlusion occlusion = OcclusionIn(figure, view);
+  if (!occlusion.any) {
+    DrawPass(style, count, false, Part::kAll, px_per_pt);
+  } else {
+    DrawPass(style, count, occlusion.meshes, Part::kInFront, px_per_pt);
+    if (behind) DrawPass(*behind, count, occlusion.meshes, Part::kBehind, px_per_pt);
+  }
+  Scissor(std::nullopt, px_per_pt);
+}
+
+void ItemPainter::DrawPass(const figure::Stroke& stroke, GLsizei count, bool occluder_depth,
+                           Part part, double scale) {
+  const double width_px = stroke.width_pt * scale;
+  if (width_px <= 0.0 || stroke.color.a <= 0.0) return;
+  SetCommon(line_, occluder_depth, part);
+  // Lines thinner than a pixel are drawn one pixel wide with proportionally less alpha.
+  const double half = std::max(0.5, 0.5 * width_px);
+  gl_.Uniform1f(line_.Uniform("u_line_half_width_px"), static_cast<float>(half));
+  gl_.Uniform1f(line_.Uniform("u_quad_half_width_px"), static_cast<float>(half) + kAaFringePx);
+  gl_.Uniform1f(line_.Uniform("u_alpha_scale"), static_cast<float>(std::min(1.0, width_px)));
+  SetColor(line_, "u_color", stroke.color);
+  float dash[figure::kMaxDashEntries] = {};
+  const std::size_t dashes = std::min(stroke.dash_pt.size(), figure::kMaxDashEntries);
+  for (std::size_t i = 0; i < dashes; ++i) dash[i] = static_cast<float>(stroke.dash_pt[i] * scale);
+  gl_.Uniform1i(line_.Uniform("u_dash_count"), static_cast<GLint>(dashes));
+  gl_.Uniform1fv(line_.Uniform("u_dash"), static_cast<GLsizei>(figure::kMaxDashEntries), dash);
+  gl_.Uniform1f(line_.Uniform("u_dash_offset"), static_cast<float>(stroke.dash_offset_pt * scale));
+  // A translucent stroke covers each sample at most once (no darker joins): the stencil
+  // marks what this stroke has drawn.
+  const bool translucent = stroke.color.a < 1.0;
+  if (translucent) {
+    if (stencil_ref_ == 255) {
+      gl_.ClearStencil(0);
+      gl_.Clear(GL_STENCIL_BUFFER_BIT);
+      stencil_ref_ = 0;
+    }
+    gl_.Enable(GL_STENCIL_TEST);
+    gl_.StencilFunc(GL_NOTEQUAL, ++stencil_ref_, 0xFF);
+    gl_.StencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
+  }
+  gl_.DrawArrays(GL_LINE_STRIP_ADJACENCY, 0, count);
+  if (translucent) gl_.Disable(GL_STENCIL_TEST);
+}
+
+void ItemPainter::DrawPass(const figure::MarkerStyle& style, GLsizei count, bool occluder_depth,
+                           Part part, double scale) {
+  const double radius = 0.5 * style.size_pt * scale;
+  const double edge_half = 0.5 * style.edge_width_pt * scale;
+  if (radius <= 0.0) return;
+  SetCommon(marker_, occluder_depth, part);
+  gl_.Uniform1i(marker_.Uniform("u_shape"), static_cast<GLint>(style.shape));
+  gl_.Uniform1f(marker_.Uniform("u_radius_px"), static_cast<float>(radius));
+  gl_.Uniform1f(marker_.Uniform("u_edge_half_px"), static_cast<float>(edge_half));
+  gl_.Uniform1f(marker_.Uniform("u_quad_half_px"),
+                static_cast<float>(radius + edge_half) + kAaFringePx);
+  SetColor(marker_, "u_fill", style.fill);
+  SetColor(marker_, "u_edge", style.edge);
+  gl_.DrawArrays(GL_POINTS, 0, count);
+}
+
+void ItemPainter::Draw(const figure::Polyline& polyline, const figure::Figure& figure,
+                       const TargetFrame& frame) {
+  DrawInParts(LineStrip(frame, polyline), kLineStride, polyline.view, polyline.stroke,
+              polyline.behind, polyline.clip, figure, frame.px_per_pt());
+}
+
+void ItemPainter::Draw(const figure::MarkerSet& markers, const figure::Figure& figure,
+                       const TargetFrame& frame) {
+  DrawInParts(MarkerPoints(frame, markers), kMarkerStride, markers.view, markers.style,
+              markers.behind, markers.clip, figure, frame.px_per_pt());
+}
+
+GlyphAtlas ItemPainter::BuildAtlas(const figure::Figure& figure, std::size_t first,
+                                   std::size_t last, double scale) {
+  std::set<GlyphKey> keys;
+  for (std::size_t i = first; i < last; ++i) {
+    if (const auto* t = std::get_if<figure::Text>(&figure.items[i])) {
+      const long size = std::lround(t->size_pt * scale * 64.0);
+      for (const figure::PlacedGlyph& g : fonts_.Layout(t->font, t->utf8).glyphs) {
+        keys.insert({t->font, g.glyph_index, size});
+      }
+    }
+  }
+  GlyphAtlas atlas(fonts_, keys);
+  atlas_texture_ = MakeTexture(gl_);
+  gl_.ActiveTexture(GL_TEXTURE1);
+  gl_.BindTexture(GL_TEXTURE_2D, atlas_texture_.get());
+  gl_.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  gl_.TexImage2D(GL_TEXTURE_2D, 0, GL_R8, atlas.width(), atlas.height(), 0, GL_RED,
+                 GL_UNSIGNED_BYTE, atlas.coverage().data());
+  gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  gl_.ActiveTexture(GL_TEXTURE0);
+  return atlas;
+}
+
+void ItemPainter::Draw(const figure::Text& label, const TargetFrame& frame,
+                       const GlyphAtlas& atlas) {
+  const double scale = frame.px_per_pt();
+  const double size_px = label.size_pt * scale;
+  const long size_26_6 = std::lround(size_px * 64.0);
+  const figure::GlyphRun run = fonts_.Layout(label.font, label.utf8);
+  const Eigen::Vector3d anchor = frame.ToTarget(label.view, label.anchor);
+  const Eigen::Vector2d origin(anchor.x() + label.offset_x_pt * scale,
+                               anchor.y() + label.offset_y_pt * scale);
+  const double angle = label.rotation_deg * 3.14159265358979323846 / 180.0;
+  const Eigen::Vector2d along(std::cos(angle), std::sin(angle)), across(-along.y(), along.x());
+  const double dx = figure::AlignmentOffsetX(label.halign, run) * size_px;
+  const double dy = figure::AlignmentOffsetY(label.valign, run) * size_px;
+  std::vector<float> quads;
+  for (const figure::PlacedGlyph& placed : run.glyphs) {
+    const AtlasGlyph& g = atlas.Find({label.font, placed.glyph_index, size_26_6});
+    if (g.width == 0 || g.rows == 0) continue;
+    // Glyph origins on whole pixels keep the atlas texels on pixel centres (exact copies).
+    const Eigen::Vector2d pen = origin + (dx + placed.x_em * size_px) * along + dy * across;
+    const Eigen::Vector2d o(std::round(pen.x()), std::round(pen.y()));
+    auto corner = [&](int cx, int cy) {
+      const Eigen::Vector2d p = o + static_cast<double>(g.left + cx * g.width) * along +
+                                static_cast<double>(g.top - cy * g.rows) * across;
+      quads.insert(quads.end(),
+                   {static_cast<float>(p.x()), static_cast<float>(p.y()),
+                    static_cast<float>(g.x + cx * g.width), static_cast<float>(g.y + cy * g.rows)});
+    };
+    for (auto [cx, cy] : {std::pair{0, 0}, {1, 0}, {0, 1}, {1, 0}, {1, 1}, {0, 1}}) corner(cx, cy);
+  }
+  if (quads.empty()) return;
+  SetCommon(text_, false, Part::kAll);
+  gl_.Uniform1i(text_.Uniform("u_atlas"), 1);
+  SetColor(text_, "u_color", label.color);
+  Upload(quads, {4});
+  gl_.DrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(quads.size() / 4));
+}
+
+void ItemPainter::Draw(const figure::Sphere& sphere, const figure::Figure& figure,
+                       const TargetFrame& frame) {
+  DrawTriangles(SphereTriangles(frame, sphere), sphere.fill, sphere.shading);
+  if (sphere.outline) Draw(SphereOutline(figure, frame, sphere), figure, frame);
+}
+
+void ItemPainter::Draw(const figure::Mesh& m, const TargetFrame& frame) {
+  DrawTriangles(MeshTriangles(frame, m), m.fill, m.shading);
+}
+
+void ItemPainter::DrawItems(const figure::Figure& figure, const TargetFrame& frame,
+                            std::size_t first, std::size_t last) {
+  const GlyphAtlas atlas = BuildAtlas(figure, first, last, frame.px_per_pt());
+  gl_.Enable(GL_BLEND);
+  gl_.BlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);  // premultiplied colour
+  for (std::size_t i = first; i < last; ++i) {
+    std::visit(
+        [&](const auto& it) {
+          using T = std::decay_t<decltype(it)>;
+          if constexpr (std::is_same_v<T, figure::Text>) {
+            Draw(it, frame, atlas);
+          } else if constexpr (std::is_same_v<T, figure::Mesh>) {
+            Draw(it, frame);
+          } else {
+            Draw(it, figure, frame);
+          }
+        },
+        figure.items[i]);
+  }
+  gl_.Disable(GL_BLEND);
+}
+
+}  // namespace gyrophase::render
