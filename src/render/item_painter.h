@@ -1,6 +1,6 @@
 #pragma once
 // Draws figure items into the bound framebuffer, one function per item kind, with the shader
-// programs and vertex buffers it owns (pipeline step 2 of renderer.h):
+// programs and vertex buffers it owns (pipeline steps 1 and 2 of renderer.h):
 //   - polylines: GL_LINE_STRIP_ADJACENCY streams (target_geometry.h) widened into screen-space
 //     quads with mitred joins, analytic edge coverage and dashes; lines thinner than a pixel are
 //     drawn one pixel wide with proportionally less alpha, and a translucent stroke covers each
@@ -11,7 +11,8 @@
 // Lines and markers of a view with opaque surfaces are drawn in two passes: the part in front
 // of them in the item's style, then the part behind in its `behind` style (if any); spheres are
 // decided analytically per vertex, meshes through the occluder depth texture on unit 0.
-// Coordinates are render-target pixels (TargetFrame); nothing here is cached across renders.
+// Coordinates are render-target pixels (TargetFrame); no vertex stream or glyph atlas is kept
+// from one DrawItems to the next.
 
 #include <cstddef>
 #include <initializer_list>
