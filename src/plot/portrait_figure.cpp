@@ -12,6 +12,7 @@
 #include <utility>
 
 #include "figure/view.h"
+#include "plot/label_placement.h"
 #include "plot/plot_axes.h"
 
 namespace gyrophase::plot {
@@ -120,37 +121,6 @@ figure::MarkerSet WorldMarkers(const figure::MarkerLook& look) {
   return set;
 }
 
-double PageDistance(const figure::View& view, const figure::Point& a, const figure::Point& b) {
-  const figure::PagePoint p = figure::Project(view, a), q = figure::Project(view, b);
-  return std::hypot(p.x_pt - q.x_pt, p.y_pt - q.y_pt);
-}
-
-// Index of the polyline point nearest the viewer among those (skipping `skip` points at each
-// end) at least `clearance` points away on the page from every point of `avoid` and at least
-// `separation` from every point of `far_from`; -1 when there is none.
-int FrontPointAwayFrom(const figure::View& view, const std::vector<figure::Point>& points,
-                       const std::vector<figure::Point>& avoid, double clearance,
-                       std::size_t skip = 0, const std::vector<figure::Point>& far_from = {},
-                       double separation = 0.0) {
-  const auto keeps = [&](const figure::Point& p, const std::vector<figure::Point>& others,
-                         double distance) {
-    return std::all_of(others.begin(), others.end(), [&](const figure::Point& a) {
-      return PageDistance(view, p, a) >= distance;
-    });
-  };
-  int best = -1;
-  double best_depth = -std::numeric_limits<double>::infinity();
-  for (std::size_t i = skip; i + skip < points.size(); ++i) {
-    const double depth = figure::Project(view, points[i]).depth;
-    if (depth <= best_depth) continue;
-    if (keeps(points[i], avoid, clearance) && keeps(points[i], far_from, separation)) {
-      best = static_cast<int>(i);
-      best_depth = depth;
-    }
-  }
-  return best;
-}
-
 figure::Point Direction(const std::vector<figure::Point>& points, std::size_t i) {
   const std::size_t next = std::min(i + 1, points.size() - 1), prev = next - 1;
   return points[next] - points[prev];
@@ -250,13 +220,12 @@ class PortraitBuilder {
 
   void AddAxes() {
     const std::array<AxisArrow, 4> arrows = AxisArrows();
-    std::vector<std::array<double, 4>> segments;  // projected arrows: x0, y0, x1, y1 (points)
+    std::vector<PageSegment> segments;  // the projected arrows
     for (const AxisArrow& arrow : arrows) {
-      const figure::PagePoint a = figure::Project(view(), kAxisFrom * arrow.direction);
-      const figure::PagePoint b = figure::Project(view(), arrow.length * arrow.direction);
-      segments.push_back({a.x_pt, a.y_pt, b.x_pt, b.y_pt});
+      segments.push_back({figure::Project(view(), kAxisFrom * arrow.direction),
+                          figure::Project(view(), arrow.length * arrow.direction)});
     }
-    std::vector<std::array<double, 2>> placed;
+    std::vector<figure::PagePoint> placed;
     for (std::size_t k = 0; k < std::size(arrows); ++k) {
       const AxisArrow& arrow = arrows[k];
       const figure::Point tip = arrow.length * arrow.direction;
@@ -269,9 +238,10 @@ class PortraitBuilder {
       const figure::Rgba color = arrow.style->front.color;
       head.style = {figure::MarkerShape::kArrowHead, kAxisArrowPt, color, color, 0.0};
       figure_.items.emplace_back(std::move(head));
-      std::vector<std::array<double, 4>> others = segments;
+      std::vector<PageSegment> others = segments;
       others.erase(others.begin() + static_cast<std::ptrdiff_t>(k));
-      placed.push_back(PlaceAxisLabel(segments[k], others, placed));
+      placed.push_back(
+          LabelAtTip(segments[k], others, placed, kAxisLabelGapPt, kAxisLabelSeparationPt));
     }
     for (std::size_t k = 0; k < std::size(arrows); ++k) {
       AddPageLabel(arrows[k].name, placed[k], AxisLabelPt(), arrows[k].label_color,
@@ -279,58 +249,20 @@ class PortraitBuilder {
     }
   }
 
-  // Beyond the tip along the projected arrow; if that crowds another arrow or an earlier label
-  // (d close to an axis), beside the tip on the side that keeps furthest from them.
-  static std::array<double, 2> PlaceAxisLabel(const std::array<double, 4>& arrow,
-                                              const std::vector<std::array<double, 4>>& others,
-                                              const std::vector<std::array<double, 2>>& placed) {
-    double dx = arrow[2] - arrow[0], dy = arrow[3] - arrow[1];
-    const double norm = std::hypot(dx, dy);
-    if (norm > 1e-9) {
-      dx /= norm;
-      dy /= norm;
-    } else {
-      dx = 0.0;
-      dy = 1.0;
-    }
-    const double g = kAxisLabelGapPt;
-    const std::array<double, 2> candidates[] = {{arrow[2] + g * dx, arrow[3] + g * dy},
-                                                {arrow[2] - g * dy, arrow[3] + g * dx},
-                                                {arrow[2] + g * dy, arrow[3] - g * dx}};
-    const auto clearance = [&](const std::array<double, 2>& c) {
-      double nearest = std::numeric_limits<double>::infinity();
-      for (const auto& p : placed)
-        nearest = std::min(nearest, std::hypot(c[0] - p[0], c[1] - p[1]));
-      for (const auto& s : others) nearest = std::min(nearest, DistanceToSegment(c, s));
-      return nearest;
-    };
-    if (clearance(candidates[0]) >= kAxisLabelSeparationPt) return candidates[0];
-    return clearance(candidates[1]) >= clearance(candidates[2]) ? candidates[1] : candidates[2];
-  }
-
-  static double DistanceToSegment(const std::array<double, 2>& p, const std::array<double, 4>& s) {
-    const double vx = s[2] - s[0], vy = s[3] - s[1];
-    const double length2 = vx * vx + vy * vy;
-    const double t = length2 > 0.0
-                         ? std::clamp(((p[0] - s[0]) * vx + (p[1] - s[1]) * vy) / length2, 0.0, 1.0)
-                         : 0.0;
-    return std::hypot(p[0] - s[0] - t * vx, p[1] - s[1] - t * vy);
-  }
-
   // A label in the page frame; inside the sphere's silhouette it gets a background disc so that
   // it reads over the orbits.
-  void AddPageLabel(const std::string& utf8, const std::array<double, 2>& at, double size_pt,
+  void AddPageLabel(const std::string& utf8, const figure::PagePoint& at, double size_pt,
                     figure::Rgba color, figure::Font font) {
     const figure::PagePoint centre = figure::Project(view(), figure::Point::Zero());
     const double radius = figure::PointsPerWorldUnit(view());
-    if (std::hypot(at[0] - centre.x_pt, at[1] - centre.y_pt) < radius + 0.5 * kLabelDiscPt) {
+    if (PageDistance(at, centre) < radius + 0.5 * kLabelDiscPt) {
       figure::MarkerSet disc;
-      disc.positions = {figure::Point(at[0], at[1], 0.0)};
+      disc.positions = {figure::Point(at.x_pt, at.y_pt, 0.0)};
       disc.style = {figure::MarkerShape::kCircle, kLabelDiscPt, options_.style.background,
                     options_.style.background, 0.0};
       figure_.items.emplace_back(std::move(disc));
     }
-    figure::Text text = WorldText(utf8, figure::Point(at[0], at[1], 0.0), size_pt, color, font);
+    figure::Text text = WorldText(utf8, figure::Point(at.x_pt, at.y_pt, 0.0), size_pt, color, font);
     text.view = figure::kPageFrame;
     figure_.items.emplace_back(std::move(text));
   }
@@ -522,9 +454,7 @@ class PortraitBuilder {
     };
     const figure::PagePoint centre = figure::Project(view, figure::Point::Zero());
     const double radius = figure::PointsPerWorldUnit(view);
-    const double nx = std::clamp(centre.x_pt, r.x, r.x + r.width);
-    const double ny = std::clamp(centre.y_pt, r.y, r.y + r.height);
-    if (std::hypot(nx - centre.x_pt, ny - centre.y_pt) <= radius) return false;
+    if (DistanceToBox(centre, r) <= radius) return false;
     const double label_reach_pt = kAxisLabelGapPt + AxisLabelPt();
     for (const AxisArrow& arrow : AxisArrows()) {
       const figure::PagePoint a = figure::Project(view, kAxisFrom * arrow.direction);
@@ -537,9 +467,7 @@ class PortraitBuilder {
         if (inside(a.x_pt + t * dx, a.y_pt + t * dy)) return false;
       }
       // The label may also sit beside the tip: a disc of the label reach about it.
-      const double tx = std::clamp(b.x_pt, r.x, r.x + r.width);
-      const double ty = std::clamp(b.y_pt, r.y, r.y + r.height);
-      if (std::hypot(tx - b.x_pt, ty - b.y_pt) < label_reach_pt) return false;
+      if (DistanceToBox(b, r) < label_reach_pt) return false;
     }
     return true;
   }

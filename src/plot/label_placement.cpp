@@ -1,0 +1,78 @@
+#include "plot/label_placement.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace gyrophase::plot {
+
+double PageDistance(const figure::PagePoint& p, const figure::PagePoint& q) {
+  return std::hypot(p.x_pt - q.x_pt, p.y_pt - q.y_pt);
+}
+
+double DistanceToSegment(const figure::PagePoint& p, const PageSegment& s) {
+  const double vx = s.b.x_pt - s.a.x_pt, vy = s.b.y_pt - s.a.y_pt;
+  const double length2 = vx * vx + vy * vy;
+  const double t =
+      length2 > 0.0
+          ? std::clamp(((p.x_pt - s.a.x_pt) * vx + (p.y_pt - s.a.y_pt) * vy) / length2, 0.0, 1.0)
+          : 0.0;
+  return std::hypot(p.x_pt - s.a.x_pt - t * vx, p.y_pt - s.a.y_pt - t * vy);
+}
+
+double DistanceToBox(const figure::PagePoint& p, const figure::Rect& box) {
+  const double nx = std::clamp(p.x_pt, box.x, box.x + box.width);
+  const double ny = std::clamp(p.y_pt, box.y, box.y + box.height);
+  return std::hypot(nx - p.x_pt, ny - p.y_pt);
+}
+
+int FrontPointAwayFrom(const figure::View& view, const std::vector<figure::Point>& points,
+                       const std::vector<figure::Point>& avoid, double clearance, std::size_t skip,
+                       const std::vector<figure::Point>& far_from, double separation) {
+  const auto keeps = [&](const figure::Point& p, const std::vector<figure::Point>& others,
+                         double distance) {
+    return std::all_of(others.begin(), others.end(), [&](const figure::Point& a) {
+      return PageDistance(figure::Project(view, p), figure::Project(view, a)) >= distance;
+    });
+  };
+  int best = -1;
+  double best_depth = -std::numeric_limits<double>::infinity();
+  for (std::size_t i = skip; i + skip < points.size(); ++i) {
+    const double depth = figure::Project(view, points[i]).depth;
+    if (depth <= best_depth) continue;
+    if (keeps(points[i], avoid, clearance) && keeps(points[i], far_from, separation)) {
+      best = static_cast<int>(i);
+      best_depth = depth;
+    }
+  }
+  return best;
+}
+
+figure::PagePoint LabelAtTip(const PageSegment& arrow, const std::vector<PageSegment>& others,
+                             const std::vector<figure::PagePoint>& placed, double gap_pt,
+                             double separation_pt) {
+  double dx = arrow.b.x_pt - arrow.a.x_pt, dy = arrow.b.y_pt - arrow.a.y_pt;
+  const double norm = std::hypot(dx, dy);
+  if (norm > 1e-9) {
+    dx /= norm;
+    dy /= norm;
+  } else {
+    dx = 0.0;
+    dy = 1.0;
+  }
+  const double g = gap_pt;
+  const figure::PagePoint& tip = arrow.b;
+  const figure::PagePoint candidates[] = {{tip.x_pt + g * dx, tip.y_pt + g * dy, 0.0},
+                                          {tip.x_pt - g * dy, tip.y_pt + g * dx, 0.0},
+                                          {tip.x_pt + g * dy, tip.y_pt - g * dx, 0.0}};
+  const auto clearance = [&](const figure::PagePoint& c) {
+    double nearest = std::numeric_limits<double>::infinity();
+    for (const figure::PagePoint& p : placed) nearest = std::min(nearest, PageDistance(c, p));
+    for (const PageSegment& s : others) nearest = std::min(nearest, DistanceToSegment(c, s));
+    return nearest;
+  };
+  if (clearance(candidates[0]) >= separation_pt) return candidates[0];
+  return clearance(candidates[1]) >= clearance(candidates[2]) ? candidates[1] : candidates[2];
+}
+
+}  // namespace gyrophase::plot

@@ -1,0 +1,51 @@
+#pragma once
+// Page geometry for placing labels and marks beside what they name (pure functions, no
+// figure items). Page points are in the page frame (points, origin bottom left); their depth
+// is ignored except where a function says it looks for the point nearest the viewer.
+//
+// - PageDistance, DistanceToSegment, DistanceToBox: Euclidean distances on the page.
+// - FrontPointAwayFrom: where on a curve of a view a label or a flow arrow goes (the point
+//   nearest the viewer that keeps clear of given points).
+// - LabelAtTip: where the label of an arrow goes (beyond its tip, else beside it).
+
+#include <cstddef>
+#include <vector>
+
+#include "figure/figure.h"
+#include "figure/view.h"
+
+namespace gyrophase::plot {
+
+// A straight segment on the page from `a` to `b`, e.g. a projected arrow.
+struct PageSegment {
+  figure::PagePoint a;
+  figure::PagePoint b;
+};
+
+// |p − q| in points.
+double PageDistance(const figure::PagePoint& p, const figure::PagePoint& q);
+
+// Distance in points from p to the nearest point of s (to s.a when s has zero length).
+double DistanceToSegment(const figure::PagePoint& p, const PageSegment& s);
+
+// Distance in points from p to the nearest point of the box: 0 inside it or on its edge.
+double DistanceToBox(const figure::PagePoint& p, const figure::Rect& box);
+
+// Index of the polyline point (world, in `view`) nearest the viewer among those — skipping
+// `skip` points at each end — at least `clearance` points away on the page from every point
+// of `avoid` and at least `separation` from every point of `far_from`; -1 when there is none.
+// Of equally near points the first wins.
+int FrontPointAwayFrom(const figure::View& view, const std::vector<figure::Point>& points,
+                       const std::vector<figure::Point>& avoid, double clearance,
+                       std::size_t skip = 0, const std::vector<figure::Point>& far_from = {},
+                       double separation = 0.0);
+
+// The centre of the label of `arrow` (running from a to its tip b): `gap_pt` beyond the tip
+// along the arrow (along page +y for an arrow of zero length), when that keeps `separation_pt`
+// from every segment of `others` and every point of `placed` (earlier labels); else `gap_pt`
+// beside the tip, on the side (left of the arrow on a tie) further from them.
+figure::PagePoint LabelAtTip(const PageSegment& arrow, const std::vector<PageSegment>& others,
+                             const std::vector<figure::PagePoint>& placed, double gap_pt,
+                             double separation_pt);
+
+}  // namespace gyrophase::plot
