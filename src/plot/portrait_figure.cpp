@@ -5,7 +5,6 @@
 #include <cmath>
 #include <iomanip>
 #include <limits>
-#include <numbers>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -14,6 +13,8 @@
 #include "figure/view.h"
 #include "plot/label_placement.h"
 #include "plot/plot_axes.h"
+#include "plot/portrait_curves.h"
+#include "plot/portrait_items.h"
 
 namespace gyrophase::plot {
 namespace {
@@ -23,103 +24,9 @@ constexpr double kAxisTo = 1.3;          // ... and end here (world units)
 constexpr double kUnbalanceTo = 1.6;     // d is longer, so its label clears an axis label near it
 constexpr double kAxisLabelGapPt = 5.5;  // from an arrow tip to the centre of its label
 constexpr double kAxisArrowPt = 5.0;
-constexpr double kLabelDiscPt = 10.0;             // background disc under a class label
 constexpr double kLabelClearancePt = 11.0;        // label centres keep this from markers and arrows
 constexpr double kClassLabelSeparationPt = 40.0;  // between the "1", "2", "3" labels
 constexpr double kAxisLabelSeparationPt = 7.0;    // axis label centres from other arrows and labels
-
-enum class CurveClass { kSeparatrix, kAboutMin, kAboutMax, kSeam };
-
-const figure::CurveStyle& StyleOf(const figure::PortraitLook& look, CurveClass c) {
-  switch (c) {
-    case CurveClass::kSeparatrix:
-      return look.separatrix;
-    case CurveClass::kAboutMin:
-      return look.about_min;
-    case CurveClass::kAboutMax:
-      return look.about_max;
-    case CurveClass::kSeam:
-      return look.seam;
-  }
-  return look.seam;
-}
-
-// A curve of the portrait to draw: its polyline in flow order and its class.
-struct PortraitCurve {
-  std::vector<figure::Point> points;
-  bool closed = true;
-  CurveClass curve_class = CurveClass::kSeam;
-  int family = -1;  // Reeb-graph family of an orbit, -1 for separatrices
-  int centre = -1;  // the centre a class-"2" orbit goes around (index into the equilibria)
-};
-
-CurveClass ClassOf(const Portrait& portrait, const Orbit& orbit) {
-  if (orbit.orbit_class == OrbitClass::kSeam) return CurveClass::kSeam;
-  const auto& eq = portrait.equilibria.equilibria;
-  if (orbit.around.size() == 1 && static_cast<std::size_t>(orbit.around[0]) < eq.size() &&
-      eq[static_cast<std::size_t>(orbit.around[0])].type == EquilibriumType::kMaximum) {
-    return CurveClass::kAboutMax;
-  }
-  return CurveClass::kAboutMin;
-}
-
-std::vector<PortraitCurve> CurvesOf(const Portrait& portrait) {
-  std::vector<PortraitCurve> curves;
-  for (const Orbit& orbit : portrait.orbits) {
-    if (orbit.points.size() < 2) continue;
-    const CurveClass c = ClassOf(portrait, orbit);
-    const int centre = c != CurveClass::kSeam && orbit.around.size() == 1 ? orbit.around[0] : -1;
-    curves.push_back({orbit.points, true, c, orbit.family, centre});
-  }
-  // Each homoclinic loop / heteroclinic connection is traced twice (as the unstable branch of
-  // one end and the stable branch of the other): draw the unstable (outgoing) ones.
-  for (const Separatrix& separatrix : portrait.separatrices) {
-    for (const SeparatrixBranch& branch : separatrix.branches) {
-      if (!branch.outgoing || branch.points.size() < 2) continue;
-      curves.push_back({branch.points, false, CurveClass::kSeparatrix, -1, -1});
-    }
-  }
-  for (const EquilibriumCircle& circle : portrait.equilibria.circles) {
-    PortraitCurve curve{{}, true, CurveClass::kSeparatrix, -1, -1};
-    for (int k = 0; k < 360; ++k)
-      curve.points.push_back(circle.Point(2.0 * std::numbers::pi * k / 360));
-    curves.push_back(std::move(curve));
-  }
-  return curves;
-}
-
-figure::Polyline WorldLine(std::vector<figure::Point> points, bool closed,
-                           const figure::CurveStyle& style) {
-  figure::Polyline line;
-  line.points = std::move(points);
-  line.view = 0;
-  line.closed = closed;
-  line.stroke = style.front;
-  line.behind = style.behind;
-  return line;
-}
-
-figure::Text WorldText(std::string utf8, const figure::Point& anchor, double size_pt,
-                       figure::Rgba color, figure::Font font) {
-  figure::Text text;
-  text.utf8 = std::move(utf8);
-  text.anchor = anchor;
-  text.view = 0;
-  text.size_pt = size_pt;
-  text.color = color;
-  text.halign = figure::HAlign::kCenter;
-  text.valign = figure::VAlign::kMiddle;
-  text.font = font;
-  return text;
-}
-
-figure::MarkerSet WorldMarkers(const figure::MarkerLook& look) {
-  figure::MarkerSet set;
-  set.view = 0;
-  set.style = look.front;
-  set.behind = look.behind;
-  return set;
-}
 
 figure::Point Direction(const std::vector<figure::Point>& points, std::size_t i) {
   const std::size_t next = std::min(i + 1, points.size() - 1), prev = next - 1;
@@ -153,12 +60,10 @@ class PortraitBuilder {
     sphere.shading = look_.sphere_shading;
     sphere.outline = look_.sphere_outline;
     figure_.items.emplace_back(sphere);
-    // Thin curves first, the emphasised separatrices on top of them.
-    for (CurveClass c : {CurveClass::kAboutMin, CurveClass::kAboutMax, CurveClass::kSeam,
-                         CurveClass::kSeparatrix}) {
+    for (CurveClass c : kCurveDrawingOrder) {
       for (const PortraitCurve& curve : curves) {
         if (curve.curve_class == c)
-          figure_.items.emplace_back(WorldLine(curve.points, curve.closed, StyleOf(look_, c)));
+          figure_.items.emplace_back(PortraitLine(curve.points, curve.closed, StyleOf(look_, c)));
       }
     }
     if (options_.flow_arrows) AddFlowArrows(curves);
@@ -176,12 +81,11 @@ class PortraitBuilder {
   }
 
  private:
-  const figure::View& view() const { return figure_.views[0]; }
+  const figure::View& view() const { return figure_.views[kSphereView]; }
 
   void AddFlowArrows(const std::vector<PortraitCurve>& curves) {
-    for (CurveClass c : {CurveClass::kAboutMin, CurveClass::kAboutMax, CurveClass::kSeam,
-                         CurveClass::kSeparatrix}) {
-      figure::MarkerSet arrows = WorldMarkers(look_.flow_arrow);
+    for (CurveClass c : kCurveDrawingOrder) {
+      figure::MarkerSet arrows = PortraitMarkers(look_.flow_arrow);
       const figure::Rgba color = StyleOf(look_, c).front.color;
       arrows.style.fill = arrows.style.edge = color;
       if (arrows.behind) arrows.behind->fill = arrows.behind->edge = figure::WithAlpha(color, 0.45);
@@ -230,9 +134,9 @@ class PortraitBuilder {
       const AxisArrow& arrow = arrows[k];
       const figure::Point tip = arrow.length * arrow.direction;
       figure_.items.emplace_back(
-          WorldLine({kAxisFrom * arrow.direction, tip}, false, *arrow.style));
+          PortraitLine({kAxisFrom * arrow.direction, tip}, false, *arrow.style));
       figure::MarkerSet head;
-      head.view = 0;
+      head.view = kSphereView;
       head.positions = {tip};
       head.directions = {arrow.direction};
       const figure::Rgba color = arrow.style->front.color;
@@ -256,20 +160,19 @@ class PortraitBuilder {
     const figure::PagePoint centre = figure::Project(view(), figure::Point::Zero());
     const double radius = figure::PointsPerWorldUnit(view());
     if (PageDistance(at, centre) < radius + 0.5 * kLabelDiscPt) {
-      figure::MarkerSet disc;
-      disc.positions = {figure::Point(at.x_pt, at.y_pt, 0.0)};
-      disc.style = {figure::MarkerShape::kCircle, kLabelDiscPt, options_.style.background,
-                    options_.style.background, 0.0};
-      figure_.items.emplace_back(std::move(disc));
+      figure_.items.emplace_back(LabelDisc(figure::Point(at.x_pt, at.y_pt, 0.0), figure::kPageFrame,
+                                           options_.style.background));
     }
-    figure::Text text = WorldText(utf8, figure::Point(at.x_pt, at.y_pt, 0.0), size_pt, color, font);
+    figure::Text text =
+        PortraitText(utf8, figure::Point(at.x_pt, at.y_pt, 0.0), size_pt, color, font);
     text.view = figure::kPageFrame;
     figure_.items.emplace_back(std::move(text));
   }
 
   void AddEquilibria() {
-    figure::MarkerSet minima = WorldMarkers(look_.minimum), maxima = WorldMarkers(look_.maximum),
-                      saddles = WorldMarkers(look_.saddle);
+    figure::MarkerSet minima = PortraitMarkers(look_.minimum),
+                      maxima = PortraitMarkers(look_.maximum),
+                      saddles = PortraitMarkers(look_.saddle);
     for (const Equilibrium& e : portrait_.equilibria.equilibria) {
       figure::MarkerSet& set = e.type == EquilibriumType::kSaddle    ? saddles
                                : e.type == EquilibriumType::kMinimum ? minima
@@ -299,27 +202,22 @@ class PortraitBuilder {
         if (i < 0) continue;
         const figure::Point& at = curve->points[static_cast<std::size_t>(i)];
         if (figure::Project(view(), at).depth <= 0.0) continue;
-        figure::MarkerSet disc;
-        disc.view = 0;
-        disc.positions = {at};
-        disc.style = {figure::MarkerShape::kCircle, kLabelDiscPt, options_.style.background,
-                      options_.style.background, 0.0};
-        figure_.items.emplace_back(std::move(disc));
-        figure_.items.emplace_back(WorldText(digit, at, options_.style.text.number_pt,
-                                             options_.style.ink, figure::Font::kSerif));
+        figure_.items.emplace_back(LabelDisc(at, kSphereView, options_.style.background));
+        figure_.items.emplace_back(PortraitText(digit, at, options_.style.text.number_pt,
+                                                options_.style.ink, figure::Font::kSerif));
         labels.push_back(at);
         return;
       }
     };
     // The figure-eight's label goes on the loop that faces the viewer most.
-    std::vector<const PortraitCurve*> loops = CurvesOfClass(curves, {CurveClass::kSeparatrix});
+    std::vector<const PortraitCurve*> loops = CurvesOfClass(curves, CurveClass::kSeparatrix);
     std::stable_sort(loops.begin(), loops.end(),
                      [&](const PortraitCurve* a, const PortraitCurve* b) {
                        return FrontDepth(*a, avoid) > FrontDepth(*b, avoid);
                      });
     place("1", loops);
     place("2", CentreCandidates(curves));
-    place("3", MiddleFirst(CurvesOfClass(curves, {CurveClass::kSeam})));
+    place("3", MiddleFirst(CurvesOfClass(curves, CurveClass::kSeam)));
   }
 
   // Depth of the front-most point of a separatrix loop clear of `avoid` (−inf: none).
@@ -328,15 +226,6 @@ class PortraitBuilder {
         FrontPointAwayFrom(view(), curve.points, avoid, kLabelClearancePt, curve.points.size() / 8);
     return i < 0 ? -std::numeric_limits<double>::infinity()
                  : figure::Project(view(), curve.points[static_cast<std::size_t>(i)]).depth;
-  }
-
-  static std::vector<const PortraitCurve*> CurvesOfClass(const std::vector<PortraitCurve>& curves,
-                                                         std::vector<CurveClass> classes) {
-    std::vector<const PortraitCurve*> out;
-    for (const PortraitCurve& curve : curves)
-      if (std::find(classes.begin(), classes.end(), curve.curve_class) != classes.end())
-        out.push_back(&curve);
-    return out;
   }
 
   // The middle element first, then outward alternately (the orbits of a family are by level).

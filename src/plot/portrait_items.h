@@ -1,0 +1,32 @@
+#pragma once
+// Figure items of the portrait figure's one view, the sphere's (view 0), in the portrait
+// style's looks: the constructors its parts (curves, flow arrows, body axes, equilibria, class
+// labels) share, so that each draws the same way.
+
+#include <string>
+#include <vector>
+
+#include "figure/figure.h"
+#include "figure/figure_style.h"
+
+namespace gyrophase::plot {
+
+inline constexpr int kSphereView = 0;
+inline constexpr double kLabelDiscPt = 10.0;  // background disc under a label over the orbits
+
+// A polyline in the sphere's view, in `style` (its `behind` look on the far side).
+figure::Polyline PortraitLine(std::vector<figure::Point> points, bool closed,
+                              const figure::CurveStyle& style);
+
+// Text centred (horizontally and on the cap height) on `anchor` in the sphere's view.
+figure::Text PortraitText(std::string utf8, const figure::Point& anchor, double size_pt,
+                          figure::Rgba color, figure::Font font);
+
+// An empty marker set of the sphere's view in `look` (positions to be added).
+figure::MarkerSet PortraitMarkers(const figure::MarkerLook& look);
+
+// A disc of kLabelDiscPt in `background` at `at` in frame `view` (a view or kPageFrame), to set
+// a label on over the orbits.
+figure::MarkerSet LabelDisc(const figure::Point& at, int view, figure::Rgba background);
+
+}  // namespace gyrophase::plot
