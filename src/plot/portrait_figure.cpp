@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "figure/view.h"
+#include "plot/body_axes.h"
 #include "plot/label_placement.h"
 #include "plot/plot_axes.h"
 #include "plot/portrait_curves.h"
@@ -19,14 +20,8 @@
 namespace gyrophase::plot {
 namespace {
 
-constexpr double kAxisFrom = 1.0;        // body axes start on the sphere ...
-constexpr double kAxisTo = 1.3;          // ... and end here (world units)
-constexpr double kUnbalanceTo = 1.6;     // d is longer, so its label clears an axis label near it
-constexpr double kAxisLabelGapPt = 5.5;  // from an arrow tip to the centre of its label
-constexpr double kAxisArrowPt = 5.0;
 constexpr double kLabelClearancePt = 11.0;        // label centres keep this from markers and arrows
 constexpr double kClassLabelSeparationPt = 40.0;  // between the "1", "2", "3" labels
-constexpr double kAxisLabelSeparationPt = 7.0;    // axis label centres from other arrows and labels
 
 figure::Point Direction(const std::vector<figure::Point>& points, std::size_t i) {
   const std::size_t next = std::min(i + 1, points.size() - 1), prev = next - 1;
@@ -67,7 +62,7 @@ class PortraitBuilder {
       }
     }
     if (options_.flow_arrows) AddFlowArrows(curves);
-    AddAxes();
+    AddBodyAxes(figure_, BodyAxes(portrait_.energy.d, options_.style), options_.style);
     AddEquilibria();
     if (options_.class_labels) AddClassLabels(curves);
     AddLegends(legends, plan);
@@ -102,71 +97,6 @@ class PortraitBuilder {
       }
       if (!arrows.positions.empty()) figure_.items.emplace_back(std::move(arrows));
     }
-  }
-
-  struct AxisArrow {
-    figure::Point direction;
-    double length;
-    const char* name;
-    const figure::CurveStyle* style;
-    figure::Rgba label_color;
-  };
-
-  // The body axes and d, from the sphere outward, and the size of their labels.
-  std::array<AxisArrow, 4> AxisArrows() const {
-    return {{{figure::Point::UnitX(), kAxisTo, "x", &look_.body_axis, options_.style.ink},
-             {figure::Point::UnitY(), kAxisTo, "y", &look_.body_axis, options_.style.ink},
-             {figure::Point::UnitZ(), kAxisTo, "z", &look_.body_axis, options_.style.ink},
-             {portrait_.energy.d.normalized(), kUnbalanceTo, "d", &look_.unbalance,
-              look_.unbalance_label}}};
-  }
-  double AxisLabelPt() const { return options_.style.text.label_pt + 1.0; }
-
-  void AddAxes() {
-    const std::array<AxisArrow, 4> arrows = AxisArrows();
-    std::vector<PageSegment> segments;  // the projected arrows
-    for (const AxisArrow& arrow : arrows) {
-      segments.push_back({figure::Project(view(), kAxisFrom * arrow.direction),
-                          figure::Project(view(), arrow.length * arrow.direction)});
-    }
-    std::vector<figure::PagePoint> placed;
-    for (std::size_t k = 0; k < std::size(arrows); ++k) {
-      const AxisArrow& arrow = arrows[k];
-      const figure::Point tip = arrow.length * arrow.direction;
-      figure_.items.emplace_back(
-          PortraitLine({kAxisFrom * arrow.direction, tip}, false, *arrow.style));
-      figure::MarkerSet head;
-      head.view = kSphereView;
-      head.positions = {tip};
-      head.directions = {arrow.direction};
-      const figure::Rgba color = arrow.style->front.color;
-      head.style = {figure::MarkerShape::kArrowHead, kAxisArrowPt, color, color, 0.0};
-      figure_.items.emplace_back(std::move(head));
-      std::vector<PageSegment> others = segments;
-      others.erase(others.begin() + static_cast<std::ptrdiff_t>(k));
-      placed.push_back(
-          LabelAtTip(segments[k], others, placed, kAxisLabelGapPt, kAxisLabelSeparationPt));
-    }
-    for (std::size_t k = 0; k < std::size(arrows); ++k) {
-      AddPageLabel(arrows[k].name, placed[k], AxisLabelPt(), arrows[k].label_color,
-                   figure::Font::kSerifItalic);
-    }
-  }
-
-  // A label in the page frame; inside the sphere's silhouette it gets a background disc so that
-  // it reads over the orbits.
-  void AddPageLabel(const std::string& utf8, const figure::PagePoint& at, double size_pt,
-                    figure::Rgba color, figure::Font font) {
-    const figure::PagePoint centre = figure::Project(view(), figure::Point::Zero());
-    const double radius = figure::PointsPerWorldUnit(view());
-    if (PageDistance(at, centre) < radius + 0.5 * kLabelDiscPt) {
-      figure_.items.emplace_back(LabelDisc(figure::Point(at.x_pt, at.y_pt, 0.0), figure::kPageFrame,
-                                           options_.style.background));
-    }
-    figure::Text text =
-        PortraitText(utf8, figure::Point(at.x_pt, at.y_pt, 0.0), size_pt, color, font);
-    text.view = figure::kPageFrame;
-    figure_.items.emplace_back(std::move(text));
   }
 
   void AddEquilibria() {
@@ -344,10 +274,9 @@ class PortraitBuilder {
     const figure::PagePoint centre = figure::Project(view, figure::Point::Zero());
     const double radius = figure::PointsPerWorldUnit(view);
     if (DistanceToBox(centre, r) <= radius) return false;
-    const double label_reach_pt = kAxisLabelGapPt + AxisLabelPt();
-    for (const AxisArrow& arrow : AxisArrows()) {
-      const figure::PagePoint a = figure::Project(view, kAxisFrom * arrow.direction);
-      const figure::PagePoint b = figure::Project(view, arrow.length * arrow.direction);
+    const double label_reach_pt = AxisLabelReachPt(options_.style);
+    for (const AxisArrow& arrow : BodyAxes(portrait_.energy.d, options_.style)) {
+      const auto [a, b] = ProjectedArrow(view, arrow);
       const double dx = b.x_pt - a.x_pt, dy = b.y_pt - a.y_pt;
       const double norm = std::max(std::hypot(dx, dy), 1e-9);
       const double reach = 1.0 + label_reach_pt / norm;  // past the tip, in arrow lengths

@@ -1,0 +1,86 @@
+#include "plot/body_axes.h"
+
+#include <cmath>
+#include <cstddef>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "figure/view.h"
+#include "plot/portrait_items.h"
+
+namespace gyrophase::plot {
+namespace {
+
+constexpr double kAxisTo = 1.3;          // x, y, z end here (world units)
+constexpr double kUnbalanceTo = 1.6;     // d is longer, so its label clears an axis label near it
+constexpr double kAxisLabelGapPt = 5.5;  // from an arrow tip to the centre of its label
+constexpr double kAxisLabelSeparationPt = 7.0;  // label centres from other arrows and labels
+constexpr double kAxisArrowPt = 5.0;
+
+// A name at page point `at`, on a background disc where it lies over the sphere.
+void AddPageLabel(figure::Figure& figure, const std::string& utf8, const figure::PagePoint& at,
+                  double size_pt, figure::Rgba color, const figure::FigureStyle& style) {
+  const figure::View& view = figure.views[kSphereView];
+  const figure::PagePoint centre = figure::Project(view, figure::Point::Zero());
+  const double radius = figure::PointsPerWorldUnit(view);
+  const figure::Point anchor(at.x_pt, at.y_pt, 0.0);
+  if (PageDistance(at, centre) < radius + 0.5 * kLabelDiscPt)
+    figure.items.emplace_back(LabelDisc(anchor, figure::kPageFrame, style.background));
+  figure::Text text = PortraitText(utf8, anchor, size_pt, color, figure::Font::kSerifItalic);
+  text.view = figure::kPageFrame;
+  figure.items.emplace_back(std::move(text));
+}
+
+}  // namespace
+
+std::array<AxisArrow, 4> BodyAxes(const figure::Point& unbalance_direction,
+                                  const figure::FigureStyle& style) {
+  const figure::PortraitLook& look = style.portrait;
+  return {{{figure::Point::UnitX(), kAxisTo, "x", &look.body_axis, style.ink},
+           {figure::Point::UnitY(), kAxisTo, "y", &look.body_axis, style.ink},
+           {figure::Point::UnitZ(), kAxisTo, "z", &look.body_axis, style.ink},
+           {unbalance_direction.normalized(), kUnbalanceTo, "d", &look.unbalance,
+            look.unbalance_label}}};
+}
+
+double AxisLabelPt(const figure::FigureStyle& style) { return style.text.label_pt + 1.0; }
+
+double AxisLabelReachPt(const figure::FigureStyle& style) {
+  return kAxisLabelGapPt + AxisLabelPt(style);
+}
+
+PageSegment ProjectedArrow(const figure::View& view, const AxisArrow& arrow) {
+  return {figure::Project(view, kAxisFrom * arrow.direction),
+          figure::Project(view, arrow.length * arrow.direction)};
+}
+
+void AddBodyAxes(figure::Figure& figure, const std::array<AxisArrow, 4>& arrows,
+                 const figure::FigureStyle& style) {
+  std::vector<PageSegment> segments;
+  for (const AxisArrow& arrow : arrows)
+    segments.push_back(ProjectedArrow(figure.views[kSphereView], arrow));
+  std::vector<figure::PagePoint> placed;
+  for (std::size_t k = 0; k < std::size(arrows); ++k) {
+    const AxisArrow& arrow = arrows[k];
+    const figure::Point tip = arrow.length * arrow.direction;
+    figure.items.emplace_back(
+        PortraitLine({kAxisFrom * arrow.direction, tip}, false, *arrow.style));
+    figure::MarkerSet head;
+    head.view = kSphereView;
+    head.positions = {tip};
+    head.directions = {arrow.direction};
+    const figure::Rgba color = arrow.style->front.color;
+    head.style = {figure::MarkerShape::kArrowHead, kAxisArrowPt, color, color, 0.0};
+    figure.items.emplace_back(std::move(head));
+    std::vector<PageSegment> others = segments;
+    others.erase(others.begin() + static_cast<std::ptrdiff_t>(k));
+    placed.push_back(
+        LabelAtTip(segments[k], others, placed, kAxisLabelGapPt, kAxisLabelSeparationPt));
+  }
+  for (std::size_t k = 0; k < std::size(arrows); ++k)
+    AddPageLabel(figure, arrows[k].name, placed[k], AxisLabelPt(style), arrows[k].label_color,
+                 style);
+}
+
+}  // namespace gyrophase::plot

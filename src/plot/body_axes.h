@@ -1,0 +1,44 @@
+#pragma once
+// The body axes x, y, z and the unbalance direction d of the portrait figure: arrows from the
+// unit sphere (kAxisFrom) outward to `length` (world units) in the sphere's view, each with an
+// arrow head at its tip and its name in the page frame, kAxisLabelGapPt beyond the tip along
+// the projected arrow, or beside the tip where that would crowd another arrow or an earlier
+// label (d close to an axis; LabelAtTip). A name inside the sphere's silhouette is set on a
+// background disc. The legend plan keeps clear of the arrows and of AxisLabelReachPt past
+// their tips.
+
+#include <array>
+
+#include "figure/figure.h"
+#include "figure/figure_style.h"
+#include "plot/label_placement.h"
+
+namespace gyrophase::plot {
+
+inline constexpr double kAxisFrom = 1.0;  // arrows start on the sphere (world units)
+
+struct AxisArrow {
+  figure::Point direction;  // unit
+  double length;            // world units from the origin to the tip
+  const char* name;
+  const figure::CurveStyle* style;  // of the shaft; the head in its front colour
+  figure::Rgba label_color;
+};
+
+// x, y, z (to 1.3, in the body-axis look) and d (to 1.6, in the unbalance look: longer, so
+// that its name clears an axis name near it). The styles point into `style`.
+std::array<AxisArrow, 4> BodyAxes(const figure::Point& unbalance_direction,
+                                  const figure::FigureStyle& style);
+
+// The size of the axis names (points) and how far past an arrow's tip a name reaches.
+double AxisLabelPt(const figure::FigureStyle& style);
+double AxisLabelReachPt(const figure::FigureStyle& style);
+
+// An arrow projected onto the page, from the sphere to its tip.
+PageSegment ProjectedArrow(const figure::View& view, const AxisArrow& arrow);
+
+// The arrows (shaft, head) in order, then their names, in figure.views[kSphereView].
+void AddBodyAxes(figure::Figure& figure, const std::array<AxisArrow, 4>& arrows,
+                 const figure::FigureStyle& style);
+
+}  // namespace gyrophase::plot
