@@ -12,6 +12,7 @@
 
 #include "figure/view.h"
 #include "plot/body_axes.h"
+#include "plot/class_labels.h"
 #include "plot/label_placement.h"
 #include "plot/plot_axes.h"
 #include "plot/portrait_curves.h"
@@ -19,9 +20,6 @@
 
 namespace gyrophase::plot {
 namespace {
-
-constexpr double kLabelClearancePt = 11.0;        // label centres keep this from markers and arrows
-constexpr double kClassLabelSeparationPt = 40.0;  // between the "1", "2", "3" labels
 
 figure::Point Direction(const std::vector<figure::Point>& points, std::size_t i) {
   const std::size_t next = std::min(i + 1, points.size() - 1), prev = next - 1;
@@ -64,7 +62,11 @@ class PortraitBuilder {
     if (options_.flow_arrows) AddFlowArrows(curves);
     AddBodyAxes(figure_, BodyAxes(portrait_.energy.d, options_.style), options_.style);
     AddEquilibria();
-    if (options_.class_labels) AddClassLabels(curves);
+    if (options_.class_labels) {
+      std::vector<figure::Point> avoid = equilibria_;
+      avoid.insert(avoid.end(), arrow_positions_.begin(), arrow_positions_.end());
+      AddClassLabels(figure_, PlaceClassLabels(view(), curves, equilibria_, avoid), options_.style);
+    }
     AddLegends(legends, plan);
     if (plan.left_out) {
       figure_.notes.push_back("the legend does not fit beside the sphere on a " +
@@ -112,87 +114,6 @@ class PortraitBuilder {
     for (figure::MarkerSet* set : {&minima, &maxima, &saddles}) {
       if (!set->positions.empty()) figure_.items.emplace_back(std::move(*set));
     }
-  }
-
-  // "1" on a figure-eight loop, "2" on a centre orbit, "3" on a seam orbit. Candidates in order
-  // of preference: separatrix loops; the middle orbit of each centre family, the family whose
-  // centre faces the viewer most first; the middle seam orbit, then the other seam orbits. On
-  // a candidate the label goes to the front-most point that keeps clear of markers, arrows and
-  // the other labels; a candidate without such a point on the near side is skipped.
-  void AddClassLabels(const std::vector<PortraitCurve>& curves) {
-    std::vector<figure::Point> avoid = equilibria_;
-    avoid.insert(avoid.end(), arrow_positions_.begin(), arrow_positions_.end());
-    std::vector<figure::Point> labels;
-    const auto place = [&](const char* digit, const std::vector<const PortraitCurve*>& candidates) {
-      for (const PortraitCurve* curve : candidates) {
-        // Keep labels of separatrices off the saddle ends of the loop.
-        const std::size_t skip = curve->closed ? 0 : curve->points.size() / 8;
-        const int i = FrontPointAwayFrom(view(), curve->points, avoid, kLabelClearancePt, skip,
-                                         labels, kClassLabelSeparationPt);
-        if (i < 0) continue;
-        const figure::Point& at = curve->points[static_cast<std::size_t>(i)];
-        if (figure::Project(view(), at).depth <= 0.0) continue;
-        figure_.items.emplace_back(LabelDisc(at, kSphereView, options_.style.background));
-        figure_.items.emplace_back(PortraitText(digit, at, options_.style.text.number_pt,
-                                                options_.style.ink, figure::Font::kSerif));
-        labels.push_back(at);
-        return;
-      }
-    };
-    // The figure-eight's label goes on the loop that faces the viewer most.
-    std::vector<const PortraitCurve*> loops = CurvesOfClass(curves, CurveClass::kSeparatrix);
-    std::stable_sort(loops.begin(), loops.end(),
-                     [&](const PortraitCurve* a, const PortraitCurve* b) {
-                       return FrontDepth(*a, avoid) > FrontDepth(*b, avoid);
-                     });
-    place("1", loops);
-    place("2", CentreCandidates(curves));
-    place("3", MiddleFirst(CurvesOfClass(curves, CurveClass::kSeam)));
-  }
-
-  // Depth of the front-most point of a separatrix loop clear of `avoid` (−inf: none).
-  double FrontDepth(const PortraitCurve& curve, const std::vector<figure::Point>& avoid) const {
-    const int i =
-        FrontPointAwayFrom(view(), curve.points, avoid, kLabelClearancePt, curve.points.size() / 8);
-    return i < 0 ? -std::numeric_limits<double>::infinity()
-                 : figure::Project(view(), curve.points[static_cast<std::size_t>(i)]).depth;
-  }
-
-  // The middle element first, then outward alternately (the orbits of a family are by level).
-  static std::vector<const PortraitCurve*> MiddleFirst(std::vector<const PortraitCurve*> curves) {
-    std::vector<const PortraitCurve*> out;
-    const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(curves.size()), mid = n / 2;
-    for (std::ptrdiff_t k = 0; static_cast<std::ptrdiff_t>(out.size()) < n; ++k) {
-      const std::ptrdiff_t i = mid + (k % 2 == 0 ? k / 2 : -(k + 1) / 2);
-      if (i >= 0 && i < n) out.push_back(curves[static_cast<std::size_t>(i)]);
-    }
-    return out;
-  }
-
-  std::vector<const PortraitCurve*> CentreCandidates(
-      const std::vector<PortraitCurve>& curves) const {
-    std::vector<std::pair<double, int>> families;  // (−depth of the centre, family)
-    for (const PortraitCurve& curve : curves) {
-      if (curve.curve_class == CurveClass::kSeparatrix || curve.curve_class == CurveClass::kSeam ||
-          curve.centre < 0) {
-        continue;
-      }
-      const double depth =
-          figure::Project(view(), equilibria_[static_cast<std::size_t>(curve.centre)]).depth;
-      if (std::none_of(families.begin(), families.end(),
-                       [&](const auto& f) { return f.second == curve.family; })) {
-        families.push_back({-depth, curve.family});
-      }
-    }
-    std::sort(families.begin(), families.end());
-    std::vector<const PortraitCurve*> out;
-    for (const auto& family : families) {
-      std::vector<const PortraitCurve*> members;
-      for (const PortraitCurve& curve : curves)
-        if (curve.family == family.second) members.push_back(&curve);
-      for (const PortraitCurve* curve : MiddleFirst(members)) out.push_back(curve);
-    }
-    return out;
   }
 
   struct Legends {
