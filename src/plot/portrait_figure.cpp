@@ -1,155 +1,31 @@
+// The conductor of the portrait figure (portrait_figure.h): sorts the portrait's curves into
+// classes (portrait_curves.h), plans the legends and with them the sphere's view
+// (portrait_legend.h), then draws in painter's order the sphere, the curves by class, the flow
+// arrows, the body axes (body_axes.h), the equilibria, the class labels (class_labels.h) and
+// the legends.
 #include "plot/portrait_figure.h"
 
 #include <algorithm>
 #include <array>
-#include <cmath>
+#include <cstddef>
 #include <iomanip>
-#include <limits>
-#include <numbers>
-#include <optional>
 #include <sstream>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "figure/view.h"
-#include "plot/plot_axes.h"
+#include "plot/body_axes.h"
+#include "plot/class_labels.h"
+#include "plot/label_placement.h"
+#include "plot/portrait_curves.h"
+#include "plot/portrait_items.h"
+#include "plot/portrait_legend.h"
 
 namespace gyrophase::plot {
 namespace {
 
-constexpr double kAxisFrom = 1.0;        // body axes start on the sphere ...
-constexpr double kAxisTo = 1.3;          // ... and end here (world units)
-constexpr double kUnbalanceTo = 1.6;     // d is longer, so its label clears an axis label near it
-constexpr double kAxisLabelGapPt = 5.5;  // from an arrow tip to the centre of its label
-constexpr double kAxisArrowPt = 5.0;
-constexpr double kLabelDiscPt = 10.0;             // background disc under a class label
-constexpr double kLabelClearancePt = 11.0;        // label centres keep this from markers and arrows
-constexpr double kClassLabelSeparationPt = 40.0;  // between the "1", "2", "3" labels
-constexpr double kAxisLabelSeparationPt = 7.0;    // axis label centres from other arrows and labels
-
-enum class CurveClass { kSeparatrix, kAboutMin, kAboutMax, kSeam };
-
-const figure::CurveStyle& StyleOf(const figure::PortraitLook& look, CurveClass c) {
-  switch (c) {
-    case CurveClass::kSeparatrix:
-      return look.separatrix;
-    case CurveClass::kAboutMin:
-      return look.about_min;
-    case CurveClass::kAboutMax:
-      return look.about_max;
-    case CurveClass::kSeam:
-      return look.seam;
-  }
-  return look.seam;
-}
-
-// A curve of the portrait to draw: its polyline in flow order and its class.
-struct PortraitCurve {
-  std::vector<figure::Point> points;
-  bool closed = true;
-  CurveClass curve_class = CurveClass::kSeam;
-  int family = -1;  // Reeb-graph family of an orbit, -1 for separatrices
-  int centre = -1;  // the centre a class-"2" orbit goes around (index into the equilibria)
-};
-
-CurveClass ClassOf(const Portrait& portrait, const Orbit& orbit) {
-  if (orbit.orbit_class == OrbitClass::kSeam) return CurveClass::kSeam;
-  const auto& eq = portrait.equilibria.equilibria;
-  if (orbit.around.size() == 1 && static_cast<std::size_t>(orbit.around[0]) < eq.size() &&
-      eq[static_cast<std::size_t>(orbit.around[0])].type == EquilibriumType::kMaximum) {
-    return CurveClass::kAboutMax;
-  }
-  return CurveClass::kAboutMin;
-}
-
-std::vector<PortraitCurve> CurvesOf(const Portrait& portrait) {
-  std::vector<PortraitCurve> curves;
-  for (const Orbit& orbit : portrait.orbits) {
-    if (orbit.points.size() < 2) continue;
-    const CurveClass c = ClassOf(portrait, orbit);
-    const int centre = c != CurveClass::kSeam && orbit.around.size() == 1 ? orbit.around[0] : -1;
-    curves.push_back({orbit.points, true, c, orbit.family, centre});
-  }
-  // Each homoclinic loop / heteroclinic connection is traced twice (as the unstable branch of
-  // one end and the stable branch of the other): draw the unstable (outgoing) ones.
-  for (const Separatrix& separatrix : portrait.separatrices) {
-    for (const SeparatrixBranch& branch : separatrix.branches) {
-      if (!branch.outgoing || branch.points.size() < 2) continue;
-      curves.push_back({branch.points, false, CurveClass::kSeparatrix, -1, -1});
-    }
-  }
-  for (const EquilibriumCircle& circle : portrait.equilibria.circles) {
-    PortraitCurve curve{{}, true, CurveClass::kSeparatrix, -1, -1};
-    for (int k = 0; k < 360; ++k)
-      curve.points.push_back(circle.Point(2.0 * std::numbers::pi * k / 360));
-    curves.push_back(std::move(curve));
-  }
-  return curves;
-}
-
-figure::Polyline WorldLine(std::vector<figure::Point> points, bool closed,
-                           const figure::CurveStyle& style) {
-  figure::Polyline line;
-  line.points = std::move(points);
-  line.view = 0;
-  line.closed = closed;
-  line.stroke = style.front;
-  line.behind = style.behind;
-  return line;
-}
-
-figure::Text WorldText(std::string utf8, const figure::Point& anchor, double size_pt,
-                       figure::Rgba color, figure::Font font) {
-  figure::Text text;
-  text.utf8 = std::move(utf8);
-  text.anchor = anchor;
-  text.view = 0;
-  text.size_pt = size_pt;
-  text.color = color;
-  text.halign = figure::HAlign::kCenter;
-  text.valign = figure::VAlign::kMiddle;
-  text.font = font;
-  return text;
-}
-
-figure::MarkerSet WorldMarkers(const figure::MarkerLook& look) {
-  figure::MarkerSet set;
-  set.view = 0;
-  set.style = look.front;
-  set.behind = look.behind;
-  return set;
-}
-
-double PageDistance(const figure::View& view, const figure::Point& a, const figure::Point& b) {
-  const figure::PagePoint p = figure::Project(view, a), q = figure::Project(view, b);
-  return std::hypot(p.x_pt - q.x_pt, p.y_pt - q.y_pt);
-}
-
-// Index of the polyline point nearest the viewer among those (skipping `skip` points at each
-// end) at least `clearance` points away on the page from every point of `avoid` and at least
-// `separation` from every point of `far_from`; -1 when there is none.
-int FrontPointAwayFrom(const figure::View& view, const std::vector<figure::Point>& points,
-                       const std::vector<figure::Point>& avoid, double clearance,
-                       std::size_t skip = 0, const std::vector<figure::Point>& far_from = {},
-                       double separation = 0.0) {
-  const auto keeps = [&](const figure::Point& p, const std::vector<figure::Point>& others,
-                         double distance) {
-    return std::all_of(others.begin(), others.end(), [&](const figure::Point& a) {
-      return PageDistance(view, p, a) >= distance;
-    });
-  };
-  int best = -1;
-  double best_depth = -std::numeric_limits<double>::infinity();
-  for (std::size_t i = skip; i + skip < points.size(); ++i) {
-    const double depth = figure::Project(view, points[i]).depth;
-    if (depth <= best_depth) continue;
-    if (keeps(points[i], avoid, clearance) && keeps(points[i], far_from, separation)) {
-      best = static_cast<int>(i);
-      best_depth = depth;
-    }
-  }
-  return best;
-}
+constexpr double kFlowArrowClearancePt = 6.0;  // an orbit's arrow from the equilibria
 
 figure::Point Direction(const std::vector<figure::Point>& points, std::size_t i) {
   const std::size_t next = std::min(i + 1, points.size() - 1), prev = next - 1;
@@ -162,453 +38,105 @@ std::string FormatInches(double inches) {
   return out.str();
 }
 
-class PortraitBuilder {
- public:
-  PortraitBuilder(const Portrait& portrait, const PortraitFigureOptions& options)
-      : portrait_(portrait),
-        options_(options),
-        look_(options.style.portrait),
-        fonts_(options.font_directory) {
-    figure_.page = {options.width_in, options.height_in, options.dpi, options.style.background};
-    for (const Equilibrium& e : portrait.equilibria.equilibria) equilibria_.push_back(e.n);
-  }
-
-  figure::Figure Build() {
-    const std::vector<PortraitCurve> curves = CurvesOf(portrait_);
-    const Legends legends = options_.legend ? LegendsOf(curves) : Legends{};
-    const LegendPlan plan = PlanLegends(legends);
-    figure_.views.push_back(SphereView(plan.viewport_height_pt));
-    figure::Sphere sphere;
-    sphere.fill = look_.sphere_fill;
-    sphere.shading = look_.sphere_shading;
-    sphere.outline = look_.sphere_outline;
-    figure_.items.emplace_back(sphere);
-    // Thin curves first, the emphasised separatrices on top of them.
-    for (CurveClass c : {CurveClass::kAboutMin, CurveClass::kAboutMax, CurveClass::kSeam,
-                         CurveClass::kSeparatrix}) {
-      for (const PortraitCurve& curve : curves) {
-        if (curve.curve_class == c)
-          figure_.items.emplace_back(WorldLine(curve.points, curve.closed, StyleOf(look_, c)));
-      }
-    }
-    if (options_.flow_arrows) AddFlowArrows(curves);
-    AddAxes();
-    AddEquilibria();
-    if (options_.class_labels) AddClassLabels(curves);
-    AddLegends(legends, plan);
-    if (plan.left_out) {
-      figure_.notes.push_back("the legend does not fit beside the sphere on a " +
-                              FormatInches(options_.width_in) + " x " +
-                              FormatInches(options_.height_in) +
-                              " in page and is left out (a larger page has room for it)");
-    }
-    return std::move(figure_);
-  }
-
- private:
-  const figure::View& view() const { return figure_.views[0]; }
-
-  void AddFlowArrows(const std::vector<PortraitCurve>& curves) {
-    for (CurveClass c : {CurveClass::kAboutMin, CurveClass::kAboutMax, CurveClass::kSeam,
-                         CurveClass::kSeparatrix}) {
-      figure::MarkerSet arrows = WorldMarkers(look_.flow_arrow);
-      const figure::Rgba color = StyleOf(look_, c).front.color;
-      arrows.style.fill = arrows.style.edge = color;
-      if (arrows.behind) arrows.behind->fill = arrows.behind->edge = figure::WithAlpha(color, 0.45);
-      for (const PortraitCurve& curve : curves) {
-        if (curve.curve_class != c || curve.points.size() < 4) continue;
-        // Orbits: the point nearest the viewer; separatrix loops: mid-way along the loop.
-        const std::size_t i =
-            curve.closed ? static_cast<std::size_t>(std::max(
-                               0, FrontPointAwayFrom(view(), curve.points, equilibria_, 6.0)))
-                         : curve.points.size() / 2;
-        arrows.positions.push_back(curve.points[i]);
-        arrows.directions.push_back(Direction(curve.points, i));
-        arrow_positions_.push_back(curve.points[i]);
-      }
-      if (!arrows.positions.empty()) figure_.items.emplace_back(std::move(arrows));
-    }
-  }
-
-  struct AxisArrow {
-    figure::Point direction;
-    double length;
-    const char* name;
-    const figure::CurveStyle* style;
-    figure::Rgba label_color;
-  };
-
-  // The body axes and d, from the sphere outward, and the size of their labels.
-  std::array<AxisArrow, 4> AxisArrows() const {
-    return {{{figure::Point::UnitX(), kAxisTo, "x", &look_.body_axis, options_.style.ink},
-             {figure::Point::UnitY(), kAxisTo, "y", &look_.body_axis, options_.style.ink},
-             {figure::Point::UnitZ(), kAxisTo, "z", &look_.body_axis, options_.style.ink},
-             {portrait_.energy.d.normalized(), kUnbalanceTo, "d", &look_.unbalance,
-              look_.unbalance_label}}};
-  }
-  double AxisLabelPt() const { return options_.style.text.label_pt + 1.0; }
-
-  void AddAxes() {
-    const std::array<AxisArrow, 4> arrows = AxisArrows();
-    std::vector<std::array<double, 4>> segments;  // projected arrows: x0, y0, x1, y1 (points)
-    for (const AxisArrow& arrow : arrows) {
-      const figure::PagePoint a = figure::Project(view(), kAxisFrom * arrow.direction);
-      const figure::PagePoint b = figure::Project(view(), arrow.length * arrow.direction);
-      segments.push_back({a.x_pt, a.y_pt, b.x_pt, b.y_pt});
-    }
-    std::vector<std::array<double, 2>> placed;
-    for (std::size_t k = 0; k < std::size(arrows); ++k) {
-      const AxisArrow& arrow = arrows[k];
-      const figure::Point tip = arrow.length * arrow.direction;
-      figure_.items.emplace_back(
-          WorldLine({kAxisFrom * arrow.direction, tip}, false, *arrow.style));
-      figure::MarkerSet head;
-      head.view = 0;
-      head.positions = {tip};
-      head.directions = {arrow.direction};
-      const figure::Rgba color = arrow.style->front.color;
-      head.style = {figure::MarkerShape::kArrowHead, kAxisArrowPt, color, color, 0.0};
-      figure_.items.emplace_back(std::move(head));
-      std::vector<std::array<double, 4>> others = segments;
-      others.erase(others.begin() + static_cast<std::ptrdiff_t>(k));
-      placed.push_back(PlaceAxisLabel(segments[k], others, placed));
-    }
-    for (std::size_t k = 0; k < std::size(arrows); ++k) {
-      AddPageLabel(arrows[k].name, placed[k], AxisLabelPt(), arrows[k].label_color,
-                   figure::Font::kSerifItalic);
-    }
-  }
-
-  // Beyond the tip along the projected arrow; if that crowds another arrow or an earlier label
-  // (d close to an axis), beside the tip on the side that keeps furthest from them.
-  static std::array<double, 2> PlaceAxisLabel(const std::array<double, 4>& arrow,
-                                              const std::vector<std::array<double, 4>>& others,
-                                              const std::vector<std::array<double, 2>>& placed) {
-    double dx = arrow[2] - arrow[0], dy = arrow[3] - arrow[1];
-    const double norm = std::hypot(dx, dy);
-    if (norm > 1e-9) {
-      dx /= norm;
-      dy /= norm;
-    } else {
-      dx = 0.0;
-      dy = 1.0;
-    }
-    const double g = kAxisLabelGapPt;
-    const std::array<double, 2> candidates[] = {{arrow[2] + g * dx, arrow[3] + g * dy},
-                                                {arrow[2] - g * dy, arrow[3] + g * dx},
-                                                {arrow[2] + g * dy, arrow[3] - g * dx}};
-    const auto clearance = [&](const std::array<double, 2>& c) {
-      double nearest = std::numeric_limits<double>::infinity();
-      for (const auto& p : placed)
-        nearest = std::min(nearest, std::hypot(c[0] - p[0], c[1] - p[1]));
-      for (const auto& s : others) nearest = std::min(nearest, DistanceToSegment(c, s));
-      return nearest;
-    };
-    if (clearance(candidates[0]) >= kAxisLabelSeparationPt) return candidates[0];
-    return clearance(candidates[1]) >= clearance(candidates[2]) ? candidates[1] : candidates[2];
-  }
-
-  static double DistanceToSegment(const std::array<double, 2>& p, const std::array<double, 4>& s) {
-    const double vx = s[2] - s[0], vy = s[3] - s[1];
-    const double length2 = vx * vx + vy * vy;
-    const double t = length2 > 0.0
-                         ? std::clamp(((p[0] - s[0]) * vx + (p[1] - s[1]) * vy) / length2, 0.0, 1.0)
-                         : 0.0;
-    return std::hypot(p[0] - s[0] - t * vx, p[1] - s[1] - t * vy);
-  }
-
-  // A label in the page frame; inside the sphere's silhouette it gets a background disc so that
-  // it reads over the orbits.
-  void AddPageLabel(const std::string& utf8, const std::array<double, 2>& at, double size_pt,
-                    figure::Rgba color, figure::Font font) {
-    const figure::PagePoint centre = figure::Project(view(), figure::Point::Zero());
-    const double radius = figure::PointsPerWorldUnit(view());
-    if (std::hypot(at[0] - centre.x_pt, at[1] - centre.y_pt) < radius + 0.5 * kLabelDiscPt) {
-      figure::MarkerSet disc;
-      disc.positions = {figure::Point(at[0], at[1], 0.0)};
-      disc.style = {figure::MarkerShape::kCircle, kLabelDiscPt, options_.style.background,
-                    options_.style.background, 0.0};
-      figure_.items.emplace_back(std::move(disc));
-    }
-    figure::Text text = WorldText(utf8, figure::Point(at[0], at[1], 0.0), size_pt, color, font);
-    text.view = figure::kPageFrame;
-    figure_.items.emplace_back(std::move(text));
-  }
-
-  void AddEquilibria() {
-    figure::MarkerSet minima = WorldMarkers(look_.minimum), maxima = WorldMarkers(look_.maximum),
-                      saddles = WorldMarkers(look_.saddle);
-    for (const Equilibrium& e : portrait_.equilibria.equilibria) {
-      figure::MarkerSet& set = e.type == EquilibriumType::kSaddle    ? saddles
-                               : e.type == EquilibriumType::kMinimum ? minima
-                                                                     : maxima;
-      set.positions.push_back(e.n);
-    }
-    for (figure::MarkerSet* set : {&minima, &maxima, &saddles}) {
-      if (!set->positions.empty()) figure_.items.emplace_back(std::move(*set));
-    }
-  }
-
-  // "1" on a figure-eight loop, "2" on a centre orbit, "3" on a seam orbit. Candidates in order
-  // of preference: separatrix loops; the middle orbit of each centre family, the family whose
-  // centre faces the viewer most first; the middle seam orbit, then the other seam orbits. On
-  // a candidate the label goes to the front-most point that keeps clear of markers, arrows and
-  // the other labels; a candidate without such a point on the near side is skipped.
-  void AddClassLabels(const std::vector<PortraitCurve>& curves) {
-    std::vector<figure::Point> avoid = equilibria_;
-    avoid.insert(avoid.end(), arrow_positions_.begin(), arrow_positions_.end());
-    std::vector<figure::Point> labels;
-    const auto place = [&](const char* digit, const std::vector<const PortraitCurve*>& candidates) {
-      for (const PortraitCurve* curve : candidates) {
-        // Keep labels of separatrices off the saddle ends of the loop.
-        const std::size_t skip = curve->closed ? 0 : curve->points.size() / 8;
-        const int i = FrontPointAwayFrom(view(), curve->points, avoid, kLabelClearancePt, skip,
-                                         labels, kClassLabelSeparationPt);
-        if (i < 0) continue;
-        const figure::Point& at = curve->points[static_cast<std::size_t>(i)];
-        if (figure::Project(view(), at).depth <= 0.0) continue;
-        figure::MarkerSet disc;
-        disc.view = 0;
-        disc.positions = {at};
-        disc.style = {figure::MarkerShape::kCircle, kLabelDiscPt, options_.style.background,
-                      options_.style.background, 0.0};
-        figure_.items.emplace_back(std::move(disc));
-        figure_.items.emplace_back(WorldText(digit, at, options_.style.text.number_pt,
-                                             options_.style.ink, figure::Font::kSerif));
-        labels.push_back(at);
-        return;
-      }
-    };
-    // The figure-eight's label goes on the loop that faces the viewer most.
-    std::vector<const PortraitCurve*> loops = CurvesOfClass(curves, {CurveClass::kSeparatrix});
-    std::stable_sort(loops.begin(), loops.end(),
-                     [&](const PortraitCurve* a, const PortraitCurve* b) {
-                       return FrontDepth(*a, avoid) > FrontDepth(*b, avoid);
-                     });
-    place("1", loops);
-    place("2", CentreCandidates(curves));
-    place("3", MiddleFirst(CurvesOfClass(curves, {CurveClass::kSeam})));
-  }
-
-  // Depth of the front-most point of a separatrix loop clear of `avoid` (−inf: none).
-  double FrontDepth(const PortraitCurve& curve, const std::vector<figure::Point>& avoid) const {
-    const int i =
-        FrontPointAwayFrom(view(), curve.points, avoid, kLabelClearancePt, curve.points.size() / 8);
-    return i < 0 ? -std::numeric_limits<double>::infinity()
-                 : figure::Project(view(), curve.points[static_cast<std::size_t>(i)]).depth;
-  }
-
-  static std::vector<const PortraitCurve*> CurvesOfClass(const std::vector<PortraitCurve>& curves,
-                                                         std::vector<CurveClass> classes) {
-    std::vector<const PortraitCurve*> out;
-    for (const PortraitCurve& curve : curves)
-      if (std::find(classes.begin(), classes.end(), curve.curve_class) != classes.end())
-        out.push_back(&curve);
-    return out;
-  }
-
-  // The middle element first, then outward alternately (the orbits of a family are by level).
-  static std::vector<const PortraitCurve*> MiddleFirst(std::vector<const PortraitCurve*> curves) {
-    std::vector<const PortraitCurve*> out;
-    const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(curves.size()), mid = n / 2;
-    for (std::ptrdiff_t k = 0; static_cast<std::ptrdiff_t>(out.size()) < n; ++k) {
-      const std::ptrdiff_t i = mid + (k % 2 == 0 ? k / 2 : -(k + 1) / 2);
-      if (i >= 0 && i < n) out.push_back(curves[static_cast<std::size_t>(i)]);
-    }
-    return out;
-  }
-
-  std::vector<const PortraitCurve*> CentreCandidates(
-      const std::vector<PortraitCurve>& curves) const {
-    std::vector<std::pair<double, int>> families;  // (−depth of the centre, family)
+// One arrow head per curve of at least 4 points, in the colour of its class (faded behind the
+// sphere): on an orbit at its point nearest the viewer clear of the equilibria, on a separatrix
+// branch mid-way along it. Returns the arrows' positions.
+std::vector<figure::Point> AddFlowArrows(figure::Figure& figure,
+                                         const std::vector<PortraitCurve>& curves,
+                                         const std::vector<figure::Point>& equilibria,
+                                         const figure::PortraitLook& look) {
+  const figure::View& view = figure.views[kSphereView];
+  std::vector<figure::Point> positions;
+  for (CurveClass c : kCurveDrawingOrder) {
+    figure::MarkerSet arrows = PortraitMarkers(look.flow_arrow);
+    const figure::Rgba color = StyleOf(look, c).front.color;
+    arrows.style.fill = arrows.style.edge = color;
+    if (arrows.behind) arrows.behind->fill = arrows.behind->edge = figure::WithAlpha(color, 0.45);
     for (const PortraitCurve& curve : curves) {
-      if (curve.curve_class == CurveClass::kSeparatrix || curve.curve_class == CurveClass::kSeam ||
-          curve.centre < 0) {
-        continue;
-      }
-      const double depth =
-          figure::Project(view(), equilibria_[static_cast<std::size_t>(curve.centre)]).depth;
-      if (std::none_of(families.begin(), families.end(),
-                       [&](const auto& f) { return f.second == curve.family; })) {
-        families.push_back({-depth, curve.family});
-      }
+      if (curve.curve_class != c || curve.points.size() < 4) continue;
+      const std::size_t i =
+          curve.closed
+              ? static_cast<std::size_t>(std::max(
+                    0, FrontPointAwayFrom(view, curve.points, equilibria, kFlowArrowClearancePt)))
+              : curve.points.size() / 2;
+      arrows.positions.push_back(curve.points[i]);
+      arrows.directions.push_back(Direction(curve.points, i));
+      positions.push_back(curve.points[i]);
     }
-    std::sort(families.begin(), families.end());
-    std::vector<const PortraitCurve*> out;
-    for (const auto& family : families) {
-      std::vector<const PortraitCurve*> members;
-      for (const PortraitCurve& curve : curves)
-        if (curve.family == family.second) members.push_back(&curve);
-      for (const PortraitCurve* curve : MiddleFirst(members)) out.push_back(curve);
-    }
-    return out;
+    if (!arrows.positions.empty()) figure.items.emplace_back(std::move(arrows));
   }
+  return positions;
+}
 
-  struct Legends {
-    std::vector<LegendEntry> classes;  // curve classes (top left)
-    std::vector<LegendEntry> markers;  // equilibrium markers (top right, or below the classes)
-  };
-
-  Legends LegendsOf(const std::vector<PortraitCurve>& curves) const {
-    const auto has = [&](CurveClass c) {
-      return std::any_of(curves.begin(), curves.end(),
-                         [&](const PortraitCurve& curve) { return curve.curve_class == c; });
-    };
-    Legends legends;
-    std::vector<LegendEntry>& classes = legends.classes;
-    // The class numbers refer to the labels 1, 2, 3 on the figure, when it has them.
-    const auto numbered = [&](const char* text, const char* number) {
-      return options_.class_labels ? std::string(text) + " (" + number + ")" : std::string(text);
-    };
-    if (has(CurveClass::kSeparatrix))
-      classes.push_back({numbered("separatrix", "1"), look_.separatrix.front, {}});
-    const bool same_centre_style = look_.about_min.front.color.r == look_.about_max.front.color.r &&
-                                   look_.about_min.front.color.g == look_.about_max.front.color.g &&
-                                   look_.about_min.front.color.b == look_.about_max.front.color.b;
-    if (same_centre_style && (has(CurveClass::kAboutMin) || has(CurveClass::kAboutMax))) {
-      classes.push_back({numbered("about a centre", "2"), look_.about_min.front, {}});
-    } else {
-      if (has(CurveClass::kAboutMin))
-        classes.push_back({numbered("about a minimum", "2"), look_.about_min.front, {}});
-      if (has(CurveClass::kAboutMax))
-        classes.push_back({numbered("about a maximum", "2"), look_.about_max.front, {}});
-    }
-    if (has(CurveClass::kSeam))
-      classes.push_back({numbered("seam orbit", "3"), look_.seam.front, {}});
-
-    const auto has_type = [&](EquilibriumType t) {
-      const auto& eq = portrait_.equilibria.equilibria;
-      return std::any_of(eq.begin(), eq.end(), [&](const Equilibrium& e) { return e.type == t; });
-    };
-    std::vector<LegendEntry>& markers = legends.markers;
-    if (has_type(EquilibriumType::kMinimum))
-      markers.push_back({"minimum of U₂", {}, look_.minimum.front});
-    if (has_type(EquilibriumType::kMaximum))
-      markers.push_back({"maximum of U₂", {}, look_.maximum.front});
-    if (has_type(EquilibriumType::kSaddle)) markers.push_back({"saddle", {}, look_.saddle.front});
-    return legends;
+// Minima, maxima, saddles: one marker set each (those that occur).
+void AddEquilibria(figure::Figure& figure, const std::vector<Equilibrium>& equilibria,
+                   const figure::PortraitLook& look) {
+  figure::MarkerSet minima = PortraitMarkers(look.minimum), maxima = PortraitMarkers(look.maximum),
+                    saddles = PortraitMarkers(look.saddle);
+  for (const Equilibrium& e : equilibria) {
+    figure::MarkerSet& set = e.type == EquilibriumType::kSaddle    ? saddles
+                             : e.type == EquilibriumType::kMinimum ? minima
+                                                                   : maxima;
+    set.positions.push_back(e.n);
   }
-
-  // Where the legends go and how much of the page the sphere's view gets. The legends go in
-  // the top corners (the classes left, the markers right), or, when the two boxes would meet,
-  // both at the top left, the markers below the classes. If they keep clear of the sphere, the
-  // body axes and their labels (by kLegendClearancePt) with the view on the whole page (the
-  // default 3.5 in square page), the view is the whole page; else it is the part of the page
-  // below the legends, lowered further until the axes clear them, but never below
-  // kMinViewFraction of the page height; if even that does not clear them, or a legend does
-  // not fit on the page at all, the legends are left out (and the figure says so in its notes).
-  struct LegendPlan {
-    std::optional<figure::Rect> classes, markers;  // page-frame boxes
-    double viewport_height_pt = 0.0;  // the view is the page's lower part of this height
-    bool left_out = false;            // no room for the legends: none drawn
-  };
-
-  static constexpr double kLegendClearancePt = 2.0;
-  static constexpr double kMinViewFraction = 0.6;
-
-  figure::View SphereView(double height_pt) const {
-    return {figure::Camera{options_.azimuth_deg, options_.elevation_deg, figure::Point::Zero(),
-                           kPortraitHalfExtent},
-            figure::Rect{0.0, 0.0, figure_.page.WidthPt(), height_pt}};
+  for (figure::MarkerSet* set : {&minima, &maxima, &saddles}) {
+    if (!set->positions.empty()) figure.items.emplace_back(std::move(*set));
   }
-
-  // Whether a page-frame box keeps clear of the sphere's silhouette and of the body axes and d
-  // with their labels (approximated by the arrows extended by the label gap and size) in `view`.
-  bool KeepsClear(const figure::Rect& box, const figure::View& view) const {
-    const double c = kLegendClearancePt;
-    const figure::Rect r{box.x - c, box.y - c, box.width + 2 * c, box.height + 2 * c};
-    const auto inside = [&](double x, double y) {
-      return x >= r.x && x <= r.x + r.width && y >= r.y && y <= r.y + r.height;
-    };
-    const figure::PagePoint centre = figure::Project(view, figure::Point::Zero());
-    const double radius = figure::PointsPerWorldUnit(view);
-    const double nx = std::clamp(centre.x_pt, r.x, r.x + r.width);
-    const double ny = std::clamp(centre.y_pt, r.y, r.y + r.height);
-    if (std::hypot(nx - centre.x_pt, ny - centre.y_pt) <= radius) return false;
-    const double label_reach_pt = kAxisLabelGapPt + AxisLabelPt();
-    for (const AxisArrow& arrow : AxisArrows()) {
-      const figure::PagePoint a = figure::Project(view, kAxisFrom * arrow.direction);
-      const figure::PagePoint b = figure::Project(view, arrow.length * arrow.direction);
-      const double dx = b.x_pt - a.x_pt, dy = b.y_pt - a.y_pt;
-      const double norm = std::max(std::hypot(dx, dy), 1e-9);
-      const double reach = 1.0 + label_reach_pt / norm;  // past the tip, in arrow lengths
-      for (int k = 0; k <= 64; ++k) {
-        const double t = reach * k / 64.0;
-        if (inside(a.x_pt + t * dx, a.y_pt + t * dy)) return false;
-      }
-      // The label may also sit beside the tip: a disc of the label reach about it.
-      const double tx = std::clamp(b.x_pt, r.x, r.x + r.width);
-      const double ty = std::clamp(b.y_pt, r.y, r.y + r.height);
-      if (std::hypot(tx - b.x_pt, ty - b.y_pt) < label_reach_pt) return false;
-    }
-    return true;
-  }
-
-  LegendPlan PlanLegends(const Legends& legends) const {
-    const double W = figure_.page.WidthPt(), H = figure_.page.HeightPt();
-    LegendPlan plan;
-    plan.viewport_height_pt = H;
-    if (legends.classes.empty() && legends.markers.empty()) return plan;
-    const figure::Rect page{0.0, 0.0, W, H};
-    const auto size_of =
-        [&](const std::vector<LegendEntry>& entries) -> std::optional<figure::Rect> {
-      if (entries.empty()) return std::nullopt;
-      return LegendSize(entries, options_.style, fonts_);
-    };
-    const std::optional<figure::Rect> classes = size_of(legends.classes),
-                                      markers = size_of(legends.markers);
-    if (classes) plan.classes = LegendBox(*classes, page, Corner::kTopLeft);
-    if (markers) plan.markers = LegendBox(*markers, page, Corner::kTopRight);
-    const bool side_by_side =
-        !classes || !markers ||
-        plan.classes->x + plan.classes->width + kLegendMarginPt <= plan.markers->x;
-    if (!side_by_side) {  // the markers below the classes, left-aligned
-      const figure::Rect below{0.0, 0.0, W, plan.classes->y};
-      plan.markers = LegendBox(*markers, below, Corner::kTopLeft);
-    }
-    const auto on_page = [&](const std::optional<figure::Rect>& box) {
-      return !box || (box->x >= 0.0 && box->y >= 0.0 && box->x + box->width <= W &&
-                      box->y + box->height <= H);
-    };
-    if (!on_page(plan.classes) || !on_page(plan.markers))  // too narrow or too short a page
-      return LegendPlan{std::nullopt, std::nullopt, H, true};
-    const auto clear = [&](const figure::View& view) {
-      return (!plan.classes || KeepsClear(*plan.classes, view)) &&
-             (!plan.markers || KeepsClear(*plan.markers, view));
-    };
-    if (clear(SphereView(H))) return plan;
-    double band_bottom = H;
-    for (const std::optional<figure::Rect>& box : {plan.classes, plan.markers})
-      if (box) band_bottom = std::min(band_bottom, box->y - kLegendMarginPt);
-    const double floor = kMinViewFraction * H, step = 0.02 * H;
-    double height = std::max(band_bottom, floor);
-    while (height > floor && !clear(SphereView(height))) height = std::max(floor, height - step);
-    if (clear(SphereView(height))) {
-      plan.viewport_height_pt = height;
-      return plan;
-    }
-    // Too small a page for any legend beside the sphere: the figure is better without one.
-    return LegendPlan{std::nullopt, std::nullopt, H, true};
-  }
-
-  void AddLegends(const Legends& legends, const LegendPlan& plan) {
-    if (plan.classes) DrawLegend(figure_, legends.classes, *plan.classes, options_.style, fonts_);
-    if (plan.markers) DrawLegend(figure_, legends.markers, *plan.markers, options_.style, fonts_);
-  }
-
-  const Portrait& portrait_;
-  const PortraitFigureOptions& options_;
-  const figure::PortraitLook& look_;
-  figure::FontSet fonts_;
-  figure::Figure figure_;
-  std::vector<figure::Point> equilibria_;
-  std::vector<figure::Point> arrow_positions_;
-};
+}
 
 }  // namespace
 
 figure::Figure PortraitFigure(const Portrait& portrait, const PortraitFigureOptions& options) {
-  return PortraitBuilder(portrait, options).Build();
+  const figure::FigureStyle& style = options.style;
+  const figure::PortraitLook& look = style.portrait;
+  const figure::FontSet fonts(options.font_directory);
+  const std::vector<Equilibrium>& equilibria = portrait.equilibria.equilibria;
+  std::vector<figure::Point> equilibrium_points;
+  for (const Equilibrium& e : equilibria) equilibrium_points.push_back(e.n);
+
+  figure::Figure figure;
+  figure.page = {options.width_in, options.height_in, options.dpi, style.background};
+  const std::vector<PortraitCurve> curves = CurvesOf(portrait);
+  const PortraitLegends legends =
+      options.legend ? PortraitLegendsOf(curves, equilibria, look, options.class_labels)
+                     : PortraitLegends{};
+  const std::array<AxisArrow, 4> axes = BodyAxes(portrait.energy.d, style);
+  const figure::Camera camera{options.azimuth_deg, options.elevation_deg, figure::Point::Zero(),
+                              kPortraitHalfExtent};
+  const LegendPlan plan = PlanLegends(legends, figure.page, camera, axes, style, fonts);
+  figure.views.push_back(plan.view);
+
+  figure::Sphere sphere;
+  sphere.fill = look.sphere_fill;
+  sphere.shading = look.sphere_shading;
+  sphere.outline = look.sphere_outline;
+  figure.items.emplace_back(sphere);
+  for (CurveClass c : kCurveDrawingOrder) {
+    for (const PortraitCurve& curve : curves) {
+      if (curve.curve_class == c)
+        figure.items.emplace_back(PortraitLine(curve.points, curve.closed, StyleOf(look, c)));
+    }
+  }
+  const std::vector<figure::Point> arrows =
+      options.flow_arrows ? AddFlowArrows(figure, curves, equilibrium_points, look)
+                          : std::vector<figure::Point>{};
+  AddBodyAxes(figure, axes, style);
+  AddEquilibria(figure, equilibria, look);
+  if (options.class_labels) {
+    std::vector<figure::Point> avoid = equilibrium_points;
+    avoid.insert(avoid.end(), arrows.begin(), arrows.end());
+    AddClassLabels(figure,
+                   PlaceClassLabels(figure.views[kSphereView], curves, equilibrium_points, avoid),
+                   style);
+  }
+  AddPortraitLegends(figure, legends, plan, style, fonts);
+  if (plan.left_out) {
+    figure.notes.push_back("the legend does not fit beside the sphere on a " +
+                           FormatInches(options.width_in) + " x " +
+                           FormatInches(options.height_in) +
+                           " in page and is left out (a larger page has room for it)");
+  }
+  return figure;
 }
 
 }  // namespace gyrophase::plot
