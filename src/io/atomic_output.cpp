@@ -55,4 +55,11 @@ void WriteTextOutput(const std::string& target, const std::string& text) {
   file.Commit();
 }
 
+void CreateDirectories(const std::filesystem::path& directory) {
+  std::error_code error;
+  std::filesystem::create_directories(directory, error);
+  if (error)
+    throw InputError(directory.string() + ": cannot create the directory: " + error.message());
+}
+
 }  // namespace gyrophase

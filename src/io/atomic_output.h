@@ -3,7 +3,9 @@
 // target (same directory, so the final rename is atomic) and renamed over it on Commit().
 // An AtomicFile destroyed without Commit() removes its temporary file, so a failure anywhere
 // leaves no partial output. The target "-" means standard output (text writers only).
+// CreateDirectories prepares the directories that outputs go into.
 
+#include <filesystem>
 #include <string>
 
 namespace gyrophase {
@@ -31,5 +33,9 @@ class AtomicFile {
 
 // Writes text to `target` atomically, or to standard output when target is "-".
 void WriteTextOutput(const std::string& target, const std::string& text);
+
+// Creates `directory` and any missing parents (nothing when it exists). Throws InputError
+// naming the directory and the reason when it cannot.
+void CreateDirectories(const std::filesystem::path& directory);
 
 }  // namespace gyrophase

@@ -29,15 +29,18 @@
 // Failure: InputError for an unknown case name (the message lists the cases), a bad golden
 // image file or bad case options; std::runtime_error from the renderer.
 
+// The pieces, one file each: evaluating the cases (case_evaluation.h), the report files
+// (report_files.h), the update (baseline_update.h), the result (check_result.h) and its text
+// (check_summary.h, included here for the callers of RunCheck).
+
 #include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "regress/case_renderer.h"
-#include "regress/environment_key.h"
-#include "regress/image_comparison.h"
-#include "regress/manifest.h"
+#include "regress/check_result.h"
+#include "regress/check_summary.h"
 
 namespace gyrophase::regress {
 
@@ -49,52 +52,7 @@ struct CheckOptions {
   std::vector<std::string> case_names = {};  // empty: every case
 };
 
-enum class CaseStatus { kMatch, kMismatch, kNoBaseline };
-const char* ToString(CaseStatus status);
-
-struct CaseOutcome {
-  std::string name;
-  std::string kind;
-  CaseStatus status = CaseStatus::kMatch;
-  std::string pixel_hash;                     // of the new render
-  std::string perceptual_hash;                // luminance DCT hash of the new render
-  std::vector<std::string> accepted;          // for this environment (empty: no baseline)
-  std::optional<ImageComparison> comparison;  // with the golden image, when one is kept
-  int stored_perceptual_distance = -1;        // to the stored perceptual hash; -1: none stored
-  std::vector<std::string> notes;             // e.g. a golden image file that is missing
-  bool updated = false;                       // update mode: the baseline changed
-};
-
-struct CheckResult {
-  std::filesystem::path manifest;
-  Environment environment;
-  bool environment_recorded = false;               // some case has a baseline for it
-  std::optional<std::string> nearest_environment;  // recorded key with fewest differences
-  std::vector<std::string> differing_components;   // from the nearest one
-  std::vector<CaseOutcome> cases;
-  bool update = false;
-  bool allow_new_environment = false;
-  std::optional<std::filesystem::path> report_index;
-
-  // A case fails on a mismatch, or without a baseline unless new environments are allowed;
-  // nothing fails in update mode.
-  bool Fails(const CaseOutcome& c) const;
-  std::size_t Failures() const;
-  bool Passed() const { return Failures() == 0; }
-  int ExitStatus() const { return Passed() ? 0 : 1; }
-};
-
 CheckResult RunCheck(const std::filesystem::path& manifest_path, CaseRenderer& renderer,
                      const CheckOptions& options);
-
-// "all 4 cases pass", "the case passes", "1 of 4 cases fails", "2 of 4 cases fail", "the case
-// fails": for summaries and report titles.
-std::string CountOfFailures(std::size_t failed, std::size_t total);
-
-// Several lines on one case: its status, hashes, metrics and notes (for reports).
-std::string Details(const CaseOutcome& outcome);
-
-// The terminal summary: one line per case, the environment, what to do next.
-std::string Summary(const CheckResult& result);
 
 }  // namespace gyrophase::regress

@@ -9,6 +9,9 @@
 namespace gyrophase::regress {
 namespace {
 
+// Hashes are shown shortened in one-line summaries; reports show them whole.
+constexpr std::size_t kShortHashDigits = 12;
+
 void AppendBigEndian32(std::vector<std::uint8_t>& out, std::uint32_t value) {
   for (int shift = 24; shift >= 0; shift -= 8) out.push_back((value >> shift) & 0xff);
 }
@@ -47,5 +50,7 @@ bool IsPixelHash(std::string_view text) {
     if (!((c >= '0' && c <= '9') || (c >= 'a' && c <= 'f'))) return false;
   return true;
 }
+
+std::string ShortHash(const std::string& hash) { return hash.substr(0, kShortHashDigits) + "…"; }
 
 }  // namespace gyrophase::regress

@@ -25,4 +25,8 @@ std::string PixelHash(const figure::Image& image);
 // True for 64 lower-case hex digits (the form PixelHash returns and manifests store).
 bool IsPixelHash(std::string_view text);
 
+// A hash shortened for one-line messages: its first 12 characters and "…" (reports show
+// hashes whole).
+std::string ShortHash(const std::string& hash);
+
 }  // namespace gyrophase::regress
