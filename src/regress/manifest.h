@@ -3,10 +3,10 @@
 // (environment_key.h), the pixel hashes accepted for each case. Paths in a manifest are
 // relative to the manifest's directory.
 //
+// clang-format off
 //   version = 1                      # manifest format
-//   golden_dir = "golden"            # optional: keep golden images, <golden_dir>/<env
-//   key>/<case>.png threshold = 16                   # optional: difference threshold of the
-//   metrics (0..254)
+//   golden_dir = "golden"            # optional: golden images at <golden_dir>/<env key>/<case>.png
+//   threshold = 16                   # optional: difference threshold of the metrics (0..254)
 //
 //   [environments."llvmpipe-llvm15.0.6-w128-mesa22.3.6-ft2.12.1-r1-0123456789ab"]
 //   gl_renderer = "llvmpipe (LLVM 15.0.6, 128 bits)"   # every component, as recorded
@@ -23,6 +23,7 @@
 //   pixel_hashes = ["…"]             # accepted pixel hashes (pixel_hash.h), at least one
 //   perceptual_hash = "…"            # luminance DCT hash of the last accepted image
 //   golden = "golden/llvmpipe-…/portrait-free-body.png"   # optional
+// clang-format on
 //
 // Bad input throws InputError: "FILE:LINE:COLUMN: KEY = VALUE: problem; allowed: …".
 // FormatManifest writes the same schema back (keys in the order above, a fixed header
