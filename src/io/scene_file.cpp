@@ -1,13 +1,9 @@
 #include "io/scene_file.h"
 
-#include <toml++/toml.h>
-
-#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
-#include <functional>
 #include <numbers>
 #include <span>
 #include <sstream>
@@ -15,143 +11,24 @@
 
 #include "embedded/gyrophase_scenes.h"
 #include "io/sha256.h"
+#include "io/toml_reader.h"
 
 namespace gyrophase {
 namespace {
 
 constexpr double kDegree = std::numbers::pi / 180.0;
 
-size_t EditDistance(std::string_view a, std::string_view b) {
-  std::vector<size_t> row(b.size() + 1);
-  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (size_t i = 1; i <= a.size(); ++i) {
-    size_t diagonal = row[0];
-    row[0] = i;
-    for (size_t j = 1; j <= b.size(); ++j) {
-      const size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1])});
-      diagonal = up;
-    }
-  }
-  return row[b.size()];
+using Table = io::TomlTable;
+
+// A unit vector from three finite numbers, not all zero.
+std::optional<Eigen::Vector3d> Direction(const Table& t, std::string_view key) {
+  const auto v = t.Numbers(key, 3, 3, "three finite numbers, not all zero");
+  if (!v) return std::nullopt;
+  const Eigen::Vector3d d((*v)[0], (*v)[1], (*v)[2]);
+  if (d.norm() == 0.0)
+    t.Fail(key, "a zero vector has no direction", "three finite numbers, not all zero");
+  return d.normalized();
 }
-
-std::string Render(const toml::node& node) {
-  std::ostringstream s;
-  if (const auto* str = node.as_string())
-    s << '"' << str->get() << '"';
-  else if (node.is_table())
-    s << "(a table)";
-  else if (const auto* array = node.as_array()) {
-    s << "[";
-    for (size_t i = 0; i < array->size(); ++i) s << (i ? ", " : "") << Render(*array->get(i));
-    s << "]";
-  } else
-    node.visit([&](auto&& v) { s << v; });
-  return s.str();
-}
-
-// One table of the scene; remembers its dotted name for messages.
-class Table {
- public:
-  Table(const toml::table& table, std::string name, const std::string& file)
-      : table_(table), name_(std::move(name)), file_(file) {}
-
-  const std::string& Name() const { return name_; }
-  const toml::node* Find(std::string_view key) const { return table_.get(key); }
-
-  [[noreturn]] void Fail(const toml::source_region& where, std::string_view key,
-                         const std::string& value, const std::string& problem,
-                         const std::string& allowed) const {
-    std::ostringstream msg;
-    msg << file_ << ":" << where.begin.line << ":" << where.begin.column << ": [" << name_ << "] "
-        << key;
-    if (!value.empty()) msg << " = " << value;
-    msg << ": " << problem << "; allowed: " << allowed;
-    throw SceneError(msg.str());
-  }
-  [[noreturn]] void Fail(std::string_view key, const std::string& problem,
-                         const std::string& allowed) const {
-    const toml::node* node = Find(key);
-    Fail(node ? node->source() : table_.source(), key, node ? Render(*node) : "", problem, allowed);
-  }
-
-  // Every key must be one of `allowed`; the nearest valid key is suggested.
-  void CheckKeys(const std::vector<std::string_view>& allowed) const {
-    for (auto&& [key, node] : table_) {
-      if (std::find(allowed.begin(), allowed.end(), key.str()) != allowed.end()) continue;
-      std::string_view nearest = allowed.front();
-      for (auto a : allowed)
-        if (EditDistance(key.str(), a) < EditDistance(key.str(), nearest)) nearest = a;
-      std::string list;
-      for (auto a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
-      std::ostringstream problem;
-      problem << "unknown key";
-      if (EditDistance(key.str(), nearest) <= std::max<size_t>(2, key.str().size() / 3))
-        problem << " (did you mean '" << nearest << "'?)";
-      Fail(key.source(), key.str(), Render(node), problem.str(), list);
-    }
-  }
-
-  std::optional<double> Number(std::string_view key, const std::function<bool(double)>& ok,
-                               const std::string& allowed) const {
-    const toml::node* node = Find(key);
-    if (!node) return std::nullopt;
-    if (!node->is_number()) Fail(key, "expected a number", allowed);
-    const double v = node->value<double>().value();
-    if (!std::isfinite(v) || !ok(v)) Fail(key, "out of range", allowed);
-    return v;
-  }
-
-  std::optional<std::vector<double>> Numbers(std::string_view key, size_t min_size, size_t max_size,
-                                             const std::string& allowed) const {
-    const toml::node* node = Find(key);
-    if (!node) return std::nullopt;
-    const toml::array* array = node->as_array();
-    if (!array) Fail(key, "expected an array of numbers", allowed);
-    std::vector<double> v;
-    for (const toml::node& item : *array) {
-      if (!item.is_number()) Fail(key, "every element must be a number", allowed);
-      v.push_back(item.value<double>().value());
-      if (!std::isfinite(v.back())) Fail(key, "every element must be finite", allowed);
-    }
-    if (v.size() < min_size || v.size() > max_size) {
-      std::ostringstream problem;
-      problem << "has " << v.size() << " elements";
-      Fail(key, problem.str(), allowed);
-    }
-    return v;
-  }
-
-  std::optional<Eigen::Vector3d> Direction(std::string_view key) const {
-    const auto v = Numbers(key, 3, 3, "three finite numbers, not all zero");
-    if (!v) return std::nullopt;
-    const Eigen::Vector3d d((*v)[0], (*v)[1], (*v)[2]);
-    if (d.norm() == 0.0)
-      Fail(key, "a zero vector has no direction", "three finite numbers, not all zero");
-    return d.normalized();
-  }
-
-  std::optional<std::string> String(std::string_view key, const std::string& allowed) const {
-    const toml::node* node = Find(key);
-    if (!node) return std::nullopt;
-    if (!node->is_string()) Fail(key, "expected a string", allowed);
-    return node->value<std::string>();
-  }
-
-  std::optional<Table> Subtable(std::string_view key) const {
-    const toml::node* node = Find(key);
-    if (!node) return std::nullopt;
-    if (!node->is_table()) Fail(key, "expected a table", "a table");
-    return Table(*node->as_table(),
-                 name_.empty() ? std::string(key) : name_ + "." + std::string(key), file_);
-  }
-
- private:
-  const toml::table& table_;
-  std::string name_;
-  const std::string& file_;
-};
 
 const auto kPositive = [](double v) { return v > 0; };
 const auto kNonNegative = [](double v) { return v >= 0; };
@@ -185,7 +62,7 @@ void ReadRotor(const Table& t, RotorParameters& r) {
   if (t.Find("unbalance_direction") && t.Find("unbalance_angles_deg"))
     t.Fail("unbalance_angles_deg", "both unbalance_direction and unbalance_angles_deg are given",
            "one of the two");
-  if (auto d = t.Direction("unbalance_direction")) r.unbalance_direction = *d;
+  if (auto d = Direction(t, "unbalance_direction")) r.unbalance_direction = *d;
   if (auto a = t.Numbers("unbalance_angles_deg", 2, 2, "[chi, lambda] in degrees")) {
     const double chi = (*a)[0] * kDegree, lambda = (*a)[1] * kDegree;
     r.unbalance_direction = {std::sin(chi) * std::cos(lambda), std::sin(chi) * std::sin(lambda),
@@ -196,10 +73,9 @@ void ReadRotor(const Table& t, RotorParameters& r) {
 void ReadSpin(const Table& t, SpinParameters& s) {
   t.CheckKeys({"omega", "omega_near", "rho_deg", "sigma_deg", "n"});
   const std::string omega_allowed = "a number > 0 (rad/s) or \"stationary\"";
-  if (const toml::node* node = t.Find("omega")) {
-    if (node->is_string()) {
-      if (node->value<std::string>() != "stationary")
-        t.Fail("omega", "unknown word", omega_allowed);
+  if (const auto omega = t.Find("omega")) {
+    if (omega->IsString()) {
+      if (omega->String() != "stationary") t.Fail("omega", "unknown word", omega_allowed);
       s.omega.reset();
     } else {
       s.omega = t.Number("omega", kPositive, omega_allowed);
@@ -214,7 +90,7 @@ void ReadSpin(const Table& t, SpinParameters& s) {
     s.rho = *rho * kDegree;
   if (auto sigma = t.Number("sigma_deg", kAny, "a finite number (degrees)"))
     s.sigma = *sigma * kDegree;
-  if (auto n = t.Direction("n")) s.n = *n;
+  if (auto n = Direction(t, "n")) s.n = *n;
 }
 
 const std::vector<std::string_view> kChannelKeys = {"k0",  "kappa",     "gain",        "regulator",
@@ -301,25 +177,21 @@ void ReadPortrait(const Table& t, PortraitOverrides& p) {
 std::string_view DefaultSceneText() { return gyrophase_scenes::default_toml(); }
 
 Scene ParseScene(std::string_view text, const std::string& source_name) {
-  toml::table root;
-  try {
-    root = toml::parse(text, source_name);
-  } catch (const toml::parse_error& e) {
-    std::ostringstream msg;
-    msg << source_name << ":" << e.source().begin.line << ":" << e.source().begin.column
-        << ": TOML syntax error: " << e.description() << "; allowed: a TOML document (toml.io)";
-    throw SceneError(msg.str());
-  }
+  const io::TomlDocument document(
+      text, {.file = source_name,
+             .naming = io::KeyNaming::kTableAndKey,
+             .document = "a TOML document (toml.io)",
+             .raise = [](const std::string& message) { throw SceneError(message); }});
   Scene scene;
   scene.source = source_name;
   scene.name = std::filesystem::path(source_name).filename().string();
   scene.sha256 =
       io::Sha256Hex(std::span(reinterpret_cast<const std::uint8_t*>(text.data()), text.size()));
-  const Table top(root, "", source_name);
-  for (auto&& [key, node] : root)
-    if (!node.is_table())
-      top.Fail(key.source(), key.str(), Render(node), "a top-level key outside any table",
-               "the tables [rotor], [spin], [suspension], [portrait]");
+  const Table top = document.Root();
+  for (const io::TomlEntry& entry : top.Entries())
+    if (!entry.value.IsTable())
+      top.FailKey(entry.key, "a top-level key outside any table",
+                  "the tables [rotor], [spin], [suspension], [portrait]");
   top.CheckKeys({"rotor", "spin", "suspension", "portrait"});
   if (auto t = top.Subtable("rotor"))
     ReadRotor(*t, scene.rotor);
