@@ -1,6 +1,7 @@
 # Files in, files out: scene files (TOML), SHA-256 digests, atomic output, PNG, video and
 # animation frames, JSON/CSV writers of the numerics' results. Rasters are the figure core's
-# Image; io never links the figure builders or the renderer.
+# Image; io never links the figure builders or the renderer. toml_reader.cpp is the only user
+# of toml++ (scene files here, golden-set manifests in regress read through it).
 file(GLOB io_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
 add_library(gyrophase_io STATIC ${io_sources})
 target_include_directories(gyrophase_io PUBLIC ${PROJECT_SOURCE_DIR}/src)

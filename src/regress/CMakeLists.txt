@@ -6,4 +6,4 @@ target_include_directories(gyrophase_regress PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(gyrophase_regress
   PUBLIC gyrophase_io
   PRIVATE gyrophase_render gyrophase_pipeline
-  PRIVATE Freetype::Freetype tomlplusplus::tomlplusplus gyrophase_warnings)
+  PRIVATE Freetype::Freetype gyrophase_warnings)

@@ -25,7 +25,9 @@
 //   golden = "golden/llvmpipe-…/portrait-free-body.png"   # optional
 // clang-format on
 //
-// Bad input throws InputError: "FILE:LINE:COLUMN: KEY = VALUE: problem; allowed: …".
+// Bad input throws InputError: "FILE:LINE:COLUMN: KEY = VALUE: problem; allowed: …", KEY a
+// dotted name such as case[0].kind; an unknown key names the nearest allowed one
+// (io/toml_reader.h).
 // FormatManifest writes the same schema back (keys in the order above, a fixed header
 // comment; other comments are not kept).
 

@@ -89,7 +89,7 @@ TEST(Manifest, ErrorsNameThePositionTheValueAndWhatIsAllowed) {
   EXPECT_EQ(ErrorOf("version = 2\n"),
             "set.toml:1:11: version = 2: unsupported manifest version; allowed: 1");
   EXPECT_EQ(ErrorOf("golden = 1\nversion = 1\n"),
-            "set.toml:1:10: golden = 1: unknown key; allowed: version, golden_dir, threshold, "
+            "set.toml:1:1: golden = 1: unknown key; allowed: version, golden_dir, threshold, "
             "environments, case");
   EXPECT_EQ(ErrorOf("version = 1\n[[case]]\nname = \"a\"\nkind = \"movie\"\n"),
             "set.toml:4:8: case[0].kind = \"movie\": unknown case kind; allowed: portrait, "
@@ -109,7 +109,7 @@ TEST(Manifest, ErrorsNameThePositionTheValueAndWhatIsAllowed) {
             std::string::npos);
   EXPECT_NE(ErrorOf("version = 1\n[[case]]\nname = \"a\"\nkind = \"spinup\"\n"
                     "[[case.baseline]]\nenvironment = \"e\"\npixel_hashes = [\"abc\"]\n")
-                .find("pixel_hashes = (an array): element \"abc\" is not a pixel hash"),
+                .find("pixel_hashes = [\"abc\"]: element \"abc\" is not a pixel hash"),
             std::string::npos);
   EXPECT_NE(ErrorOf("version = 1\n[[case]]\nname = \"a\"\nkind = \"spinup\"\n"
                     "[[case.baseline]]\nenvironment = \"e\"\npixel_hashes = [\"" +
@@ -119,10 +119,26 @@ TEST(Manifest, ErrorsNameThePositionTheValueAndWhatIsAllowed) {
             std::string::npos);
   EXPECT_NE(ErrorOf("version = 1\n[[case]]\nname = \"a\"\nkind = \"spinup\"\n"
                     "options = { list = [1, 2] }\n")
-                .find("case[0].options.list = (an array): not a scalar"),
+                .find("case[0].options.list = [1, 2]: not a scalar"),
             std::string::npos);
   EXPECT_NE(ErrorOf("version = [").find("set.toml:1:"), std::string::npos);
   EXPECT_NE(ErrorOf("").find("version: missing; allowed: 1"), std::string::npos);
+}
+
+TEST(Manifest, MisspelledKeysGetTheNearestKeySuggested) {
+  EXPECT_EQ(ErrorOf("version = 1\ngolden_dri = \"golden\"\n"),
+            "set.toml:2:1: golden_dri = \"golden\": unknown key (did you mean 'golden_dir'?); "
+            "allowed: version, golden_dir, threshold, environments, case");
+  EXPECT_EQ(ErrorOf("version = 1\n[[case]]\nname = \"a\"\nknd = \"spinup\"\n"),
+            "set.toml:4:1: case[0].knd = \"spinup\": unknown key (did you mean 'kind'?); "
+            "allowed: name, kind, scene, options, baseline");
+  EXPECT_NE(ErrorOf("version = 1\n[[case]]\nname = \"a\"\nkind = \"spinup\"\n"
+                    "[[case.baseline]]\nenvironment = \"e\"\npixel_hash = [\"" +
+                    kHashA + "\"]\n")
+                .find("set.toml:7:1: case[0].baseline[0].pixel_hash = [\"" + kHashA +
+                      "\"]: unknown key (did you mean 'pixel_hashes'?); allowed: environment, "
+                      "pixel_hashes, perceptual_hash, golden"),
+            std::string::npos);
 }
 
 TEST(Manifest, ReadingAMissingFileIsAnInputError) {
