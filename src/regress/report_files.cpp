@@ -1,7 +1,6 @@
 #include "regress/report_files.h"
 
 #include <cstdint>
-#include <fstream>
 #include <string>
 
 #include "io/atomic_output.h"
@@ -14,14 +13,7 @@ namespace gyrophase::regress {
 namespace {
 
 void WriteBytes(const std::filesystem::path& path, const std::vector<std::uint8_t>& bytes) {
-  AtomicFile file(path.string());
-  {
-    std::ofstream out(file.TemporaryPath(), std::ios::binary);
-    out.write(reinterpret_cast<const char*>(bytes.data()),
-              static_cast<std::streamsize>(bytes.size()));
-    if (!out) throw InputError(path.string() + ": cannot write the file");
-  }
-  file.Commit();
+  WriteFileAtomically(path.string(), {reinterpret_cast<const char*>(bytes.data()), bytes.size()});
 }
 
 // Encodes `image` and writes it as dir/name; returns the encoded bytes for the page.

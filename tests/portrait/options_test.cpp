@@ -40,7 +40,8 @@ TEST(AlgorithmOptions, BadOptionsNameTheStructTheOptionAndTheValue) {
   EXPECT_EQ(ErrorOf(e), "EquilibriumOptions::max_newton_iterations = 0: allowed: at least 1");
   SeparatrixOptions s;
   s.start_distance = 0.0;
-  EXPECT_EQ(ErrorOf(s), "SeparatrixOptions::start_distance = 0: allowed: a distance in (0, 0.5) rad");
+  EXPECT_EQ(ErrorOf(s),
+            "SeparatrixOptions::start_distance = 0: allowed: a distance in (0, 0.5) rad");
   s = {};
   s.level_tolerance = std::numeric_limits<double>::quiet_NaN();
   EXPECT_NE(ErrorOf(s).find("SeparatrixOptions::level_tolerance = nan"), std::string::npos);
