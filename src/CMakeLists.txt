@@ -1,7 +1,6 @@
 # One library per room; arrows run one way (each room links only rooms listed before it):
-#   model                      scene types, polynomials, regulators, channels, stability
-#   spinup, portrait, dynamics numerics (spinup and portrait link model only; dynamics links
-#                              model and portrait's U2)
+#   model                      scene types, polynomials, regulators, channels, stability, U2
+#   spinup, portrait, dynamics the numerics, each linking model alone
 #   figure                     the figure core: plain-data figures, styles, views, text, Image
 #   plot                       figure builders: results of the numerics -> figures
 #   render, io                 GL renderer (figure core only); files in and out

@@ -12,6 +12,9 @@ int main(int argc, char** argv) {
       "(Linkov & Urman 1985). Without SCENE every command uses the built-in default scene.",
       "gyrophase"};  // the name in usage lines, whatever path the binary was run by
   app.set_version_flag("--version", std::string("gyrophase ") + GYROPHASE_VERSION);
+  app.footer(
+      "The model, its equations (with the paper's numbers) and the paper's misprints that\n"
+      "gyrophase corrects: docs/model.md in the source tree. Every option: README.md.");
   app.require_subcommand(1);
   app.fallthrough(false);
   gyrophase::cli::RegisterSpinupCommand(app);

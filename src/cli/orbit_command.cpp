@@ -71,7 +71,7 @@ void RegisterOrbitCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "orbit",
       "One closed orbit of the portrait, through a point or at a level: its class, "
-      "family, period, <h> and mean sigma drift rate.");
+      "family, period, <h> and mean sigma drift rate (docs/model.md §4).");
   cmd->add_option("scene", args->scene, "Scene file (TOML); default: the built-in scene");
   auto* from = cmd->add_option("--from", args->from, "Start point x,y,z in body axes (normalised)")
                    ->delimiter(',')

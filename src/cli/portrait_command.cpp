@@ -71,7 +71,8 @@ void RegisterPortraitCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "portrait",
       "Phase portrait on the kinetic-moment sphere: equilibria, separatrices, orbit "
-      "families (Reeb graph) and representative orbits with periods and sigma drift.");
+      "families (Reeb graph) and representative orbits with periods and sigma drift "
+      "(docs/model.md §4).");
   cmd->add_option("scene", args->scene, "Scene file (TOML); default: the built-in scene");
   cmd->add_option("--json", args->json, "Write the portrait as JSON to FILE ('-': stdout)");
   cmd->add_option(

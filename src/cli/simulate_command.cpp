@@ -54,7 +54,8 @@ void RegisterSimulateCommand(CLI::App& app) {
   auto args = std::make_shared<SimulateArguments>();
   CLI::App* cmd = app.add_subcommand(
       "simulate",
-      "Time history of the averaged equations (kinetic moment in suspension axes, direction n "
+      "Time history of the averaged equations (docs/model.md §3; kinetic moment in suspension "
+      "axes, direction n "
       "of L in body axes) with SUNDIALS CVODE. Rows: t, L, omega, rho, sigma, nx, ny, nz, h, "
       "U2; angles in radians.");
   cmd->add_option("scene", args->scene, "Scene file (TOML); default: the built-in scene");

@@ -75,7 +75,7 @@ void RegisterSpinupCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "spinup",
       "Spin-up analysis: closed-loop stability per axis, stationary speeds and their "
-      "stability, spin-up and braking bands.");
+      "stability, spin-up and braking bands (docs/model.md §2).");
   cmd->add_option("scene", args->scene, "Scene file (TOML); default: the built-in scene");
   cmd->add_option("--json", args->json, "Write the analysis as JSON to FILE ('-': stdout)");
   cmd->add_option("-o,--output", args->output,

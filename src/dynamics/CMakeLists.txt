@@ -7,7 +7,7 @@ add_library(gyrophase_dynamics STATIC
   stationary_regime.cpp)
 target_include_directories(gyrophase_dynamics PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(gyrophase_dynamics
-  PUBLIC gyrophase_model gyrophase_portrait
+  PUBLIC gyrophase_model
   PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense
           SUNDIALS::sunlinsoldense SUNDIALS::sunnonlinsolfixedpoint
           SUNDIALS::sunnonlinsolnewton gyrophase_warnings)

@@ -14,6 +14,20 @@ SpinUpAnalysis SpinUpOfScene(const Scene& scene) {
   return AnalyzeSpinUp(MakeSuspension(scene), {scene.spin.rho, scene.spin.sigma});
 }
 
+namespace {
+
+// The page of the request, on a builder's options (they share these four fields).
+template <typename Options>
+Options WithPage(const FigureRequest& request, Options options) {
+  options.style = figure::MakeStyle(request.style);
+  options.width_in = request.width_in;
+  options.height_in = request.height_in;
+  options.dpi = request.dpi;
+  return options;
+}
+
+}  // namespace
+
 PortraitOptions PortraitOptionsOf(const FigureRequest& request) {
   PortraitOptions options;
   options.orbits_per_family = request.orbits;
@@ -22,11 +36,7 @@ PortraitOptions PortraitOptionsOf(const FigureRequest& request) {
 }
 
 plot::PortraitFigureOptions PortraitFigureOptionsOf(const FigureRequest& request) {
-  plot::PortraitFigureOptions options;
-  options.style = figure::MakeStyle(request.style);
-  options.width_in = request.width_in;
-  options.height_in = request.height_in;
-  options.dpi = request.dpi;
+  plot::PortraitFigureOptions options = WithPage(request, plot::PortraitFigureOptions{});
   options.azimuth_deg = request.azimuth_deg;
   options.elevation_deg = request.elevation_deg;
   options.legend = request.legend;
@@ -35,11 +45,7 @@ plot::PortraitFigureOptions PortraitFigureOptionsOf(const FigureRequest& request
 }
 
 plot::SpinUpFigureOptions SpinUpFigureOptionsOf(const FigureRequest& request) {
-  plot::SpinUpFigureOptions options;
-  options.style = figure::MakeStyle(request.style);
-  options.width_in = request.width_in;
-  options.height_in = request.height_in;
-  options.dpi = request.dpi;
+  plot::SpinUpFigureOptions options = WithPage(request, plot::SpinUpFigureOptions{});
   options.log_omega = request.log_omega;
   options.omega_min = request.omega_min;
   options.omega_max = request.omega_max;
@@ -55,10 +61,7 @@ AnimationOptions AnimationOptionsOf(const FigureRequest& request) {
   options.t_end = request.t_end;
   options.from = request.from;
   options.from2 = request.from2;
-  options.figure.style = figure::MakeStyle(request.style);
-  options.figure.width_in = request.width_in;
-  options.figure.height_in = request.height_in;
-  options.figure.dpi = request.dpi;
+  options.figure = WithPage(request, plot::AnimationFigureOptions{});
   options.figure.azimuth_deg = request.azimuth_deg;
   options.figure.elevation_deg = request.elevation_deg;
   return options;
