@@ -33,9 +33,12 @@ bool FigureCliOptions::Given(const std::string& name) const {
   return it != options_.end() && it->second->count() > 0;
 }
 
-void FigureCliOptions::RequireNoneGiven(const std::string& because) const {
+void FigureCliOptions::RequireNoneGiven(const std::string& allowed) const {
   for (const FigureOptionSpec& spec : FigureOptionSpecs())
-    if (Given(spec.name)) throw InputError("--" + std::string(spec.name) + ": " + because);
+    if (Given(spec.name))
+      throw InputError("--" + std::string(spec.name) +
+                       (spec.value_name ? " " + values_.at(spec.name) : std::string()) +
+                       ": allowed: " + allowed);
 }
 
 FigureRequest FigureCliOptions::Request() const {

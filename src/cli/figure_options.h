@@ -39,9 +39,9 @@ class FigureCliOptions {
   FigureRequest Request() const;
   // Whether an option was given on the command line.
   bool Given(const std::string& name) const;
-  // Throws InputError when any figure option was given: for a command that writes no figure
-  // (e.g. spinup without -o), where the option would be silently dropped.
-  void RequireNoneGiven(const std::string& because) const;
+  // Throws InputError "--NAME VALUE: allowed: <allowed>" when any figure option was given: for
+  // a run that draws no figure (e.g. spinup without -o), where it would be silently dropped.
+  void RequireNoneGiven(const std::string& allowed) const;
 
  private:
   FigureCommand command_;

@@ -85,7 +85,7 @@ void RegisterPortraitCommand(CLI::App& app) {
     if (!target && !args->json) target = "portrait.png";
     if (!target)  // --json alone: no PNG
       args->figure->RequireNoneGiven(
-          "a figure option, but --json without -o writes no figure; allowed: add -o FILE.png");
+          "only with -o FILE.png when --json is given (--json alone draws no figure)");
     std::optional<FigureOutput> png;
     if (target) png.emplace(*target, request);  // a bad path fails before the solve
     const Scene scene = LoadScene(args->scene);

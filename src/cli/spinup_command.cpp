@@ -83,7 +83,7 @@ void RegisterSpinupCommand(CLI::App& app) {
   args->figure = std::make_unique<FigureCliOptions>(*cmd, FigureCommand::kSpinUp);
   cmd->callback([args] {
     if (!args->output)
-      args->figure->RequireNoneGiven("a figure option; allowed only with -o FILE.png");
+      args->figure->RequireNoneGiven("only with -o FILE.png (without it spinup draws no figure)");
     const FigureRequest request = args->figure->Request();
     std::optional<FigureOutput> png;
     if (args->output) png.emplace(*args->output, request);  // a bad path fails before the analysis

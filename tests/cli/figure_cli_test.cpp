@@ -85,7 +85,7 @@ TEST_F(FigureCli, BadFigureOptionsExitTwoAndLeaveNoFile) {
       {"-o plain_file/out.png", "does not exist"},
       {"-o out.jpg", ".png"},
       {"--size 3in --width 300 -o keep.png", "not together with --size"},
-      {"--dpi 100", "allowed only with -o FILE.png"},
+      {"--dpi 100", "--dpi 100: allowed: only with -o FILE.png"},
       // Passes every check before the analysis, fails in the figure builder after it.
       {"--omega-min 50 --omega-max 10 -o keep.png", "axis range"},
   };
