@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "cli/command.h"
+#include "io/atomic_output.h"
 #include "io/png.h"
 #include "model/error.h"
 #include "regress/image_comparison.h"
@@ -38,6 +39,8 @@ void Run(const HashArguments& args) {
     throw InputError("--compare: " + std::to_string(args.images.size()) +
                      " images given; allowed: exactly two (NEW GOLDEN)");
   if (args.diff && !args.compare) throw InputError("--diff FILE: allowed only with --compare");
+  std::optional<AtomicFile> diff_file;  // claimed before the work: a bad path fails fast
+  if (args.diff) diff_file.emplace(*args.diff);
   std::vector<figure::Image> images;
   for (const std::string& path : args.images) {
     images.push_back(io::ReadPng(path).image);
@@ -49,7 +52,12 @@ void Run(const HashArguments& args) {
   std::cout << "comparison of " << args.images[0] << " (new) with " << args.images[1]
             << " (golden):\n"
             << regress::Describe(comparison);
-  if (args.diff) io::WritePng(*args.diff, regress::DiffImage(images[0], images[1], comparison), {});
+  if (diff_file) {
+    const std::vector<std::uint8_t> png =
+        io::EncodePng(regress::DiffImage(images[0], images[1], comparison), {});
+    diff_file->Write({reinterpret_cast<const char*>(png.data()), png.size()});
+    diff_file->Commit();
+  }
   // Different pixels: exit status 1, as `gyrophase check` and cmp(1) do. The output is complete.
   if (!comparison.pixels_equal) throw ExitStatus(1);
 }

@@ -1,6 +1,7 @@
 // gyrophase: the command-line entry point. Thin glue: every subcommand lives in its own
 // <name>_command.cpp (see command.h for the contract and the exit statuses).
 
+#include <csignal>
 #include <iostream>
 
 #include "cli/command.h"
@@ -15,6 +16,9 @@ int main(int argc, char** argv) {
   app.footer(
       "The model, its equations (with the paper's numbers) and the paper's misprints that\n"
       "gyrophase corrects: docs/model.md in the source tree. Every option: README.md.");
+  // Over a file-size limit (ulimit -f), a write fails with EFBIG and the command reports it
+  // (exit 2, no partial file) instead of being killed by SIGXFSZ mid-write.
+  std::signal(SIGXFSZ, SIG_IGN);
   app.require_subcommand(1);
   app.fallthrough(false);
   gyrophase::cli::RegisterSpinupCommand(app);

@@ -86,6 +86,7 @@ void RegisterPortraitCommand(CLI::App& app) {
     if (!target)  // --json alone: no PNG
       args->figure->RequireNoneGiven(
           "a figure option, but --json without -o writes no figure; allowed: add -o FILE.png");
+    RequireDistinctOutputs({{"-o", target}, {"--json", args->json}});
     std::optional<FigureOutput> png;
     if (target) png.emplace(*target, request);  // a bad path fails before the solve
     const Scene scene = LoadScene(args->scene);

@@ -80,6 +80,7 @@ void RegisterSimulateCommand(CLI::App& app) {
       throw InputError(
           "--csv - and --json - both write to stdout; allowed: at most one of "
           "them is '-'");
+    RequireDistinctOutputs({{"--csv", args->csv}, {"--json", args->json}});
     const Scene scene = LoadScene(args->scene);
     const SceneProblem problem = MakeSceneProblem(scene);
     SimulationOptions options;

@@ -85,6 +85,7 @@ void RegisterSpinupCommand(CLI::App& app) {
     if (!args->output)
       args->figure->RequireNoneGiven("a figure option; allowed only with -o FILE.png");
     const FigureRequest request = args->figure->Request();
+    RequireDistinctOutputs({{"-o", args->output}, {"--json", args->json}});
     std::optional<FigureOutput> png;
     if (args->output) png.emplace(*args->output, request);  // a bad path fails before the analysis
     const Scene scene = LoadScene(args->scene);

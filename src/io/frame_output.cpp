@@ -4,10 +4,12 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <optional>
+#include <sstream>
 
+#include "io/atomic_output.h"
 #include "io/frame_queue.h"
+#include "io/temporary_files.h"
 #include "io/video_writer.h"
 #include "model/error.h"
 
@@ -16,6 +18,11 @@ namespace fs = std::filesystem;
 
 FrameOutputKind FrameOutputKindOf(const std::string& target) {
   const fs::path path(target);
+  if (target == "-")
+    throw InputError(
+        "-o -: an animation cannot go to standard output; allowed: OUT.mp4 (H.264), OUT.gif, "
+        "or a directory (a trailing / or no extension; ./- names a directory '-') for PNG "
+        "frames");
   if (!target.empty() && target.back() == '/') return FrameOutputKind::kDirectory;
   const std::string ext = path.extension().string();
   if (ext.empty()) return FrameOutputKind::kDirectory;
@@ -45,9 +52,13 @@ class FrameDirectory {
                        "' does not exist or is not writable");
     if (fs::exists(target_, ec) && !fs::is_directory(target_, ec))
       throw InputError("-o " + target + ": exists and is not a directory");
-    temporary_ = parent / ("." + target_.filename().string() + ".tmp-" + std::to_string(getpid()));
+    SweepStaleTemporaries(parent, target_.filename().string());
+    temporary_ = parent / TemporaryName(target_.filename().string());
     fs::remove_all(temporary_, ec);
-    fs::create_directory(temporary_);
+    live_.Track(temporary_, true);
+    if (!fs::create_directory(temporary_, ec) || ec)
+      throw InputError("-o " + target + ": cannot create the directory " + temporary_.string() +
+                       ": " + ec.message());
   }
   ~FrameDirectory() {
     std::error_code ec;
@@ -62,7 +73,7 @@ class FrameDirectory {
   }
 
   void Commit() {
-    std::ofstream list(temporary_ / "frames.txt");
+    std::ostringstream list;
     list << "# gyrophase animation: PNG frames for LaTeX's animate package\n"
          << "fps = " << fps_ << "\nframes = " << count_ << "\nwidth = " << width_
          << "\nheight = " << height_ << "\nfirst = frame_00000.png\n"
@@ -71,16 +82,23 @@ class FrameDirectory {
     char last[16];
     std::snprintf(last, sizeof last, "%05d", count_ - 1);
     list << last << "}\n";
-    list.close();
-    if (!list) throw InputError("cannot write " + (temporary_ / "frames.txt").string());
+    WriteFileAtomically((temporary_ / "frames.txt").string(), list.str());
     std::error_code ec;
     fs::path old;
     if (fs::exists(target_, ec)) {
-      old = target_.string() + ".old-" + std::to_string(getpid());
-      fs::rename(target_, old);
+      old = target_.parent_path() / TemporaryName(target_.filename().string() + ".old");
+      fs::rename(target_, old, ec);
+      if (ec) throw InputError("-o " + target_.string() + ": cannot replace it: " + ec.message());
     }
-    fs::rename(temporary_, target_);
+    fs::rename(temporary_, target_, ec);
+    if (ec) {
+      std::error_code ignored;
+      if (!old.empty()) fs::rename(old, target_, ignored);  // the old frames back in place
+      throw InputError("-o " + target_.string() + ": cannot rename " + temporary_.string() +
+                       " into place: " + ec.message());
+    }
     committed_ = true;
+    live_.Forget();
     if (!old.empty()) fs::remove_all(old, ec);
   }
 
@@ -90,6 +108,7 @@ class FrameDirectory {
   std::vector<io::PngText> text_;
   int width_ = 0, height_ = 0, count_ = 0;
   bool committed_ = false;
+  LiveTemporary live_;
 };
 
 }  // namespace

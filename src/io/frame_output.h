@@ -4,8 +4,10 @@
 //   OUT/ or a name without extension: a directory of PNG frames frame_00000.png … for LaTeX's
 //        animate package, with frames.txt listing the frame rate, the count, the size and the
 //        \animategraphics line. The frames are written into a temporary directory beside the
-//        target, renamed into place when complete (replacing an older directory of frames).
-// Any other extension is an InputError naming it and the allowed forms. Encoding runs on a
+//        target, renamed into place when complete (replacing an older directory of frames);
+//        every file is written atomically and checked, and an interrupted or failed run
+//        removes the temporary directory (io/temporary_files.h).
+// "-" (standard output) is an InputError naming the allowed forms. Any other extension is an InputError naming it and the allowed forms. Encoding runs on a
 // worker thread (io/frame_queue.h), overlapping the caller's rendering.
 
 #include <memory>

@@ -9,6 +9,7 @@
 #include <iterator>
 
 #include "io/atomic_output.h"
+#include "io/input_file.h"
 #include "model/error.h"
 
 namespace gyrophase::io {
@@ -170,11 +171,8 @@ DecodedPng DecodePng(const std::vector<std::uint8_t>& bytes, const std::string& 
 }
 
 DecodedPng ReadPng(const std::string& path) {
-  std::ifstream stream(path, std::ios::binary);
-  if (!stream) throw InputError("cannot open '" + path + "'");
-  const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(stream)),
-                                        std::istreambuf_iterator<char>());
-  return DecodePng(bytes, path);
+  const std::string text = ReadInputFile(path, "the PNG image", kMaxPngFileBytes);
+  return DecodePng(std::vector<std::uint8_t>(text.begin(), text.end()), path);
 }
 
 }  // namespace gyrophase::io

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "embedded/gyrophase_scenes.h"
+#include "io/input_file.h"
 #include "io/sha256.h"
 #include "io/toml_reader.h"
 
@@ -205,11 +206,13 @@ Scene ParseScene(std::string_view text, const std::string& source_name) {
 
 Scene LoadScene(const std::optional<std::string>& path) {
   if (!path) return ParseScene(DefaultSceneText(), "default");
-  std::ifstream in(*path, std::ios::binary);
-  if (!in) throw SceneError(*path + ": cannot read the scene file; allowed: a readable TOML file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return ParseScene(text.str(), *path);
+  std::string text;
+  try {
+    text = ReadInputFile(*path, "the scene file (TOML)", kMaxSceneFileBytes);
+  } catch (const InputError& e) {
+    throw SceneError(e.what());
+  }
+  return ParseScene(text, *path);
 }
 
 }  // namespace gyrophase

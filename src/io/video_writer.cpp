@@ -128,6 +128,9 @@ class Encoder {
     Check(avcodec_send_frame(codec_, nullptr), "flushing the encoder");
     DrainEncoder();
     Check(av_write_trailer(format_), "writing the trailer");
+    avio_flush(format_->pb);
+    // A failed write (a full disk, a file-size limit) is sticky in the I/O context.
+    if (format_->pb->error < 0) Check(format_->pb->error, "writing the output");
     Check(avio_closep(&format_->pb), "closing the output");
   }
 

@@ -32,7 +32,7 @@ void UpdateBaselines(Manifest& m, const std::vector<EvaluatedCase>& cases, bool 
       const std::string relative =
           (std::filesystem::path(*m.golden_dir) / r.environment.key / (c.name + ".png"))
               .generic_string();
-      const std::filesystem::path file = m.Resolve(relative);
+      const std::filesystem::path file = m.ResolveInside(relative, "golden_dir");
       if (!listed || !std::filesystem::exists(file) || before.golden != relative) {
         CreateDirectories(file.parent_path());
         io::WritePng(file.string(), cases[i].image, {});

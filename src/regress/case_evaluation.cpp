@@ -58,7 +58,7 @@ EvaluatedCase EvaluateCase(const Manifest& m, const Case& c, CaseRenderer& rende
   out.c = &c;
   out.index = static_cast<std::size_t>(&c - m.cases.data());
   std::optional<std::filesystem::path> scene;
-  if (c.scene) scene = m.Resolve(*c.scene);
+  if (c.scene) scene = m.ResolveScene(c);
   out.image = renderer.Render(c, scene);
   ValidateImage(out.image, "the render of case '" + c.name + "'");
   CaseOutcome& o = out.outcome;
@@ -92,7 +92,7 @@ EvaluatedCase EvaluateCase(const Manifest& m, const Case& c, CaseRenderer& rende
     o.notes.push_back("the manifest keeps no golden image, so only hashes can be compared");
     return out;
   }
-  const std::filesystem::path golden_path = m.Resolve(*reference->golden);
+  const std::filesystem::path golden_path = m.ResolveInside(*reference->golden, "golden");
   if (!std::filesystem::exists(golden_path)) {
     o.notes.push_back("the golden image " + golden_path.string() + " is missing");
     return out;

@@ -8,6 +8,8 @@
 #include <sstream>
 
 #include "io/atomic_output.h"
+#include "io/contained_path.h"
+#include "io/input_file.h"
 #include "io/toml_literal.h"
 #include "io/toml_reader.h"
 #include "model/error.h"
@@ -33,7 +35,18 @@ std::string KindList() {
   return list;
 }
 
-Baseline ParseBaseline(const Table& t) {
+constexpr const char* kInsideFolder =
+    "a path inside the manifest's folder tree (no absolute path, no '..' or symbolic link that "
+    "leads out)";
+
+// Throws (naming the key's line) when `relative` resolves outside `folder`.
+void RequireInside(const Table& t, const std::string& key, const std::filesystem::path& folder,
+                   const std::string& relative) {
+  if (!ContainedPath(folder, folder, relative))
+    t.Fail(key, "leads outside the manifest's folder " + folder.string(), kInsideFolder);
+}
+
+Baseline ParseBaseline(const Table& t, const std::filesystem::path& folder) {
   t.CheckKeys({"environment", "pixel_hashes", "perceptual_hash", "golden"});
   Baseline b;
   b.environment = t.RequiredString("environment", "an environment key (gyrophase check prints it)");
@@ -57,6 +70,7 @@ Baseline ParseBaseline(const Table& t) {
     b.perceptual_hash = *p;
   }
   b.golden = t.String("golden", "a PNG path relative to the manifest");
+  if (b.golden) RequireInside(t, "golden", folder, *b.golden);
   return b;
 }
 
@@ -69,7 +83,7 @@ OptionValue ParseOption(const Table& t, const io::TomlEntry& option) {
   t.Fail(option.key, "not a scalar", "a string, an integer, a float or a boolean");
 }
 
-Case ParseCase(const Table& t) {
+Case ParseCase(const Table& t, const std::filesystem::path& folder) {
   t.CheckKeys({"name", "kind", "scene", "options", "baseline"});
   Case c;
   c.where = t.Position();
@@ -84,7 +98,7 @@ Case ParseCase(const Table& t) {
     for (const io::TomlEntry& option : options->Entries())
       c.options.emplace(option.key, ParseOption(*options, option));
   for (const Table& b : t.ArrayOfTables("baseline", "[[case.baseline]] sections")) {
-    Baseline parsed = ParseBaseline(b);
+    Baseline parsed = ParseBaseline(b, folder);
     if (c.FindBaseline(parsed.environment) != nullptr)
       b.Fail("environment", "a second baseline for this environment",
              "one [[case.baseline]] per environment");
@@ -149,8 +163,36 @@ Baseline* Case::FindBaseline(const std::string& environment_key) {
   return nullptr;
 }
 
+std::filesystem::path Manifest::Folder() const {
+  std::error_code ec;
+  std::filesystem::path real =
+      std::filesystem::weakly_canonical(std::filesystem::absolute(path), ec);
+  if (ec) real = std::filesystem::absolute(path).lexically_normal();
+  return real.parent_path();
+}
+
 std::filesystem::path Manifest::Resolve(const std::string& relative) const {
-  return (path.parent_path() / relative).lexically_normal();
+  return (Folder() / relative).lexically_normal();
+}
+
+std::filesystem::path Manifest::ResolveInside(const std::string& relative,
+                                              const std::string& key) const {
+  const std::filesystem::path folder = Folder();
+  if (auto inside = ContainedPath(folder, folder, relative)) return *inside;
+  throw InputError(path.string() + ": " + key + " = " + TomlString(relative) +
+                   ": leads outside the manifest's folder " + folder.string() +
+                   "; allowed: " + kInsideFolder);
+}
+
+std::filesystem::path Manifest::ResolveScene(const Case& c) const {
+  const std::filesystem::path folder = Folder(), tree = RepositoryRoot(folder);
+  const std::size_t index = static_cast<std::size_t>(&c - cases.data());
+  if (auto inside = ContainedPath(tree, folder, c.scene.value_or("")); inside) return *inside;
+  throw InputError(c.where + ": case[" + std::to_string(index) +
+                   "].scene = " + TomlString(c.scene.value_or("")) +
+                   ": leads outside the manifest's tree " + tree.string() +
+                   "; allowed: a scene file inside it (the nearest folder above the manifest "
+                   "that holds .git, else the manifest's folder)");
 }
 
 const Environment* Manifest::FindEnvironment(const std::string& key) const {
@@ -173,11 +215,12 @@ Manifest ParseManifest(std::string_view text, const std::filesystem::path& path)
     root.Fail("version", version ? "unsupported manifest version" : "missing",
               std::to_string(kManifestVersion));
   m.golden_dir = root.String("golden_dir", "a directory relative to the manifest");
+  if (m.golden_dir) RequireInside(root, "golden_dir", m.Folder(), *m.golden_dir);
   if (auto threshold = root.Integer("threshold", 0, 254, "an integer 0..254 (levels of 255)"))
     m.threshold = static_cast<int>(*threshold);
   m.environments = ParseEnvironments(root);
   for (const Table& t : root.ArrayOfTables("case", "[[case]] sections")) {
-    Case c = ParseCase(t);
+    Case c = ParseCase(t, m.Folder());
     for (const Case& earlier : m.cases)
       if (earlier.name == c.name)
         t.Fail("name", "a second case of this name (the first is at " + earlier.where + ")",
@@ -188,14 +231,9 @@ Manifest ParseManifest(std::string_view text, const std::filesystem::path& path)
 }
 
 Manifest ReadManifest(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
-    throw InputError(path.string() +
-                     ": cannot read the manifest; allowed: a TOML golden-set "
-                     "manifest file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return ParseManifest(text.str(), path);
+  return ParseManifest(
+      ReadInputFile(path, "the manifest (a TOML golden-set manifest file)", kMaxManifestFileBytes),
+      path);
 }
 
 std::string FormatManifest(const Manifest& m) {

@@ -1,7 +1,9 @@
 #pragma once
 // Golden-set manifests (TOML): the cases of a regression set and, per rendering environment
 // (environment_key.h), the pixel hashes accepted for each case. Paths in a manifest are
-// relative to the manifest's directory.
+// relative to the manifest's directory and confined: golden_dir and golden images to the
+// manifest's folder tree, scenes to its repository tree (see Manifest::ResolveInside,
+// ResolveScene); the files are read only when regular (io/input_file.h).
 //
 // clang-format off
 //   version = 1                      # manifest format
@@ -76,8 +78,17 @@ struct Manifest {
   std::vector<Environment> environments;  // recorded, in key order
   std::vector<Case> cases;
 
-  // A path of the manifest (scene, golden image) resolved against its directory.
+  // The folder of the real manifest file (symbolic links followed): relative paths start here.
+  std::filesystem::path Folder() const;
+  // A path of the manifest resolved against Folder(), lexically (not confined).
   std::filesystem::path Resolve(const std::string& relative) const;
+  // A path the manifest controls (golden_dir, golden images), resolved (io/contained_path.h)
+  // and confined to Folder()'s tree; InputError naming the manifest and `key` otherwise.
+  std::filesystem::path ResolveInside(const std::string& relative, const std::string& key) const;
+  // The scene of `c` (a case of this manifest, with a scene), resolved and confined to the
+  // manifest's repository tree (RepositoryRoot of Folder()); InputError naming the case's
+  // position and key otherwise.
+  std::filesystem::path ResolveScene(const Case& c) const;
   const Environment* FindEnvironment(const std::string& key) const;
 };
 

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "io/atomic_output.h"
+#include "io/contained_path.h"
 #include "io/png.h"
 #include "model/error.h"
 #include "regress/check_summary.h"
@@ -26,6 +27,9 @@ std::vector<std::uint8_t> Store(const std::filesystem::path& dir, const std::str
 
 ReportCase WriteCaseFiles(const std::filesystem::path& report_dir, const EvaluatedCase& ec) {
   const std::filesystem::path dir = report_dir / ec.c->name;
+  if (!IsInside(report_dir, dir))  // case names are [A-Za-z0-9_-]+; a symbolic link may lead out
+    throw InputError("--report " + report_dir.string() + ": " + dir.string() +
+                     " leads outside the report directory; allowed: a folder inside it");
   CreateDirectories(dir);
   ReportCase entry;
   entry.outcome = &ec.outcome;
