@@ -53,6 +53,7 @@ class FrameDirectory {
     if (fs::exists(target_, ec) && !fs::is_directory(target_, ec))
       throw InputError("-o " + target + ": exists and is not a directory");
     SweepStaleTemporaries(parent, target_.filename().string());
+    SweepStaleTemporaries(parent, target_.filename().string() + ".old");  // see Commit
     temporary_ = parent / TemporaryName(target_.filename().string());
     fs::remove_all(temporary_, ec);
     live_.Track(temporary_, true);

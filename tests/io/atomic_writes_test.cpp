@@ -12,10 +12,12 @@
 #include <csignal>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <sstream>
 #include <thread>
 
 #include "io/atomic_output.h"
+#include "io/frame_output.h"
 #include "io/temporary_files.h"
 #include "model/error.h"
 
@@ -76,6 +78,45 @@ TEST_F(AtomicWritesTest, AFileSizeLimitLeavesTheOldTargetUntouched) {
   EXPECT_EQ(WEXITSTATUS(status), 3);
   EXPECT_EQ(Slurp(target), "old");
   EXPECT_EQ(Entries(dir_), 1u);  // no temporary left
+}
+
+// Frames of noise, which no encoder compresses below a few kB.
+figure::Image Noise(int size, unsigned seed) {
+  std::mt19937 random(seed);
+  figure::Image image{size, size, std::vector<std::uint8_t>(4u * size * size)};
+  for (std::size_t i = 0; i < image.rgba.size(); ++i)
+    image.rgba[i] = i % 4 == 3 ? 255 : static_cast<std::uint8_t>(random());
+  return image;
+}
+
+TEST_F(AtomicWritesTest, VideoAndFrameWritersFailWholeUnderAFileSizeLimit) {
+  for (const std::string target : {"anim.gif", "anim.mp4", "frames"}) {
+    SCOPED_TRACE(target);
+    fs::remove_all(dir_);
+    fs::create_directories(dir_ / "frames");
+    std::ofstream(dir_ / "anim.gif") << "old";
+    std::ofstream(dir_ / "anim.mp4") << "old";
+    std::ofstream(dir_ / "frames" / "frame_00000.png") << "old";
+    const int status = InChild([&] {
+      std::signal(SIGXFSZ, SIG_IGN);
+      const rlimit limit{8192, 8192};
+      ::setrlimit(RLIMIT_FSIZE, &limit);
+      try {
+        FrameOutput out((dir_ / target).string(), 64, 64, 10, {});
+        for (unsigned k = 0; k < 20; ++k) out.Add(Noise(64, k));
+        out.Finish();
+      } catch (const std::exception& e) {  // EFBIG, from write() or FFmpeg's I/O
+        ::_exit(std::string(e.what()).find("too large") != std::string::npos ? 3 : 4);
+      }
+    });
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 3);
+    EXPECT_EQ(Slurp(dir_ / "anim.gif"), "old");
+    EXPECT_EQ(Slurp(dir_ / "anim.mp4"), "old");
+    EXPECT_EQ(Slurp(dir_ / "frames" / "frame_00000.png"), "old");
+    EXPECT_EQ(Entries(dir_), 3u);  // no temporary left
+    EXPECT_EQ(Entries(dir_ / "frames"), 1u);
+  }
 }
 
 TEST_F(AtomicWritesTest, WritesGoThroughToWhatTheUserNamed) {
