@@ -6,8 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <functional>
 #include <fstream>
+#include <functional>
 #include <sstream>
 
 #include "model/error.h"
@@ -60,7 +60,8 @@ TEST_F(ManifestPaths, GoldenDirAndGoldenImagesStayInTheManifestsFolder) {
       "version = 1\n[[case]]\nname = \"a\"\nkind = \"demo\"\n[[case.baseline]]\n"
       "environment = \"e\"\npixel_hashes = [\"" +
       std::string(64, 'a') + "\"]\ngolden = \"../../etc/passwd\"\n");
-  EXPECT_NE(golden.find(file + ":8:10: case[0].baseline[0].golden = "), std::string::npos) << golden;
+  EXPECT_NE(golden.find(file + ":8:10: case[0].baseline[0].golden = "), std::string::npos)
+      << golden;
   // Inside the folder: accepted, also through a link that stays inside.
   fs::create_directories(dir_ / "set" / "images");
   fs::create_directory_symlink(dir_ / "set" / "images", dir_ / "set" / "inner");
