@@ -44,7 +44,7 @@ class FrameDirectory {
       : fps_(fps), text_(std::move(text)) {
     fs::path t(target);
     if (t.filename().empty()) t = t.parent_path();
-    target_ = t;
+    target_ = ResolvedOutputPath(t.string());  // a symbolic link: the folder it names
     const fs::path parent = target_.has_parent_path() ? target_.parent_path() : fs::path(".");
     std::error_code ec;
     if (!fs::is_directory(parent, ec) || access(parent.c_str(), W_OK) != 0)

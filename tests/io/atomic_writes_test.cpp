@@ -133,6 +133,15 @@ TEST_F(AtomicWritesTest, WritesGoThroughToWhatTheUserNamed) {
   fs::create_symlink("later.txt", dir_ / "dangling");
   WriteFileAtomically((dir_ / "dangling").string(), "made");
   EXPECT_EQ(Slurp(dir_ / "later.txt"), "made");
+  // A folder of PNG frames through a link: the frames replace the real folder's.
+  fs::create_directory(dir_ / "real_frames");
+  fs::create_directory_symlink("real_frames", dir_ / "frames");
+  FrameOutput frames((dir_ / "frames/").string(), 8, 8, 10, {});
+  frames.Add(Noise(8, 1));
+  frames.Finish();
+  EXPECT_TRUE(fs::is_symlink(dir_ / "frames"));
+  EXPECT_TRUE(fs::exists(dir_ / "real_frames" / "frame_00000.png"));
+  EXPECT_TRUE(fs::exists(dir_ / "real_frames" / "frames.txt"));
   // A character device is written in place (never renamed over, even as root).
   EXPECT_EQ(AtomicFile("/dev/null").TemporaryPath(), "/dev/null");
   WriteFileAtomically("/dev/null", "discarded");
