@@ -1,8 +1,9 @@
 // gyrophase check MANIFEST [--report DIR] [--update [--keep-accepted]] [--case NAME]...
-// [--allow-new-env]: renders a golden set and compares it with the pixel hashes accepted for
+// [--allow-new-env] [--max-pixels N]: renders a golden set and compares it with the pixel hashes accepted for
 // the current rendering environment (src/regress/check.h). Exit status 0 when every case
 // matches, 1 when one does not (or the environment has no baseline), 2 for bad input.
 
+#include <cstdint>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -10,6 +11,7 @@
 #include <vector>
 
 #include "cli/command.h"
+#include "io/png.h"
 #include "regress/case_renderer.h"
 #include "regress/check.h"
 
@@ -23,6 +25,7 @@ struct CheckArguments {
   bool keep_accepted = false;
   bool allow_new_environment = false;
   std::vector<std::string> cases;
+  std::uint64_t max_pixels = io::kDefaultMaxPngPixels;
 };
 
 void Run(const CheckArguments& args) {
@@ -32,6 +35,7 @@ void Run(const CheckArguments& args) {
   options.keep_accepted = args.keep_accepted;
   options.allow_new_environment = args.allow_new_environment;
   options.case_names = args.cases;
+  options.max_png_pixels = args.max_pixels;
   const std::unique_ptr<regress::CaseRenderer> renderer = regress::MakeFigureCaseRenderer();
   const regress::CheckResult result = regress::RunCheck(args.manifest, *renderer, options);
   std::cout << regress::Summary(result);
@@ -62,6 +66,11 @@ void RegisterCheckCommand(CLI::App& app) {
   cmd->add_option("--case", args->cases, "Only this case (repeatable)");
   cmd->add_flag("--allow-new-env", args->allow_new_environment,
                 "Pass cases that have no baseline for this environment (they are still listed)");
+  cmd->add_option("--max-pixels", args->max_pixels,
+                  "Refuse (exit 2) a golden PNG whose declared width x height exceeds N pixels, "
+                  "before decoding it")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   cmd->callback([args] { Run(*args); });
 }
 

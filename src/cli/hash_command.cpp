@@ -1,7 +1,8 @@
-// gyrophase hash IMAGE.png [...] [--compare [--diff FILE] [--threshold N]]: pixel and
+// gyrophase hash IMAGE.png [...] [--compare [--diff FILE] [--threshold N]] [--max-pixels N]: pixel and
 // perceptual hashes of PNG images (src/regress/pixel_hash.h, perceptual_hash.h), and the
 // comparison of two images (src/regress/image_comparison.h).
 
+#include <cstdint>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -23,6 +24,7 @@ struct HashArguments {
   bool compare = false;
   std::optional<std::string> diff;
   int threshold = regress::kDefaultDifferenceThreshold;
+  std::uint64_t max_pixels = io::kDefaultMaxPngPixels;
 };
 
 void PrintHashes(const std::string& path, const figure::Image& image) {
@@ -40,7 +42,7 @@ void Run(const HashArguments& args) {
   if (args.diff && !args.compare) throw InputError("--diff FILE: allowed only with --compare");
   std::vector<figure::Image> images;
   for (const std::string& path : args.images) {
-    images.push_back(io::ReadPng(path).image);
+    images.push_back(io::ReadPng(path, {args.max_pixels}).image);
     PrintHashes(path, images.back());
   }
   if (!args.compare) return;
@@ -49,7 +51,11 @@ void Run(const HashArguments& args) {
   std::cout << "comparison of " << args.images[0] << " (new) with " << args.images[1]
             << " (golden):\n"
             << regress::Describe(comparison);
-  if (args.diff) io::WritePng(*args.diff, regress::DiffImage(images[0], images[1], comparison), {});
+  if (args.diff && !comparison.pixels_compared)
+    std::cerr << "gyrophase: note: no diff image " << *args.diff
+              << ": the images have different sizes and neither contains the other\n";
+  else if (args.diff)
+    io::WritePng(*args.diff, regress::DiffImage(images[0], images[1], comparison), {});
   // Different pixels: exit status 1, as `gyrophase check` and cmp(1) do. The output is complete.
   if (!comparison.pixels_equal) throw ExitStatus(1);
 }
@@ -72,6 +78,11 @@ void RegisterHashCommand(CLI::App& app) {
   cmd->add_option("--threshold", args->threshold,
                   "With --compare: count pixels whose difference exceeds this many levels of 255")
       ->check(CLI::Range(0, 254))
+      ->capture_default_str();
+  cmd->add_option("--max-pixels", args->max_pixels,
+                  "Refuse (exit 2) a PNG whose declared width x height exceeds N pixels, before "
+                  "decoding it")
+      ->check(CLI::PositiveNumber)
       ->capture_default_str();
   cmd->callback([args] { Run(*args); });
 }

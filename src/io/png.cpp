@@ -81,8 +81,10 @@ std::string Encode(const figure::Image& image, const std::vector<png_text>& text
   return error;
 }
 
-std::string Decode(const std::vector<std::uint8_t>& bytes, DecodedPng& out,
-                   std::vector<std::uint8_t>& pixels) {
+// Returns "" on success, libpng's message on failure; `too_large` is set (and nothing is
+// allocated for the pixels) when the declared size exceeds limits.max_pixels.
+std::string Decode(const std::vector<std::uint8_t>& bytes, const PngReadLimits& limits,
+                   DecodedPng& out, std::vector<std::uint8_t>& pixels, bool& too_large) {
   std::string error;
   png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &error, OnPngError, OnPngWarning);
   png_infop info = png == nullptr ? nullptr : png_create_info_struct(png);
@@ -91,15 +93,27 @@ std::string Decode(const std::vector<std::uint8_t>& bytes, DecodedPng& out,
     return "out of memory";
   }
   ReadCursor cursor{&bytes, 0};
-  std::vector<png_bytep> rows;
   if (setjmp(png_jmpbuf(png)) == 0) {
     png_set_read_fn(png, &cursor, ReadBytes);
+    // libpng's own bounds: PNG's largest dimension (2^31 − 1) and a cap on ancillary chunks.
+    png_set_user_limits(png, 0x7fffffff, 0x7fffffff);
+    png_set_chunk_malloc_max(png, kMaxPngChunkBytes);
     png_read_info(png, info);
+    {
+      const auto declared_width = png_get_image_width(png, info);
+      const auto declared_height = png_get_image_height(png, info);
+      out.image.width = static_cast<int>(declared_width);
+      out.image.height = static_cast<int>(declared_height);
+      if (static_cast<std::uint64_t>(declared_width) * declared_height > limits.max_pixels) {
+        too_large = true;
+        png_error(png, "declared size exceeds the pixel limit");
+      }
+    }
     png_set_expand(png);  // palette -> RGB, grey < 8 bit -> 8 bit, tRNS -> alpha
     png_set_strip_16(png);
     png_set_gray_to_rgb(png);
     png_set_add_alpha(png, 0xFF, PNG_FILLER_AFTER);
-    png_set_interlace_handling(png);
+    const int passes = png_set_interlace_handling(png);
     png_read_update_info(png, info);
     const auto width = png_get_image_width(png, info), height = png_get_image_height(png, info);
     if (png_get_rowbytes(png, info) != 4 * static_cast<std::size_t>(width)) {
@@ -108,10 +122,10 @@ std::string Decode(const std::vector<std::uint8_t>& bytes, DecodedPng& out,
     out.image.width = static_cast<int>(width);
     out.image.height = static_cast<int>(height);
     pixels.resize(4 * static_cast<std::size_t>(width) * height);
-    rows.resize(height);
-    for (png_uint_32 y = 0; y < height; ++y)
-      rows[y] = pixels.data() + 4 * static_cast<std::size_t>(width) * y;
-    png_read_image(png, rows.data());
+    // Row by row (every pass of an interlaced image), with no array of row pointers.
+    for (int pass = 0; pass < passes; ++pass)
+      for (png_uint_32 y = 0; y < height; ++y)
+        png_read_row(png, pixels.data() + 4 * static_cast<std::size_t>(width) * y, nullptr);
     png_read_end(png, info);
     png_textp text = nullptr;
     const int count = png_get_text(png, info, &text, nullptr);
@@ -157,24 +171,35 @@ void WritePng(const std::string& path, const figure::Image& image,
   WriteFileAtomically(path, {reinterpret_cast<const char*>(bytes.data()), bytes.size()});
 }
 
-DecodedPng DecodePng(const std::vector<std::uint8_t>& bytes, const std::string& name) {
+DecodedPng DecodePng(const std::vector<std::uint8_t>& bytes, const std::string& name,
+                     const PngReadLimits& limits) {
   if (bytes.size() < 8 || png_sig_cmp(bytes.data(), 0, 8) != 0) {
     throw InputError("'" + name + "' is not a PNG file");
   }
+  if (limits.max_pixels == 0)
+    throw InputError("PNG pixel limit = 0 (reading '" + name + "'); allowed: at least 1 pixel");
   DecodedPng out;
   std::vector<std::uint8_t> pixels;
-  const std::string error = Decode(bytes, out, pixels);
+  bool too_large = false;
+  const std::string error = Decode(bytes, limits, out, pixels, too_large);
+  if (too_large)
+    throw InputError("'" + name + "' declares " + std::to_string(out.image.width) + " x " +
+                     std::to_string(out.image.height) + " px = " +
+                     std::to_string(static_cast<std::uint64_t>(out.image.width) *
+                                    static_cast<std::uint64_t>(out.image.height)) +
+                     " pixels; allowed: at most " + std::to_string(limits.max_pixels) +
+                     " pixels (--max-pixels N raises the limit)");
   if (!error.empty()) throw InputError("'" + name + "' cannot be decoded: " + error);
   out.image.rgba = std::move(pixels);
   return out;
 }
 
-DecodedPng ReadPng(const std::string& path) {
+DecodedPng ReadPng(const std::string& path, const PngReadLimits& limits) {
   std::ifstream stream(path, std::ios::binary);
   if (!stream) throw InputError("cannot open '" + path + "'");
   const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(stream)),
                                         std::istreambuf_iterator<char>());
-  return DecodePng(bytes, path);
+  return DecodePng(bytes, path, limits);
 }
 
 }  // namespace gyrophase::io

@@ -6,6 +6,7 @@
 // carry provenance: the gyrophase version, the scene (or its hash) and the render options;
 // never a timestamp or a host name (no tIME chunk), so equal pixels give equal files.
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -33,9 +34,24 @@ struct DecodedPng {
   std::vector<PngText> text;
 };
 
+// Bounds on the work a PNG file may ask for, checked against the declared size in the IHDR
+// chunk before any pixel memory is allocated (a 90-byte file can declare 20000 × 20000 px).
+// The default, 2^28 pixels (1 GiB of RGBA8; 16384 × 16384, the largest page gyrophase
+// renders), is raised by `hash --max-pixels N` and `check --max-pixels N`.
+inline constexpr std::uint64_t kDefaultMaxPngPixels = std::uint64_t{1} << 28;
+// Largest ancillary chunk (text, ICC profile, decompressed zTXt/iTXt) libpng may allocate, bytes.
+inline constexpr std::size_t kMaxPngChunkBytes = std::size_t{64} << 20;
+
+struct PngReadLimits {
+  std::uint64_t max_pixels = kDefaultMaxPngPixels;  // width × height, > 0
+};
+
 // Decodes any PNG libpng reads (palette, grey, 16-bit are converted) to RGBA8. Throws
-// InputError naming the file when it cannot be read or is not a PNG.
-DecodedPng ReadPng(const std::string& path);
-DecodedPng DecodePng(const std::vector<std::uint8_t>& bytes, const std::string& name);
+// InputError naming the file when it cannot be read or is not a PNG, and (before allocating the
+// pixels) when its declared width × height exceeds limits.max_pixels: the message names the
+// file, the declared size and the limit.
+DecodedPng ReadPng(const std::string& path, const PngReadLimits& limits = {});
+DecodedPng DecodePng(const std::vector<std::uint8_t>& bytes, const std::string& name,
+                     const PngReadLimits& limits = {});
 
 }  // namespace gyrophase::io

@@ -53,7 +53,7 @@ void FindNearestEnvironment(const Manifest& m, CheckResult& r) {
 }
 
 EvaluatedCase EvaluateCase(const Manifest& m, const Case& c, CaseRenderer& renderer,
-                           const CheckResult& r) {
+                           const CheckResult& r, std::uint64_t max_png_pixels) {
   EvaluatedCase out;
   out.c = &c;
   out.index = static_cast<std::size_t>(&c - m.cases.data());
@@ -97,7 +97,7 @@ EvaluatedCase EvaluateCase(const Manifest& m, const Case& c, CaseRenderer& rende
     o.notes.push_back("the golden image " + golden_path.string() + " is missing");
     return out;
   }
-  out.golden = io::ReadPng(golden_path.string()).image;
+  out.golden = io::ReadPng(golden_path.string(), {max_png_pixels}).image;
   o.comparison = CompareImages(out.image, *out.golden, {m.threshold});
   const auto& listed = reference->pixel_hashes;
   if (std::find(listed.begin(), listed.end(), o.comparison->golden_pixel_hash) == listed.end())

@@ -12,11 +12,13 @@
 // renderer.
 
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "figure/image.h"
+#include "io/png.h"
 #include "regress/case_renderer.h"
 #include "regress/check_result.h"
 #include "regress/manifest.h"
@@ -42,8 +44,10 @@ std::vector<const Case*> SelectCases(const Manifest& manifest,
 void FindNearestEnvironment(const Manifest& manifest, CheckResult& result);
 
 // Renders `c` (a case of `manifest`) and evaluates it against the environment of `result`
-// (after FindNearestEnvironment).
+// (after FindNearestEnvironment). A golden image declaring more than max_png_pixels pixels is
+// refused (InputError) before it is decoded.
 EvaluatedCase EvaluateCase(const Manifest& manifest, const Case& c, CaseRenderer& renderer,
-                           const CheckResult& result);
+                           const CheckResult& result,
+                           std::uint64_t max_png_pixels = io::kDefaultMaxPngPixels);
 
 }  // namespace gyrophase::regress

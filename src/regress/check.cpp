@@ -19,7 +19,8 @@ CheckResult RunCheck(const std::filesystem::path& manifest_path, CaseRenderer& r
   r.environment = DeriveEnvironment(renderer.Environment());
   FindNearestEnvironment(m, r);
   std::vector<EvaluatedCase> evaluated;
-  for (const Case* c : selected) evaluated.push_back(EvaluateCase(m, *c, renderer, r));
+  for (const Case* c : selected)
+    evaluated.push_back(EvaluateCase(m, *c, renderer, r, options.max_png_pixels));
   for (const EvaluatedCase& ec : evaluated) r.cases.push_back(ec.outcome);
   if (options.report_dir) WriteReport(*options.report_dir, evaluated, r);
   if (options.update) UpdateBaselines(m, evaluated, options.keep_accepted, r);

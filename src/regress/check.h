@@ -27,17 +27,20 @@
 // images are written before the manifest, each file atomically. Update mode passes.
 //
 // Failure: InputError for an unknown case name (the message lists the cases), a bad golden
-// image file or bad case options; std::runtime_error from the renderer.
+// image file (or one declaring more than max_png_pixels pixels) or bad case options;
+// std::runtime_error from the renderer.
 
 // The pieces, one file each: evaluating the cases (case_evaluation.h), the report files
 // (report_files.h), the update (baseline_update.h), the result (check_result.h) and its text
 // (check_summary.h, included here for the callers of RunCheck).
 
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "io/png.h"
 #include "regress/case_renderer.h"
 #include "regress/check_result.h"
 #include "regress/check_summary.h"
@@ -50,6 +53,8 @@ struct CheckOptions {
   bool keep_accepted = false;  // with update: add the new hash to the accepted ones
   bool allow_new_environment = false;
   std::vector<std::string> case_names = {};  // empty: every case
+  // Golden PNGs declaring more pixels are refused (InputError) before decoding (io/png.h).
+  std::uint64_t max_png_pixels = io::kDefaultMaxPngPixels;
 };
 
 CheckResult RunCheck(const std::filesystem::path& manifest_path, CaseRenderer& renderer,

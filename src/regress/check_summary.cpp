@@ -52,6 +52,10 @@ std::string Summary(const CheckResult& r) {
       out << ": no baseline for this environment" << (r.allow_new_environment ? " (allowed)" : "");
     if (c.comparison && c.comparison->pixels_equal) {
       out << "; the same pixels as the golden image";
+    } else if (c.comparison && !c.comparison->pixels_compared) {
+      out << "; different sizes (new " << c.comparison->new_width << " x "
+          << c.comparison->new_height << ", golden " << c.comparison->golden_width << " x "
+          << c.comparison->golden_height << ")";
     } else if (c.comparison) {
       const ImageComparison& cmp = *c.comparison;
       out << "; " << cmp.changed_pixels << " pixels changed (" << cmp.pixels_over_threshold

@@ -66,6 +66,9 @@ ImageComparison CompareImages(const figure::Image& fresh, const figure::Image& g
   r.luma_distance = HammingDistance(a.luma, b.luma);
   r.colour_distance = HammingDistance(a.colour, b.colour);
   r.threshold = options.threshold;
+  r.pixels_compared = (fresh.width >= golden.width && fresh.height >= golden.height) ||
+                      (golden.width >= fresh.width && golden.height >= fresh.height);
+  if (!r.pixels_compared) return r;
 
   const int width = std::max(fresh.width, golden.width);
   const int height = std::max(fresh.height, golden.height);
@@ -88,6 +91,13 @@ ImageComparison CompareImages(const figure::Image& fresh, const figure::Image& g
 
 figure::Image DiffImage(const figure::Image& fresh, const figure::Image& golden,
                         const ImageComparison& comparison) {
+  if (!comparison.pixels_compared)
+    throw InputError("no diff image: the images have different sizes (new " +
+                     std::to_string(fresh.width) + " x " + std::to_string(fresh.height) +
+                     ", golden " + std::to_string(golden.width) + " x " +
+                     std::to_string(golden.height) +
+                     ") and neither contains the other; allowed: images of the same size, or "
+                     "one at least as wide and as tall as the other");
   figure::Image diff;
   diff.width = std::max(fresh.width, golden.width);
   diff.height = std::max(fresh.height, golden.height);
@@ -136,6 +146,10 @@ std::string Describe(const ImageComparison& c) {
       << " x " << c.golden_height << (c.same_size ? "" : " (different sizes)") << "\n";
   out << "  perceptual hash distance: luminance " << c.luma_distance << " of 256, colour "
       << c.colour_distance << " of 768\n";
+  if (!c.pixels_compared) {
+    out << "  pixels: not compared (different sizes, and neither image contains the other)\n";
+    return out.str();
+  }
   out << "  changed pixels: " << c.changed_pixels << "; over the threshold (" << c.threshold
       << " of 255): " << c.pixels_over_threshold << " (" << 100.0 * c.fraction_over_threshold
       << " %)\n";
@@ -152,7 +166,7 @@ std::string Describe(const ImageComparison& c) {
 
 Zoom ZoomOnChange(const ImageComparison& c) {
   Zoom zoom;
-  if (c.changed_box.Empty()) return zoom;
+  if (!c.pixels_compared || c.changed_box.Empty()) return zoom;
   const int width = std::max(c.new_width, c.golden_width);
   const int height = std::max(c.new_height, c.golden_height);
   const PixelBox& b = c.changed_box;

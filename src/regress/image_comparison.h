@@ -4,9 +4,14 @@
 //
 // The difference of a pixel is the largest of |ΔR|, |ΔG|, |ΔB|, |ΔA| (0..255) after the
 // pixel hash's normalisation (a fully transparent pixel counts as (0, 0, 0, 0)), so
-// `pixels_equal` holds exactly when the pixel hashes are equal. Images of different sizes are
-// compared over their common top-left area, and every pixel outside it counts as changed with
-// difference 255.
+// `pixels_equal` holds exactly when the pixel hashes are equal. Images of different sizes, where
+// one contains the other's extent (e.g. 12 × 10 and 10 × 10), are compared over their common
+// top-left area, and every pixel of the larger one outside it counts as changed with difference
+// 255. Images whose extents cross (neither is at least as wide and as tall as the other, e.g.
+// 1 × 100000 and 100000 × 1) are reported as of different sizes at once: their union extent
+// holds pixels of neither image (10^10 here), so there is no per-pixel work, `pixels_compared`
+// is false, the counts stay 0 and there is no diff image. The per-pixel work is thus bounded
+// by the pixels of the larger image.
 //
 // A global measure (RMS, mean) hides a line moved by one pixel in a large figure; the count
 // of pixels over a threshold and the bounding box of the change do not.
@@ -39,7 +44,8 @@ struct PixelBox {
 struct ImageComparison {
   int new_width = 0, new_height = 0, golden_width = 0, golden_height = 0;
   bool same_size = false;
-  bool pixels_equal = false;  // the pixel hashes are equal
+  bool pixels_compared = false;  // false: the extents cross; the counts below are not computed
+  bool pixels_equal = false;     // the pixel hashes are equal
   std::string new_pixel_hash, golden_pixel_hash;
   int luma_distance = 0;           // Hamming distance of the luminance DCT hashes, 0..256
   int colour_distance = 0;         // of the R, G, B DCT hashes together, 0..768
@@ -58,7 +64,8 @@ ImageComparison CompareImages(const figure::Image& fresh, const figure::Image& g
 // The diff image, of the larger extent of the two: a faded grey copy of the golden image
 // (new image where the golden has no pixel), changed pixels over the threshold in magenta,
 // changed pixels within it in light orange, and the changed box outlined in blue 2 px outside it
-// (so that a single changed pixel is easy to find).
+// (so that a single changed pixel is easy to find). Throws InputError when the pixels were not
+// compared (comparison.pixels_compared is false: the extents cross).
 figure::Image DiffImage(const figure::Image& fresh, const figure::Image& golden,
                         const ImageComparison& comparison);
 

@@ -31,9 +31,10 @@ ReportCase WriteCaseFiles(const std::filesystem::path& report_dir, const Evaluat
   entry.outcome = &ec.outcome;
   ReportImages& im = entry.images;
   im.fresh = Store(dir, "new.png", ec.image);
-  if (ec.golden && ec.outcome.comparison) {
+  if (ec.golden && ec.outcome.comparison) im.golden = Store(dir, "golden.png", *ec.golden);
+  // No diff image when the extents cross (image_comparison.h: the pixels were not compared).
+  if (ec.golden && ec.outcome.comparison && ec.outcome.comparison->pixels_compared) {
     const ImageComparison& cmp = *ec.outcome.comparison;
-    im.golden = Store(dir, "golden.png", *ec.golden);
     const figure::Image diff = DiffImage(ec.image, *ec.golden, cmp);
     im.diff = Store(dir, "diff.png", diff);
     const Zoom zoom = ZoomOnChange(cmp);

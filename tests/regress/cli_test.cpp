@@ -3,12 +3,14 @@
 #include "../cli/cli_test.h"
 
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <utility>
 
+#include "../io/crafted_png.h"
 #include "io/png.h"
 #include "png_variants.h"
 #include "regress/pixel_hash.h"
@@ -148,6 +150,41 @@ TEST_F(CliTest, CheckFailsWhenAFigureOptionChanges) {
   EXPECT_NE(changed.output.find("FAIL  p: pixel hash"), std::string::npos) << changed.output;
   EXPECT_NE(changed.output.find("FAIL  f: pixel hash"), std::string::npos) << changed.output;
   EXPECT_EQ(changed.output.find("internal error"), std::string::npos) << changed.output;
+}
+
+// Hostile input (issue 11 §2): a 65-byte PNG declaring 20000 × 20000 px (1.6 GB of RGBA8) is
+// refused from its header with exit status 2, in a child that stays small.
+TEST_F(CliTest, HashRefusesAHugeDeclaredSizeBeforeDecoding) {
+  const std::string huge = Write("huge.png", gyrophase::testing::PngDeclaring(20000, 20000));
+  const auto r = RunGyrophase("hash '" + huge + "'");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("'" + huge + "' declares 20000 x 20000 px"), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("at most 268435456 pixels"), std::string::npos) << r.output;
+  rusage children{};
+  getrusage(RUSAGE_CHILDREN, &children);
+  EXPECT_LT(children.ru_maxrss, 256 * 1024) << "KiB";  // far below the 1.6 GB it declares
+  const auto lowered = RunGyrophase("hash --max-pixels 1000 '" +
+                                    Write("a.png", io::EncodePng(TestFigure(), {})) + "'");
+  EXPECT_EQ(lowered.status, 2) << lowered.output;
+  EXPECT_NE(lowered.output.find("320 x 240 px = 76800 pixels; allowed: at most 1000 pixels"),
+            std::string::npos)
+      << lowered.output;
+}
+
+// Crossed extents: reported as different sizes at once, with no per-pixel counts over the
+// 10^10-pixel union and no diff image.
+TEST_F(CliTest, CompareOfCrossedSizesReportsDifferentSizes) {
+  const std::string wide = Write("wide.png", io::EncodePng(Canvas(100000, 1), {}));
+  const std::string tall = Write("tall.png", io::EncodePng(Canvas(1, 100000), {}));
+  const auto r = RunGyrophase("hash --compare '" + wide + "' '" + tall + "' --diff '" +
+                              (dir_ / "diff.png").string() + "'");
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find("new 100000 x 1, golden 1 x 100000 (different sizes)"), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("pixels: not compared"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("changed pixels:"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "diff.png"));
 }
 
 }  // namespace

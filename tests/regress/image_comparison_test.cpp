@@ -116,6 +116,24 @@ TEST(CompareImages, DifferentSizesCountTheMissingArea) {
   EXPECT_EQ(c.changed_box, (PixelBox{10, 0, 12, 10}));
 }
 
+TEST(CompareImages, CrossedExtentsAreDifferentSizesWithoutPixelWork) {
+  // The union extent would be 100000 × 100000 px, pixels of neither image.
+  const figure::Image wide = Canvas(100000, 1);
+  const figure::Image tall = Canvas(1, 100000);
+  const ImageComparison c = CompareImages(wide, tall);
+  EXPECT_FALSE(c.same_size);
+  EXPECT_FALSE(c.pixels_compared);
+  EXPECT_FALSE(c.pixels_equal);
+  EXPECT_EQ(c.changed_pixels, 0u);
+  EXPECT_EQ(c.pixels_over_threshold, 0u);
+  EXPECT_TRUE(c.changed_box.Empty());
+  EXPECT_EQ(ZoomOnChange(c).factor, 1);
+  EXPECT_THROW(DiffImage(wide, tall, c), InputError);
+  EXPECT_NE(Describe(c).find("not compared (different sizes"), std::string::npos) << Describe(c);
+  // One containing the other is still compared pixel by pixel.
+  EXPECT_TRUE(CompareImages(Canvas(12, 10), Canvas(10, 10)).pixels_compared);
+}
+
 TEST(CompareImages, RejectsBadThreshold) {
   const figure::Image a = Canvas(2, 2);
   EXPECT_THROW(CompareImages(a, a, {.threshold = 255}), InputError);
