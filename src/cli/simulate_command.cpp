@@ -7,6 +7,9 @@
 #include <memory>
 #include <optional>
 #include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "cli/command.h"
 #include "dynamics/simulation.h"
@@ -18,6 +21,9 @@
 
 namespace gyrophase::cli {
 namespace {
+
+// Rows of a --json run (all kept in memory, about 0.5 kB each with the JSON tree).
+constexpr long kMaxJsonRows = 1'000'000;
 
 struct SimulateArguments {
   std::optional<std::string> scene;
@@ -43,7 +49,7 @@ std::string Summary(const Scene& scene, const SceneProblem& problem, const Traje
   if (t.stationary_speed) out << " " << *t.stationary_speed << " rad/s";
   out << "), Ω = " << last.omega << " rad/s, rho = " << last.rho << " rad, sigma = " << last.sigma
       << " rad, U2 = " << last.U2 << " J\n"
-      << "  " << t.samples.size() << " rows, " << t.statistics.steps << " steps, "
+      << "  " << t.row_count << " rows, " << t.statistics.steps << " steps, "
       << t.statistics.rhs_evaluations << " right-hand side evaluations\n";
   return out.str();
 }
@@ -59,10 +65,13 @@ void RegisterSimulateCommand(CLI::App& app) {
       "of L in body axes) with SUNDIALS CVODE. Rows: t, L, omega, rho, sigma, nx, ny, nz, h, "
       "U2; angles in radians.");
   cmd->add_option("scene", args->scene, "Scene file (TOML); default: the built-in scene");
-  cmd->add_option("--t-end", args->t_end, "End time T, s (> 0)")->required();
-  cmd->add_option("--dt", args->dt, "Output interval, s (> 0); default T/1000");
-  cmd->add_option("--csv", args->csv, "Write the rows as CSV to FILE ('-': stdout)");
-  cmd->add_option("--json", args->json, "Write the run as JSON to FILE ('-': stdout)");
+  cmd->add_option("--t-end", args->t_end, "End time T, s (> 0, at most 1e9)")->required();
+  cmd->add_option("--dt", args->dt,
+                  "Output interval, s (> 0); default T/1000; at most 1e7 rows (T/DT)");
+  cmd->add_option("--csv", args->csv,
+                  "Write the rows as CSV to FILE ('-': stdout), as they are computed");
+  cmd->add_option("--json", args->json,
+                  "Write the run as JSON to FILE ('-': stdout); at most 1e6 rows");
   cmd->add_option("--rtol", args->rtol, "Relative tolerance, in [1e-14, 1e-2]")
       ->capture_default_str();
   cmd->add_option("--atol", args->atol,
@@ -90,10 +99,32 @@ void RegisterSimulateCommand(CLI::App& app) {
     options.method = args->method == "bdf" ? MultistepMethod::kBdf : MultistepMethod::kAdams;
     options.stationary_tolerance = args->stationary_tolerance;
     options.stationary_speeds = StationarySpeedValues(problem.analysis);
-    const Trajectory trajectory = Simulate(problem.equations, problem.initial, options);
-    if (args->csv) WriteTextOutput(*args->csv, TrajectoryCsv(trajectory));
-    if (args->json)
+    ValidateSimulationOptions(options);
+    // JSON is column-major: every row is kept until the end, so its row count is bounded.
+    const double rows = options.t_end / options.dt.value_or(options.t_end / 1000.0);
+    if (args->json && rows > static_cast<double>(kMaxJsonRows))
+      throw InputError("--json with --dt " + std::to_string(*options.dt) + " and --t-end " +
+                       std::to_string(options.t_end) + ": about " +
+                       std::to_string(static_cast<long>(rows)) + " rows; allowed: at most " +
+                       std::to_string(kMaxJsonRows) + " rows with --json (--csv streams up to " +
+                       std::to_string(kMaxRows) + ")");
+    // CSV rows are written as they are computed (memory stays flat); JSON rows are kept.
+    std::optional<TrajectoryCsvStream> csv;
+    if (args->csv) csv.emplace(*args->csv);
+    std::vector<TrajectorySample> kept;
+    Trajectory trajectory =
+        Simulate(problem.equations, problem.initial, options, [&](const TrajectorySample& row) {
+          if (csv) csv->Append(row);
+          if (args->json) kept.push_back(row);
+        });
+    if (csv) csv->Finish();
+    if (args->json) {
+      const std::size_t row_count = trajectory.row_count;
+      std::swap(trajectory.samples, kept);
       WriteTextOutput(*args->json, TrajectoryJson(trajectory, options, scene.name).dump() + "\n");
+      std::swap(trajectory.samples, kept);
+      trajectory.row_count = row_count;
+    }
     if (args->csv != "-" && args->json != "-") std::cout << Summary(scene, problem, trajectory);
   });
 }

@@ -69,6 +69,8 @@ struct CvodeIntegrator::Impl {
   std::exception_ptr callback_error;
   std::string last_message;  // from CVODE's error handler
   double horizon = 0.0;      // a time ahead, for CVODE's first-step estimate
+  long max_steps = kDefaultMaxSteps;
+  long steps = 0;  // Step() calls so far (internal steps and root returns)
 
   // Destroyed in reverse order: the CVODE memory before the solvers, the solvers before the
   // vectors, everything before the context.
@@ -143,6 +145,10 @@ CvodeIntegrator::CvodeIntegrator(OdeRightHandSide f, double t0, const std::vecto
   m.state = y0;
   if (options.atol.size() != y0.size())
     throw std::invalid_argument("CvodeIntegrator: atol needs one value per component");
+  if (options.max_steps <= 0 || options.max_steps_per_call <= 0 || !(options.min_step >= 0.0))
+    throw std::invalid_argument(
+        "CvodeIntegrator: max_steps, max_steps_per_call > 0 and min_step >= 0 needed");
+  m.max_steps = options.max_steps;
 
   SUNContext context = nullptr;
   if (SUNContext_Create(nullptr, &context) != 0 || !context)
@@ -164,6 +170,8 @@ CvodeIntegrator::CvodeIntegrator(OdeRightHandSide f, double t0, const std::vecto
   m.Check(CVodeSetUserData(mem, &m), "CVodeSetUserData");
   m.Check(CVodeInit(mem, &Impl::Rhs, t0, m.y.get()), "CVodeInit");
   m.Check(CVodeSVtolerances(mem, options.rtol, m.atol.get()), "CVodeSVtolerances");
+  m.Check(CVodeSetMaxNumSteps(mem, options.max_steps_per_call), "CVodeSetMaxNumSteps");
+  if (options.min_step > 0.0) m.Check(CVodeSetMinStep(mem, options.min_step), "CVodeSetMinStep");
   if (bdf) {
     m.matrix.reset(SUNDenseMatrix(n, n, context));
     if (!m.matrix) throw CvodeError("SUNDIALS SUNDenseMatrix failed", CV_MEM_FAIL);
@@ -216,8 +224,19 @@ CvodeIntegrator::StepResult CvodeIntegrator::Step() {
   Impl& m = *impl_;
   StepResult result;
   m.last_message.clear();
+  if (m.steps >= m.max_steps) {
+    double t = 0.0, h = 0.0;
+    CVodeGetCurrentTime(m.memory.get(), &t);
+    CVodeGetLastStep(m.memory.get(), &h);
+    std::ostringstream msg;
+    msg.precision(6);
+    msg << "the step budget of " << m.max_steps << " CVODE steps is spent at t = " << t
+        << " s (last step " << h << " s)";
+    throw StepBudgetError(msg.str(), m.steps, t);
+  }
   // In CV_ONE_STEP mode tout only gives the direction and scale of the first step.
   const int flag = CVode(m.memory.get(), m.horizon, m.y.get(), &result.t, CV_ONE_STEP);
+  ++m.steps;
   m.Check(flag, "CVode");
   const double* y = N_VGetArrayPointer(m.y.get());
   std::copy(y, y + m.size, m.state.begin());
@@ -230,6 +249,8 @@ CvodeIntegrator::StepResult CvodeIntegrator::Step() {
   }
   return result;
 }
+
+long CvodeIntegrator::StepsTaken() const { return impl_->steps; }
 
 const std::vector<double>& CvodeIntegrator::State() const { return impl_->state; }
 

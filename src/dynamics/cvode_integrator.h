@@ -12,6 +12,12 @@
 // CVodeSetRootDirection); for BDF an optional projection onto a constraint manifold
 // (CVodeSetProjFn; CVODE supports projection only with BDF).
 //
+// Bounded work: every integrator has a total step budget (options.max_steps calls of Step(),
+// i.e. internal steps and root returns; Step() throws StepBudgetError beyond it), CVODE's per-call limit (CVodeSetMaxNumSteps,
+// options.max_steps_per_call, for calls that take several steps) and an optional minimum
+// step size (CVodeSetMinStep, options.min_step, s; 0: none). The callers (dynamics/simulation.h,
+// dynamics/stationary_regime.h) turn a spent budget into an InputError about the scene.
+//
 // Failure behaviour: every CVODE flag other than success becomes a CvodeError whose message
 // names the CVODE function, the flag (CVodeGetReturnFlagName), the time reached and the text
 // CVODE reported through its error handler (nothing is printed to stderr). An exception
@@ -35,12 +41,32 @@ class CvodeError : public std::runtime_error {
   int flag_;
 };
 
+// The total step budget exceeded: steps() internal steps reached t() (s), short of the goal.
+class StepBudgetError : public CvodeError {
+ public:
+  StepBudgetError(const std::string& message, long steps, double t)
+      : CvodeError(message, -1), steps_(steps), t_(t) {}
+  long Steps() const { return steps_; }
+  double T() const { return t_; }
+
+ private:
+  long steps_;
+  double t_;
+};
+
 enum class MultistepMethod { kAdams, kBdf };
+
+// Default total step budget of one integration: 10^7 internal steps (some tens of seconds of
+// work for the averaged equations). A long run of gyrophase's scenes takes 10^4..10^5.
+inline constexpr long kDefaultMaxSteps = 10'000'000;
 
 struct CvodeOptions {
   MultistepMethod method = MultistepMethod::kAdams;
   double rtol = 1e-10;
-  std::vector<double> atol;  // one per component, > 0
+  std::vector<double> atol;           // one per component, > 0
+  long max_steps = kDefaultMaxSteps;  // total internal steps, > 0
+  long max_steps_per_call = 500;      // CVodeSetMaxNumSteps (CVODE's default), > 0
+  double min_step = 0.0;              // s, CVodeSetMinStep; 0: no minimum
 };
 
 // ydot = f(t, y); y and ydot have N components.
@@ -85,8 +111,10 @@ class CvodeIntegrator {
     std::vector<int> roots;  // for kRoot: which g[i] vanished (±1: direction), else 0
   };
   // One internal step (or the return of a root found in the last step). State() then holds
-  // y(t) at the returned time.
+  // y(t) at the returned time. Throws StepBudgetError once max_steps calls are spent.
   StepResult Step();
+  // Step() calls so far (internal steps, and the returns of roots: few).
+  long StepsTaken() const;
 
   const std::vector<double>& State() const;
   // y(t) from the dense output, for t in the last step [t_n − h_n, t_n].

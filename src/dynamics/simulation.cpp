@@ -10,8 +10,6 @@
 namespace gyrophase {
 namespace {
 
-constexpr long kMaxRows = 10'000'000;
-
 template <typename Value>
 [[noreturn]] void Reject(const char* option, const Value& value, const std::string& allowed) {
   std::ostringstream msg;
@@ -36,17 +34,45 @@ void ValidateInitialState(const AveragedState& s) {
            "a finite non-zero vector ([spin] n = [x, y, z], not all zero)");
 }
 
-std::vector<double> OutputTimes(const SimulationOptions& o) {
-  const double dt = o.dt.value_or(o.t_end / 1000.0);
-  const auto count = static_cast<long>(std::floor(o.t_end / dt * (1.0 + 1e-12)));
-  std::vector<double> times;
-  times.reserve(static_cast<size_t>(count) + 2);
-  for (long k = 0; k <= count; ++k) times.push_back(std::min(static_cast<double>(k) * dt, o.t_end));
-  if (times.back() < o.t_end * (1.0 - 1e-12))
-    times.push_back(o.t_end);
+// The output times t_k = min(k dt, t_end), k = 0..count, then t_end (unless t_count is within
+// 1e-12 of it, which becomes t_end), generated one at a time (no array of 10^7 times).
+class OutputTimes {
+ public:
+  explicit OutputTimes(const SimulationOptions& o)
+      : dt_(o.dt.value_or(o.t_end / 1000.0)),
+        t_end_(o.t_end),
+        count_(static_cast<long>(std::floor(o.t_end / dt_ * (1.0 + 1e-12)))) {
+    last_ = std::min(static_cast<double>(count_) * dt_, t_end_) < t_end_ * (1.0 - 1e-12)
+                ? count_ + 1
+                : count_;
+  }
+  std::size_t Size() const { return static_cast<std::size_t>(last_) + 1; }
+  double operator[](std::size_t index) const {
+    const auto k = static_cast<long>(index);
+    return k >= last_ ? t_end_ : std::min(static_cast<double>(k) * dt_, t_end_);
+  }
+
+ private:
+  double dt_, t_end_;
+  long count_, last_ = 0;
+};
+
+[[noreturn]] void RejectStepBudget(const SimulationOptions& o, long steps, double t,
+                                   bool projected) {
+  std::ostringstream msg;
+  msg.precision(6);
+  const double mean_step = t / static_cast<double>(steps);
+  msg << "the averaged equations are too stiff for t_end = " << o.t_end << " s: " << steps
+      << " CVODE steps reached only t = " << t << " s (mean step " << mean_step << " s), ";
+  if (projected)
+    msg << "so the span needs about " << o.t_end / mean_step << " steps";
   else
-    times.back() = o.t_end;
-  return times;
+    msg << "the whole step budget";
+  msg << "; allowed: at most " << o.max_steps
+      << " steps per run (a scene whose time scales are not far below t_end: e.g. a smaller "
+         "[rotor] unbalance or a larger [suspension] gain, a shorter --t-end, looser "
+         "--rtol/--atol)";
+  throw InputError(msg.str());
 }
 
 // The packed state y = (K, n).
@@ -150,8 +176,8 @@ std::string_view ToString(Termination termination) {
 }
 
 void ValidateSimulationOptions(const SimulationOptions& o) {
-  if (!(o.t_end > 0.0) || !std::isfinite(o.t_end))
-    Reject("t_end", o.t_end, "a finite number > 0 (s)");
+  if (!(o.t_end > 0.0) || !(o.t_end <= kMaxSimulationTime))
+    Reject("t_end", o.t_end, "a number > 0 and at most 1e9 (s, about 32 years)");
   if (o.dt) {
     if (!(*o.dt > 0.0) || !std::isfinite(*o.dt)) Reject("dt", *o.dt, "a finite number > 0 (s)");
     if (o.t_end / *o.dt > static_cast<double>(kMaxRows))
@@ -173,10 +199,21 @@ void ValidateSimulationOptions(const SimulationOptions& o) {
 
 Trajectory Simulate(const AveragedEquations& eq, const AveragedState& initial,
                     const SimulationOptions& options) {
+  std::vector<TrajectorySample> rows;
+  Trajectory trajectory = Simulate(eq, initial, options, [&rows](const TrajectorySample& row) {
+    if (rows.empty()) rows.reserve(1024);
+    rows.push_back(row);
+  });
+  trajectory.samples = std::move(rows);
+  return trajectory;
+}
+
+Trajectory Simulate(const AveragedEquations& eq, const AveragedState& initial,
+                    const SimulationOptions& options, const TrajectorySink& sink) {
   ValidateSimulationOptions(options);
   ValidateInitialState(initial);
   const Problem problem(eq, options);
-  const std::vector<double> times = OutputTimes(options);
+  const OutputTimes times(options);
 
   AveragedState start = initial;
   start.n.normalize();
@@ -188,6 +225,7 @@ Trajectory Simulate(const AveragedEquations& eq, const AveragedState& initial,
   cvode.rtol = options.rtol;
   cvode.atol = {options.atol * k_scale, options.atol * k_scale, options.atol * k_scale,
                 options.atol,           options.atol,           options.atol};
+  cvode.max_steps = options.max_steps;
   CvodeIntegrator integrator(
       [&problem](double, const double* y, double* ydot) { problem.Rhs(y, ydot); }, 0.0, y0, cvode);
   integrator.SetStopTime(options.t_end);
@@ -202,25 +240,35 @@ Trajectory Simulate(const AveragedEquations& eq, const AveragedState& initial,
     });
 
   Trajectory trajectory;
-  trajectory.samples.reserve(times.size());
+  // The first row, the last row so far; every row goes to the sink.
+  auto emit = [&](const TrajectorySample& row) {
+    if (trajectory.row_count == 0)
+      trajectory.samples = {row, row};
+    else
+      trajectory.samples.back() = row;
+    ++trajectory.row_count;
+    sink(row);
+  };
   double sigma = std::atan2(start.K.y(), start.K.x());  // unwrapped azimuth at the last return
-  trajectory.samples.push_back(MakeSample(eq, 0.0, y0.data(), sigma));
+  emit(MakeSample(eq, 0.0, y0.data(), sigma));
   size_t next = 1;
-  long steps = 0;
   const size_t stationary_roots = problem.StationaryRootCount();
   while (true) {
-    const CvodeIntegrator::StepResult step = integrator.Step();
-    if (++steps > options.max_steps) {
-      std::ostringstream msg;
-      msg << "the integration took more than max_steps = " << options.max_steps
-          << " internal steps before t = " << step.t << " s (t_end = " << options.t_end
-          << " s); loosen rtol/atol or shorten t_end";
-      throw std::runtime_error(msg.str());
+    CvodeIntegrator::StepResult step;
+    try {
+      step = integrator.Step();
+    } catch (const StepBudgetError& e) {
+      RejectStepBudget(options, e.Steps(), e.T(), false);
     }
-    for (; next < times.size() && times[next] <= step.t; ++next) {
+    const long steps = integrator.StepsTaken();
+    if (steps >= kStepProjectionStart && steps % 1024 == 0 && step.t > 0.0 &&
+        options.t_end / step.t * static_cast<double>(steps) >
+            4.0 * static_cast<double>(options.max_steps))
+      RejectStepBudget(options, steps, step.t, true);
+    for (; next < times.Size() && times[next] <= step.t; ++next) {
       const std::vector<double> y =
           times[next] == step.t ? integrator.State() : integrator.Interpolate(times[next]);
-      trajectory.samples.push_back(MakeSample(eq, times[next], y.data(), sigma));
+      emit(MakeSample(eq, times[next], y.data(), sigma));
     }
     const double* y = integrator.State().data();
     sigma += std::remainder(std::atan2(y[1], y[0]) - sigma, 2.0 * std::numbers::pi);
@@ -233,8 +281,7 @@ Trajectory Simulate(const AveragedEquations& eq, const AveragedState& initial,
           trajectory.stationary_speed = options.stationary_speeds[i];
         }
       if (trajectory.termination == Termination::kStationarySpeed) {
-        if (trajectory.samples.back().t < step.t)
-          trajectory.samples.push_back(MakeSample(eq, step.t, y, sigma));
+        if (trajectory.samples.back().t < step.t) emit(MakeSample(eq, step.t, y, sigma));
         trajectory.end_time = step.t;
         break;
       }
@@ -245,6 +292,7 @@ Trajectory Simulate(const AveragedEquations& eq, const AveragedState& initial,
     }
   }
   trajectory.statistics = integrator.Statistics();
+  if (trajectory.row_count == 1) trajectory.samples.pop_back();
   return trajectory;
 }
 

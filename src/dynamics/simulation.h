@@ -26,11 +26,21 @@
 // σ in the rows is continuous (unwrapped at every internal step); ρ ∈ [0, π]. Near ρ = 0 the
 // azimuth is ill-defined and may turn fast.
 //
+// Bounded work (documented limits): t_end ≤ kMaxSimulationTime (10^9 s, about 32 years);
+// at most kMaxRows (10^7) output rows; at most max_steps CVODE steps (default 10^7). A run
+// whose mean step after kStepProjectionStart steps projects to more than 4 × max_steps steps
+// for the whole span stops at once rather than spending the budget. Either case is the scene's
+// physics out of the model's reach (time scales far below t_end: the averaged equations too
+// stiff for the span), an InputError that names the scene's time scale and what is allowed.
+// Rows can be streamed (the `sink` overload): memory then stays flat whatever the row count.
+//
 // Failure behaviour: options or an initial state out of range throw InputError naming the
-// option, its value and what is allowed; a CVODE failure throws CvodeError (an internal
-// error); more than max_steps internal steps throws std::runtime_error.
+// option, its value and what is allowed; so does a spent step budget (above); any other CVODE
+// failure throws CvodeError (an internal error).
 
 #include <Eigen/Core>
+#include <cstddef>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -39,8 +49,12 @@
 
 namespace gyrophase {
 
+inline constexpr double kMaxSimulationTime = 1e9;  // s, the largest t_end
+inline constexpr long kMaxRows = 10'000'000;       // output rows of one run
+inline constexpr long kStepProjectionStart = 10'000;
+
 struct SimulationOptions {
-  double t_end = 0.0;        // s, > 0
+  double t_end = 0.0;        // s, in (0, kMaxSimulationTime]
   std::optional<double> dt;  // output interval, s, > 0; default t_end / 1000
   MultistepMethod method = MultistepMethod::kAdams;
   double rtol = 1e-10;  // relative tolerance, in [1e-14, 1e-2]
@@ -48,7 +62,7 @@ struct SimulationOptions {
   std::vector<double> stationary_speeds;          // rad/s; stop targets
   double stationary_tolerance = 0.0;              // relative; 0: no stationary-speed stop
   std::optional<Eigen::Vector3d> section_normal;  // body axes; non-zero
-  long max_steps = 200'000'000;
+  long max_steps = kDefaultMaxSteps;  // CVODE steps of the run (cvode_integrator.h), > 0
 };
 
 // Throws InputError for an option out of range.
@@ -70,6 +84,7 @@ std::string_view ToString(Termination termination);
 
 struct Trajectory {
   std::vector<TrajectorySample> samples;  // ascending t, first at t = 0
+  std::size_t row_count = 0;              // rows of the run (samples.size() unless streamed)
   Termination termination = Termination::kEndTime;
   double end_time = 0.0;                           // s
   std::optional<double> stationary_speed;          // rad/s, the speed reached (kStationarySpeed)
@@ -79,5 +94,11 @@ struct Trajectory {
 
 Trajectory Simulate(const AveragedEquations& equations, const AveragedState& initial,
                     const SimulationOptions& options);
+
+// Streaming: every row goes to `sink` as soon as it is computed, in order, and is not kept;
+// the returned trajectory's `samples` hold only the first and the last row, `row_count` all.
+using TrajectorySink = std::function<void(const TrajectorySample&)>;
+Trajectory Simulate(const AveragedEquations& equations, const AveragedState& initial,
+                    const SimulationOptions& options, const TrajectorySink& sink);
 
 }  // namespace gyrophase

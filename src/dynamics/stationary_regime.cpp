@@ -1,6 +1,7 @@
 #include "dynamics/stationary_regime.h"
 
 #include <cmath>
+#include <sstream>
 
 #include "dynamics/cvode_integrator.h"
 #include "model/error.h"
@@ -18,6 +19,7 @@ std::vector<StationarySample> SimulateStationaryRegime(const Energy& energy,
       throw InputError("stationary regime: output times must be >= 0 and ascending");
   if (!(options.rtol > 0 && options.atol > 0))
     throw InputError("stationary regime: tolerances must be > 0");
+  if (options.max_steps <= 0) throw InputError("stationary regime: max_steps must be > 0");
   std::vector<StationarySample> samples;
   if (times.empty()) return samples;
 
@@ -32,9 +34,21 @@ std::vector<StationarySample> SimulateStationaryRegime(const Energy& energy,
     ydot[3] = drift * n.dot(d);
   };
   const Eigen::Vector3d start = n0.normalized();
-  CvodeIntegrator cvode(
-      f, 0.0, {start.x(), start.y(), start.z(), sigma0},
-      {MultistepMethod::kAdams, options.rtol, std::vector<double>(4, options.atol)});
+  CvodeOptions cvode_options{MultistepMethod::kAdams, options.rtol,
+                             std::vector<double>(4, options.atol)};
+  cvode_options.max_steps = options.max_steps;
+  CvodeIntegrator cvode(f, 0.0, {start.x(), start.y(), start.z(), sigma0}, cvode_options);
+  const double span = times.back();
+  auto reject = [&](long steps, double t, bool projected) {
+    std::ostringstream msg;
+    msg.precision(6);
+    const double mean_step = t / static_cast<double>(steps);
+    msg << "the stationary regime is too fast for a span of " << span << " s: " << steps
+        << " CVODE steps reached only t = " << t << " s (mean step " << mean_step << " s)";
+    if (projected) msg << ", so the span needs about " << span / mean_step << " steps";
+    msg << "; allowed: at most " << options.max_steps << " steps (a shorter span: fewer --periods)";
+    throw InputError(msg.str());
+  };
   auto sample = [&](double t, const std::vector<double>& y) {
     const Eigen::Vector3d n(y[0], y[1], y[2]);
     samples.push_back({t, n, y[3], n.normalized().dot(d)});
@@ -44,8 +58,17 @@ std::vector<StationarySample> SimulateStationaryRegime(const Energy& energy,
   if (next < times.size()) cvode.SetStopTime(times.back());
   double reached = 0.0;
   while (next < times.size()) {
-    const auto step = cvode.Step();
+    CvodeIntegrator::StepResult step;
+    try {
+      step = cvode.Step();
+    } catch (const StepBudgetError& e) {
+      reject(e.Steps(), e.T(), false);
+    }
     reached = step.t;
+    const long steps = cvode.StepsTaken();
+    if (steps >= kStationaryProjectionStart && steps % 1024 == 0 && reached > 0.0 &&
+        span / reached * static_cast<double>(steps) > 4.0 * static_cast<double>(options.max_steps))
+      reject(steps, reached, true);
     while (next < times.size() && times[next] <= reached) {
       sample(times[next], times[next] == reached ? cvode.State() : cvode.Interpolate(times[next]));
       ++next;

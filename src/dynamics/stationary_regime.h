@@ -10,19 +10,27 @@
 // the portrait draws). Samples come at the requested times from CVODE's dense output; the
 // marker of an animation therefore moves with the physical speed (slowly near a saddle).
 //
+// Bounded work: at most options.max_steps CVODE steps (default 10^7); a run whose mean step
+// after kStationaryProjectionStart steps projects to more than 4 × max_steps for the span
+// stops at once. Either is an InputError naming the span, the mean step and the budget.
+//
 // Failure behaviour: InputError for unsorted or negative times, a zero n0, tolerances out of
-// range; CvodeError for a CVODE failure.
+// range, a spent step budget (above); CvodeError for any other CVODE failure.
 
 #include <Eigen/Core>
 #include <vector>
 
+#include "dynamics/cvode_integrator.h"
 #include "model/energy.h"
 
 namespace gyrophase {
 
+inline constexpr long kStationaryProjectionStart = 10'000;
+
 struct StationaryRegimeOptions {
   double rtol = 1e-11;
-  double atol = 1e-13;  // for n (unit vector) and σ (rad)
+  double atol = 1e-13;                // for n (unit vector) and σ (rad)
+  long max_steps = kDefaultMaxSteps;  // CVODE steps (cvode_integrator.h), > 0
 };
 
 struct StationarySample {

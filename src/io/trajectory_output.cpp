@@ -1,6 +1,10 @@
 #include "io/trajectory_output.h"
 
+#include <cerrno>
 #include <charconv>
+#include <cstring>
+
+#include "model/error.h"
 
 namespace gyrophase {
 namespace {
@@ -26,25 +30,72 @@ std::string_view Unit(std::string_view column) {
   return "1";
 }
 
-}  // namespace
-
-std::string TrajectoryCsv(const Trajectory& trajectory) {
-  std::string out;
-  out.reserve(200 * (trajectory.samples.size() + 1));
+void AppendHeader(std::string& out) {
   for (size_t i = 0; i < kTrajectoryColumns.size(); ++i) {
     if (i) out += ',';
     out += kTrajectoryColumns[i];
   }
   out += '\n';
-  for (const TrajectorySample& s : trajectory.samples) {
-    const auto row = Row(s);
-    for (size_t i = 0; i < row.size(); ++i) {
-      if (i) out += ',';
-      AppendNumber(out, row[i]);
-    }
-    out += '\n';
+}
+
+void AppendRow(std::string& out, const TrajectorySample& s) {
+  const auto row = Row(s);
+  for (size_t i = 0; i < row.size(); ++i) {
+    if (i) out += ',';
+    AppendNumber(out, row[i]);
   }
+  out += '\n';
+}
+
+}  // namespace
+
+std::string TrajectoryCsv(const Trajectory& trajectory) {
+  std::string out;
+  out.reserve(200 * (trajectory.samples.size() + 1));
+  AppendHeader(out);
+  for (const TrajectorySample& s : trajectory.samples) AppendRow(out, s);
   return out;
+}
+
+TrajectoryCsvStream::TrajectoryCsvStream(const std::string& target) : target_(target) {
+  if (target_ == "-") {
+    out_ = stdout;
+  } else {
+    file_ = std::make_unique<AtomicFile>(target_);
+    out_ = std::fopen(file_->TemporaryPath().c_str(), "wb");
+    if (out_ == nullptr)
+      throw InputError("cannot write '" + target_ + "': " + std::strerror(errno));
+  }
+  buffer_.reserve(kCsvBlockBytes + 4096);
+  AppendHeader(buffer_);
+}
+
+TrajectoryCsvStream::~TrajectoryCsvStream() {
+  if (file_ && out_ != nullptr) std::fclose(out_);  // unfinished: AtomicFile removes the file
+}
+
+void TrajectoryCsvStream::Append(const TrajectorySample& sample) {
+  AppendRow(buffer_, sample);
+  if (buffer_.size() >= kCsvBlockBytes) Flush();
+}
+
+void TrajectoryCsvStream::Flush() {
+  if (!buffer_.empty() && std::fwrite(buffer_.data(), 1, buffer_.size(), out_) != buffer_.size())
+    throw InputError("cannot write '" + target_ + "': " + std::strerror(errno));
+  buffer_.clear();
+}
+
+void TrajectoryCsvStream::Finish() {
+  Flush();
+  if (!file_) {
+    if (std::fflush(out_) != 0) throw InputError("cannot write standard output");
+    return;
+  }
+  std::FILE* out = out_;
+  out_ = nullptr;
+  if (std::fclose(out) != 0)
+    throw InputError("cannot write '" + target_ + "': " + std::strerror(errno));
+  file_->Commit();
 }
 
 nlohmann::json TrajectoryJson(const Trajectory& trajectory, const SimulationOptions& options,

@@ -143,4 +143,29 @@ TEST_F(Cli, PortraitBadInputExitsTwo) {
 }
 
 }  // namespace
+// Hostile work (issue 11 §2): a scene far too stiff for the span ran for minutes; t_end = 1e308
+// was an internal CVODE failure. Both are now input errors (exit 2) naming what is allowed, and
+// leave no partial CSV.
+TEST_F(Cli, SimulateOutOfTheModelsReachExitsTwo) {
+  const std::string stiff = Write("stiff.toml",
+                                  "[rotor]\nunbalance = 1e12\n[suspension]\ngain = 1e-12\n"
+                                  "[spin]\nn = [0.6, 0.3, 0.74]\n");
+  const std::string csv = (dir_ / "rows.csv").string();
+  auto r = RunGyrophase("simulate '" + stiff + "' --t-end 0.5 --csv '" + csv + "'");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("the averaged equations are too stiff for t_end = 0.5 s"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("allowed: at most 10000000 steps"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(csv));
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir_), fs::directory_iterator()), 1);
+  r = RunGyrophase("simulate --t-end 1e308");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("at most 1e9"), std::string::npos) << r.output;
+  r = RunGyrophase("simulate --t-end 10 --dt 1e-6 --json -");  // 1e7 rows
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("allowed: at most 1000000 rows with --json"), std::string::npos)
+      << r.output;
+}
+
 }  // namespace gyrophase
