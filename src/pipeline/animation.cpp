@@ -61,6 +61,13 @@ std::optional<Eigen::Vector3d> RepresentativeStart(const Energy& energy, const P
   return std::nullopt;
 }
 
+// A number for messages, 6 significant digits (1e+308, 2.5).
+std::string Number(double value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
+}
+
 std::string Title(const Orbit& orbit) {
   return orbit.orbit_class == OrbitClass::kSeam ? "seam orbit (3)" : "orbit around a centre (2)";
 }
@@ -71,14 +78,18 @@ Animation MakeAnimation(const Scene& scene, const AnimationOptions& o) {
   if (o.fps <= 0) throw InputError("--fps " + std::to_string(o.fps) + ": allowed: fps > 0");
   if (!(o.duration_s > 0) || !std::isfinite(o.duration_s))
     throw InputError("--duration " + std::to_string(o.duration_s) + ": allowed: a duration > 0 s");
-  if (o.periods && !(*o.periods > 0 && std::isfinite(*o.periods)))
-    throw InputError("--periods " + std::to_string(*o.periods) + ": allowed: a number > 0");
-  if (o.t_end && !(*o.t_end > 0 && std::isfinite(*o.t_end)))
-    throw InputError("--t-end " + std::to_string(*o.t_end) + ": allowed: a time > 0 s");
-  const double frames_exact = std::round(o.fps * o.duration_s);
-  if (frames_exact > kMaxFrames)
-    throw InputError("the animation would have " + std::to_string(static_cast<long>(frames_exact)) +
-                     " frames (fps × duration); allowed: at most " + std::to_string(kMaxFrames));
+  if (o.periods && !(*o.periods > 0 && *o.periods <= kMaxPeriods))
+    throw InputError("--periods " + Number(*o.periods) + ": allowed: a number in (0, " +
+                     Number(kMaxPeriods) + "]");
+  if (o.t_end && !(*o.t_end > 0 && *o.t_end <= kMaxSimulationTime))
+    throw InputError("--t-end " + Number(*o.t_end) + ": allowed: a time in (0, " +
+                     Number(kMaxSimulationTime) + "] s");
+  // In double, before any conversion: fps × 1e308 is inf, not a count of frames.
+  const double frames_exact = std::round(static_cast<double>(o.fps) * o.duration_s);
+  if (!(frames_exact <= kMaxFrames))
+    throw InputError("--fps " + std::to_string(o.fps) + " and --duration " + Number(o.duration_s) +
+                     " s: " + Number(frames_exact) + " frames (fps × duration); allowed: at most " +
+                     std::to_string(kMaxFrames));
   const int frames = std::max(2, static_cast<int>(frames_exact));
 
   Animation a;
@@ -104,10 +115,19 @@ Animation MakeAnimation(const Scene& scene, const AnimationOptions& o) {
       span = 5.0 * scene.rotor.mean_inertia / (e2 * nearest->slope);
     }
     a.times_ = UniformTimes(frames, span);
+    if (!(span <= kMaxSimulationTime))
+      throw InputError("spinup view: the span of five spin-up time constants, " + Number(span) +
+                       " s; allowed: at most " + Number(kMaxSimulationTime) +
+                       " s (give a shorter --t-end)");
     SimulationOptions sim;
     sim.t_end = span;
     sim.dt = span / (frames - 1);
-    const Trajectory trajectory = Simulate(problem.equations, problem.initial, sim);
+    Trajectory trajectory;
+    try {
+      trajectory = Simulate(problem.equations, problem.initial, sim);
+    } catch (const InputError& e) {
+      throw InputError("spinup view over " + Number(span) + " s: " + e.what());
+    }
     // The rows are at k·dt and t_end: exactly the frame times.
     for (size_t k = 0; k < a.times_.size(); ++k)
       a.omegas_.push_back(
@@ -164,7 +184,12 @@ Animation MakeAnimation(const Scene& scene, const AnimationOptions& o) {
   a.times_ = UniformTimes(frames, o.periods.value_or(2.0) * period);
   for (size_t i = 0; i < a.runs_.size(); ++i) {
     DriftRun& run = a.runs_[i];
-    run.samples = SimulateStationaryRegime(energy, starts[i], scene.spin.sigma, a.times_);
+    try {
+      run.samples = SimulateStationaryRegime(energy, starts[i], scene.spin.sigma, a.times_);
+    } catch (const InputError& e) {
+      throw InputError(std::string(ToString(o.view)) + " view over " +
+                       Number(o.periods.value_or(2.0)) + " periods: " + e.what());
+    }
     const auto [lo, hi] = std::minmax_element(
         run.samples.begin(), run.samples.end(),
         [](const StationarySample& x, const StationarySample& y) { return x.sigma < y.sigma; });

@@ -18,9 +18,15 @@
 //   stationary speed nearest the start).
 // The video lasts `duration_s` at `fps` frames per second.
 //
+// Bounded work: at most kMaxFrames frames (fps × duration, checked in double before any
+// conversion, so --duration 1e308 is refused, not overflowed), at most kMaxPeriods nutation
+// periods, a spin-up t_end of at most kMaxSimulationTime (dynamics/simulation.h), and every
+// integration within its CVODE step budget (dynamics/simulation.h, stationary_regime.h).
+//
 // Failure: InputError for options out of range (fps <= 0, a duration or span <= 0, more than
-// kMaxFrames frames), a scene without seam orbits for compare (give from/from2), a spin-up
-// without a stable stationary speed and no t_end.
+// kMaxFrames frames or kMaxPeriods periods), a physics span beyond the step budget, a scene
+// without seam orbits for compare (give from/from2), a spin-up without a stable stationary
+// speed and no t_end.
 
 #include <Eigen/Core>
 #include <cstdint>
@@ -42,7 +48,8 @@ enum class AnimationView { kNutation, kDrift, kSpinUp, kCompare };
 AnimationView ParseAnimationView(std::string_view name);
 const char* ToString(AnimationView view);
 
-inline constexpr int kMaxFrames = 100000;  // about 55 min at 30 fps
+inline constexpr int kMaxFrames = 100000;       // about 55 min at 30 fps
+inline constexpr double kMaxPeriods = 10000.0;  // nutation periods of one animation
 
 struct AnimationOptions {
   AnimationView view = AnimationView::kNutation;

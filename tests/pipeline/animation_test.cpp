@@ -146,7 +146,37 @@ INSTANTIATE_TEST_SUITE_P(
         BadAnimate{"odd MP4 size", "--width 321 --height 180 --duration 0.2 -o a.mp4", "even"},
         BadAnimate{"unknown view", "--view spin -o a.mp4", "nutation, drift, spinup, compare"},
         BadAnimate{"still out of range", "--duration 0.2 --fps 10 --still 5 -o s.png", "--still 5"},
-        BadAnimate{"no output", "--view drift", "-o OUT is required"}));
+        BadAnimate{"no output", "--view drift", "-o OUT is required"},
+        // Hostile sizes (issue 11 §2): refused in double, before any conversion or integration.
+        BadAnimate{"absurd duration", "--duration 1e308 -o a.mp4", "inf frames"},
+        BadAnimate{"absurd periods", "--periods 1e6 -o a.mp4", "--periods 1e+06: allowed"},
+        BadAnimate{"absurd spin-up span", "--view spinup --t-end 1e308 -o a.mp4",
+                   "--t-end 1e+308: allowed"}));
+
+TEST_F(AnimateCli, AbsurdDurationIsNotANegativeFrameCount) {
+  const auto r = Animate("--duration 1e308 -o a.mp4");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_EQ(r.output.find("-9223372036854775808"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("--duration 1e+308 s"), std::string::npos) << r.output;
+}
+
+// A spin-up span within the time limit but far beyond the step budget stops at once (the mean
+// step of the first 10^4 steps projects the span's cost), as an input error about the span.
+TEST(Animation, SpinUpSpanBeyondTheStepBudgetIsAnInputError) {
+  AnimationOptions o;
+  o.view = AnimationView::kSpinUp;
+  o.t_end = 1e7;
+  o.fps = 1;
+  o.duration_s = 2;
+  try {
+    MakeAnimation(LoadScene(std::nullopt), o);
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("spinup view over 1e+07 s"), std::string::npos) << message;
+    EXPECT_NE(message.find("allowed: at most 10000000 steps"), std::string::npos) << message;
+  }
+}
 
 TEST(Animation, FramesSampleUniformPhysicalTimes) {
   AnimationOptions o;
