@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <sys/resource.h>
 #include <sys/stat.h>
+#include <sys/sysmacros.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -142,11 +143,16 @@ TEST_F(AtomicWritesTest, WritesGoThroughToWhatTheUserNamed) {
   EXPECT_TRUE(fs::is_symlink(dir_ / "frames"));
   EXPECT_TRUE(fs::exists(dir_ / "real_frames" / "frame_00000.png"));
   EXPECT_TRUE(fs::exists(dir_ / "real_frames" / "frames.txt"));
-  // A character device is written in place (never renamed over, even as root).
-  EXPECT_EQ(AtomicFile("/dev/null").TemporaryPath(), "/dev/null");
-  WriteFileAtomically("/dev/null", "discarded");
+  // A character device is written in place (never renamed over, even as root). The test makes
+  // its own null device in its folder (mknod needs root; elsewhere the real /dev/null is only
+  // stat'ed, never written: a regression must not replace the machine's /dev/null).
+  const fs::path device = dir_ / "null";
+  const bool own_device = ::mknod(device.c_str(), S_IFCHR | 0666, makedev(1, 3)) == 0;
+  const std::string null_device = own_device ? device.string() : "/dev/null";
+  EXPECT_EQ(AtomicFile(null_device).TemporaryPath(), null_device);
+  if (own_device) WriteFileAtomically(null_device, "discarded");
   struct stat st {};
-  ASSERT_EQ(::stat("/dev/null", &st), 0);
+  ASSERT_EQ(::stat(null_device.c_str(), &st), 0);
   EXPECT_TRUE(S_ISCHR(st.st_mode));
   // A FIFO is written directly to its reader.
   const fs::path fifo = dir_ / "fifo";
