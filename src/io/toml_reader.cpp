@@ -30,6 +30,17 @@ namespace {
 // Arrays are shown in messages up to about this many characters.
 constexpr std::size_t kMaxShownArray = 80;
 
+// Integers of larger magnitude are not all doubles: 2^53 + 1 would silently become 2^53.
+constexpr std::int64_t kMaxExactInteger = std::int64_t{1} << 53;
+const std::string kInexactInteger =
+    "an integer beyond ±2^53 = 9007199254740992 is not exactly a number of double precision; "
+    "write it as a float (e.g. 9.007199254740993e15) if that is meant";
+
+bool ExactInDouble(const TomlValue& v) {
+  const auto i = v.Integer();
+  return !i || (*i >= -kMaxExactInteger && *i <= kMaxExactInteger);
+}
+
 const toml::node& Node(const void* node) { return *static_cast<const toml::node*>(node); }
 const toml::table& Table(const void* table) { return *static_cast<const toml::table*>(table); }
 
@@ -211,6 +222,7 @@ std::optional<double> TomlTable::Number(std::string_view key, const std::functio
   const auto value = Find(key);
   if (!value) return std::nullopt;
   if (!value->IsNumber()) Fail(key, "expected a number", allowed);
+  if (!ExactInDouble(*value)) Fail(key, kInexactInteger, allowed);
   const double v = *value->Number();
   if (!std::isfinite(v) || !ok(v)) Fail(key, "out of range", allowed);
   return v;
@@ -225,6 +237,7 @@ std::optional<std::vector<double>> TomlTable::Numbers(std::string_view key, std:
   std::vector<double> v;
   for (const TomlValue& element : value->Elements()) {
     if (!element.IsNumber()) Fail(key, "every element must be a number", allowed);
+    if (!ExactInDouble(element)) Fail(key, kInexactInteger, allowed);
     v.push_back(*element.Number());
     if (!std::isfinite(v.back())) Fail(key, "every element must be finite", allowed);
   }

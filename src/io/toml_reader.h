@@ -127,10 +127,11 @@ class TomlTable {
   // An integer in [min, max].
   std::optional<std::int64_t> Integer(std::string_view key, std::int64_t min, std::int64_t max,
                                       const std::string& allowed) const;
-  // A finite number (integer or float) for which `ok` holds.
+  // A finite number (integer or float) for which `ok` holds. An integer beyond ±2^53 fails
+  // (it is not exactly a double): a float must be written for it.
   std::optional<double> Number(std::string_view key, const std::function<bool(double)>& ok,
                                const std::string& allowed) const;
-  // An array of min_size..max_size finite numbers.
+  // An array of min_size..max_size finite numbers (integers within ±2^53, as Number).
   std::optional<std::vector<double>> Numbers(std::string_view key, std::size_t min_size,
                                              std::size_t max_size,
                                              const std::string& allowed) const;

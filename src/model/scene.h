@@ -6,8 +6,11 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <functional>
+#include <map>
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include "model/channel.h"
 
@@ -50,6 +53,19 @@ struct Scene {
   SpinParameters spin;
   std::array<ChannelParameters, 3> suspension;  // axes ξ1, ξ2, ξ3
   PortraitOverrides portrait;
+  // Where the file wrote each key, for the messages of checks made after parsing: "[spin] omega"
+  // -> "scene.toml:12:9" (FILE:LINE:COLUMN of the value), and each table: "[spin]" -> where it
+  // starts. Keys the file leaves out are absent (the built-in scene's are "default:LINE:COL").
+  std::map<std::string, std::string, std::less<>> positions;
+
+  // The position of `key` ("[spin] omega"), else of its table ("[spin]"), else `source`.
+  std::string Where(std::string_view key) const {
+    if (auto found = positions.find(key); found != positions.end()) return found->second;
+    if (auto end = key.find(']'); !key.empty() && key.front() == '[' && end != key.npos)
+      if (auto found = positions.find(key.substr(0, end + 1)); found != positions.end())
+        return found->second;
+    return source;
+  }
 };
 
 }  // namespace gyrophase

@@ -10,7 +10,7 @@ namespace {
 
 AveragedState InitialState(const Scene& scene, double omega) {
   if (!scene.spin.n)
-    throw InputError(scene.source +
+    throw InputError(scene.Where("[spin]") +
                      ": [spin] n is missing; a simulation starts from the direction of L in "
                      "body axes; allowed: n = [x, y, z], three finite numbers, not all zero");
   const double L = scene.rotor.mean_inertia * omega;

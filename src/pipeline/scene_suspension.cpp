@@ -23,7 +23,8 @@ double ResolveSpinSpeed(const Scene& scene, const SpinUpAnalysis& analysis) {
   if (stable.empty()) {
     std::ostringstream msg;
     msg.precision(10);
-    msg << scene.source << ": [spin] omega = \"stationary\", but the suspension has no stable "
+    msg << scene.Where("[spin] omega")
+        << ": [spin] omega = \"stationary\", but the suspension has no stable "
         << "stationary speed at rho = " << analysis.options.rho
         << " rad, sigma = " << analysis.options.sigma << " rad; ";
     if (analysis.torque_vanishes)

@@ -36,7 +36,13 @@ std::string PinLlvmpipeCodePath() {
 
 void* OpenLibrary(std::initializer_list<const char*> names, const char* package) {
   std::string reasons;
+  const char* unavailable = std::getenv("GYROPHASE_UNAVAILABLE_GL_LIBRARIES");
+  const bool simulated = unavailable != nullptr && std::string_view(unavailable) == "1";
   for (const char* name : names) {
+    if (simulated) {
+      reasons = "GYROPHASE_UNAVAILABLE_GL_LIBRARIES=1 (a test)";
+      break;
+    }
     if (void* library = ::dlopen(name, RTLD_NOW | RTLD_LOCAL)) return library;
     reasons += std::string(reasons.empty() ? "" : "; ") + ::dlerror();
   }

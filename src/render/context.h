@@ -12,11 +12,18 @@
 // Determinism: before the first context, MakeContext sets LP_NATIVE_VECTOR_WIDTH=128 unless
 // the user set it, so llvmpipe takes the same code path on every x86-64 CPU (same pixels on
 // any machine, run after run, and through both backends).
+//
+// A backend that cannot start is the machine's state, not a bug: BackendUnavailable is an
+// InputError (exit status 2), its message names the Debian package to install. For tests, the
+// environment variable GYROPHASE_UNAVAILABLE_GL_LIBRARIES=1 makes every GL library fail to
+// load, as on a machine without libOSMesa and libEGL.
 
 #include <memory>
 #include <stdexcept>
 #include <string>
 #include <string_view>
+
+#include "model/error.h"
 
 namespace gyrophase::render {
 
@@ -27,9 +34,9 @@ Backend ParseBackend(std::string_view name);
 const char* BackendName(Backend backend);
 
 // A backend that cannot start: the message says why and which Debian package provides it.
-class BackendUnavailable : public std::runtime_error {
+class BackendUnavailable : public InputError {
  public:
-  using std::runtime_error::runtime_error;
+  using InputError::InputError;
 };
 
 class RenderContext {

@@ -27,8 +27,9 @@ std::vector<ClosedFormSpeed> ClosedFormSpeeds(const RegulatorParameters& r) {
     const double im_pg = (P * std::conj(G)).imag();
     if (f.n0 > 0 && std::norm(G) > 0) {
       const double delta = im_pg / (f.Q * f.Q * 2.0 * f.n0 * std::norm(G));
-      out.push_back(
-          {"(2.14) filter: Ω ≈ (1 + Δ)/T4, Δ = Q⁻² Im PḠ/(2 n0 |G|²)", (1.0 + delta) / f.T4, true});
+      const double omega = (1.0 + delta) / f.T4;
+      if (std::isfinite(omega))  // overflowing terms give no closed form (never NaN in JSON)
+        out.push_back({"(2.14) filter: Ω ≈ (1 + Δ)/T4, Δ = Q⁻² Im PḠ/(2 n0 |G|²)", omega, true});
     }
     return out;
   }

@@ -8,6 +8,8 @@
 //                           + Ω⁴τ²T3Tε² = 0, and (2.11) Ω0² ≈ [T3(τ − ετ − εT)]⁻¹
 //   (2.14) filter:          Ω ≈ (1 + Δ)/T4, Δ = +Q⁻² Im PḠ / (2 n0 |G|²) at Ω = 1/T4,
 //                           P, G of the regulator without the filter
+// Only finite speeds are reported: a form whose terms overflow (or whose Ω² is not positive) is
+// left out.
 
 #include <vector>
 

@@ -1,4 +1,4 @@
 gyrophase_add_test(test_io
-  SOURCES scene_file_test.cpp toml_reader_test.cpp atomic_output_test.cpp video_test.cpp
+  SOURCES scene_file_test.cpp scene_domain_test.cpp toml_reader_test.cpp atomic_output_test.cpp video_test.cpp
   LIBS gyrophase_io)
 target_link_libraries(test_io PRIVATE PkgConfig::FFmpeg)

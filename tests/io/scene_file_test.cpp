@@ -107,8 +107,9 @@ INSTANTIATE_TEST_SUITE_P(
                  {"bad.toml:2:", "unbalance_direction", "zero vector"}},
         BadScene{
             "zero n", "[spin]\nn = [0, 0, 0]\n", {"bad.toml:2:", "n = [0, 0, 0]", "zero vector"}},
-        BadScene{
-            "negative stiffness", "[suspension]\nk0 = -1\n", {"bad.toml:2:", "k0 = -1", "> 0"}},
+        BadScene{"negative stiffness",
+                 "[suspension]\nk0 = -1\n",
+                 {"bad.toml:2:", "k0 = -1", "[1e-06, 1e+09]"}},
         BadScene{"negative kappa", "[suspension.z]\nkappa = -3\n", {"bad.toml:2:", "kappa"}},
         BadScene{
             "improper rational",
