@@ -13,6 +13,11 @@ Eigen::Vector3d TangentGradient(const Energy& energy, const Eigen::Vector3d& n) 
   return g - g.dot(n) * n;
 }
 
+double DeviationRoundingError(const Energy& energy, const Eigen::Vector3d& n) {
+  const Eigen::Vector3d m = n.cwiseAbs();
+  return 8.0 * 0x1p-53 * (m.dot(energy.Q_traceless.cwiseAbs() * m) + energy.b.cwiseAbs().dot(m));
+}
+
 Eigen::Vector3d LevelTangent(const Energy& energy, const Eigen::Vector3d& n) {
   return n.cross(energy.Gradient(n)).normalized();
 }
@@ -36,6 +41,31 @@ Eigen::Vector3d ProjectOntoLevel(const Energy& energy, const Eigen::Vector3d& p,
     const double g2 = G.squaredNorm();
     if (g2 == 0.0) break;
     const Eigen::Vector3d step = (u - n.dot(Qn) - energy.b.dot(n)) / g2 * G;
+    n = (n + step).normalized();
+    // Newton converges quadratically: a step at the rounding level of |n| ends it.
+    if (step.squaredNorm() <= 1e-30) break;
+  }
+  return n;
+}
+
+Eigen::Vector3d ProjectOntoLevelOf(const Energy& energy, const Eigen::Vector3d& p,
+                                   const Eigen::Vector3d& reference) {
+  const Eigen::Vector3d& c = reference;
+  const Eigen::Vector3d gc = 2.0 * energy.Q_traceless * c + energy.b;
+  const double lambda = 0.5 * c.dot(gc);
+  const Eigen::Vector3d Gc = gc - 2.0 * lambda * c;
+  const Eigen::Matrix3d H = energy.Q_traceless - lambda * Eigen::Matrix3d::Identity();
+  auto difference = [&](const Eigen::Vector3d& n) {
+    const Eigen::Vector3d e = n - c;
+    return e.dot(H * e) + Gc.dot(e);
+  };
+  Eigen::Vector3d n = p.normalized();
+  for (int iteration = 0; iteration < 8; ++iteration) {
+    const Eigen::Vector3d g = 2.0 * energy.Q_traceless * n + energy.b;
+    const Eigen::Vector3d G = g - g.dot(n) * n;
+    const double g2 = G.squaredNorm();
+    if (g2 == 0.0) break;
+    const Eigen::Vector3d step = -difference(n) / g2 * G;
     n = (n + step).normalized();
     // Newton converges quadratically: a step at the rounding level of |n| ends it.
     if (step.squaredNorm() <= 1e-30) break;

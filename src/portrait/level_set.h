@@ -18,6 +18,14 @@ Eigen::Vector3d LevelTangent(const Energy& energy, const Eigen::Vector3d& n);
 // κ_g = |tᵀ(2Q)t − n·∇U| / |G| (t the unit tangent). Infinite at an equilibrium.
 double LevelCurvature(const Energy& energy, const Eigen::Vector3d& n);
 
+// A bound on the rounding error of energy.Deviation(n) in double arithmetic: 8 units of roundoff
+// (2^-53) of the sum of the magnitudes of its terms, Σ|n_i||Q'_ij||n_j| + Σ|b_i||n_i| (the
+// standard bound γ_k·Σ|terms| for the k ≤ 6 operations behind each term, with a factor 2 to
+// spare). Two levels closer than the sum of their bounds are equal to working precision
+// (docs/model.md §4: coincident saddle levels; small orbits about a centre, whose offset from the
+// centre's level is below it).
+double DeviationRoundingError(const Energy& energy, const Eigen::Vector3d& n);
+
 // Levels are given as u = U2 − energy.offset (Energy::Deviation), which resolves them better.
 //
 // Newton onto both surfaces |n| = 1 and U2(n) − offset = u from a nearby point p (corrections
@@ -25,6 +33,14 @@ double LevelCurvature(const Energy& energy, const Eigen::Vector3d& n);
 // and on the quadric to a few ulps of u; p must be near the level (a fraction of the distance to
 // the nearest equilibrium), or the result may lie on a neighbouring branch.
 Eigen::Vector3d ProjectOntoLevel(const Energy& energy, const Eigen::Vector3d& p, double u);
+
+// The same onto the level of the unit vector `reference`, with the level difference formed without
+// cancellation: for unit n and c, with g = 2Q'c + b, λ = c·g/2 and G = g − 2λc,
+//   U(n) − U(c) = (n − c)ᵀ(Q' − λI)(n − c) + G·(n − c)   (since c·(n − c) = −|n − c|²/2),
+// accurate to a few ulps of its own terms rather than of |U|: near c (a small orbit about a
+// centre, docs/model.md §4) the level is resolved far below ulp(U).
+Eigen::Vector3d ProjectOntoLevelOf(const Energy& energy, const Eigen::Vector3d& p,
+                                   const Eigen::Vector3d& reference);
 
 // The gradient line dn/dU = G/|G|² from `start` (|n| = 1, not an equilibrium) to the level u:
 // a point on that level reached without crossing any other orbit twice. RK4 in U with steps

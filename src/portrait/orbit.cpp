@@ -35,6 +35,52 @@ double SectionCrossing(const TaylorFlow& flow, const Eigen::Vector3d& w, const E
   return tau;
 }
 
+// The root of h'(τ) = d·n'(τ) in [lo, hi], where h' changes sign: bisection safeguarding the
+// secant (the Illinois variant), to the resolution of τ; then h there, from the dense output.
+double ExtremumOfH(const TaylorFlow& flow, const Eigen::Vector3d& d, double lo, double hi,
+                   double slope_lo, double slope_hi) {
+  for (int iteration = 0; iteration < 100 && hi - lo > 1e-16 * std::max(1.0, hi); ++iteration) {
+    double tau = (lo * slope_hi - hi * slope_lo) / (slope_hi - slope_lo);
+    if (!(tau > lo && tau < hi)) tau = 0.5 * (lo + hi);
+    const double slope = d.dot(flow.Derivative(tau));
+    if (slope == 0.0) return d.dot(flow.Position(tau));
+    if ((slope < 0.0) == (slope_lo < 0.0)) {
+      lo = tau;
+      slope_lo = slope;
+      slope_hi *= 0.5;
+    } else {
+      hi = tau;
+      slope_hi = slope;
+      slope_lo *= 0.5;
+    }
+  }
+  return d.dot(flow.Position(0.5 * (lo + hi)));
+}
+
+// Scans h' = d·n' over the sample times of one Taylor step and records the extrema of h between
+// them (at most one per sample interval: samples are ≤ max_point_turn / curvature apart, a small
+// fraction of the distance between two extrema of the linear function h on the level curve).
+class HExtrema {
+ public:
+  void Begin(const TaylorFlow& flow, const Eigen::Vector3d& d) {
+    tau_ = 0.0;
+    slope_ = d.dot(flow.Derivative(0.0));
+  }
+  void To(const TaylorFlow& flow, const Eigen::Vector3d& d, double tau, ClosedOrbit& orbit) {
+    const double slope = d.dot(flow.Derivative(tau));
+    if ((slope_ < 0.0 && slope > 0.0) || (slope_ > 0.0 && slope < 0.0)) {
+      const double h = ExtremumOfH(flow, d, tau_, tau, slope_, slope);
+      orbit.h_min = std::min(orbit.h_min, h);
+      orbit.h_max = std::max(orbit.h_max, h);
+    }
+    tau_ = tau;
+    slope_ = slope;
+  }
+
+ private:
+  double tau_ = 0.0, slope_ = 0.0;
+};
+
 void Record(ClosedOrbit& orbit, const Eigen::Vector3d& n, const Eigen::Vector3d& d) {
   const double h = n.dot(d);
   orbit.h_min = std::min(orbit.h_min, h);
@@ -90,6 +136,7 @@ ClosedOrbit TraceClosedOrbit(const Energy& energy, const Eigen::Vector3d& start,
   orbit.points.push_back(n0);
 
   TaylorFlow flow;
+  HExtrema extrema;
   Eigen::Vector3d n = n0;
   double time = 0.0, h_integral = 0.0, reach = 0.0;
   double g_previous = 0.0;
@@ -103,6 +150,7 @@ ClosedOrbit TraceClosedOrbit(const Energy& energy, const Eigen::Vector3d& start,
         std::min(options.max_point_spacing, options.max_point_turn / LevelCurvature(energy, n));
     const int samples = std::max(1, static_cast<int>(std::ceil(speed * tau / spacing)));
     double tau_previous = 0.0;
+    extrema.Begin(flow, energy.d);
     for (int j = 1; j <= samples; ++j) {
       const double tau_j = tau * j / samples;
       const Eigen::Vector3d p = flow.Position(tau_j);
@@ -115,17 +163,20 @@ ClosedOrbit TraceClosedOrbit(const Energy& energy, const Eigen::Vector3d& start,
                                    : -1.0;
       const Eigen::Vector3d closing = tau_cross >= 0.0 ? flow.Position(tau_cross) : p;
       if (tau_cross >= 0.0 && (closing - n0).norm() <= std::min(1e-6, 1e-3 * reach)) {
+        extrema.To(flow, energy.d, tau_cross, orbit);
         orbit.period = time + tau_cross;
         h_integral += flow.IntegralOf(energy.d, tau_cross);
         orbit.mean_h = h_integral / orbit.period;
         orbit.mean_sigma_rate = energy.SigmaRate(orbit.mean_h);
         orbit.closing_error = (closing - n0).norm();
-        orbit.points.push_back(ProjectOntoLevel(energy, closing, level));
+        orbit.points.push_back(ProjectOntoLevelOf(energy, closing, n0));
+        Record(orbit, orbit.points.back(), energy.d);
         orbit.h_changes_sign = orbit.h_min < 0.0 && orbit.h_max > 0.0;
         orbit.steps = step + 1;
         if (!options.keep_points) orbit.points.clear();
         return orbit;
       }
+      extrema.To(flow, energy.d, tau_j, orbit);
       armed = armed || g < 0.0;
       g_previous = g;
       tau_previous = tau_j;
@@ -137,7 +188,11 @@ ClosedOrbit TraceClosedOrbit(const Energy& energy, const Eigen::Vector3d& start,
     }
     h_integral += flow.IntegralOf(energy.d, tau);
     time += tau;
-    n = ProjectOntoLevel(energy, flow.Position(tau), level);
+    // Onto the level of the start point itself (ProjectOntoLevelOf), not onto its rounded value:
+    // on an orbit close to a centre the offset U − U_centre is only a few hundred ulps of U, and
+    // a projection onto the rounded level would move the point across the orbit by
+    // ~ulp(U)/|∇U| each step (a relative jitter of the radius that shows in the period).
+    n = ProjectOntoLevelOf(energy, flow.Position(tau), n0);
     Record(orbit, n, energy.d);
     orbit.points.push_back(n);
   }

@@ -1,8 +1,9 @@
 #pragma once
 // One closed orbit of n' = (1/L) n × ∇U2 on the sphere (docs/model.md §4): the level curve through
 // a start point, traced in time by the Taylor integrator (portrait/taylor_flow.h), each step
-// projected back onto both surfaces |n| = 1 and U2 = U. The orbit is closed exactly by the
-// Poincaré section through the start point normal to the velocity there, its crossing solved by
+// projected back onto both surfaces |n| = 1 and U2 = U2(start), the level difference formed
+// relative to the start point without cancellation (level_set.h, ProjectOntoLevelOf). The orbit
+// is closed exactly by the Poincaré section through the start point normal to the velocity there, its crossing solved by
 // Newton on the dense output. Along with the curve the tracer integrates
 //
 //   T = ∮ dl / |n'|   (the time itself)   and   ∫ h dt, h = n·d,   so ⟨h⟩ = (1/T) ∫_0^T h dt,
@@ -30,10 +31,12 @@ struct OrbitOptions {
 
 struct ClosedOrbit {
   double U = 0.0;
-  double period = 0.0;              // T, in the time unit of L (s for SI coefficients)
-  double mean_h = 0.0;              // ⟨h⟩ over one period
-  double mean_sigma_rate = 0.0;     // −(M g e / L)⟨h⟩, rad per time unit
-  double h_min = 0.0, h_max = 0.0;  // over the polyline samples
+  double period = 0.0;           // T, in the time unit of L (s for SI coefficients)
+  double mean_h = 0.0;           // ⟨h⟩ over one period
+  double mean_sigma_rate = 0.0;  // −(M g e / L)⟨h⟩, rad per time unit
+  // Extrema of h = n·d along the orbit: at the roots of dh/dt = d·n' of the Taylor dense output
+  // (not at polyline vertices), so to ~1e-15; h_changes_sign = h_min < 0 < h_max.
+  double h_min = 0.0, h_max = 0.0;
   Eigen::Vector3d n_min = Eigen::Vector3d::Zero(), n_max = Eigen::Vector3d::Zero();  // per axis
   bool h_changes_sign = false;
   // On both surfaces to ~1e-15; first = the start point, last = the closing point (they agree to
