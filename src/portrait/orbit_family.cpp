@@ -7,13 +7,15 @@
 
 #include "model/error.h"
 #include "portrait/level_set.h"
+#include "portrait/separatrix.h"
 
 namespace gyrophase {
 namespace {
 
 // Class and family of a traced orbit (its points oriented along the flow; L > 0, so U2 is below
 // the level on the orbit's left).
-Orbit Classify(const EquilibriumSet& set, const ReebGraph& graph, ClosedOrbit traced) {
+Orbit Classify(const Energy& energy, const EquilibriumSet& set, const ReebGraph& graph,
+               ClosedOrbit traced) {
   Orbit orbit;
   static_cast<ClosedOrbit&>(orbit) = std::move(traced);
   const CentreSplit split = SplitCentres(set, orbit.points, true);
@@ -31,6 +33,32 @@ Orbit Classify(const EquilibriumSet& set, const ReebGraph& graph, ClosedOrbit tr
     }
   }
   if (orbit.family < 0 || best > 1e-9 * (1.0 + std::abs(orbit.U))) {
+    // An orbit between two saddle levels that were merged because they coincide to working
+    // precision (separatrix.h): the band cannot be resolved, say so (docs/model.md §4).
+    for (const auto& [i, j] : graph.coincident_saddle_levels) {
+      const Equilibrium& a = set.equilibria[static_cast<size_t>(i)];
+      const Equilibrium& b = set.equilibria[static_cast<size_t>(j)];
+      const double u = orbit.U - energy.offset;
+      const double slack =
+          DeviationRoundingError(energy, a.n) + DeviationRoundingError(energy, b.n);
+      const double lo = std::min(energy.Deviation(a.n), energy.Deviation(b.n)) - slack;
+      const double hi = std::max(energy.Deviation(a.n), energy.Deviation(b.n)) + slack;
+      if (u < lo || u > hi) continue;
+      const double gap = LevelGap(energy, a, b);
+      std::ostringstream message;
+      message.precision(17);
+      message << "orbit: the orbit at U = " << orbit.U << " lies between the levels of saddles "
+              << i << " (U = " << a.U << ") and " << j << " (U = " << b.U << "), ";
+      if (gap <= slack)
+        message << "which coincide to working precision (gap " << gap << ", rounding " << slack
+                << "): its family cannot be decided";
+      else
+        message << "which differ by " << gap << " (above the rounding of U, " << slack
+                << ", but below the separatrix tracer's level resolution, "
+                   "SeparatrixOptions::level_tolerance · scale): the thin seam band between them "
+                   "is not resolved";
+      throw InputError(message.str());
+    }
     std::ostringstream message;
     message.precision(17);
     message << "portrait: the orbit at U = " << orbit.U << " (class " << ToString(orbit.orbit_class)
@@ -64,7 +92,7 @@ Orbit OrbitThrough(const Energy& energy, const EquilibriumSet& set, const ReebGr
   }
   OrbitOptions with_points = options;
   with_points.keep_points = true;
-  return Finish(Classify(set, graph, TraceClosedOrbit(energy, n, with_points)), options);
+  return Finish(Classify(energy, set, graph, TraceClosedOrbit(energy, n, with_points)), options);
 }
 
 Orbit OrbitAtLevel(const Energy& energy, const EquilibriumSet& set, const ReebGraph& graph,
@@ -111,7 +139,7 @@ Orbit OrbitAtLevel(const Energy& energy, const EquilibriumSet& set, const ReebGr
     const double r = std::min(1e-3, 0.5 * std::sqrt(std::abs(U - e.U) / std::abs(start.curvature)));
     const Eigen::Vector3d from = e.n * std::cos(r) + start.direction * std::sin(r);
     const Eigen::Vector3d on_level = GradientLineToLevel(energy, from, e.n, U - energy.offset);
-    Orbit orbit = Classify(set, graph, TraceClosedOrbit(energy, on_level, with_points));
+    Orbit orbit = Classify(energy, set, graph, TraceClosedOrbit(energy, on_level, with_points));
     if (orbit.family == family_index) return Finish(std::move(orbit), options);
   }
   std::ostringstream message;

@@ -145,6 +145,8 @@ ReebGraph BuildReebGraph(const EquilibriumSet& set, const std::vector<Separatrix
         graph.families.push_back(seam);
       }
     } else if (a.to == b.saddle && b.to == a.saddle) {
+      if (a.level_gap > 0.0 || b.level_gap > 0.0)
+        graph.coincident_saddle_levels.emplace_back(a.saddle, b.saddle);
       for (const Separatrix& s : separatrices)
         for (const SeparatrixBranch& branch : s.branches)
           if (branch.end == s.saddle) Inconsistent("a saddle both homoclinic and heteroclinic");

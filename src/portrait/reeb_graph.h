@@ -13,6 +13,7 @@
 // `seam` when both sides hold at least two (type "3"). `around` lists the centres on the side
 // holding exactly one (on a tie, or for a seam, the side where U2 is below the orbit's level).
 
+#include <utility>
 #include <vector>
 
 #include "portrait/equilibria.h"
@@ -35,6 +36,10 @@ struct OrbitFamily {
 struct ReebGraph {
   std::vector<OrbitFamily> families;    // sorted by (U_min, U_max)
   std::vector<double> critical_levels;  // ascending, distinct
+  // Pairs of heteroclinic saddles merged although their levels differ (Separatrix::level_gap > 0:
+  // within rounding, or within the tracer's level_tolerance): orbits between their levels cannot
+  // be placed in a family (OrbitThrough says so, with the reason).
+  std::vector<std::pair<int, int>> coincident_saddle_levels;
 };
 
 // The lobes of a homoclinic saddle are found from its loops (portrait/sides.h). Throws

@@ -13,10 +13,21 @@
 namespace gyrophase {
 namespace {
 
+// The sum of the rounding errors of two equilibria's levels (level_set.h).
+double LevelRounding(const Energy& energy, const Equilibrium& a, const Equilibrium& b) {
+  return DeviationRoundingError(energy, a.n) + DeviationRoundingError(energy, b.n);
+}
+
+// Whether saddles a and b are at one level (contract in separatrix.h, level_tolerance).
+bool SameLevel(const Energy& energy, const Equilibrium& a, const Equilibrium& b,
+               double level_tolerance) {
+  return LevelGap(energy, a, b) <=
+         std::max(level_tolerance * energy.Scale(), LevelRounding(energy, a, b));
+}
+
 SeparatrixBranch TraceBranch(const Energy& energy, const EquilibriumSet& set, int saddle,
                              const Eigen::Vector3d& direction, const SeparatrixOptions& options) {
   const Equilibrium& s = set.equilibria[static_cast<size_t>(saddle)];
-  const double level_tolerance = options.level_tolerance * energy.Scale();
   const double level = energy.Deviation(s.n);
   SeparatrixBranch branch;
   branch.points.push_back(s.n);
@@ -38,7 +49,7 @@ SeparatrixBranch TraceBranch(const Energy& energy, const EquilibriumSet& set, in
       const double distance = (n - e.n).norm();
       nearest = std::min(nearest, distance);
       const bool same_level =
-          e.type == EquilibriumType::kSaddle && std::abs(e.U - s.U) <= level_tolerance;
+          e.type == EquilibriumType::kSaddle && SameLevel(energy, s, e, options.level_tolerance);
       if (same_level && distance <= options.end_distance &&
           (left_start || static_cast<int>(k) != saddle)) {
         branch.end = static_cast<int>(k);
@@ -62,7 +73,34 @@ SeparatrixBranch TraceBranch(const Energy& energy, const EquilibriumSet& set, in
   throw std::runtime_error(message.str());
 }
 
+// The honest limit of the branch tracer (separatrix.h, min_curvature_ratio): InputError naming the
+// equilibrium, its curvatures and the reason.
+void RequireResolvableCurvatures(const EquilibriumSet& set, const SeparatrixOptions& options) {
+  for (size_t i = 0; i < set.equilibria.size(); ++i) {
+    const Equilibrium& e = set.equilibria[i];
+    const double small = std::min(std::abs(e.curvature[0]), std::abs(e.curvature[1]));
+    const double large = std::max(std::abs(e.curvature[0]), std::abs(e.curvature[1]));
+    const double ratio = small / large;
+    if (ratio >= options.min_curvature_ratio) continue;
+    std::ostringstream message;
+    message.precision(17);
+    message << "portrait: equilibrium " << i << " (" << ToString(e.type) << ") at n = (" << e.n.x()
+            << ", " << e.n.y() << ", " << e.n.z() << "), U = " << e.U
+            << ", has tangent-Hessian eigenvalues " << e.curvature[0] << ", " << e.curvature[1]
+            << " (ratio " << ratio << " < " << options.min_curvature_ratio
+            << "): the portrait is that close to a bifurcation (nearly a circle of equilibria, as "
+               "for a nearly axisymmetric rotor), its separatrix branches run ~sqrt(ratio) rad "
+               "apart and the critical levels differ by ~ratio·|U|, below what the separatrix "
+               "tracer resolves";
+    throw InputError(message.str());
+  }
+}
+
 }  // namespace
+
+double LevelGap(const Energy& energy, const Equilibrium& a, const Equilibrium& b) {
+  return std::abs(energy.Deviation(a.n) - energy.Deviation(b.n));
+}
 
 void Validate(const SeparatrixOptions& o) {
   auto positive = [](double v, double below) { return std::isfinite(v) && v > 0.0 && v < below; };
@@ -78,11 +116,14 @@ void Validate(const SeparatrixOptions& o) {
   RequireOption(positive(o.max_point_turn, 1.0), s, "max_point_turn", o.max_point_turn,
                 "a turn in (0, 1) rad");
   RequireOption(o.max_steps >= 1, s, "max_steps", o.max_steps, "at least 1");
+  RequireOption(positive(o.min_curvature_ratio, 1.0), s, "min_curvature_ratio",
+                o.min_curvature_ratio, "a ratio in (0, 1)");
 }
 
 std::vector<Separatrix> TraceSeparatrices(const Energy& energy, const EquilibriumSet& set,
                                           const SeparatrixOptions& options) {
   Validate(options);
+  if (set.saddles > 0) RequireResolvableCurvatures(set, options);
   std::vector<Separatrix> result;
   for (size_t i = 0; i < set.equilibria.size(); ++i) {
     const Equilibrium& s = set.equilibria[i];
@@ -101,6 +142,10 @@ std::vector<Separatrix> TraceSeparatrices(const Energy& energy, const Equilibriu
       if (end != separatrix.saddle) {
         separatrix.homoclinic = false;
         separatrix.to = end;
+        const Equilibrium& other = set.equilibria[static_cast<size_t>(end)];
+        separatrix.level_gap = LevelGap(energy, s, other);
+        separatrix.levels_coincide_to_working_precision =
+            separatrix.level_gap <= LevelRounding(energy, s, other);
       }
     }
     result.push_back(std::move(separatrix));
