@@ -40,8 +40,11 @@ SecularProblem MakeSecularProblem(const Energy& energy) {
         "term): every direction is an equilibrium");
   }
   p.t = (q.array() - p.c) / p.s;
-  // Eigenvalues of Q are accurate to a few ulps of ‖Q‖; closer than that they are equal.
-  const double equal = 64.0 * kEps * (1.0 + std::abs(p.c) / p.s + p.t.cwiseAbs().maxCoeff());
+  // Eigenvalues of Q are accurate to a few ulps of ‖Q‖ (Q_traceless = Q − offset·I carries the
+  // rounding of ‖Q‖ ~ |offset|, not of its own size); closer than that they are equal.
+  const double equal =
+      64.0 * kEps *
+      (1.0 + (std::abs(energy.offset) + std::abs(p.c)) / p.s + p.t.cwiseAbs().maxCoeff());
   for (int i = 1; i < 3; ++i) {
     if (p.t[i] - p.t[p.cluster[i - 1]] <= equal)
       p.cluster[i] = p.cluster[i - 1];
@@ -260,7 +263,13 @@ EquilibriumSet FindEquilibria(const Energy& energy, const EquilibriumOptions& op
       if (p.cluster[k] == p.cluster[i]) {
         ++cluster_size;
         if (k != i && p.beta[k] != 0.0) feasible = false;
-        exact_cluster = exact_cluster && std::abs(p.beta[k]) <= 4.0 * kEps;
+        // b̃ on the cluster's span at the rounding level of the rotation that computed it
+        // (a few ulps of |β| times the eigenvectors' error, ‖Q‖/s ulps): exactly 0 in exact
+        // arithmetic (a spherical rotor, or an axisymmetric one with d on its axis), so a circle
+        // (docs/model.md §4).
+        exact_cluster = exact_cluster &&
+                        std::abs(p.beta[k]) <= 16.0 * kEps * (1.0 + std::abs(energy.offset) / p.s) *
+                                                   (1.0 + p.beta.norm());
         continue;
       }
       m[k] = -p.beta[k] / (p.t[k] - p.t[i]);
