@@ -64,7 +64,13 @@ inline constexpr KeyDomain kKineticMoment{
     "beyond 1e7 the inertia term swamps the gravity term below double precision and the "
     "orbits near the saddles do not close"};
 inline constexpr KeyDomain kMoment{-1e9, 1e9, false, "N·m",
-                                   "M g e and e² Re N1 over the rotors and suspensions above"};
+                                   "M g e over the rotors and suspensions above"};
+// Beyond ±1e8 N·m the suspension term of a rotor with the default inertia splitting makes the
+// tangent-Hessian ratio of U2's equilibria fall below SeparatrixOptions::min_curvature_ratio
+// (1e-6): the separatrices could no longer be traced.
+inline constexpr KeyDomain kSuspensionTerm{
+    -1e8, 1e8, false, "N·m",
+    "e² Re N1; beyond 1e8 N·m it flattens U2 across d below what the separatrix tracer resolves"};
 
 // Derived bounds, where the coefficients of U2 are known at parse time: L = I0·Ω (a numeric
 // [spin] omega, no [portrait] kinetic_moment) is at most kKineticMoment.upper, and the gravity

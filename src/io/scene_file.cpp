@@ -209,7 +209,7 @@ void ReadPortrait(const Table& t, PortraitOverrides& p) {
   namespace domain = io::scene_domain;
   p.kinetic_moment = InDomain(t, "kinetic_moment", domain::kKineticMoment);
   p.gravity_moment = InDomain(t, "gravity_moment", domain::kMoment);
-  p.suspension_term = InDomain(t, "suspension_term", domain::kMoment);
+  p.suspension_term = InDomain(t, "suspension_term", domain::kSuspensionTerm);
 }
 
 // Fails at the first of `keys` ({table, key}) that the file sets, else at the last one's table.

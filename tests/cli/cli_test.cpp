@@ -151,12 +151,11 @@ TEST_F(Cli, SimulateOutOfTheModelsReachExitsTwo) {
                                   "[rotor]\nunbalance = 1e12\n[suspension]\ngain = 1e-12\n"
                                   "[spin]\nn = [0.6, 0.3, 0.74]\n");
   const std::string csv = (dir_ / "rows.csv").string();
+  // The scene domain refuses it before any integration (the budget itself: bounded_work_test).
   auto r = RunGyrophase("simulate '" + stiff + "' --t-end 0.5 --csv '" + csv + "'");
   EXPECT_EQ(r.status, 2) << r.output;
-  EXPECT_NE(r.output.find("the averaged equations are too stiff for t_end = 0.5 s"),
-            std::string::npos)
-      << r.output;
-  EXPECT_NE(r.output.find("allowed: at most 10000000 steps"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("stiff.toml:2:13: [rotor] unbalance = "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("radius of gyration"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(csv));
   EXPECT_EQ(std::distance(fs::directory_iterator(dir_), fs::directory_iterator()), 1);
   r = RunGyrophase("simulate --t-end 1e308");

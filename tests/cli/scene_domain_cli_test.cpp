@@ -143,7 +143,7 @@ INSTANTIATE_TEST_SUITE_P(
         KeyBound{"portrait", "kinetic_moment", "1e-6", "1e7", "0.99e-6", "1.01e7",
                  "gravity_moment = 5e-4\nsuspension_term = 1e-13\n"},
         KeyBound{"portrait", "gravity_moment", "-1e9", "1e9", "-1.01e9", "1.01e9"},
-        KeyBound{"portrait", "suspension_term", "-1e9", "1e9", "-1.01e9", "1.01e9"}));
+        KeyBound{"portrait", "suspension_term", "-1e8", "1e8", "-1.01e8", "1.01e8"}));
 
 using SceneDomainCliOnce = SceneDomainFiles;
 

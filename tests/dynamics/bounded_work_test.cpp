@@ -31,9 +31,11 @@ std::string InputErrorOf(const std::function<void()>& f) {
 // [rotor] unbalance = 1e12 with [suspension] gain = 1e-12: the suspension term e² N1 makes n turn
 // on time scales far below the span; before the budget this ran for minutes.
 TEST(BoundedWork, TooStiffSceneIsAnInputErrorNamingTheBudget) {
-  const Scene scene = ParseScene(
-      "[rotor]\nunbalance = 1e12\n[suspension]\ngain = 1e-12\n[spin]\nn = [0.6, 0.3, 0.74]\n",
-      "stiff.toml");
+  // Outside the scene domain (the unbalance exceeds the rotor's radius of gyration, so a scene
+  // file cannot state it: io/scene_domain.h), but the equations themselves must still stop.
+  Scene scene = ParseScene("[spin]\nn = [0.6, 0.3, 0.74]\n", "stiff.toml");
+  scene.rotor.unbalance = 1e12;
+  for (ChannelParameters& axis : scene.suspension) axis.gain = 1e-12;
   const SceneProblem problem = MakeSceneProblem(scene);
   SimulationOptions o;
   o.t_end = 0.5;
