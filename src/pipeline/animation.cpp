@@ -181,14 +181,14 @@ Animation MakeAnimation(const Scene& scene, const AnimationOptions& o) {
     period = std::max(period, run.orbit.period);
     a.runs_.push_back(std::move(run));
   }
-  a.times_ = UniformTimes(frames, o.periods.value_or(2.0) * period);
+  a.times_ = UniformTimes(frames, o.periods.value_or(kDefaultPeriods) * period);
   for (size_t i = 0; i < a.runs_.size(); ++i) {
     DriftRun& run = a.runs_[i];
     try {
       run.samples = SimulateStationaryRegime(energy, starts[i], scene.spin.sigma, a.times_);
     } catch (const InputError& e) {
       throw InputError(std::string(ToString(o.view)) + " view over " +
-                       Number(o.periods.value_or(2.0)) + " periods: " + e.what());
+                       Number(o.periods.value_or(kDefaultPeriods)) + " periods: " + e.what());
     }
     const auto [lo, hi] = std::minmax_element(
         run.samples.begin(), run.samples.end(),

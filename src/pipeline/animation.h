@@ -50,13 +50,14 @@ const char* ToString(AnimationView view);
 
 inline constexpr int kMaxFrames = 100000;       // about 55 min at 30 fps
 inline constexpr double kMaxPeriods = 10000.0;  // nutation periods of one animation
+inline constexpr double kDefaultPeriods = 2.0;  // the span when neither periods nor t_end is given
 
 struct AnimationOptions {
   AnimationView view = AnimationView::kNutation;
   int fps = 30;
-  double duration_s = 10.0;                    // length of the video, s
-  std::optional<double> periods;               // physical span in nutation periods (default 2)
-  std::optional<double> t_end;                 // spinup: physical span, s
+  double duration_s = 10.0;       // length of the video, s
+  std::optional<double> periods;  // physical span in nutation periods (kDefaultPeriods)
+  std::optional<double> t_end;    // spinup: physical span, s
   std::optional<Eigen::Vector3d> from, from2;  // compare (and nutation/drift: from)
   double trail_periods = 0.35;                 // nutation: trail length in periods
   plot::AnimationFigureOptions figure;

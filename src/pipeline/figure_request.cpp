@@ -16,7 +16,7 @@ namespace gyrophase {
 namespace {
 
 // Largest page side in pixels: llvmpipe's GL_MAX_RENDERBUFFER_SIZE.
-constexpr double kMaxPageSidePx = 16384.0;
+constexpr long long kMaxPageSidePx = 16384;
 constexpr double kMiB = 1024.0 * 1024.0;
 
 //                                                                 portrait spinup animate demo
@@ -142,7 +142,7 @@ void CheckPage(const Parser& p, const FigureRequest& r) {
   if (!(w >= 1.0 && h >= 1.0 && w <= kMaxPageSidePx && h <= kMaxPageSidePx)) {
     std::ostringstream problem;
     problem << std::fixed << std::setprecision(0) << "it would be " << w << " x " << h << " px";
-    p.FailPage(page, problem.str(), "1 to 16384 px each way");
+    p.FailPage(page, problem.str(), "1 to " + std::to_string(kMaxPageSidePx) + " px each way");
   }
   const render::PixelSize px = RequestPixels(r);
   const render::RenderOptions render = RenderOptionsOf(r);
@@ -245,7 +245,7 @@ std::string DefaultText(FigureCommand command, std::string_view option) {
   if (option == "view") return ToString(d.view);
   if (option == "fps") return std::to_string(d.fps);
   if (option == "duration") return Number(d.duration_s);
-  if (option == "periods") return "2";
+  if (option == "periods") return Number(kDefaultPeriods);
   return "";
 }
 
@@ -300,8 +300,10 @@ FigureRequest ParseFigureRequest(FigureCommand command, const std::vector<Reques
   } else if (has("width") || has("height")) {
     // Without dpi the page keeps its default size in inches along the given side; the other
     // side follows the default aspect ratio.
-    const double w = has("width") ? static_cast<double>(p.Integer(get("width"), 1, 16384)) : 0.0;
-    const double h = has("height") ? static_cast<double>(p.Integer(get("height"), 1, 16384)) : 0.0;
+    const double w =
+        has("width") ? static_cast<double>(p.Integer(get("width"), 1, kMaxPageSidePx)) : 0.0;
+    const double h =
+        has("height") ? static_cast<double>(p.Integer(get("height"), 1, kMaxPageSidePx)) : 0.0;
     if (!has("dpi")) r.dpi = w > 0.0 ? w / d.width_in : h / d.height_in;
     r.width_in = w > 0.0 ? w / r.dpi : d.width_in * (h / r.dpi) / d.height_in;
     r.height_in = h > 0.0 ? h / r.dpi : d.height_in * (w / r.dpi) / d.width_in;
