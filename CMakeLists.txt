@@ -11,6 +11,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(GYROPHASE_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(GYROPHASE_BUILD_BENCHMARKS "Build the Google Benchmark suites" ON)
+option(GYROPHASE_BUILD_FUZZERS "Build the libFuzzer targets (clang only: the fuzz preset)" OFF)
 option(GYROPHASE_WERROR "Treat compiler warnings as errors (CI builds with it)" OFF)
 set(GYROPHASE_SKIP_MODULES "" CACHE STRING "Modules (src/ folder names) to leave out of a partial build")
 
@@ -30,6 +31,8 @@ add_subdirectory(src)
 
 if(GYROPHASE_BUILD_TESTS)
   enable_testing()
+endif()
+if(GYROPHASE_BUILD_TESTS OR GYROPHASE_BUILD_FUZZERS)
   add_subdirectory(tests)
 endif()
 if(GYROPHASE_BUILD_BENCHMARKS)

@@ -7,7 +7,11 @@ function(gyrophase_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${name})
 endfunction()
 
-foreach(module model spinup portrait dynamics figure plot render io pipeline regress cli)
+set(test_modules model spinup portrait dynamics figure plot render io pipeline regress cli fuzz)
+if(NOT GYROPHASE_BUILD_TESTS)
+  set(test_modules fuzz)  # the fuzz preset: the libFuzzer targets only
+endif()
+foreach(module ${test_modules})
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt" AND NOT module IN_LIST GYROPHASE_SKIP_MODULES)
     add_subdirectory(${module})
   endif()

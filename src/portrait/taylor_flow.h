@@ -10,6 +10,11 @@
 // The series gives dense output, its derivative, and exact quadratures of linear functionals
 // (∫ d·n dt for ⟨h⟩). Step sizes follow Jorba & Zou (2005): the radius of convergence is
 // estimated from the last two coefficients.
+//
+// The series is kept in the scaled time s = τ / unit, unit = L / (2‖Q'‖ + |b|) (the flow's
+// time scale), so that its coefficients are O(1) whatever the scene's units: in τ they grow
+// like unit^−k, which overflows a double at k = 24 for a 1e-9 kg·m² rotor (unit ~ 1e-8 s).
+// Every member takes and returns the scene's time τ.
 
 #include <Eigen/Core>
 #include <array>
@@ -33,7 +38,8 @@ class TaylorFlow {
   double StepSize(double tolerance) const;
 
  private:
-  std::array<Eigen::Vector3d, kOrder + 1> a_;
+  std::array<Eigen::Vector3d, kOrder + 1> a_;  // coefficients in s = τ / unit_
+  double unit_ = 1.0;
 };
 
 }  // namespace gyrophase

@@ -1,0 +1,63 @@
+// Property test over generated scenes (scene_generator.h): every command that takes a scene
+// (scene_workload.h) ends with exit status 0 or 2, never 1, and writes only finite numbers and
+// the nulls README.md documents. GYROPHASE_PROPERTY_SCENES sets the count (default 3000).
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <iostream>
+#include <map>
+#include <string>
+
+#include "fuzz/scene_generator.h"
+#include "fuzz/scene_workload.h"
+
+namespace gyrophase::fuzz {
+namespace {
+
+int SceneCount() {
+  const char* env = std::getenv("GYROPHASE_PROPERTY_SCENES");
+  return env ? std::atoi(env) : 3000;
+}
+
+// "fuzz.toml:3:1: [rotor] mass = ...: ..." -> "[rotor] mass"; other messages -> "other".
+std::string RefusedKey(const std::string& message) {
+  const size_t open = message.find('[');
+  if (open == std::string::npos) return "other";
+  const size_t end = message.find_first_of("=:", message.find(']', open));
+  if (end == std::string::npos) return "other";
+  std::string key = message.substr(open, end - open);
+  while (!key.empty() && key.back() == ' ') key.pop_back();
+  return key;
+}
+
+TEST(SceneProperties, EveryCommandEndsWithStatusZeroOrTwo) {
+  const int count = SceneCount();
+  std::map<std::string, std::map<int, int>> tally;  // command -> status -> scenes
+  std::map<std::string, int> refusals;               // parse errors by key
+  int parsed = 0, failures = 0;
+  for (int i = 0; i < count; ++i) {
+    const std::string scene = GenerateScene(static_cast<std::uint64_t>(i));
+    const WorkloadResult result = RunSceneWorkload(scene);
+    parsed += result.parsed;
+    if (!result.parsed) ++refusals[RefusedKey(result.commands[0].message)];
+    for (size_t c = 0; c < kCommands.size(); ++c) ++tally[kCommands[c]][result.commands[c].status];
+    if (result.AnyInternalError() && ++failures <= 10)
+      ADD_FAILURE() << "scene " << i << ":\n" << scene << "\n" << result.Describe();
+  }
+  std::cout << count << " scenes, " << parsed << " within every key's domain\n";
+  std::cout << "  scene refusals by key:";
+  for (const auto& [key, n] : refusals) std::cout << " " << key << " " << n << ";";
+  std::cout << "\n";
+  for (const auto& [command, statuses] : tally) {
+    std::cout << "  " << command << ":";
+    for (const auto& [status, n] : statuses) std::cout << " exit " << status << ": " << n;
+    std::cout << "\n";
+  }
+  EXPECT_EQ(failures, 0);
+  // The generator must reach the numerics, not only the parser's refusals.
+  EXPECT_GT(parsed, count / 5);
+}
+
+}  // namespace
+}  // namespace gyrophase::fuzz
