@@ -1,6 +1,7 @@
 // Property test over generated scenes (scene_generator.h): every command that takes a scene
 // (scene_workload.h) ends with exit status 0 or 2, never 1, and writes only finite numbers and
-// the nulls README.md documents. GYROPHASE_PROPERTY_SCENES sets the count (default 3000).
+// the nulls README.md documents. GYROPHASE_PROPERTY_SCENES sets the count (default 3000),
+// GYROPHASE_PROPERTY_FIRST the first seed (default 0).
 
 #include <gtest/gtest.h>
 
@@ -15,9 +16,9 @@
 namespace gyrophase::fuzz {
 namespace {
 
-int SceneCount() {
-  const char* env = std::getenv("GYROPHASE_PROPERTY_SCENES");
-  return env ? std::atoi(env) : 3000;
+int EnvInt(const char* name, int fallback) {
+  const char* env = std::getenv(name);
+  return env ? std::atoi(env) : fallback;
 }
 
 // "fuzz.toml:3:1: [rotor] mass = ...: ..." -> "[rotor] mass"; other messages -> "other".
@@ -32,17 +33,18 @@ std::string RefusedKey(const std::string& message) {
 }
 
 TEST(SceneProperties, EveryCommandEndsWithStatusZeroOrTwo) {
-  const int count = SceneCount();
+  const int count = EnvInt("GYROPHASE_PROPERTY_SCENES", 3000);
+  const int first = EnvInt("GYROPHASE_PROPERTY_FIRST", 0);  // to rerun one scene: its seed
   std::map<std::string, std::map<int, int>> tally;  // command -> status -> scenes
   std::map<std::string, int> refusals;               // parse errors by key
   int parsed = 0, failures = 0;
-  for (int i = 0; i < count; ++i) {
+  for (int i = first; i < first + count; ++i) {
     const std::string scene = GenerateScene(static_cast<std::uint64_t>(i));
     const WorkloadResult result = RunSceneWorkload(scene);
     parsed += result.parsed;
     if (!result.parsed) ++refusals[RefusedKey(result.commands[0].message)];
     for (size_t c = 0; c < kCommands.size(); ++c) ++tally[kCommands[c]][result.commands[c].status];
-    if (result.AnyInternalError() && ++failures <= 10)
+    if (result.AnyInternalError() && ++failures <= 20)
       ADD_FAILURE() << "scene " << i << ":\n" << scene << "\n" << result.Describe();
   }
   std::cout << count << " scenes, " << parsed << " within every key's domain\n";
