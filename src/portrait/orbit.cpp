@@ -15,10 +15,12 @@ namespace gyrophase {
 namespace {
 
 // The root of g(τ) = w·(n(τ) − n0) in [lo, hi] where g(lo) < 0 <= g(hi): Newton, safeguarded
-// by bisection.
+// by bisection, to the resolution of τ (relative to hi: a step is 1e-17 s for a MEMS rotor at
+// L = 1e7, and 1 s for a flywheel).
 double SectionCrossing(const TaylorFlow& flow, const Eigen::Vector3d& w, const Eigen::Vector3d& n0,
                        double lo, double hi) {
   auto g = [&](double tau) { return w.dot(flow.Position(tau) - n0); };
+  const double scale = hi;
   double tau = hi;
   for (int iteration = 0; iteration < 60; ++iteration) {
     const double value = g(tau);
@@ -28,18 +30,20 @@ double SectionCrossing(const TaylorFlow& flow, const Eigen::Vector3d& w, const E
       hi = tau;
     double next = tau - value / w.dot(flow.Derivative(tau));
     if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-    if (std::abs(next - tau) <= 1e-16 * std::max(1.0, std::abs(tau))) return next;
+    if (std::abs(next - tau) <= 1e-16 * scale) return next;
     tau = next;
-    if (hi - lo <= 1e-17 * std::max(1.0, std::abs(hi))) return tau;
+    if (hi - lo <= 1e-17 * scale) return tau;
   }
   return tau;
 }
 
 // The root of h'(τ) = d·n'(τ) in [lo, hi], where h' changes sign: bisection safeguarding the
-// secant (the Illinois variant), to the resolution of τ; then h there, from the dense output.
+// secant (the Illinois variant), to the resolution of τ (relative to hi, as SectionCrossing);
+// then h there, from the dense output.
 double ExtremumOfH(const TaylorFlow& flow, const Eigen::Vector3d& d, double lo, double hi,
                    double slope_lo, double slope_hi) {
-  for (int iteration = 0; iteration < 100 && hi - lo > 1e-16 * std::max(1.0, hi); ++iteration) {
+  const double scale = hi;
+  for (int iteration = 0; iteration < 100 && hi - lo > 1e-16 * scale; ++iteration) {
     double tau = (lo * slope_hi - hi * slope_lo) / (slope_hi - slope_lo);
     if (!(tau > lo && tau < hi)) tau = 0.5 * (lo + hi);
     const double slope = d.dot(flow.Derivative(tau));

@@ -80,6 +80,31 @@ TEST(Orbit, FreeBodyPeriodsAndMeanHAgainstLandauLifshitz) {
   EXPECT_EQ(checked, 3 * 28);
 }
 
+// The flow is the same in any units: scaling the moments by s and L by l scales time by s/l.
+// From a 1e-9 kg·m² MEMS rotor to a 1e4 kg·m² flywheel and L from 1e-6 to 1e7 (the scene
+// domain of README.md), the period against Landau–Lifshitz holds kPeriodTolerance (the Taylor
+// series in the flow's own time unit: in seconds its coefficients overflowed at 1e-9 kg·m²).
+TEST(Orbit, FreeBodyPeriodsHoldInEveryUnitOfTheSceneDomain) {
+  const Eigen::Vector3d shape(0.55512161318184731, 0.56381348874623529, 0.88905723263723552);
+  int checked = 0;
+  for (double s : {1e-9, 1e-6, 1.0, 1e4}) {
+    for (double L : {1e-6, 1.0, 1e7}) {
+      const Eigen::Vector3d I = s * shape;
+      const Energy energy = FreeBody(I, L);
+      for (const Eigen::Vector3d& start : {Eigen::Vector3d(-0.938, 0.346, 0.0),
+                                           Eigen::Vector3d(0.2, 0.1, 0.97)}) {
+        const Eigen::Vector3d n0 = start.normalized();
+        const ClosedOrbit orbit = TraceClosedOrbit(energy, n0);
+        const testing::FreeBodyOrbit expected = LandauLifshitz(energy.Q.diagonal(), n0, L);
+        EXPECT_NEAR(orbit.period / expected.period, 1.0, kPeriodTolerance)
+            << "inertia scale " << s << ", L " << L;
+        ++checked;
+      }
+    }
+  }
+  EXPECT_EQ(checked, 24);
+}
+
 // The axisymmetric rotor A = B: T = 2πAC / (L (C − A) cos β), β the angle of n from z.
 TEST(Orbit, AxisymmetricPeriodFormula) {
   const double A = 1.0, C = 1.1, L = 10.0;
