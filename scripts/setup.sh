@@ -11,7 +11,7 @@ packages=(
   libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev libavfilter-dev
-  libssl-dev chromium libxml2-utils clang-format
+  libssl-dev chromium libxml2-utils clang-format clang
 )
 
 missing=()

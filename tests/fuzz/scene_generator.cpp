@@ -42,9 +42,19 @@ std::string Literal(double x) {
 
 // A value of the wrong kind for a number key.
 std::string Garbage(Draw& d) {
-  static const char* kinds[] = {"\"fast\"", "true", "[1.0, 2.0]", "nan", "inf", "-inf",
-                                "9007199254740993", "-9223372036854775808", "1e308", "5e-324",
-                                "-0.0", "{ a = 1 }", "1979-05-27"};
+  static const char* kinds[] = {"\"fast\"",
+                                "true",
+                                "[1.0, 2.0]",
+                                "nan",
+                                "inf",
+                                "-inf",
+                                "9007199254740993",
+                                "-9223372036854775808",
+                                "1e308",
+                                "5e-324",
+                                "-0.0",
+                                "{ a = 1 }",
+                                "1979-05-27"};
   return kinds[d.Index(static_cast<int>(std::size(kinds)))];
 }
 
@@ -55,7 +65,8 @@ std::string Number(Draw& d, double lo, double hi) {
   if (u < 0.96) return Literal(d.Chance(0.5) ? lo : hi);
   if (u < 0.98) {  // just outside
     const double out = d.Chance(0.5) ? std::nextafter(lo, -INFINITY) : std::nextafter(hi, INFINITY);
-    return Literal(d.Chance(0.5) ? out : (d.Chance(0.5) ? lo - (hi - lo) * 1e-3 - 1e-300 : hi * 1.5));
+    return Literal(d.Chance(0.5) ? out
+                                 : (d.Chance(0.5) ? lo - (hi - lo) * 1e-3 - 1e-300 : hi * 1.5));
   }
   return Garbage(d);
 }
@@ -152,8 +163,10 @@ std::string GenerateScene(std::uint64_t seed) {
   const std::array<double, 3> moments = Moments(d, scale);
   double I0 = (moments[0] + moments[1] + moments[2]) / 3.0, M = 1.0;
   out << "[rotor]\n";
-  if (d.Chance(0.7)) out << "inertia = " << (d.Chance(0.03) ? Vector3(d) : List(moments)) << "\n";
-  else I0 = 1.05;
+  if (d.Chance(0.7))
+    out << "inertia = " << (d.Chance(0.03) ? Vector3(d) : List(moments)) << "\n";
+  else
+    I0 = 1.05;
   if (d.Chance(0.2)) {
     I0 = d.InRange(std::max(1e-9, I0 / 3.0), std::min(1e4, I0 * 3.0));
     out << "mean_inertia = " << (d.Chance(0.03) ? Garbage(d) : Literal(I0)) << "\n";

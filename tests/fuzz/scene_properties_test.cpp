@@ -35,8 +35,8 @@ std::string RefusedKey(const std::string& message) {
 TEST(SceneProperties, EveryCommandEndsWithStatusZeroOrTwo) {
   const int count = EnvInt("GYROPHASE_PROPERTY_SCENES", 3000);
   const int first = EnvInt("GYROPHASE_PROPERTY_FIRST", 0);  // to rerun one scene: its seed
-  std::map<std::string, std::map<int, int>> tally;  // command -> status -> scenes
-  std::map<std::string, int> refusals;               // parse errors by key
+  std::map<std::string, std::map<int, int>> tally;          // command -> status -> scenes
+  std::map<std::string, int> refusals;                      // parse errors by key
   int parsed = 0, failures = 0;
   for (int i = first; i < first + count; ++i) {
     const std::string scene = GenerateScene(static_cast<std::uint64_t>(i));

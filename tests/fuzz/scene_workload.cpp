@@ -39,8 +39,7 @@ const NullPaths kPortraitNulls = {"/separatrices/*/to", "/families/*/lower", "/f
 const NullPaths kNoNulls = {};
 
 void CheckJson(const json& j, const std::string& path, const NullPaths& allowed) {
-  const bool is_null =
-      j.is_null() || (j.is_number_float() && !std::isfinite(j.get<double>()));
+  const bool is_null = j.is_null() || (j.is_number_float() && !std::isfinite(j.get<double>()));
   if (is_null) {
     for (const std::string& p : allowed)
       if (p == path) return;
@@ -49,7 +48,8 @@ void CheckJson(const json& j, const std::string& path, const NullPaths& allowed)
   if (j.is_array()) {
     for (const json& e : j) CheckJson(e, path + "/*", allowed);
   } else if (j.is_object()) {
-    for (auto it = j.begin(); it != j.end(); ++it) CheckJson(it.value(), path + "/" + it.key(), allowed);
+    for (auto it = j.begin(); it != j.end(); ++it)
+      CheckJson(it.value(), path + "/" + it.key(), allowed);
   }
 }
 
@@ -69,7 +69,7 @@ CommandOutcome Run(const std::function<void()>& command) {
 Eigen::Vector3d StartPoint(std::string_view text) {
   std::uint64_t h = 1469598103934665603ull;
   for (unsigned char c : text) h = (h ^ c) * 1099511628211ull;
-  const double u = static_cast<double>(h >> 11) / 9007199254740992.0;           // [0, 1)
+  const double u = static_cast<double>(h >> 11) / 9007199254740992.0;  // [0, 1)
   const double v = static_cast<double>((h * 2654435761ull) >> 11) / 9007199254740992.0;
   const double z = 2.0 * u - 1.0, phi = 2.0 * M_PI * v, r = std::sqrt(1.0 - z * z);
   return {r * std::cos(phi), r * std::sin(phi), z};
@@ -111,8 +111,7 @@ WorkloadResult RunSceneWorkload(std::string_view scene_text) {
     PortraitOptions options;
     options.orbits_per_family = 0;
     const Portrait p = TracePortrait(energy, options);
-    const Orbit orbit =
-        OrbitThrough(energy, p.equilibria, p.reeb_graph, StartPoint(scene_text));
+    const Orbit orbit = OrbitThrough(energy, p.equilibria, p.reeb_graph, StartPoint(scene_text));
     CheckJson(ToJson(orbit, false), "", kNoNulls);
   });
   result.commands[3] = Run([&] {

@@ -22,8 +22,8 @@
 
 namespace gyrophase::fuzz {
 
-inline constexpr std::array<const char*, 5> kCommands = {"spinup", "portrait", "orbit",
-                                                         "simulate", "animate"};
+inline constexpr std::array<const char*, 5> kCommands = {"spinup", "portrait", "orbit", "simulate",
+                                                         "animate"};
 
 struct CommandOutcome {
   int status = 0;       // 0, 2 or 1, as the CLI's exit status

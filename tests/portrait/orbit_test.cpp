@@ -91,8 +91,8 @@ TEST(Orbit, FreeBodyPeriodsHoldInEveryUnitOfTheSceneDomain) {
     for (double L : {1e-6, 1.0, 1e7}) {
       const Eigen::Vector3d I = s * shape;
       const Energy energy = FreeBody(I, L);
-      for (const Eigen::Vector3d& start : {Eigen::Vector3d(-0.938, 0.346, 0.0),
-                                           Eigen::Vector3d(0.2, 0.1, 0.97)}) {
+      for (const Eigen::Vector3d& start :
+           {Eigen::Vector3d(-0.938, 0.346, 0.0), Eigen::Vector3d(0.2, 0.1, 0.97)}) {
         const Eigen::Vector3d n0 = start.normalized();
         const ClosedOrbit orbit = TraceClosedOrbit(energy, n0);
         const testing::FreeBodyOrbit expected = LandauLifshitz(energy.Q.diagonal(), n0, L);
