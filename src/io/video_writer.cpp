@@ -10,6 +10,7 @@ extern "C" {
 #include <libswscale/swscale.h>
 }
 
+#include <cerrno>
 #include <cstring>
 #include <stdexcept>
 
@@ -20,11 +21,25 @@ extern "C" {
 namespace gyrophase {
 namespace {
 
-void Check(int code, const char* what) {
+bool IsOutputError(int code);
+
+// FFmpeg's status `code` of `what`: an internal error, or for an output call (given the target's
+// name) a failure of the file system under it, an InputError naming the file.
+void Check(int code, const char* what, const std::string& target = "") {
   if (code >= 0) return;
   char text[AV_ERROR_MAX_STRING_SIZE] = {};
   av_strerror(code, text, sizeof text);
+  if (!target.empty() && IsOutputError(code))
+    throw InputError("cannot write '" + target + "': " + text + " (FFmpeg: " + what + ")");
   throw std::runtime_error(std::string("FFmpeg: ") + what + ": " + text);
+}
+
+// The errors of the file system under the output (a full disk, a file-size limit, a quota, a
+// read-only or vanished device): the user's environment, not our bug (InputError, exit 2).
+bool IsOutputError(int code) {
+  for (int e : {EFBIG, ENOSPC, EDQUOT, EIO, EROFS, EACCES, EPERM, EPIPE, ENXIO})
+    if (code == AVERROR(e)) return true;
+  return false;
 }
 
 template <typename T>
@@ -36,7 +51,9 @@ T* CheckNotNull(T* p, const char* what) {
 // One encoder + muxer; lives on the worker thread.
 class Encoder {
  public:
-  Encoder(const std::string& path, const VideoOptions& o) : options_(o) {
+  // Writes to `path` (the atomic output's temporary); messages name `target`.
+  Encoder(const std::string& path, const std::string& target, const VideoOptions& o)
+      : options_(o), target_(target) {
     const bool gif = o.format == VideoFormat::kGif;
     Check(avformat_alloc_output_context2(&format_, nullptr, gif ? "gif" : "mp4", path.c_str()),
           "allocating the output context");
@@ -67,12 +84,12 @@ class Encoder {
     stream_->time_base = codec_->time_base;
     Check(avcodec_parameters_from_context(stream_->codecpar, codec_), "stream parameters");
     format_->flags |= AVFMT_FLAG_BITEXACT;
-    Check(avio_open(&format_->pb, path.c_str(), AVIO_FLAG_WRITE), "opening the output");
+    Check(avio_open(&format_->pb, path.c_str(), AVIO_FLAG_WRITE), "opening the output", target_);
     AVDictionary* muxer_options = nullptr;
     if (!gif) av_dict_set(&muxer_options, "movflags", "+faststart", 0);
     const int header = avformat_write_header(format_, &muxer_options);
     av_dict_free(&muxer_options);
-    Check(header, "writing the header");
+    Check(header, "writing the header", target_);
     packet_ = CheckNotNull(av_packet_alloc(), "av_packet_alloc");
     input_ = AllocateFrame(AV_PIX_FMT_RGBA);
     if (gif) {
@@ -127,11 +144,11 @@ class Encoder {
     }
     Check(avcodec_send_frame(codec_, nullptr), "flushing the encoder");
     DrainEncoder();
-    Check(av_write_trailer(format_), "writing the trailer");
+    Check(av_write_trailer(format_), "writing the trailer", target_);
     avio_flush(format_->pb);
     // A failed write (a full disk, a file-size limit) is sticky in the I/O context.
-    if (format_->pb->error < 0) Check(format_->pb->error, "writing the output");
-    Check(avio_closep(&format_->pb), "closing the output");
+    if (format_->pb->error < 0) Check(format_->pb->error, "writing the output", target_);
+    Check(avio_closep(&format_->pb), "closing the output", target_);
   }
 
  private:
@@ -196,12 +213,13 @@ class Encoder {
       if (packet_->duration == 0) packet_->duration = 1;
       av_packet_rescale_ts(packet_, codec_->time_base, stream_->time_base);
       packet_->stream_index = stream_->index;
-      Check(av_interleaved_write_frame(format_, packet_), "writing a packet");
+      Check(av_interleaved_write_frame(format_, packet_), "writing a packet", target_);
     }
     if (r != AVERROR(EAGAIN) && r != AVERROR_EOF) Check(r, "receiving a packet");
   }
 
   VideoOptions options_;
+  std::string target_;
   AVFormatContext* format_ = nullptr;
   AVCodecContext* codec_ = nullptr;
   AVStream* stream_ = nullptr;
@@ -229,7 +247,7 @@ struct VideoWriter::Impl {
   Impl(const std::string& target, const VideoOptions& o)
       : options(o),
         file(target),
-        encoder(std::make_unique<Encoder>(file.TemporaryPath(), o)),
+        encoder(std::make_unique<Encoder>(file.TemporaryPath(), target, o)),
         queue([this](figure::Image& frame) { encoder->Encode(frame); }, kQueueCapacity) {}
 };
 

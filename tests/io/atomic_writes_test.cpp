@@ -106,8 +106,12 @@ TEST_F(AtomicWritesTest, VideoAndFrameWritersFailWholeUnderAFileSizeLimit) {
         FrameOutput out((dir_ / target).string(), 64, 64, 10, {});
         for (unsigned k = 0; k < 20; ++k) out.Add(Noise(64, k));
         out.Finish();
-      } catch (const std::exception& e) {  // EFBIG, from write() or FFmpeg's I/O
-        ::_exit(std::string(e.what()).find("too large") != std::string::npos ? 3 : 4);
+      } catch (const InputError& e) {  // EFBIG from write() or FFmpeg's I/O: exit 2, not 1
+        const std::string what = e.what();
+        const bool names_target = what.find(target) != std::string::npos;
+        ::_exit(what.find("too large") != std::string::npos && names_target ? 3 : 4);
+      } catch (const std::exception&) {
+        ::_exit(5);  // an internal error: the CLI's exit 1
       }
     });
     ASSERT_TRUE(WIFEXITED(status));
