@@ -82,7 +82,7 @@ void FigureOutput::Write(const figure::Figure& figure, const std::vector<io::Png
   const auto context = render::MakeContext(request_.backend);
   render::Renderer renderer(*context);
   const figure::Image image = renderer.Render(figure, RenderOptionsOf(request_));
-  const std::vector<std::uint8_t> png = io::EncodePng(image, text);
+  const std::vector<std::uint8_t> png = io::EncodePng(image, text, request_.dpi);
   file_.Write({reinterpret_cast<const char*>(png.data()), png.size()});
   file_.Commit();
   for (const std::string& note : figure.notes) std::cerr << "gyrophase: note: " << note << "\n";

@@ -3,6 +3,7 @@
 #include <png.h>
 
 #include <algorithm>
+#include <cmath>
 #include <csetjmp>
 #include <cstring>
 #include <iterator>
@@ -54,7 +55,8 @@ void ReadBytes(png_structp png, png_bytep data, png_size_t length) {
 
 // Returns "" on success, libpng's message on failure.
 std::string Encode(const figure::Image& image, const std::vector<png_text>& text, bool opaque,
-                   const std::vector<png_bytep>& rows, std::vector<std::uint8_t>& out) {
+                   png_uint_32 pixels_per_metre, const std::vector<png_bytep>& rows,
+                   std::vector<std::uint8_t>& out) {
   std::string error;
   png_structp png =
       png_create_write_struct(PNG_LIBPNG_VER_STRING, &error, OnPngError, OnPngWarning);
@@ -72,6 +74,8 @@ std::string Encode(const figure::Image& image, const std::vector<png_text>& text
     if (!text.empty()) {
       png_set_text(png, info, const_cast<png_textp>(text.data()), static_cast<int>(text.size()));
     }
+    if (pixels_per_metre > 0)
+      png_set_pHYs(png, info, pixels_per_metre, pixels_per_metre, PNG_RESOLUTION_METER);
     png_write_info(png, info);
     if (opaque) png_set_filler(png, 0, PNG_FILLER_AFTER);  // drop the alpha byte on output
     png_write_image(png, const_cast<png_bytepp>(rows.data()));
@@ -132,6 +136,11 @@ std::string Decode(const std::vector<std::uint8_t>& bytes, const PngReadLimits& 
     for (int i = 0; i < count; ++i) {
       out.text.push_back({text[i].key, std::string(text[i].text, text[i].text_length)});
     }
+    png_uint_32 x_per_unit = 0, y_per_unit = 0;
+    int unit = PNG_RESOLUTION_UNKNOWN;
+    if (png_get_pHYs(png, info, &x_per_unit, &y_per_unit, &unit) != 0 &&
+        unit == PNG_RESOLUTION_METER)
+      out.dpi = x_per_unit * 0.0254;
   }
   png_destroy_read_struct(&png, &info, nullptr);
   return error;
@@ -139,7 +148,8 @@ std::string Decode(const std::vector<std::uint8_t>& bytes, const PngReadLimits& 
 
 }  // namespace
 
-std::vector<std::uint8_t> EncodePng(const figure::Image& image, const std::vector<PngText>& text) {
+std::vector<std::uint8_t> EncodePng(const figure::Image& image, const std::vector<PngText>& text,
+                                    double dpi) {
   if (image.width < 1 || image.height < 1 ||
       image.rgba.size() != 4 * static_cast<std::size_t>(image.width) * image.height) {
     throw InputError("PNG: the image is empty or its pixel buffer does not match its size (" +
@@ -160,7 +170,12 @@ std::vector<std::uint8_t> EncodePng(const figure::Image& image, const std::vecto
     rows[static_cast<std::size_t>(y)] = const_cast<png_bytep>(image.Pixel(0, y));
   std::vector<std::uint8_t> out;
   out.reserve(image.rgba.size() / 8);
-  const std::string error = Encode(image, chunks, Opaque(image), rows, out);
+  // Inches to metres: 1 in = 0.0254 m exactly; the chunk holds whole pixels per metre.
+  const double per_metre = dpi > 0.0 && std::isfinite(dpi) ? std::round(dpi / 0.0254) : 0.0;
+  if (per_metre > 2147483647.0)
+    throw InputError("PNG: " + std::to_string(dpi) + " dpi does not fit a pHYs chunk");
+  const std::string error =
+      Encode(image, chunks, Opaque(image), static_cast<png_uint_32>(per_metre), rows, out);
   if (!error.empty()) throw std::runtime_error("PNG encoding failed: " + error);
   return out;
 }

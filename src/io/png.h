@@ -21,8 +21,11 @@ struct PngText {
   friend bool operator==(const PngText&, const PngText&) = default;
 };
 
-// The encoded file. Throws InputError for an empty image or a bad text key.
-std::vector<std::uint8_t> EncodePng(const figure::Image& image, const std::vector<PngText>& text);
+// The encoded file. `dpi` > 0 stores the resolution (a pHYs chunk in pixels per metre, so that
+// LaTeX and journals' upload checks read the figure's size); 0 leaves it out (hash diffs,
+// reports). Throws InputError for an empty image or a bad text key.
+std::vector<std::uint8_t> EncodePng(const figure::Image& image, const std::vector<PngText>& text,
+                                    double dpi = 0.0);
 
 // Writes atomically (temporary file beside the target, then rename; see atomic_output.h).
 // Throws InputError when the target cannot be written.
@@ -32,6 +35,7 @@ void WritePng(const std::string& path, const figure::Image& image,
 struct DecodedPng {
   figure::Image image;
   std::vector<PngText> text;
+  double dpi = 0.0;  // from a pHYs chunk in metres; 0 if none
 };
 
 // Bounds on the work a PNG file may ask for, checked against the declared size in the IHDR

@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include "cli_test.h"
 #include "io/png.h"
@@ -64,6 +65,29 @@ TEST_F(FigureCli, SpinupWritesAPngOfTheAskedSizeWithProvenance) {
   png = io::ReadPng((dir_ / "mm.png").string());
   EXPECT_EQ(png.image.width, 526);  // 89 mm = 3.504 in
   EXPECT_EQ(png.image.height, 354);
+}
+
+// The pHYs chunk's pixels per metre, read from the file's bytes (not through libpng): 0 if none.
+std::uint32_t PixelsPerMetre(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t at = bytes.find("pHYs");
+  if (at == std::string::npos || at + 13 > bytes.size() || bytes[at + 12] != 1) return 0;
+  std::uint32_t x = 0;
+  for (int i = 0; i < 4; ++i) x = x << 8 | static_cast<unsigned char>(bytes[at + 4 + i]);
+  return x;
+}
+
+// A figure carries its resolution, so that LaTeX and journals read its size in inches:
+// dpi / 0.0254 m, rounded to whole pixels per metre as the PNG specification stores it.
+TEST_F(FigureCli, FiguresCarryTheirResolution) {
+  ASSERT_EQ(RunGyrophase("spinup -o a.png", dir_.string()).status, 0);
+  EXPECT_EQ(PixelsPerMetre(dir_ / "a.png"), 11811u);  // 300 dpi
+  ASSERT_EQ(RunGyrophase("spinup -o b.png --size 89x60mm --dpi 150", dir_.string()).status, 0);
+  EXPECT_EQ(PixelsPerMetre(dir_ / "b.png"), 5906u);  // 150 / 0.0254 = 5905.51
+  ASSERT_EQ(RunGyrophase("portrait -o c.png --width 700", dir_.string()).status, 0);
+  EXPECT_EQ(PixelsPerMetre(dir_ / "c.png"), 7874u);  // 700 px on the 3.5 in page: 200 dpi
+  EXPECT_NEAR(io::ReadPng((dir_ / "c.png").string()).dpi, 200.0, 0.0254 / 2);
 }
 
 TEST_F(FigureCli, BadFigureOptionsExitTwoAndLeaveNoFile) {
