@@ -12,11 +12,9 @@
 namespace gyrophase::plot {
 namespace {
 
-constexpr double kAxisTo = 1.3;          // x, y, z end here (world units)
-constexpr double kUnbalanceTo = 1.6;     // d is longer, so its label clears an axis label near it
-constexpr double kAxisLabelGapPt = 5.5;  // from an arrow tip to the centre of its label
+constexpr double kAxisTo = 1.3;       // x, y, z end here (world units)
+constexpr double kUnbalanceTo = 1.6;  // d is longer, so its label clears an axis label near it
 constexpr double kAxisLabelSeparationPt = 7.0;  // label centres from other arrows and labels
-constexpr double kAxisArrowPt = 5.0;
 
 // A name at page point `at`, on a background disc where it lies over the sphere.
 void AddPageLabel(figure::Figure& figure, const std::string& utf8, const figure::PagePoint& at,

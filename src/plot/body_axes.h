@@ -15,7 +15,9 @@
 
 namespace gyrophase::plot {
 
-inline constexpr double kAxisFrom = 1.0;  // arrows start on the sphere (world units)
+inline constexpr double kAxisFrom = 1.0;        // arrows start on the sphere (world units)
+inline constexpr double kAxisLabelGapPt = 5.5;  // from an arrow tip to the centre of its label
+inline constexpr double kAxisArrowPt = 5.0;     // arrow heads
 
 struct AxisArrow {
   figure::Point direction;  // unit

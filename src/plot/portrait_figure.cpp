@@ -20,6 +20,7 @@
 #include "plot/label_placement.h"
 #include "plot/portrait_curves.h"
 #include "plot/portrait_items.h"
+#include "plot/portrait_layout.h"
 #include "plot/portrait_legend.h"
 
 namespace gyrophase::plot {
@@ -103,8 +104,9 @@ figure::Figure PortraitFigure(const Portrait& portrait, const PortraitFigureOpti
   const std::array<AxisArrow, 4> axes = BodyAxes(portrait.energy.d, style);
   const figure::Camera camera{options.azimuth_deg, options.elevation_deg, figure::Point::Zero(),
                               kPortraitHalfExtent};
-  const LegendPlan plan = PlanLegends(legends, figure.page, camera, axes, style, fonts);
-  figure.views.push_back(plan.view);
+  const PortraitLayout layout =
+      PlanPortraitLayout(legends, figure.page, camera, axes, style, fonts);
+  figure.views.push_back(layout.view);
 
   figure::Sphere sphere;
   sphere.fill = look.sphere_fill;
@@ -129,8 +131,8 @@ figure::Figure PortraitFigure(const Portrait& portrait, const PortraitFigureOpti
                    PlaceClassLabels(figure.views[kSphereView], curves, equilibrium_points, avoid),
                    style);
   }
-  AddPortraitLegends(figure, legends, plan, style, fonts);
-  if (plan.left_out) {
+  AddPortraitLegends(figure, legends, layout.classes, layout.markers, style, fonts);
+  if (layout.left_out) {
     figure.notes.push_back("the legend does not fit beside the sphere on a " +
                            FormatInches(options.width_in) + " x " +
                            FormatInches(options.height_in) +

@@ -21,19 +21,16 @@
 // - optional class labels "1", "2", "3" set into a figure-eight, a centre orbit and a seam
 //   orbit (as contour labels: the digit on a small disc of the background colour), placed at
 //   front-facing points away from markers, arrows and each other;
-// - a legend in two parts: the curve classes in the top-left corner of the page (numbered
-//   (1), (2), (3) when the class labels are drawn), the equilibrium markers in the top-right
-//   corner (only classes that occur are listed).
+// - a legend in two parts: the curve classes (numbered (1), (2), (3) when the class labels are
+//   drawn) and the equilibrium markers (only classes that occur are listed), in the top corners
+//   or in a column beside the sphere on wide pages (portrait_layout.h).
 //
 // Geometry (what tests can recompute from view.h): one view, camera at (azimuth_deg,
-// elevation_deg) looking at the origin, half extent kPortraitHalfExtent, so the sphere's
-// silhouette is a circle of radius min(Wv, Hv)/(2 · kPortraitHalfExtent) points about the
-// viewport's centre. The viewport is the whole page when the legends (kLegendMarginPt from the
-// page edges, in the top corners) keep clear of the sphere, the axes and their labels there —
-// so on a square page of 3.5 in or more at the default view, and on any page without a legend;
-// on smaller or narrower pages it is the lower part of the page, below the legends, which then
-// never cover the sphere (at least 60 % of the page height is left to the view; on pages too
-// small for that the legend is left out, and the figure says so in its notes).
+// elevation_deg) looking at the origin, half extent kPortraitHalfExtent; its viewport is a
+// square about the page point of the origin, sized so that everything drawn (the sphere, the
+// arrows and their names) fits the page with kPagePaddingPt to spare and is centred in the area
+// the legends leave (portrait_layout.h). On pages too small for a legend beside the sphere the
+// legend is left out, and the figure says so in its notes.
 //
 // Failure: InputError from FontSet when the DejaVu fonts are missing (fonts-dejavu-core).
 

@@ -42,6 +42,12 @@ struct Camera3 {
     cy_pt = 0.5 * height_pt;
     s_pt = std::min(width_pt, height_pt) / (2.0 * half_extent);
   }
+  // The projection of a view whose viewport is `viewport` (figure.h's Rect, in points).
+  Camera3(double az_deg, double el_deg, const figure::Rect& viewport, double half_extent)
+      : Camera3(az_deg, el_deg, viewport.width, viewport.height, half_extent) {
+    cx_pt += viewport.x;
+    cy_pt += viewport.y;
+  }
   double Depth(const Eigen::Vector3d& p) const { return p.dot(e); }
 };
 

@@ -15,6 +15,7 @@
 #include "io/scene_file.h"
 #include "pipeline/scene_energy.h"
 #include "plot/plot_axes.h"
+#include "plot/portrait_layout.h"
 
 namespace gyrophase::plot {
 namespace {
@@ -43,9 +44,8 @@ const Portrait& DefaultPortrait(int orbits_per_family) {
   return it->second;
 }
 
-// `legend` false for the tests of the sphere's geometry: without a legend the view is the whole
-// page on every page (portrait_figure.h), so DefaultCamera() is its projection; with the
-// legend, a 3 in page in the colour style (four class rows) moves the view below the legends.
+// `legend` false for the tests of the sphere's geometry (nothing but the figure's own content
+// around the sphere).
 PortraitFigureOptions SmallOptions(figure::StyleName style, bool legend = true) {
   PortraitFigureOptions options;
   options.style = figure::MakeStyle(style);
@@ -55,8 +55,10 @@ PortraitFigureOptions SmallOptions(figure::StyleName style, bool legend = true) 
   return options;
 }
 
-Camera3 DefaultCamera() {
-  return Camera3(kPortraitAzimuthDeg, kPortraitElevationDeg, 72.0 * kSizeIn, 72.0 * kSizeIn,
+// The projection of the figure's view at the default camera: the layout chooses the viewport
+// (portrait_layout.h); the angles and the half extent are the figure's contract.
+Camera3 DefaultCamera(const figure::Figure& figure) {
+  return Camera3(kPortraitAzimuthDeg, kPortraitElevationDeg, figure.views.at(0).viewport,
                  kPortraitHalfExtent);
 }
 
@@ -81,7 +83,7 @@ TEST(PortraitFigure, SphereSilhouetteHasTheProjectedRadiusAndCentre) {
   const figure::Image image = Render(PortraitFigure(DefaultPortrait(2), options));
   ASSERT_EQ(image.width, kSizePx);
   ASSERT_EQ(image.height, kSizePx);
-  const Camera3 camera = DefaultCamera();
+  const Camera3 camera = DefaultCamera(PortraitFigure(DefaultPortrait(2), options));
   const double px_per_pt = kDpi / 72.0;
   const PixelPoint centre = ProjectToPixel(camera, Eigen::Vector3d::Zero(), kDpi, kSizePx);
   // The outline is centred on the silhouette: its outer edge is at R + w/2.
@@ -164,7 +166,7 @@ TEST(PortraitFigure, EachEquilibriumMarkerIsDrawnAtItsProjectedPosition) {
   const Portrait& portrait = DefaultPortrait(2);
   const figure::Image image = Render(PortraitFigure(portrait, options));
   const figure::Image under = Render(PortraitFigure(portrait, hidden));
-  const Camera3 camera = DefaultCamera();
+  const Camera3 camera = DefaultCamera(PortraitFigure(portrait, options));
   int checked = 0;
   for (const Equilibrium& e : portrait.equilibria.equilibria) {
     const PixelPoint expected = ProjectToPixel(camera, e.n, kDpi, kSizePx);
@@ -172,8 +174,11 @@ TEST(PortraitFigure, EachEquilibriumMarkerIsDrawnAtItsProjectedPosition) {
     const figure::Rgba c = near_side ? near_color : far_color;
     const double window = 12.0;  // px: holds a whole marker (at most 4.6 pt = 6.4 px)
     double mass = 0.0, sx = 0.0, sy = 0.0;
-    for (int y = int(expected.y - window); y <= int(expected.y + window); ++y) {
-      for (int x = int(expected.x - window); x <= int(expected.x + window); ++x) {
+    // The window within the image (a marker may lie near the page's edge).
+    for (int y = std::max(0, int(expected.y - window));
+         y <= std::min(kSizePx - 1, int(expected.y + window)); ++y) {
+      for (int x = std::max(0, int(expected.x - window));
+           x <= std::min(kSizePx - 1, int(expected.x + window)); ++x) {
         const double a = testing::CoverageOf(image.Pixel(x, y), c, under.Pixel(x, y));
         mass += a;
         sx += a * x;
@@ -203,7 +208,7 @@ TEST(PortraitFigure, SeamOrbitShowsOnTheNearAndTheFarSide) {
   options.class_labels = false;
   const Portrait& portrait = DefaultPortrait(1);
   const figure::Image image = Render(PortraitFigure(portrait, options));
-  const Camera3 camera = DefaultCamera();
+  const Camera3 camera = DefaultCamera(PortraitFigure(portrait, options));
   int near_total = 0, near_hits = 0, far_total = 0, far_hits = 0;
   for (const Orbit& orbit : portrait.orbits) {
     if (orbit.orbit_class != OrbitClass::kSeam) continue;
@@ -248,7 +253,7 @@ TEST(PortraitFigure, BackgroundIsTheStylesColour) {
 TEST(PortraitFigure, LegendIsInTheTopCornersOutsideTheSphere) {
   const PortraitFigureOptions options = SmallOptions(figure::StyleName::kColor);
   const figure::Image image = Render(PortraitFigure(DefaultPortrait(1), options));
-  const Camera3 camera = DefaultCamera();
+  const Camera3 camera = DefaultCamera(PortraitFigure(DefaultPortrait(1), options));
   const PixelPoint centre = ProjectToPixel(camera, Eigen::Vector3d::Zero(), kDpi, kSizePx);
   const double radius_px = camera.s_pt * kDpi / 72.0;
   const figure::PortraitLook& look = options.style.portrait;
@@ -329,10 +334,15 @@ TEST(PortraitFigure, LegendNeverCoversTheSphereOnSmallPages) {
         std::to_string(page.width_in) + " x " + std::to_string(page.height_in) + " in";
     ASSERT_EQ(figure.views.size(), 1u);
     const figure::Rect& viewport = figure.views[0].viewport;
-    EXPECT_GE(viewport.height, 0.6 * H - 1e-9) << where;
+    PortraitFigureOptions bare = options;
+    bare.legend = false;
+    const figure::Rect alone = PortraitFigure(DefaultPortrait(1), bare).views[0].viewport;
+    // The legend costs the sphere at most 30 % of its size (kMinLegendScale), else it is left
+    // out and the view is the one without a legend.
+    EXPECT_GE(viewport.height, kMinLegendScale * alone.height - 1e-9) << where;
     EXPECT_EQ(figure.notes.empty(), page.legend_fits) << where;
     if (!page.legend_fits) {
-      EXPECT_DOUBLE_EQ(viewport.height, H) << where;
+      EXPECT_DOUBLE_EQ(viewport.height, alone.height) << where;
     }
     const double cx = viewport.x + 0.5 * viewport.width, cy = viewport.y + 0.5 * viewport.height;
     const double radius = std::min(viewport.width, viewport.height) / (2.0 * kPortraitHalfExtent);

@@ -1,0 +1,56 @@
+#pragma once
+// Where the portrait figure's parts go on the page (portrait_figure.h): the sphere's view and
+// the legend boxes, from the true extent of what is drawn.
+//
+// Content: the sphere's silhouette, the body axes and d with their arrow heads and their names
+// (each name's box at the tip, kAxisLabelGapPt beyond it along the projected arrow: where
+// body_axes.h sets it unless another arrow crowds it). In the projection of the camera at unit
+// scale each part is a point p plus a box of fixed size in points about it, so at scale s
+// (points per world unit) and centre c it covers c + s·p + box: the largest s for which some c
+// keeps every part kPagePaddingPt inside an area is found by bisection (the feasible c form an
+// interval per page axis that shrinks as s grows), and c is the middle of that interval: the
+// content is centred in the area, with no waste beyond the padding.
+//
+// Legends (PortraitLegends): tried in two places, and the one giving the larger sphere wins;
+// on a near tie (right's sphere at least kLegendPlaceTie of top's: pages wider than tall) the
+// column beside the sphere, which keeps the key next to what it explains:
+// - top: the curve classes in the top-left corner, the markers in the top-right one (or below
+//   the classes when the two would meet); the content may rise between and beside them, as long
+//   as it keeps kLegendClearancePt from both: the largest such sphere is searched for from the
+//   whole page's fit down to the fit in the band below the legends;
+// - right: both legends in one column beside the content, the pair centred on the page (wide
+//   pages: 7 × 5 in).
+// No legend when there is none to draw, or when the best placement leaves the sphere less than
+// kMinLegendScale of its size without legends (the plan says `left_out`).
+
+#include <array>
+#include <optional>
+
+#include "figure/figure.h"
+#include "figure/figure_style.h"
+#include "figure/text_layout.h"
+#include "plot/body_axes.h"
+#include "plot/portrait_legend.h"
+
+namespace gyrophase::plot {
+
+inline constexpr double kPagePaddingPt = 3.0;     // content from the page's edges
+inline constexpr double kLegendClearancePt = 4.0;  // content from a legend box
+inline constexpr double kLegendPlaceTie = 0.99;    // "right" wins unless 1 % smaller
+inline constexpr double kMinLegendScale = 0.7;     // else the legends are left out
+
+enum class LegendPlace { kNone, kTop, kRight };
+
+struct PortraitLayout {
+  figure::View view;                             // the sphere's view
+  std::optional<figure::Rect> classes, markers;  // page-frame legend boxes; none when left out
+  LegendPlace place = LegendPlace::kNone;
+  bool left_out = false;  // legends to draw, but no room for them
+};
+
+PortraitLayout PlanPortraitLayout(const PortraitLegends& legends, const figure::Page& page,
+                                  const figure::Camera& camera,
+                                  const std::array<AxisArrow, 4>& axes,
+                                  const figure::FigureStyle& style, const figure::FontSet& fonts);
+
+}  // namespace gyrophase::plot
