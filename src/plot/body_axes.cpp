@@ -54,10 +54,19 @@ PageSegment ProjectedArrow(const figure::View& view, const AxisArrow& arrow) {
 }
 
 void AddBodyAxes(figure::Figure& figure, const std::array<AxisArrow, 4>& arrows,
-                 const figure::FigureStyle& style) {
+                 const figure::FigureStyle& style, const figure::FontSet& fonts,
+                 const std::vector<figure::Point>& drawn) {
+  const figure::View& view = figure.views[kSphereView];
   std::vector<PageSegment> segments;
-  for (const AxisArrow& arrow : arrows)
-    segments.push_back(ProjectedArrow(figure.views[kSphereView], arrow));
+  for (const AxisArrow& arrow : arrows) segments.push_back(ProjectedArrow(view, arrow));
+  LabelSurroundings around;
+  for (const figure::Point& p : drawn) around.drawn.push_back(figure::Project(view, p));
+  for (const PageSegment& s : segments)  // the arrows' shafts and heads are drawn too
+    for (int k = 0; k <= 8; ++k)
+      around.drawn.push_back({s.a.x_pt + (s.b.x_pt - s.a.x_pt) * k / 8.0,
+                              s.a.y_pt + (s.b.y_pt - s.a.y_pt) * k / 8.0, 0.0});
+  around.area = {kPagePaddingPt, kPagePaddingPt, figure.page.WidthPt() - 2 * kPagePaddingPt,
+                 figure.page.HeightPt() - 2 * kPagePaddingPt};
   std::vector<figure::PagePoint> placed;
   for (std::size_t k = 0; k < std::size(arrows); ++k) {
     const AxisArrow& arrow = arrows[k];
@@ -73,8 +82,12 @@ void AddBodyAxes(figure::Figure& figure, const std::array<AxisArrow, 4>& arrows,
     figure.items.emplace_back(std::move(head));
     std::vector<PageSegment> others = segments;
     others.erase(others.begin() + static_cast<std::ptrdiff_t>(k));
+    const figure::GlyphRun run = fonts.Layout(figure::Font::kSerifItalic, arrow.name);
+    around.half_width_pt = 0.5 * run.advance_em * AxisLabelPt(style);
+    around.half_height_pt =
+        0.5 * (run.metrics.ascender - run.metrics.descender) * AxisLabelPt(style);
     placed.push_back(
-        LabelAtTip(segments[k], others, placed, kAxisLabelGapPt, kAxisLabelSeparationPt));
+        LabelAtTip(segments[k], others, placed, kAxisLabelGapPt, kAxisLabelSeparationPt, &around));
   }
   for (std::size_t k = 0; k < std::size(arrows); ++k)
     AddPageLabel(figure, arrows[k].name, placed[k], AxisLabelPt(style), arrows[k].label_color,

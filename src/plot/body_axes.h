@@ -8,9 +8,11 @@
 // their tips.
 
 #include <array>
+#include <vector>
 
 #include "figure/figure.h"
 #include "figure/figure_style.h"
+#include "figure/text_layout.h"
 #include "plot/label_placement.h"
 
 namespace gyrophase::plot {
@@ -39,8 +41,12 @@ double AxisLabelReachPt(const figure::FigureStyle& style);
 // An arrow projected onto the page, from the sphere to its tip.
 PageSegment ProjectedArrow(const figure::View& view, const AxisArrow& arrow);
 
-// The arrows (shaft, head) in order, then their names, in figure.views[kSphereView].
+// The arrows (shaft, head) in order, then their names, in figure.views[kSphereView]. A name
+// goes where it covers the fewest of `drawn` (world points of the view: the curves sampled
+// along their length, the equilibria) among the places around its tip that keep clear of the
+// other arrows and names and inside the page (LabelAtTip with surroundings).
 void AddBodyAxes(figure::Figure& figure, const std::array<AxisArrow, 4>& arrows,
-                 const figure::FigureStyle& style);
+                 const figure::FigureStyle& style, const figure::FontSet& fonts,
+                 const std::vector<figure::Point>& drawn = {});
 
 }  // namespace gyrophase::plot

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 namespace gyrophase::plot {
 
@@ -50,7 +51,7 @@ int FrontPointAwayFrom(const figure::View& view, const std::vector<figure::Point
 
 figure::PagePoint LabelAtTip(const PageSegment& arrow, const std::vector<PageSegment>& others,
                              const std::vector<figure::PagePoint>& placed, double gap_pt,
-                             double separation_pt) {
+                             double separation_pt, const LabelSurroundings* surroundings) {
   double dx = arrow.b.x_pt - arrow.a.x_pt, dy = arrow.b.y_pt - arrow.a.y_pt;
   const double norm = std::hypot(dx, dy);
   if (norm > 1e-9) {
@@ -71,6 +72,33 @@ figure::PagePoint LabelAtTip(const PageSegment& arrow, const std::vector<PageSeg
     for (const PageSegment& s : others) nearest = std::min(nearest, DistanceToSegment(c, s));
     return nearest;
   };
+  if (surroundings) {
+    const LabelSurroundings& around = *surroundings;
+    const double w = around.half_width_pt, h = around.half_height_pt;
+    const figure::Rect& area = around.area;
+    std::optional<figure::PagePoint> best;
+    int best_covered = std::numeric_limits<int>::max();
+    for (double gap : {g, 1.6 * g}) {
+      for (int turn : {0, 25, -25, 50, -50, 75, -75, 100, -100, 125, -125, 150, -150}) {
+        const double a = turn * M_PI / 180.0;
+        const double ux = dx * std::cos(a) - dy * std::sin(a);
+        const double uy = dx * std::sin(a) + dy * std::cos(a);
+        const figure::PagePoint c{tip.x_pt + gap * ux, tip.y_pt + gap * uy, 0.0};
+        if (clearance(c) < separation_pt) continue;
+        if (c.x_pt - w < area.x || c.x_pt + w > area.x + area.width || c.y_pt - h < area.y ||
+            c.y_pt + h > area.y + area.height)
+          continue;
+        int covered = 0;
+        for (const figure::PagePoint& p : around.drawn)
+          covered += std::abs(p.x_pt - c.x_pt) <= w + 1.0 && std::abs(p.y_pt - c.y_pt) <= h + 1.0;
+        if (covered < best_covered) {
+          best = c;
+          best_covered = covered;
+        }
+      }
+    }
+    if (best) return *best;
+  }
   if (clearance(candidates[0]) >= separation_pt) return candidates[0];
   return clearance(candidates[1]) >= clearance(candidates[2]) ? candidates[1] : candidates[2];
 }

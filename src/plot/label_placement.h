@@ -16,6 +16,8 @@
 
 namespace gyrophase::plot {
 
+inline constexpr double kPagePaddingPt = 3.0;  // what is drawn keeps this from the page's edges
+
 // A straight segment on the page from `a` to `b`, e.g. a projected arrow.
 struct PageSegment {
   figure::PagePoint a;
@@ -40,12 +42,26 @@ int FrontPointAwayFrom(const figure::View& view, const std::vector<figure::Point
                        std::size_t skip = 0, const std::vector<figure::Point>& far_from = {},
                        double separation = 0.0);
 
-// The centre of the label of `arrow` (running from a to its tip b): `gap_pt` beyond the tip
-// along the arrow (along page +y for an arrow of zero length), when that keeps `separation_pt`
-// from every segment of `others` and every point of `placed` (earlier labels); else `gap_pt`
-// beside the tip, on the side (left of the arrow on a tie) further from them.
+// What a label near an arrow's tip should keep off: points of what is drawn (curves sampled
+// along their length, markers), the label's box about its centre, and the page area its box
+// must stay in.
+struct LabelSurroundings {
+  std::vector<figure::PagePoint> drawn;
+  double half_width_pt = 0.0, half_height_pt = 0.0;
+  figure::Rect area;
+};
+
+// The centre of the label of `arrow` (running from a to its tip b). Without surroundings:
+// `gap_pt` beyond the tip along the arrow (along page +y for an arrow of zero length), when
+// that keeps `separation_pt` from every segment of `others` and every point of `placed`
+// (earlier labels); else `gap_pt` beside the tip, on the side (left of the arrow on a tie)
+// further from them. With surroundings: of the places around the tip (turned from the arrow's
+// direction by 0, ±25°, ±50° … ±150°, at gap_pt and 1.6 gap_pt) that keep `separation_pt` from
+// `others` and `placed` and keep the box inside the area, the one whose box (grown by 1 pt)
+// covers the fewest drawn points, the first in that order on a tie; the rule without
+// surroundings when none qualifies.
 figure::PagePoint LabelAtTip(const PageSegment& arrow, const std::vector<PageSegment>& others,
                              const std::vector<figure::PagePoint>& placed, double gap_pt,
-                             double separation_pt);
+                             double separation_pt, const LabelSurroundings* surroundings = nullptr);
 
 }  // namespace gyrophase::plot

@@ -122,7 +122,11 @@ figure::Figure PortraitFigure(const Portrait& portrait, const PortraitFigureOpti
   const std::vector<figure::Point> arrows =
       options.flow_arrows ? AddFlowArrows(figure, curves, equilibrium_points, look)
                           : std::vector<figure::Point>{};
-  AddBodyAxes(figure, axes, style);
+  std::vector<figure::Point> drawn = equilibrium_points;
+  for (const PortraitCurve& curve : curves)
+    drawn.insert(drawn.end(), curve.points.begin(), curve.points.end());
+  drawn.insert(drawn.end(), arrows.begin(), arrows.end());
+  AddBodyAxes(figure, axes, style, fonts, drawn);
   AddEquilibria(figure, equilibria, look);
   if (options.class_labels) {
     std::vector<figure::Point> avoid = equilibrium_points;

@@ -60,8 +60,8 @@ std::vector<Part> ContentParts(const figure::Camera& camera, const std::array<Ax
 
 // The interval of centres along one page axis that keep every part inside [lo, hi] at `scale`;
 // empty (first > second) when there is none.
-std::pair<double, double> Centres(const std::vector<Part>& parts, int axis, double scale,
-                                  double lo, double hi) {
+std::pair<double, double> Centres(const std::vector<Part>& parts, int axis, double scale, double lo,
+                                  double hi) {
   double from = -std::numeric_limits<double>::infinity();
   double to = std::numeric_limits<double>::infinity();
   for (const Part& p : parts) {
@@ -107,8 +107,7 @@ figure::Rect Extent(const std::vector<Part>& parts, const Placement& at) {
 }
 
 bool Overlaps(const figure::Rect& a, const figure::Rect& b) {
-  return a.x < b.x + b.width && b.x < a.x + a.width && a.y < b.y + b.height &&
-         b.y < a.y + a.height;
+  return a.x < b.x + b.width && b.x < a.x + a.width && a.y < b.y + b.height && b.y < a.y + a.height;
 }
 
 // Whether every part, and the sphere's disc, keeps kLegendClearancePt from the box.
@@ -150,8 +149,7 @@ Candidate Top(const std::vector<Part>& parts, const figure::Page& page,
   Candidate c;
   if (classes) c.classes = LegendBox(*classes, whole, Corner::kTopLeft);
   if (markers) c.markers = LegendBox(*markers, whole, Corner::kTopRight);
-  if (c.classes && c.markers &&
-      c.classes->x + c.classes->width + kLegendMarginPt > c.markers->x)
+  if (c.classes && c.markers && c.classes->x + c.classes->width + kLegendMarginPt > c.markers->x)
     c.markers = LegendBox(*markers, {0.0, 0.0, W, c.classes->y}, Corner::kTopLeft);
   double band = H;
   for (const auto& box : {c.classes, c.markers}) {
@@ -176,8 +174,9 @@ Candidate Top(const std::vector<Part>& parts, const figure::Page& page,
     double best_distance = std::numeric_limits<double>::infinity();
     for (int i = 0; i <= 8; ++i) {
       for (int j = 0; j <= 8; ++j) {
-        const Placement at{scale, {x.first + (x.second - x.first) * i / 8.0,
-                                   y.first + (y.second - y.first) * j / 8.0}};
+        const Placement at{
+            scale,
+            {x.first + (x.second - x.first) * i / 8.0, y.first + (y.second - y.first) * j / 8.0}};
         const double distance = std::hypot(i - 4.0, j - 4.0);
         if (distance < best_distance && clear(at)) {
           best = at;

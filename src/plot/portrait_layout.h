@@ -34,7 +34,6 @@
 
 namespace gyrophase::plot {
 
-inline constexpr double kPagePaddingPt = 3.0;     // content from the page's edges
 inline constexpr double kLegendClearancePt = 4.0;  // content from a legend box
 inline constexpr double kLegendPlaceTie = 0.99;    // "right" wins unless 1 % smaller
 inline constexpr double kMinLegendScale = 0.7;     // else the legends are left out
