@@ -85,6 +85,7 @@ struct Polyline {
   Stroke stroke;
   std::optional<Stroke> behind;  // parts hidden by opaque surfaces; empty: not drawn
   std::optional<Rect> clip;      // page-frame clip rectangle
+  std::string id;                // what the curve is, for the layout audit (layout_audit.h)
 };
 
 enum class MarkerShape { kCircle, kSquare, kDiamond, kTriangleUp, kTriangleDown, kArrowHead };
@@ -128,6 +129,7 @@ struct Text {
   VAlign valign = VAlign::kBaseline;
   double rotation_deg = 0.0;
   Font font = Font::kSans;
+  std::string names;  // the Polyline::id this text labels (it may lie on it), or empty
 };
 
 // Lambert shading with the light fixed in the camera frame (right, up, toward the viewer), so a

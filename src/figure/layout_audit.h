@@ -1,0 +1,51 @@
+#pragma once
+// The layout audit of a figure description (figure.h): the page box of every text, marker,
+// arrow head and curve it draws, and what overlaps what, so that tests and users
+// (`--layout-report FILE.json`) can check a figure without looking at it.
+//
+// Boxes are in page points (origin bottom left), computed as the renderer places things:
+// - text: the glyph run's advance by the font's ascender and descender at its size, aligned
+//   and rotated about its offset anchor (text_layout.h);
+// - markers and arrow heads: the square of the marker's size (plus its edge) about its
+//   projected position; markers hidden behind a sphere without a `behind` style are not drawn;
+// - curves: the box of their projected points (for the page check) and their segments (for the
+//   overlaps); parts behind a sphere count only when the curve has a `behind` style;
+// - spheres: the box of the silhouette (unit sphere about the view's target).
+// Overlaps counted:
+// - text over text: two text boxes that intersect (other than a legend's own rows touching);
+// - a label over a curve it does not name: a text box that a curve segment crosses, unless the
+//   text `names` that curve (Text::names = Polyline::id), or the curve belongs to a legend
+//   (id "legend");
+// - outside the page: any box not inside the page.
+
+#include <string>
+#include <vector>
+
+#include "figure/figure.h"
+#include "figure/text_layout.h"
+
+namespace gyrophase::figure {
+
+enum class AuditKind { kText, kMarker, kArrowHead, kCurve, kSphere };
+const char* ToString(AuditKind kind);  // "text", "marker", "arrow", "curve", "sphere"
+
+struct AuditEntry {
+  AuditKind kind = AuditKind::kText;
+  int item = -1;          // index into Figure::items
+  std::string label;      // the text of a text entry, the id of a curve
+  Rect box;               // page points
+  bool outside_page = false;
+  std::vector<int> overlaps;  // indices of entries it overlaps (text: texts and curves)
+};
+
+struct LayoutAudit {
+  std::vector<AuditEntry> entries;
+  int outside_page = 0;          // entries not inside the page
+  int text_overlaps = 0;         // pairs of texts that intersect
+  int label_curve_overlaps = 0;  // (text, curve) pairs where the text does not name the curve
+  Rect content;                  // the union of every entry's box
+};
+
+LayoutAudit AuditLayout(const Figure& figure, const FontSet& fonts);
+
+}  // namespace gyrophase::figure
