@@ -15,10 +15,13 @@ namespace gyrophase {
 namespace {
 
 // The root of g(τ) = w·(n(τ) − n0) in [lo, hi] where g(lo) < 0 <= g(hi): Newton, safeguarded
-// by bisection.
+// by bisection, to the resolution of τ relative to the bracket itself (τ is in the time unit of
+// L, which for a stiff scene is ~1e-14 s per orbit: an absolute tolerance would stop after the
+// first iterate and miss the return, docs/model.md §4).
 double SectionCrossing(const TaylorFlow& flow, const Eigen::Vector3d& w, const Eigen::Vector3d& n0,
                        double lo, double hi) {
   auto g = [&](double tau) { return w.dot(flow.Position(tau) - n0); };
+  const double resolution = std::max(std::abs(lo), std::abs(hi));
   double tau = hi;
   for (int iteration = 0; iteration < 60; ++iteration) {
     const double value = g(tau);
@@ -28,18 +31,20 @@ double SectionCrossing(const TaylorFlow& flow, const Eigen::Vector3d& w, const E
       hi = tau;
     double next = tau - value / w.dot(flow.Derivative(tau));
     if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-    if (std::abs(next - tau) <= 1e-16 * std::max(1.0, std::abs(tau))) return next;
+    if (std::abs(next - tau) <= 1e-16 * resolution) return next;
     tau = next;
-    if (hi - lo <= 1e-17 * std::max(1.0, std::abs(hi))) return tau;
+    if (hi - lo <= 1e-17 * resolution) return tau;
   }
   return tau;
 }
 
 // The root of h'(τ) = d·n'(τ) in [lo, hi], where h' changes sign: bisection safeguarding the
-// secant (the Illinois variant), to the resolution of τ; then h there, from the dense output.
+// secant (the Illinois variant), to the resolution of τ relative to the bracket (as in
+// SectionCrossing); then h there, from the dense output.
 double ExtremumOfH(const TaylorFlow& flow, const Eigen::Vector3d& d, double lo, double hi,
                    double slope_lo, double slope_hi) {
-  for (int iteration = 0; iteration < 100 && hi - lo > 1e-16 * std::max(1.0, hi); ++iteration) {
+  const double resolution = std::max(std::abs(lo), std::abs(hi));
+  for (int iteration = 0; iteration < 100 && hi - lo > 1e-16 * resolution; ++iteration) {
     double tau = (lo * slope_hi - hi * slope_lo) / (slope_hi - slope_lo);
     if (!(tau > lo && tau < hi)) tau = 0.5 * (lo + hi);
     const double slope = d.dot(flow.Derivative(tau));
