@@ -27,7 +27,7 @@ void EquilibriaAndReebGraph(benchmark::State& state, const Eigen::Vector3d& d) {
   const Energy energy = IssueScene(d);
   for (auto _ : state) {
     const EquilibriumSet set = FindEquilibria(energy);
-    const ReebGraph graph = BuildReebGraph(set, TraceSeparatrices(energy, set));
+    const ReebGraph graph = BuildReebGraph(energy, set, TraceSeparatrices(energy, set));
     benchmark::DoNotOptimize(graph.families.data());
   }
 }

@@ -19,9 +19,15 @@ struct Orbit : ClosedOrbit {
   std::vector<int> around;  // as in OrbitFamily
 };
 
-// The orbit through `point` (normalised). Throws InputError for a point of zero or non-finite
-// length, an equilibrium, or a point on a separatrix level (|U − U_saddle| ≤ 1e-13 · scale:
-// the period is infinite), and std::logic_error if the orbit fits no family.
+// The orbit through `point` (normalised). Its family is decided from its level u = U2 − offset
+// and, where two centre families share that level, from the gradient line out of the orbit to
+// their centres (orbit_family.cpp, Classify; no polyline side test). Throws InputError for a
+// point of zero or non-finite length, an equilibrium, a point on a separatrix level
+// (|U − U_saddle| ≤ 1e-13 · scale: the period is infinite), a level within the rounding error of
+// U (DeviationRoundingError at the point and the critical points) of a family's bound, or one
+// between two saddle levels that coincide to working precision; std::logic_error if the orbit
+// fits no family (naming FindEquilibria where its level lies outside those of all equilibria
+// found).
 Orbit OrbitThrough(const Energy& energy, const EquilibriumSet& equilibria, const ReebGraph& graph,
                    const Eigen::Vector3d& point, const OrbitOptions& options = {});
 
@@ -29,5 +35,18 @@ Orbit OrbitThrough(const Energy& energy, const EquilibriumSet& equilibria, const
 // open level interval (U_min, U_max) or the family index is out of range.
 Orbit OrbitAtLevel(const Energy& energy, const EquilibriumSet& equilibria, const ReebGraph& graph,
                    int family, double U, const OrbitOptions& options = {});
+
+// The resolution of levels near the bounds of `family`: twice the sum of the rounding errors of
+// U2 − offset at its two bounding critical points (DeviationRoundingError; a level this close to
+// a bound cannot be told from it, nor a point on it from one on the critical level).
+double LevelResolution(const Energy& energy, const EquilibriumSet& equilibria,
+                       const OrbitFamily& family);
+
+// The same at u = U2 − offset (Energy::Deviation) inside (u_min, u_max): for families whose
+// interval U itself does not resolve (U_min == U_max in double, docs/model.md §4). Throws
+// InputError also for a level within LevelResolution of a bound.
+Orbit OrbitAtDeviation(const Energy& energy, const EquilibriumSet& equilibria,
+                       const ReebGraph& graph, int family, double u,
+                       const OrbitOptions& options = {});
 
 }  // namespace gyrophase

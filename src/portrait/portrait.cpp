@@ -1,9 +1,11 @@
 #include "portrait/portrait.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
 #include "model/error.h"
+#include "portrait/level_set.h"
 
 namespace gyrophase {
 namespace {
@@ -21,6 +23,38 @@ void ValidateOptions(const PortraitOptions& options) {
   }
 }
 
+// U2 attains its minimum and maximum on the sphere at equilibria: samples of U2 below the lowest
+// equilibrium level or above the highest one (beyond their rounding errors) prove the set
+// incomplete. An internal error of FindEquilibria, reported as such (std::logic_error) rather
+// than drawn as a wrong portrait. Samples: a Fibonacci lattice of 4096 points.
+void RequireCompleteEquilibria(const Energy& energy, const EquilibriumSet& set) {
+  double lowest = INFINITY, highest = -INFINITY, rounding = 0.0;
+  auto include = [&](const Eigen::Vector3d& n) {
+    lowest = std::min(lowest, energy.Deviation(n));
+    highest = std::max(highest, energy.Deviation(n));
+    rounding = std::max(rounding, DeviationRoundingError(energy, n));
+  };
+  for (const Equilibrium& e : set.equilibria) include(e.n);
+  for (const EquilibriumCircle& c : set.circles) include(c.Point(0.0));
+  constexpr int kSamples = 4096;
+  const double golden = M_PI * (3.0 - std::sqrt(5.0));
+  for (int k = 0; k < kSamples; ++k) {
+    const double z = 1.0 - (2.0 * k + 1.0) / kSamples, r = std::sqrt(1.0 - z * z);
+    const Eigen::Vector3d n(r * std::cos(golden * k), r * std::sin(golden * k), z);
+    const double u = energy.Deviation(n);
+    const double slack = 2.0 * rounding + DeviationRoundingError(energy, n);
+    if (u >= lowest - slack && u <= highest + slack) continue;
+    std::ostringstream message;
+    message.precision(17);
+    message << "portrait: U2 at n = (" << n.x() << ", " << n.y() << ", " << n.z()
+            << ") is U = " << energy.offset + u << ", outside the levels ["
+            << energy.offset + lowest << ", " << energy.offset + highest << "] of the "
+            << set.equilibria.size() << " equilibria (" << set.centres << " centres, "
+            << set.saddles << " saddles) found: FindEquilibria missed equilibria";
+    throw std::logic_error(message.str());
+  }
+}
+
 }  // namespace
 
 Portrait TracePortrait(const Energy& energy, const PortraitOptions& options) {
@@ -29,7 +63,8 @@ Portrait TracePortrait(const Energy& energy, const PortraitOptions& options) {
   portrait.energy = energy;
   portrait.equilibria = FindEquilibria(energy, options.equilibria);
   portrait.separatrices = TraceSeparatrices(energy, portrait.equilibria, options.separatrices);
-  portrait.reeb_graph = BuildReebGraph(portrait.equilibria, portrait.separatrices);
+  RequireCompleteEquilibria(energy, portrait.equilibria);
+  portrait.reeb_graph = BuildReebGraph(energy, portrait.equilibria, portrait.separatrices);
 
   const std::vector<double>& critical = portrait.reeb_graph.critical_levels;
   for (double level : options.levels) {
@@ -43,18 +78,24 @@ Portrait TracePortrait(const Energy& energy, const PortraitOptions& options) {
   }
   const auto& families = portrait.reeb_graph.families;
   for (size_t f = 0; f < families.size(); ++f) {
+    const OrbitFamily& family = families[f];
+    // Levels in u = U2 − offset (reeb_graph.h): U_min == U_max in double for a large offset.
     std::vector<double> levels;
     if (options.levels.empty()) {
-      const double width = families[f].U_max - families[f].U_min;
+      const double width = family.u_max - family.u_min;
       for (int k = 0; k < options.orbits_per_family; ++k)
-        levels.push_back(families[f].U_min + width * (k + 0.5) / options.orbits_per_family);
+        levels.push_back(family.u_min + width * (k + 0.5) / options.orbits_per_family);
     } else {
       for (double level : options.levels)
-        if (level > families[f].U_min && level < families[f].U_max) levels.push_back(level);
+        if (level > family.U_min && level < family.U_max) levels.push_back(level - energy.offset);
     }
-    for (double level : levels) {
-      portrait.orbits.push_back(OrbitAtLevel(energy, portrait.equilibria, portrait.reeb_graph,
-                                             static_cast<int>(f), level, options.orbits));
+    // Levels that cannot be told from a bound (a family, e.g. a seam band, only a few rounding
+    // errors of U wide: orbit_family.h, LevelResolution) get no orbit.
+    const double resolution = LevelResolution(energy, portrait.equilibria, family);
+    for (double u : levels) {
+      if (!(u - family.u_min > resolution && family.u_max - u > resolution)) continue;
+      portrait.orbits.push_back(OrbitAtDeviation(energy, portrait.equilibria, portrait.reeb_graph,
+                                                 static_cast<int>(f), u, options.orbits));
     }
   }
   return portrait;

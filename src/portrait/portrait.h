@@ -17,7 +17,10 @@
 namespace gyrophase {
 
 struct PortraitOptions {
-  // Representative orbits per family, at the levels U_min + (k + ½)(U_max − U_min)/count.
+  // Representative orbits per family, at the levels u_min + (k + ½)(u_max − u_min)/count in
+  // u = U2 − offset (reeb_graph.h); levels within the rounding error of U of a bound
+  // (LevelResolution, orbit_family.h) are left out (in a family only a few rounding errors wide,
+  // nothing strictly inside it is resolved, docs/model.md §4).
   int orbits_per_family = 8;
   // If not empty, orbits at exactly these levels instead, in every family whose open level
   // interval holds them; a level outside [min U2, max U2] is an InputError.
@@ -37,7 +40,8 @@ struct Portrait {
 
 // Throws InputError for invalid options (orbits_per_family < 0, non-finite or out-of-range
 // levels) and for degenerate portraits (see FindEquilibria); std::logic_error / runtime_error
-// for internal failures.
+// for internal failures, among them an incomplete equilibrium set (U2 sampled on the sphere
+// beyond the levels of the equilibria found).
 Portrait TracePortrait(const Energy& energy, const PortraitOptions& options = {});
 
 }  // namespace gyrophase

@@ -4,38 +4,27 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "portrait/level_set.h"
 #include "portrait/sides.h"
 
 namespace gyrophase {
 namespace {
 
-OrbitFamily CentreFamily(const EquilibriumSet& set, int centre, double level, int node) {
+// A centre's family, from the centre to the node at level (U, u) (-1: a circle).
+OrbitFamily CentreFamily(const Energy& energy, const EquilibriumSet& set, int centre, double U,
+                         double u, int node) {
+  const Equilibrium& c = set.equilibria[static_cast<size_t>(centre)];
+  const double u_c = energy.Deviation(c.n);
+  const bool below = u_c < u;
   OrbitFamily family;
-  const double U = set.equilibria[static_cast<size_t>(centre)].U;
   family.around = {centre};
-  family.U_min = std::min(U, level);
-  family.U_max = std::max(U, level);
-  family.lower = U < level ? centre : node;
-  family.upper = U < level ? node : centre;
+  family.U_min = std::min(c.U, U);
+  family.U_max = std::max(c.U, U);
+  family.u_min = below ? u_c : u;
+  family.u_max = below ? u : u_c;
+  family.lower = below ? centre : node;
+  family.upper = below ? node : centre;
   return family;
-}
-
-// The centres inside the two loops of a figure-eight (one per loop, the loop's lone side).
-std::vector<int> Lobes(const EquilibriumSet& set, const Separatrix& separatrix) {
-  std::vector<int> lobes;
-  for (const SeparatrixBranch& branch : separatrix.branches) {
-    if (!branch.outgoing) continue;
-    const CentreSplit split = SplitCentres(set, branch.points, true);
-    if (split.orbit_class != OrbitClass::kCenter || split.around.size() != 1) {
-      throw std::logic_error("portrait: a loop of a figure-eight does not enclose one centre");
-    }
-    lobes.push_back(split.around[0]);
-  }
-  std::sort(lobes.begin(), lobes.end());
-  if (lobes.size() != 2 || lobes[0] == lobes[1]) {
-    throw std::logic_error("portrait: a figure-eight does not have two loops around two centres");
-  }
-  return lobes;
 }
 
 [[noreturn]] void Inconsistent(const std::string& what) {
@@ -80,11 +69,12 @@ CentreSplit SplitCentres(const EquilibriumSet& set, const std::vector<Eigen::Vec
   return split;
 }
 
-ReebGraph BuildReebGraph(const EquilibriumSet& set, const std::vector<Separatrix>& separatrices) {
+ReebGraph BuildReebGraph(const Energy& energy, const EquilibriumSet& set,
+                         const std::vector<Separatrix>& separatrices) {
   ReebGraph graph;
-  std::vector<int> centres;
+  std::vector<int> centres, saddles;
   for (size_t i = 0; i < set.equilibria.size(); ++i) {
-    if (IsCentre(set.equilibria[i].type)) centres.push_back(static_cast<int>(i));
+    (IsCentre(set.equilibria[i].type) ? centres : saddles).push_back(static_cast<int>(i));
     graph.critical_levels.push_back(set.equilibria[i].U);
   }
   for (const EquilibriumCircle& circle : set.circles) graph.critical_levels.push_back(circle.U);
@@ -92,81 +82,84 @@ ReebGraph BuildReebGraph(const EquilibriumSet& set, const std::vector<Separatrix
   graph.critical_levels.erase(
       std::unique(graph.critical_levels.begin(), graph.critical_levels.end()),
       graph.critical_levels.end());
+  if (separatrices.size() != saddles.size()) Inconsistent("not one separatrix per saddle");
+  auto u_of = [&](int i) { return energy.Deviation(set.equilibria[static_cast<size_t>(i)].n); };
+  // The centres strictly below the level u (by their own deviations: the types and the U of
+  // nearly coincident levels are not trusted, docs/model.md §4).
+  auto below = [&](double u) {
+    std::vector<int> result;
+    for (int c : centres)
+      if (u_of(c) < u) result.push_back(c);
+    return result;
+  };
 
   if (!set.circles.empty()) {
-    if (set.circles.size() != 1 || centres.size() != 2 || !separatrices.empty()) {
+    if (set.circles.size() != 1 || centres.size() != 2 || !saddles.empty()) {
       Inconsistent("a circle of equilibria besides other than two poles");
     }
-    for (int c : centres) graph.families.push_back(CentreFamily(set, c, set.circles[0].U, -1));
-  } else if (separatrices.empty()) {
+    const EquilibriumCircle& circle = set.circles[0];
+    const double u = energy.Deviation(circle.Point(0.0));
+    for (int c : centres) graph.families.push_back(CentreFamily(energy, set, c, circle.U, u, -1));
+  } else if (saddles.empty()) {
     if (centres.size() != 2) Inconsistent("no saddle but not two centres");
-    OrbitFamily family;
-    family.lower = centres[0];  // sorted by U: the minimum
-    family.upper = centres[1];
-    family.U_min = set.equilibria[static_cast<size_t>(centres[0])].U;
-    family.U_max = set.equilibria[static_cast<size_t>(centres[1])].U;
-    family.around = {centres[0]};
-    graph.families.push_back(family);
-  } else if (separatrices.size() == 1) {
-    const Separatrix& s = separatrices[0];
-    if (!s.homoclinic) Inconsistent("a single saddle that is not homoclinic");
-    const std::vector<int> lobes = Lobes(set, s);
+    const bool first_lower = u_of(centres[0]) <= u_of(centres[1]);
+    const int lower = first_lower ? centres[0] : centres[1];
+    const int upper = first_lower ? centres[1] : centres[0];
+    const Equilibrium& upper_e = set.equilibria[static_cast<size_t>(upper)];
+    graph.families.push_back(CentreFamily(energy, set, lower, upper_e.U, u_of(upper), upper));
+  } else if (saddles.size() == 1) {
+    const int s = saddles[0];
+    const double u_s = u_of(s);
+    const size_t lobes_below = below(u_s).size();
+    if (centres.size() != 3 || (lobes_below != 1 && lobes_below != 2)) {
+      Inconsistent(
+          "a single saddle without two centres on one side of its level and one on the "
+          "other");
+    }
     for (int c : centres) {
-      graph.families.push_back(CentreFamily(set, c, s.U, s.saddle));
+      graph.families.push_back(
+          CentreFamily(energy, set, c, set.equilibria[static_cast<size_t>(s)].U, u_s, s));
     }
-    // The lobes lie on one side of the saddle level, the outer centre on the other.
-    int below = 0;
-    for (int c : centres) below += set.equilibria[static_cast<size_t>(c)].U < s.U ? 1 : 0;
-    for (int c : lobes) {
-      const bool lobe_below = set.equilibria[static_cast<size_t>(c)].U < s.U;
-      if (lobe_below != (below == 2)) Inconsistent("figure-eight lobes on both sides of its level");
+  } else if (saddles.size() == 2) {
+    const bool first_low = u_of(saddles[0]) <= u_of(saddles[1]);
+    const int low = first_low ? saddles[0] : saddles[1];
+    const int high = first_low ? saddles[1] : saddles[0];
+    const Equilibrium& low_e = set.equilibria[static_cast<size_t>(low)];
+    const Equilibrium& high_e = set.equilibria[static_cast<size_t>(high)];
+    const double u_low = u_of(low), u_high = u_of(high);
+    if (centres.size() != 4 || below(u_low).size() != 2 || below(u_high).size() != 2) {
+      Inconsistent("two saddles without both minima below and both maxima above their levels");
     }
-  } else if (separatrices.size() == 2) {
-    const Separatrix& a = separatrices[0];
-    const Separatrix& b = separatrices[1];
-    if (a.homoclinic && b.homoclinic) {
-      const std::vector<int> lobes_a = Lobes(set, a), lobes_b = Lobes(set, b);
-      std::vector<int> all = lobes_a;
-      all.insert(all.end(), lobes_b.begin(), lobes_b.end());
-      std::sort(all.begin(), all.end());
-      if (all != centres) Inconsistent("the lobes of the two figure-eights are not the 4 centres");
-      for (int c : lobes_a) graph.families.push_back(CentreFamily(set, c, a.U, a.saddle));
-      for (int c : lobes_b) graph.families.push_back(CentreFamily(set, c, b.U, b.saddle));
-      const Separatrix& low = a.U <= b.U ? a : b;
-      const Separatrix& high = a.U <= b.U ? b : a;
-      if (high.U > low.U) {
-        OrbitFamily seam;
-        seam.orbit_class = OrbitClass::kSeam;
-        seam.U_min = low.U;
-        seam.U_max = high.U;
-        seam.lower = low.saddle;
-        seam.upper = high.saddle;
-        seam.around = &low == &a ? lobes_a : lobes_b;
-        graph.families.push_back(seam);
-      }
-    } else if (a.to == b.saddle && b.to == a.saddle) {
-      if (a.level_gap > 0.0 || b.level_gap > 0.0)
-        graph.coincident_saddle_levels.emplace_back(a.saddle, b.saddle);
-      for (const Separatrix& s : separatrices)
-        for (const SeparatrixBranch& branch : s.branches)
-          if (branch.end == s.saddle) Inconsistent("a saddle both homoclinic and heteroclinic");
-      const Separatrix& low = a.U <= b.U ? a : b;
-      const Separatrix& high = a.U <= b.U ? b : a;
-      for (int c : centres) {
-        const bool below = set.equilibria[static_cast<size_t>(c)].U < low.U;
-        const Separatrix& s = below ? low : high;
-        graph.families.push_back(CentreFamily(set, c, s.U, s.saddle));
-      }
-    } else {
-      Inconsistent("two saddles neither both homoclinic nor connected to each other");
+    const double gap = u_high - u_low;
+    const double rounding =
+        DeviationRoundingError(energy, low_e.n) + DeviationRoundingError(energy, high_e.n);
+    if (gap > 0.0 && gap <= rounding) graph.coincident_saddle_levels.emplace_back(low, high);
+    const std::vector<int> lobes_low = below(u_low);
+    for (int c : centres) {
+      const bool is_low = std::find(lobes_low.begin(), lobes_low.end(), c) != lobes_low.end();
+      const Equilibrium& node = is_low ? low_e : high_e;
+      graph.families.push_back(
+          CentreFamily(energy, set, c, node.U, is_low ? u_low : u_high, is_low ? low : high));
+    }
+    if (gap > rounding) {
+      OrbitFamily seam;
+      seam.orbit_class = OrbitClass::kSeam;
+      seam.U_min = std::min(low_e.U, high_e.U);
+      seam.U_max = std::max(low_e.U, high_e.U);
+      seam.u_min = u_low;
+      seam.u_max = u_high;
+      seam.lower = low;
+      seam.upper = high;
+      seam.around = lobes_low;
+      graph.families.push_back(seam);
     }
   } else {
     Inconsistent("more than two saddles");
   }
   std::sort(graph.families.begin(), graph.families.end(),
             [](const OrbitFamily& x, const OrbitFamily& y) {
-              if (x.U_min != y.U_min) return x.U_min < y.U_min;
-              if (x.U_max != y.U_max) return x.U_max < y.U_max;
+              if (x.u_min != y.u_min) return x.u_min < y.u_min;
+              if (x.u_max != y.u_max) return x.u_max < y.u_max;
               return x.around < y.around;
             });
   return graph;

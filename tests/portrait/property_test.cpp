@@ -118,8 +118,13 @@ TEST(Property, RandomScenes) {
       const OrbitFamily& f = p.reeb_graph.families[static_cast<size_t>(o.family)];
       EXPECT_EQ(o.orbit_class, f.orbit_class);
       EXPECT_EQ(o.around, f.around);
-      EXPECT_GT(o.U, f.U_min);
-      EXPECT_LT(o.U, f.U_max);
+      // Inside the family's interval in u = U2 − offset, which resolves what U may not (a seam
+      // band narrower than ulp(U) when d is within 1e-12 of an axis, reeb_graph.h).
+      const double u = energy.Deviation(o.points.front());
+      EXPECT_GT(u, f.u_min);
+      EXPECT_LT(u, f.u_max);
+      EXPECT_GE(o.U, f.U_min);
+      EXPECT_LE(o.U, f.U_max);
       // A seam separates two centres from two others; it must cross the great circle h = 0.
       if (o.orbit_class == OrbitClass::kSeam) {
         ++seams;
@@ -134,13 +139,16 @@ TEST(Property, RandomScenes) {
     if (trial % 4 == 0 && !p.reeb_graph.families.empty()) {
       const int f = static_cast<int>(rng() % p.reeb_graph.families.size());
       const OrbitFamily& family = p.reeb_graph.families[static_cast<size_t>(f)];
-      const double width = family.U_max - family.U_min;
-      const double U = family.U_min + 0.37 * width, h = 1e-4 * width;
+      // In u = U2 − offset; a seam band so thin that h would be within ~100 ulps of |U| (d within
+      // 1e-12 of an axis) is skipped: its first differences are rounding noise.
+      const double width = family.u_max - family.u_min;
+      const double u = family.u_min + 0.37 * width, h = 1e-4 * width;
+      if (h <= 1e-14 * energy.Scale()) continue;
       OrbitOptions sparse;
       sparse.keep_points = false;
-      const double t0 = OrbitAtLevel(energy, set, p.reeb_graph, f, U - h, sparse).period;
-      const double t1 = OrbitAtLevel(energy, set, p.reeb_graph, f, U, sparse).period;
-      const double t2 = OrbitAtLevel(energy, set, p.reeb_graph, f, U + h, sparse).period;
+      const double t0 = OrbitAtDeviation(energy, set, p.reeb_graph, f, u - h, sparse).period;
+      const double t1 = OrbitAtDeviation(energy, set, p.reeb_graph, f, u, sparse).period;
+      const double t2 = OrbitAtDeviation(energy, set, p.reeb_graph, f, u + h, sparse).period;
       EXPECT_LT(std::abs(t2 - t0), 1e-2 * t1);
       EXPECT_LT(std::abs((t2 - t1) - (t1 - t0)),
                 0.05 * std::max(std::abs(t2 - t1), std::abs(t1 - t0)) + 1e-10 * t1)
