@@ -248,10 +248,11 @@ TEST(Edges, SphericalRotorsHaveACircleOfEquilibria) {
   }
 }
 
-// Saddles whose levels differ by less than the tracer's level resolution (d on a principal axis
-// up to 1e-12: the symmetry that equalises them is broken at 1e-12) are merged and the gap is
-// recorded; a start point inside the gap is refused with the reason (InputError), never an
-// internal error, and one outside it is answered.
+// Saddles whose levels differ by less than the separatrix tracer's level resolution (d on a
+// principal axis up to 1e-12: the symmetry that equalises them is broken at 1e-12) have their
+// branches merged and the gap recorded; the Reeb graph, decided from the levels (reeb_graph.h),
+// has the seam band there unless the gap is within the rounding of U. A start point inside the
+// gap is answered or refused with the reason (InputError), never an internal error.
 TEST(Edges, MergedSaddleLevelsAreRefusedWithTheReason) {
   int merged = 0, refused = 0;
   for (int axis = 0; axis < 3; ++axis) {
