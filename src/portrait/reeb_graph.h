@@ -19,8 +19,8 @@
 // (Energy::Deviation, which resolves what U2 itself may not) and their rounding errors r
 // (DeviationRoundingError),
 //   * one saddle s: the two centres on one side of u_s are its lobes, the third is outside;
-//   * two saddles whose levels agree to within r_a + r_b: the heteroclinic picture, the two
-//     centres below the level around the low saddle's families, the two above the high one's;
+//   * two saddles whose levels agree to within r_a + r_b: the heteroclinic picture, the families
+//     of the two centres below the level ending at the low saddle, those above at the high one;
 //   * two saddles at distinct levels u_a < u_b: both minima lie below u_a inside the figure-eight
 //     of a, both maxima above u_b inside that of b, and (u_a, u_b) is the seam family. (The
 //     sublevel set {U < c} for u_a < c < u_b is one disc: it holds both minima and no maximum.)
@@ -59,8 +59,9 @@ struct ReebGraph {
   std::vector<std::pair<int, int>> coincident_saddle_levels;
 };
 
-// The graph of `equilibria` (contract above). `separatrices` (one per saddle) only give the nodes'
-// levels U. Throws std::logic_error if the levels are inconsistent with a tree on the sphere.
+// The graph of `equilibria` (contract above). `separatrices` (one per saddle) are checked for
+// their count only: they are drawn, they do not decide the topology. Throws std::logic_error if
+// the levels are inconsistent with a tree on the sphere.
 ReebGraph BuildReebGraph(const Energy& energy, const EquilibriumSet& equilibria,
                          const std::vector<Separatrix>& separatrices);
 

@@ -25,8 +25,10 @@ struct SeparatrixOptions {
   // (DeviationRoundingError, a few ulps of |U|), whichever is larger. U is conserved along a
   // branch, so a gap above the rounding is a real band of seam orbits; the branch tracer does not
   // resolve bands narrower than ~1e-10 · scale (it can cross to the neighbouring branch where it
-  // passes the other saddle at ~sqrt(gap) rad), so such saddles are merged and the merge is
-  // recorded (Separatrix::level_gap) for OrbitThrough to refuse the band with its reason.
+  // passes the other saddle at ~sqrt(gap) rad), so such saddles' branches are merged and the
+  // merge is recorded (Separatrix::level_gap). This shapes the drawn branches only: the Reeb
+  // graph and the orbits' families are decided from the levels (reeb_graph.h), where such a band
+  // is the seam family unless the gap is within the rounding.
   double level_tolerance = 1e-10;
   double max_point_spacing = 0.03;  // rad
   double max_point_turn = 0.05;     // rad per step at the local curvature
