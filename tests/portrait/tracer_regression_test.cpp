@@ -16,6 +16,8 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "model/error.h"
@@ -216,6 +218,17 @@ TEST(TracerRegression, ThinSeamBandsFromTheSaddleLevels) {
       EXPECT_EQ(f.around.size(), 2u);
     }
     EXPECT_EQ(seams, 1);
+    // A point 1e-3 rad from a centre lies on a small orbit about that centre alone (its level is
+    // ~k·1e-6/2 from the centre's, far inside the centre's family for these scenes): the family
+    // decided from the level and the gradient line must be that centre's.
+    for (size_t i = 0; i < p.equilibria.equilibria.size(); ++i) {
+      const Equilibrium& e = p.equilibria.equilibria[i];
+      if (!IsCentre(e.type)) continue;
+      const Eigen::Vector3d start = e.n * std::cos(1e-3) + e.tangent[0] * std::sin(1e-3);
+      const Orbit o = OrbitThrough(energy, p.equilibria, p.reeb_graph, start);
+      EXPECT_EQ(o.around, std::vector<int>{static_cast<int>(i)}) << "centre " << i;
+      EXPECT_EQ(o.orbit_class, OrbitClass::kCenter);
+    }
     for (const Orbit& o : p.orbits) {
       for (const Eigen::Vector3d& n : o.points) {
         // U conserved to the rounding of U at the point (the projection's accuracy).
@@ -249,6 +262,28 @@ TEST(TracerRegression, LevelsWithinRoundingOfABoundAreRefused) {
     } catch (const InputError& e) {
       EXPECT_NE(std::string(e.what()).find("rounding"), std::string::npos) << e.what();
     }
+  }
+}
+
+// Seeds 1037, 1672, 3515, 3540: FindEquilibria returned two centres and no saddle where U2 has
+// six critical points (or a near-circle of them). The portrait must say so as FindEquilibria's
+// internal error, naming it, rather than draw one family: here the free body's two maxima alone.
+TEST(TracerRegression, AnIncompleteEquilibriumSetIsNamed) {
+  const Energy energy = MakeEnergy(Coefficients({1, 1.05, 1.1}, 10.0, 0.0, 1.0, 0.0, {0, 0, 1}));
+  const Portrait full = TracePortrait(energy, WithOrbits(0));
+  EquilibriumSet maxima;
+  for (const Equilibrium& e : full.equilibria.equilibria)
+    if (e.type == EquilibriumType::kMaximum) maxima.equilibria.push_back(e);
+  ASSERT_EQ(maxima.equilibria.size(), 2u);
+  maxima.centres = 2;
+  const ReebGraph graph = BuildReebGraph(energy, maxima, {});
+  try {
+    // A point near the minimum at ±z: its level is below every equilibrium of `maxima`.
+    OrbitThrough(energy, maxima, graph, {0.01, 0.0, 1.0});
+    ADD_FAILURE() << "an orbit below every equilibrium found was placed in a family";
+  } catch (const std::logic_error& e) {
+    EXPECT_NE(std::string(e.what()).find("FindEquilibria missed equilibria"), std::string::npos)
+        << e.what();
   }
 }
 
