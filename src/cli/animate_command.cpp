@@ -74,8 +74,11 @@ void Run(const AnimateArguments& args) {
   // Claim the output before the work, so that a bad path fails fast.
   std::optional<FigureOutput> still_file;
   std::optional<FrameOutput> frames_out;
+  if (!request.still && args.figure->LayoutReport())
+    throw InputError("--layout-report " + *args.figure->LayoutReport() +
+                     ": allowed: only with --still K (the audit of one frame)");
   if (request.still) {
-    still_file.emplace(*args.output, request);
+    still_file.emplace(*args.output, request, args.figure->LayoutReport());
   } else {
     FrameOutputKindOf(*args.output);
   }

@@ -5,6 +5,8 @@
 #include <iostream>
 #include <sstream>
 
+#include "figure/layout_audit.h"
+#include "io/layout_json.h"
 #include "model/error.h"
 #include "render/context.h"
 #include "render/renderer.h"
@@ -26,6 +28,11 @@ FigureCliOptions::FigureCliOptions(CLI::App& app, FigureCommand command) : comma
     if (spec.value_name != nullptr) option->type_name(spec.value_name);
     options_[name] = option;
   }
+  options_["layout-report"] =
+      app.add_option("--layout-report", layout_report_,
+                     "Write the figure's layout audit (every text, marker, arrow and curve with "
+                     "its page box and what it overlaps) as JSON to FILE.json")
+          ->type_name("FILE.json");
 }
 
 bool FigureCliOptions::Given(const std::string& name) const {
@@ -34,6 +41,8 @@ bool FigureCliOptions::Given(const std::string& name) const {
 }
 
 void FigureCliOptions::RequireNoneGiven(const std::string& allowed) const {
+  if (layout_report_)
+    throw InputError("--layout-report " + *layout_report_ + ": allowed: " + allowed);
   for (const FigureOptionSpec& spec : FigureOptionSpecs())
     if (Given(spec.name))
       throw InputError("--" + std::string(spec.name) +
@@ -67,8 +76,13 @@ void RequirePngTarget(const std::string& option, const std::string& target) {
                      "': allowed: a file name ending in .png (figures are PNG)");
 }
 
-FigureOutput::FigureOutput(const std::string& target, const FigureRequest& request)
-    : request_(request), file_((RequirePngTarget("-o", target), target)) {}
+FigureOutput::FigureOutput(const std::string& target, const FigureRequest& request,
+                           const std::optional<std::string>& layout_report)
+    : request_(request),
+      file_((RequirePngTarget("-o", target), target)),
+      layout_report_(layout_report) {
+  if (layout_report_) RequireDistinctOutputs({{"-o", target}, {"--layout-report", layout_report_}});
+}
 
 std::string FigureOutput::Written() const {
   const render::PixelSize px = RequestPixels(request_);
@@ -83,6 +97,11 @@ void FigureOutput::Write(const figure::Figure& figure, const std::vector<io::Png
   render::Renderer renderer(*context);
   const figure::Image image = renderer.Render(figure, RenderOptionsOf(request_));
   const std::vector<std::uint8_t> png = io::EncodePng(image, text, request_.dpi);
+  if (layout_report_) {
+    const figure::FontSet fonts;
+    WriteTextOutput(*layout_report_,
+                    ToJson(figure::AuditLayout(figure, fonts), figure.page).dump(2) + "\n");
+  }
   file_.Write({reinterpret_cast<const char*>(png.data()), png.size()});
   file_.Commit();
   for (const std::string& note : figure.notes) std::cerr << "gyrophase: note: " << note << "\n";

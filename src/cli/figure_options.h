@@ -13,10 +13,12 @@
 //   output.Write(figure, FigureProvenance(scene, request));
 //
 // A figure's notes (figure.h: what the builder left out for lack of room) are printed to
-// stderr as "gyrophase: note: ..." when it is written.
+// stderr as "gyrophase: note: ..." when it is written. Every figure command also takes
+// --layout-report FILE.json (FigureCliOptions::LayoutReport, FigureOutput).
 
 #include <CLI/CLI.hpp>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -42,8 +44,11 @@ class FigureCliOptions {
   // Throws InputError "--NAME VALUE: allowed: <allowed>" when any figure option was given: for
   // a run that draws no figure (e.g. spinup without -o), where it would be silently dropped.
   void RequireNoneGiven(const std::string& allowed) const;
+  // --layout-report FILE.json: where the figure's layout audit goes, if given.
+  const std::optional<std::string>& LayoutReport() const { return layout_report_; }
 
  private:
+  std::optional<std::string> layout_report_;
   FigureCommand command_;
   std::map<std::string, std::string> values_;  // by name; flags hold "true"
   std::map<std::string, CLI::Option*> options_;
@@ -60,7 +65,10 @@ std::vector<io::PngText> FigureProvenance(const Scene& scene, const FigureReques
 // PNG and writes it atomically (io/atomic_output.h).
 class FigureOutput {
  public:
-  FigureOutput(const std::string& target, const FigureRequest& request);
+  // `layout_report`: also write the figure's layout audit (figure/layout_audit.h) there as
+  // JSON (io/layout_json.h).
+  FigureOutput(const std::string& target, const FigureRequest& request,
+               const std::optional<std::string>& layout_report = std::nullopt);
   void Write(const figure::Figure& figure, const std::vector<io::PngText>& text);
   // After Write: "Figure: FILE (W x H px, w x h in at D dpi)\n", for the command's report.
   std::string Written() const;
@@ -68,6 +76,7 @@ class FigureOutput {
  private:
   const FigureRequest& request_;
   AtomicFile file_;
+  std::optional<std::string> layout_report_;
 };
 
 // Throws InputError unless `target` ends in .png (any case); `option` names it in the message.

@@ -86,9 +86,13 @@ void RegisterPortraitCommand(CLI::App& app) {
     if (!target)  // --json alone: no PNG
       args->figure->RequireNoneGiven(
           "only with -o FILE.png when --json is given (--json alone draws no figure)");
-    RequireDistinctOutputs({{"-o", target}, {"--json", args->json}});
+    RequireDistinctOutputs({{"-o", target},
+                            {"--json", args->json},
+                            {"--layout-report", args->figure->LayoutReport()}});
     std::optional<FigureOutput> png;
-    if (target) png.emplace(*target, request);  // a bad path fails before the solve
+    if (target)
+      png.emplace(*target, request,
+                  args->figure->LayoutReport());  // a bad path fails before the solve
     const Scene scene = LoadScene(args->scene);
     const Portrait portrait = PortraitOfScene(scene, PortraitOptionsOf(request));
     if (png)

@@ -85,9 +85,13 @@ void RegisterSpinupCommand(CLI::App& app) {
     if (!args->output)
       args->figure->RequireNoneGiven("only with -o FILE.png (without it spinup draws no figure)");
     const FigureRequest request = args->figure->Request();
-    RequireDistinctOutputs({{"-o", args->output}, {"--json", args->json}});
+    RequireDistinctOutputs({{"-o", args->output},
+                            {"--json", args->json},
+                            {"--layout-report", args->figure->LayoutReport()}});
     std::optional<FigureOutput> png;
-    if (args->output) png.emplace(*args->output, request);  // a bad path fails before the analysis
+    if (args->output)
+      png.emplace(*args->output, request,
+                  args->figure->LayoutReport());  // a bad path fails before the analysis
     const Scene scene = LoadScene(args->scene);
     const SpinUpAnalysis analysis = SpinUpOfScene(scene);
     if (png)

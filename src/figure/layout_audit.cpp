@@ -15,8 +15,7 @@ struct Segment {
 };
 
 bool Intersect(const Rect& a, const Rect& b) {
-  return a.x < b.x + b.width && b.x < a.x + a.width && a.y < b.y + b.height &&
-         b.y < a.y + a.height;
+  return a.x < b.x + b.width && b.x < a.x + a.width && a.y < b.y + b.height && b.y < a.y + a.height;
 }
 
 bool Inside(const Rect& box, const Rect& page) {
@@ -26,25 +25,8 @@ bool Inside(const Rect& box, const Rect& page) {
          box.y + box.height <= page.y + page.height + kSlackPt;
 }
 
-// Whether the segment meets the box (Liang–Barsky clipping).
 bool Crosses(const Segment& s, const Rect& r) {
-  double t0 = 0.0, t1 = 1.0;
-  const double dx = s.x1 - s.x0, dy = s.y1 - s.y0;
-  const double p[4] = {-dx, dx, -dy, dy};
-  const double q[4] = {s.x0 - r.x, r.x + r.width - s.x0, s.y0 - r.y, r.y + r.height - s.y0};
-  for (int i = 0; i < 4; ++i) {
-    if (p[i] == 0.0) {
-      if (q[i] < 0.0) return false;
-      continue;
-    }
-    const double t = q[i] / p[i];
-    if (p[i] < 0.0)
-      t0 = std::max(t0, t);
-    else
-      t1 = std::min(t1, t);
-    if (t0 > t1) return false;
-  }
-  return true;
+  return SegmentCrossesRect(s.x0, s.y0, s.x1, s.y1, r);
 }
 
 Rect BoxOf(const std::vector<Eigen::Vector2d>& corners) {
@@ -92,13 +74,38 @@ Rect TextBox(const Figure& figure, const Text& text, const FontSet& fonts) {
 
 }  // namespace
 
+bool SegmentCrossesRect(double x0, double y0, double x1, double y1, const Rect& r) {
+  double t0 = 0.0, t1 = 1.0;
+  const double dx = x1 - x0, dy = y1 - y0;
+  const double p[4] = {-dx, dx, -dy, dy};
+  const double q[4] = {x0 - r.x, r.x + r.width - x0, y0 - r.y, r.y + r.height - y0};
+  for (int i = 0; i < 4; ++i) {
+    if (p[i] == 0.0) {
+      if (q[i] < 0.0) return false;
+      continue;
+    }
+    const double t = q[i] / p[i];
+    if (p[i] < 0.0)
+      t0 = std::max(t0, t);
+    else
+      t1 = std::min(t1, t);
+    if (t0 > t1) return false;
+  }
+  return true;
+}
+
 const char* ToString(AuditKind kind) {
   switch (kind) {
-    case AuditKind::kText: return "text";
-    case AuditKind::kMarker: return "marker";
-    case AuditKind::kArrowHead: return "arrow";
-    case AuditKind::kCurve: return "curve";
-    case AuditKind::kSphere: return "sphere";
+    case AuditKind::kText:
+      return "text";
+    case AuditKind::kMarker:
+      return "marker";
+    case AuditKind::kArrowHead:
+      return "arrow";
+    case AuditKind::kCurve:
+      return "curve";
+    case AuditKind::kSphere:
+      return "sphere";
   }
   return "?";
 }
@@ -151,14 +158,20 @@ LayoutAudit AuditLayout(const Figure& figure, const FontSet& fonts) {
         const PagePoint pa = ProjectInFrame(figure, line->view, a);
         const PagePoint pb = ProjectInFrame(figure, line->view, b);
         s.push_back({pa.x_pt, pa.y_pt, pb.x_pt, pb.y_pt});
-        drawn.emplace_back(pa.x_pt, pa.y_pt);
-        drawn.emplace_back(pb.x_pt, pb.y_pt);
+        // The segment's stroke: butt caps, so its corners are the ends moved across it.
+        Eigen::Vector2d across(pa.y_pt - pb.y_pt, pb.x_pt - pa.x_pt);
+        const double length = across.norm();
+        if (length > 0.0)
+          across *= 0.5 * line->stroke.width_pt / length;
+        else
+          across = Eigen::Vector2d::Constant(0.5 * line->stroke.width_pt);
+        for (const PagePoint& end : {pa, pb}) {
+          drawn.emplace_back(Eigen::Vector2d(end.x_pt, end.y_pt) + across);
+          drawn.emplace_back(Eigen::Vector2d(end.x_pt, end.y_pt) - across);
+        }
       }
       if (drawn.empty()) continue;
-      const double half = 0.5 * line->stroke.width_pt;
-      Rect box = BoxOf(drawn);
-      box = {box.x - half, box.y - half, box.width + 2 * half, box.height + 2 * half};
-      add(AuditKind::kCurve, index, line->id, box, std::move(s));
+      add(AuditKind::kCurve, index, line->id, BoxOf(drawn), std::move(s));
     } else if (const Sphere* sphere = std::get_if<Sphere>(&item)) {
       const View& v = figure.views[static_cast<std::size_t>(sphere->view)];
       const PagePoint c = ProjectInFrame(figure, sphere->view, sphere->center);
@@ -177,7 +190,7 @@ LayoutAudit AuditLayout(const Figure& figure, const FontSet& fonts) {
       if (o.kind == AuditKind::kText && Intersect(e.box, o.box)) {
         e.overlaps.push_back(static_cast<int>(b));
         audit.text_overlaps += a < b;
-      } else if (o.kind == AuditKind::kCurve && o.label != "legend" &&
+      } else if (o.kind == AuditKind::kCurve && o.label != "legend" && o.label != "background" &&
                  (names[a].empty() || names[a] != o.label)) {
         const bool crossed = std::any_of(segments[b].begin(), segments[b].end(),
                                          [&](const Segment& s) { return Crosses(s, e.box); });

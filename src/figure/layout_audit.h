@@ -8,14 +8,14 @@
 //   and rotated about its offset anchor (text_layout.h);
 // - markers and arrow heads: the square of the marker's size (plus its edge) about its
 //   projected position; markers hidden behind a sphere without a `behind` style are not drawn;
-// - curves: the box of their projected points (for the page check) and their segments (for the
-//   overlaps); parts behind a sphere count only when the curve has a `behind` style;
+// - curves: the box of their stroked segments (butt caps; for the page check) and their
+//   segments (for the overlaps); parts behind a sphere count only with a `behind` style;
 // - spheres: the box of the silhouette (unit sphere about the view's target).
 // Overlaps counted:
 // - text over text: two text boxes that intersect (other than a legend's own rows touching);
 // - a label over a curve it does not name: a text box that a curve segment crosses, unless the
-//   text `names` that curve (Text::names = Polyline::id), or the curve belongs to a legend
-//   (id "legend");
+//   text `names` that curve (Text::names = Polyline::id), or the curve is a legend's sample
+//   (id "legend") or a filled box drawn as a wide line (id "background");
 // - outside the page: any box not inside the page.
 
 #include <string>
@@ -31,9 +31,9 @@ const char* ToString(AuditKind kind);  // "text", "marker", "arrow", "curve", "s
 
 struct AuditEntry {
   AuditKind kind = AuditKind::kText;
-  int item = -1;          // index into Figure::items
-  std::string label;      // the text of a text entry, the id of a curve
-  Rect box;               // page points
+  int item = -1;      // index into Figure::items
+  std::string label;  // the text of a text entry, the id of a curve
+  Rect box;           // page points
   bool outside_page = false;
   std::vector<int> overlaps;  // indices of entries it overlaps (text: texts and curves)
 };
@@ -47,5 +47,8 @@ struct LayoutAudit {
 };
 
 LayoutAudit AuditLayout(const Figure& figure, const FontSet& fonts);
+
+// Whether the segment from (x0, y0) to (x1, y1) meets the rectangle (Liang–Barsky clipping).
+bool SegmentCrossesRect(double x0, double y0, double x1, double y1, const Rect& r);
 
 }  // namespace gyrophase::figure

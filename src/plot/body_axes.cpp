@@ -1,5 +1,6 @@
 #include "plot/body_axes.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <string>
@@ -27,6 +28,7 @@ void AddPageLabel(figure::Figure& figure, const std::string& utf8, const figure:
     figure.items.emplace_back(LabelDisc(anchor, figure::kPageFrame, style.background));
   figure::Text text = PortraitText(utf8, anchor, size_pt, color, figure::Font::kSerifItalic);
   text.view = figure::kPageFrame;
+  text.names = "axis " + utf8;  // the shaft's id (AddBodyAxes)
   figure.items.emplace_back(std::move(text));
 }
 
@@ -60,7 +62,20 @@ void AddBodyAxes(figure::Figure& figure, const std::array<AxisArrow, 4>& arrows,
   std::vector<PageSegment> segments;
   for (const AxisArrow& arrow : arrows) segments.push_back(ProjectedArrow(view, arrow));
   LabelSurroundings around;
-  for (const figure::Point& p : drawn) around.drawn.push_back(figure::Project(view, p));
+  // The drawn points on the page, with points added along each step of a curve so that they
+  // lie at most 1 pt apart (a curve crossing a label's box leaves a point in it).
+  for (std::size_t i = 0; i < drawn.size(); ++i) {
+    const figure::PagePoint p = figure::Project(view, drawn[i]);
+    around.drawn.push_back(p);
+    if (i == 0) continue;
+    const figure::PagePoint q = figure::Project(view, drawn[i - 1]);
+    const double step = PageDistance(p, q);
+    if (step > 20.0) continue;  // not one curve's step (the next curve, a marker)
+    for (int k = 1; k < static_cast<int>(std::ceil(step)); ++k) {
+      const double t = k / std::ceil(step);
+      around.drawn.push_back({q.x_pt + t * (p.x_pt - q.x_pt), q.y_pt + t * (p.y_pt - q.y_pt), 0.0});
+    }
+  }
   for (const PageSegment& s : segments)  // the arrows' shafts and heads are drawn too
     for (int k = 0; k <= 8; ++k)
       around.drawn.push_back({s.a.x_pt + (s.b.x_pt - s.a.x_pt) * k / 8.0,
@@ -71,8 +86,9 @@ void AddBodyAxes(figure::Figure& figure, const std::array<AxisArrow, 4>& arrows,
   for (std::size_t k = 0; k < std::size(arrows); ++k) {
     const AxisArrow& arrow = arrows[k];
     const figure::Point tip = arrow.length * arrow.direction;
-    figure.items.emplace_back(
-        PortraitLine({kAxisFrom * arrow.direction, tip}, false, *arrow.style));
+    figure::Polyline shaft = PortraitLine({kAxisFrom * arrow.direction, tip}, false, *arrow.style);
+    shaft.id = std::string("axis ") + arrow.name;
+    figure.items.emplace_back(std::move(shaft));
     figure::MarkerSet head;
     head.view = kSphereView;
     head.positions = {tip};

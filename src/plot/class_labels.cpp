@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <limits>
+#include <optional>
 #include <utility>
 
+#include "figure/layout_audit.h"
 #include "figure/view.h"
 #include "plot/label_placement.h"
 #include "plot/portrait_items.h"
@@ -60,6 +62,24 @@ std::vector<const PortraitCurve*> CentreCandidates(const figure::View& view,
   return out;
 }
 
+// The other curves' steps on the page (their far sides too: drawn subdued, still visible).
+struct PageStep {
+  double x0, y0, x1, y1;
+};
+
+std::vector<std::vector<PageStep>> StepsOf(const figure::View& view,
+                                           const std::vector<PortraitCurve>& curves) {
+  std::vector<std::vector<PageStep>> steps(curves.size());
+  for (std::size_t c = 0; c < curves.size(); ++c) {
+    const std::vector<figure::Point>& p = curves[c].points;
+    for (std::size_t i = 1; i < p.size(); ++i) {
+      const figure::PagePoint a = figure::Project(view, p[i - 1]), b = figure::Project(view, p[i]);
+      steps[c].push_back({a.x_pt, a.y_pt, b.x_pt, b.y_pt});
+    }
+  }
+  return steps;
+}
+
 }  // namespace
 
 std::vector<std::size_t> MiddleFirstOrder(std::size_t n) {
@@ -75,19 +95,56 @@ std::vector<std::size_t> MiddleFirstOrder(std::size_t n) {
 std::vector<ClassLabel> PlaceClassLabels(const figure::View& view,
                                          const std::vector<PortraitCurve>& curves,
                                          const std::vector<figure::Point>& equilibria,
-                                         const std::vector<figure::Point>& avoid) {
+                                         const std::vector<figure::Point>& avoid,
+                                         const LabelBox& box) {
   std::vector<ClassLabel> labels;
   std::vector<figure::Point> placed;
+  const std::vector<std::vector<PageStep>> steps = StepsOf(view, curves);
+  // The other curves' steps that cross the label's box at `at` (grown by kLabelRoomPt).
+  const auto crossings = [&](std::size_t own, const figure::Point& at) {
+    const figure::PagePoint c = figure::Project(view, at);
+    const double x0 = c.x_pt - box.half_width_pt - kLabelRoomPt,
+                 x1 = c.x_pt + box.half_width_pt + kLabelRoomPt,
+                 y0 = c.y_pt - box.below_pt - kLabelRoomPt,
+                 y1 = c.y_pt + box.above_pt + kLabelRoomPt;
+    int n = 0;
+    for (std::size_t k = 0; k < steps.size(); ++k)
+      if (k != own)
+        for (const PageStep& s : steps[k])
+          n += figure::SegmentCrossesRect(s.x0, s.y0, s.x1, s.y1, {x0, y0, x1 - x0, y1 - y0});
+    return n;
+  };
   const auto place = [&](const char* digit, const std::vector<const PortraitCurve*>& candidates) {
+    std::optional<ClassLabel> fallback;
+    int fallback_crossings = std::numeric_limits<int>::max();
     for (const PortraitCurve* curve : candidates) {
-      const int i = FrontPointAwayFrom(view, curve->points, avoid, kLabelClearancePt,
-                                       EndsToSkip(*curve), placed, kClassLabelSeparationPt);
-      if (i < 0) continue;
-      const figure::Point& at = curve->points[static_cast<std::size_t>(i)];
-      if (figure::Project(view, at).depth <= 0.0) continue;
-      labels.push_back({digit, at});
-      placed.push_back(at);
-      return;
+      const std::size_t own = static_cast<std::size_t>(curve - curves.data());
+      // The near-side points that keep clear of `avoid` and of the labels placed, front-most
+      // first; the first whose box no other curve crosses wins.
+      std::vector<std::pair<double, std::size_t>> order;
+      const std::size_t skip = EndsToSkip(*curve);
+      for (std::size_t i = skip; i + skip < curve->points.size(); ++i) {
+        const figure::Point& p = curve->points[i];
+        const double depth = figure::Project(view, p).depth;
+        if (depth <= 0.0) continue;
+        const int ok = FrontPointAwayFrom(view, {p}, avoid, kLabelClearancePt, 0, placed,
+                                          kClassLabelSeparationPt);
+        if (ok == 0) order.push_back({-depth, i});
+      }
+      std::sort(order.begin(), order.end());
+      for (const auto& [minus_depth, i] : order) {
+        const int n = crossings(own, curve->points[i]);
+        if (n < fallback_crossings) {
+          fallback = ClassLabel{digit, curve->points[i], own};
+          fallback_crossings = n;
+        }
+        if (n == 0) break;
+      }
+      if (fallback_crossings == 0) break;
+    }
+    if (fallback) {
+      labels.push_back(*fallback);
+      placed.push_back(fallback->at);
     }
   };
   std::vector<const PortraitCurve*> loops = CurvesOfClass(curves, CurveClass::kSeparatrix);
@@ -104,8 +161,10 @@ void AddClassLabels(figure::Figure& figure, const std::vector<ClassLabel>& label
                     const figure::FigureStyle& style) {
   for (const ClassLabel& label : labels) {
     figure.items.emplace_back(LabelDisc(label.at, kSphereView, style.background));
-    figure.items.emplace_back(
-        PortraitText(label.digit, label.at, style.text.number_pt, style.ink, figure::Font::kSerif));
+    figure::Text text =
+        PortraitText(label.digit, label.at, style.text.number_pt, style.ink, figure::Font::kSerif);
+    text.names = PortraitCurveId(label.curve);
+    figure.items.emplace_back(std::move(text));
   }
 }
 

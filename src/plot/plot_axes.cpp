@@ -247,6 +247,7 @@ void AddFilledRect(figure::Figure& figure, const figure::Rect& rect, figure::Rgb
   band.points = {figure::Point(rect.x, mid, 0.0), figure::Point(rect.x + rect.width, mid, 0.0)};
   band.stroke = {color, rect.height, {}, 0.0};
   band.clip = clip;
+  band.id = "background";  // a filled box, not a curve (layout_audit.h)
   figure.items.emplace_back(std::move(band));
 }
 
@@ -316,9 +317,11 @@ void DrawLegend(figure::Figure& figure, const std::vector<LegendEntry>& entries,
         row ? box.y + 0.5 * row_pt : box.y + box.height - row_pt * (static_cast<double>(i) + 0.5);
     if (!row) x = box.x;
     if (entries[i].line) {
-      figure.items.emplace_back(
+      figure::Polyline sample =
           PageLine({figure::Point(x, y, 0.0), figure::Point(x + kLegendSampleWidthPt, y, 0.0)},
-                   *entries[i].line));
+                   *entries[i].line);
+      sample.id = "legend";  // a key's sample: no label's concern (layout_audit.h)
+      figure.items.emplace_back(std::move(sample));
     }
     if (entries[i].marker) {
       figure::MarkerSet marker;

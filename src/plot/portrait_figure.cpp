@@ -114,9 +114,11 @@ figure::Figure PortraitFigure(const Portrait& portrait, const PortraitFigureOpti
   sphere.outline = look.sphere_outline;
   figure.items.emplace_back(sphere);
   for (CurveClass c : kCurveDrawingOrder) {
-    for (const PortraitCurve& curve : curves) {
-      if (curve.curve_class == c)
-        figure.items.emplace_back(PortraitLine(curve.points, curve.closed, StyleOf(look, c)));
+    for (std::size_t k = 0; k < curves.size(); ++k) {
+      if (curves[k].curve_class != c) continue;
+      figure::Polyline line = PortraitLine(curves[k].points, curves[k].closed, StyleOf(look, c));
+      line.id = PortraitCurveId(k);
+      figure.items.emplace_back(std::move(line));
     }
   }
   const std::vector<figure::Point> arrows =
@@ -131,9 +133,13 @@ figure::Figure PortraitFigure(const Portrait& portrait, const PortraitFigureOpti
   if (options.class_labels) {
     std::vector<figure::Point> avoid = equilibrium_points;
     avoid.insert(avoid.end(), arrows.begin(), arrows.end());
-    AddClassLabels(figure,
-                   PlaceClassLabels(figure.views[kSphereView], curves, equilibrium_points, avoid),
-                   style);
+    const figure::GlyphRun digit = fonts.Layout(figure::Font::kSerif, "3");
+    const double size = style.text.number_pt, middle = 0.5 * digit.metrics.cap_height;
+    const LabelBox box{0.5 * digit.advance_em * size, (digit.metrics.ascender - middle) * size,
+                       (middle - digit.metrics.descender) * size};
+    AddClassLabels(
+        figure, PlaceClassLabels(figure.views[kSphereView], curves, equilibrium_points, avoid, box),
+        style);
   }
   AddPortraitLegends(figure, legends, layout.classes, layout.markers, style, fonts);
   if (layout.left_out) {

@@ -1,5 +1,6 @@
 #include "plot/portrait_items.h"
 
+#include <string>
 #include <utility>
 
 namespace gyrophase::plot {
@@ -14,6 +15,8 @@ figure::Polyline PortraitLine(std::vector<figure::Point> points, bool closed,
   line.behind = style.behind;
   return line;
 }
+
+std::string PortraitCurveId(std::size_t index) { return "curve " + std::to_string(index); }
 
 figure::Text PortraitText(std::string utf8, const figure::Point& anchor, double size_pt,
                           figure::Rgba color, figure::Font font) {

@@ -3,6 +3,7 @@
 // style's looks: the constructors its parts (curves, flow arrows, body axes, equilibria, class
 // labels) share, so that each draws the same way.
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,9 @@ namespace gyrophase::plot {
 
 inline constexpr int kSphereView = 0;
 inline constexpr double kLabelDiscPt = 10.0;  // background disc under a label over the orbits
+
+// The layout audit's id of the portrait's curve `index` (figure::Polyline::id): "curve K".
+std::string PortraitCurveId(std::size_t index);
 
 // A polyline in the sphere's view, in `style` (its `behind` look on the far side).
 figure::Polyline PortraitLine(std::vector<figure::Point> points, bool closed,
