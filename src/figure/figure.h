@@ -107,6 +107,7 @@ struct MarkerSet {
   MarkerStyle style;
   std::optional<MarkerStyle> behind;
   std::optional<Rect> clip;
+  std::string id;  // what the markers are, for the layout audit (layout_audit.h)
 };
 
 enum class HAlign { kLeft, kCenter, kRight };

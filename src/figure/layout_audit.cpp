@@ -122,6 +122,7 @@ LayoutAudit AuditLayout(const Figure& figure, const FontSet& fonts) {
     entry.item = item;
     entry.label = std::move(label);
     entry.box = box;
+    entry.names = n;
     entry.outside_page = !Inside(entry.box, page);
     audit.entries.push_back(std::move(entry));
     segments.push_back(std::move(s));
@@ -143,7 +144,7 @@ LayoutAudit AuditLayout(const Figure& figure, const FontSet& fonts) {
         const PagePoint at = ProjectInFrame(figure, set->view, p);
         const double half = 0.5 * style.size_pt + 0.5 * style.edge_width_pt;
         add(arrow ? AuditKind::kArrowHead : AuditKind::kMarker, index, "",
-            {at.x_pt - half, at.y_pt - half, 2 * half, 2 * half});
+            {at.x_pt - half, at.y_pt - half, 2 * half, 2 * half}, {}, set->id);
       }
     } else if (const Polyline* line = std::get_if<Polyline>(&item)) {
       std::vector<Eigen::Vector2d> drawn;
@@ -171,7 +172,7 @@ LayoutAudit AuditLayout(const Figure& figure, const FontSet& fonts) {
         }
       }
       if (drawn.empty()) continue;
-      add(AuditKind::kCurve, index, line->id, BoxOf(drawn), std::move(s));
+      add(AuditKind::kCurve, index, line->id, BoxOf(drawn), std::move(s), line->id);
     } else if (const Sphere* sphere = std::get_if<Sphere>(&item)) {
       const View& v = figure.views[static_cast<std::size_t>(sphere->view)];
       const PagePoint c = ProjectInFrame(figure, sphere->view, sphere->center);

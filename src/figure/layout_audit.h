@@ -16,6 +16,8 @@
 // - a label over a curve it does not name: a text box that a curve segment crosses, unless the
 //   text `names` that curve (Text::names = Polyline::id), or the curve is a legend's sample
 //   (id "legend") or a filled box drawn as a wide line (id "background");
+// A legend's texts, samples and markers carry "legend" (AuditEntry::names), so that a check
+// can tell the key from the drawing.
 // - outside the page: any box not inside the page.
 
 #include <string>
@@ -33,6 +35,7 @@ struct AuditEntry {
   AuditKind kind = AuditKind::kText;
   int item = -1;      // index into Figure::items
   std::string label;  // the text of a text entry, the id of a curve
+  std::string names;  // Text::names, Polyline::id or MarkerSet::id: what it belongs to
   Rect box;           // page points
   bool outside_page = false;
   std::vector<int> overlaps;  // indices of entries it overlaps (text: texts and curves)

@@ -9,6 +9,7 @@ nlohmann::json ToJson(const figure::LayoutAudit& audit, const figure::Page& page
   for (const figure::AuditEntry& e : audit.entries)
     entries.push_back({{"kind", figure::ToString(e.kind)},
                        {"label", e.label},
+                       {"names", e.names},
                        {"box", box(e.box)},
                        {"outside_page", e.outside_page},
                        {"overlaps", e.overlaps}});

@@ -3,7 +3,7 @@
 //   {"page": {"width_pt", "height_pt"},
 //    "totals": {"entries", "outside_page", "text_overlaps", "label_curve_overlaps"},
 //    "content": [x, y, width, height],
-//    "entries": [{"kind", "label", "box": [x, y, width, height], "outside_page",
+//    "entries": [{"kind", "label", "names", "box": [x, y, width, height], "outside_page",
 //                 "overlaps": [entry indices]}]}
 // in page points, origin at the bottom left.
 

@@ -55,9 +55,11 @@ PageSegment ProjectedArrow(const figure::View& view, const AxisArrow& arrow) {
           figure::Project(view, arrow.length * arrow.direction)};
 }
 
-void AddBodyAxes(figure::Figure& figure, const std::array<AxisArrow, 4>& arrows,
-                 const figure::FigureStyle& style, const figure::FontSet& fonts,
-                 const std::vector<figure::Point>& drawn) {
+std::vector<figure::Point> AddBodyAxes(figure::Figure& figure,
+                                       const std::array<AxisArrow, 4>& arrows,
+                                       const figure::FigureStyle& style,
+                                       const figure::FontSet& fonts,
+                                       const std::vector<figure::Point>& drawn) {
   const figure::View& view = figure.views[kSphereView];
   std::vector<PageSegment> segments;
   for (const AxisArrow& arrow : arrows) segments.push_back(ProjectedArrow(view, arrow));
@@ -108,6 +110,15 @@ void AddBodyAxes(figure::Figure& figure, const std::array<AxisArrow, 4>& arrows,
   for (std::size_t k = 0; k < std::size(arrows); ++k)
     AddPageLabel(figure, arrows[k].name, placed[k], AxisLabelPt(style), arrows[k].label_color,
                  style);
+  // Back into the view's plane: target + ((x, y) − centre)/s along the screen axes.
+  const figure::ViewBasis basis = figure::BasisOf(view.camera);
+  const figure::PagePoint centre = figure::Project(view, view.camera.target);
+  const double s = figure::PointsPerWorldUnit(view);
+  std::vector<figure::Point> names;
+  for (const figure::PagePoint& p : placed)
+    names.push_back(view.camera.target + (p.x_pt - centre.x_pt) / s * basis.right +
+                    (p.y_pt - centre.y_pt) / s * basis.up);
+  return names;
 }
 
 }  // namespace gyrophase::plot

@@ -45,8 +45,12 @@ PageSegment ProjectedArrow(const figure::View& view, const AxisArrow& arrow);
 // goes where it covers the fewest of `drawn` (world points of the view: the curves sampled
 // along their length, the equilibria) among the places around its tip that keep clear of the
 // other arrows and names and inside the page (LabelAtTip with surroundings).
-void AddBodyAxes(figure::Figure& figure, const std::array<AxisArrow, 4>& arrows,
-                 const figure::FigureStyle& style, const figure::FontSet& fonts,
-                 const std::vector<figure::Point>& drawn = {});
+// Returns the names' centres, in the view's plane (world points of depth 0 that project onto
+// them), for later labels to keep clear of.
+std::vector<figure::Point> AddBodyAxes(figure::Figure& figure,
+                                       const std::array<AxisArrow, 4>& arrows,
+                                       const figure::FigureStyle& style,
+                                       const figure::FontSet& fonts,
+                                       const std::vector<figure::Point>& drawn = {});
 
 }  // namespace gyrophase::plot

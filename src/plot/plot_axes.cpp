@@ -327,11 +327,14 @@ void DrawLegend(figure::Figure& figure, const std::vector<LegendEntry>& entries,
       figure::MarkerSet marker;
       marker.positions = {figure::Point(x + 0.5 * kLegendSampleWidthPt, y, 0.0)};
       marker.style = *entries[i].marker;
+      marker.id = "legend";
       figure.items.emplace_back(std::move(marker));
     }
-    figure.items.emplace_back(PageText(entries[i].text, x + kLegendSampleWidthPt + kLegendGapPt, y,
-                                       size_pt, style.ink, figure::HAlign::kLeft,
-                                       figure::VAlign::kMiddle));
+    figure::Text text =
+        PageText(entries[i].text, x + kLegendSampleWidthPt + kLegendGapPt, y, size_pt, style.ink,
+                 figure::HAlign::kLeft, figure::VAlign::kMiddle);
+    text.names = "legend";
+    figure.items.emplace_back(std::move(text));
     x += widths[i] + kLegendColumnGapPt;
   }
 }

@@ -85,27 +85,21 @@ void AddEquilibria(figure::Figure& figure, const std::vector<Equilibrium>& equil
   }
 }
 
-}  // namespace
-
-figure::Figure PortraitFigure(const Portrait& portrait, const PortraitFigureOptions& options) {
+// What the figure draws once its layout is planned; `axis_names` gets the page points of the
+// axis names where AddBodyAxes set them.
+figure::Figure DrawPortrait(const Portrait& portrait, const PortraitFigureOptions& options,
+                            const std::vector<PortraitCurve>& curves,
+                            const PortraitLegends& legends, const std::array<AxisArrow, 4>& axes,
+                            const PortraitLayout& layout, const figure::FontSet& fonts,
+                            std::vector<figure::PagePoint>& axis_names) {
   const figure::FigureStyle& style = options.style;
   const figure::PortraitLook& look = style.portrait;
-  const figure::FontSet fonts(options.font_directory);
   const std::vector<Equilibrium>& equilibria = portrait.equilibria.equilibria;
   std::vector<figure::Point> equilibrium_points;
   for (const Equilibrium& e : equilibria) equilibrium_points.push_back(e.n);
 
   figure::Figure figure;
   figure.page = {options.width_in, options.height_in, options.dpi, style.background};
-  const std::vector<PortraitCurve> curves = CurvesOf(portrait);
-  const PortraitLegends legends =
-      options.legend ? PortraitLegendsOf(curves, equilibria, look, options.class_labels)
-                     : PortraitLegends{};
-  const std::array<AxisArrow, 4> axes = BodyAxes(portrait.energy.d, style);
-  const figure::Camera camera{options.azimuth_deg, options.elevation_deg, figure::Point::Zero(),
-                              kPortraitHalfExtent};
-  const PortraitLayout layout =
-      PlanPortraitLayout(legends, figure.page, camera, axes, style, fonts);
   figure.views.push_back(layout.view);
 
   figure::Sphere sphere;
@@ -128,11 +122,14 @@ figure::Figure PortraitFigure(const Portrait& portrait, const PortraitFigureOpti
   for (const PortraitCurve& curve : curves)
     drawn.insert(drawn.end(), curve.points.begin(), curve.points.end());
   drawn.insert(drawn.end(), arrows.begin(), arrows.end());
-  AddBodyAxes(figure, axes, style, fonts, drawn);
+  const std::vector<figure::Point> names = AddBodyAxes(figure, axes, style, fonts, drawn);
+  axis_names.clear();
+  for (const figure::Point& p : names) axis_names.push_back(figure::Project(layout.view, p));
   AddEquilibria(figure, equilibria, look);
   if (options.class_labels) {
     std::vector<figure::Point> avoid = equilibrium_points;
     avoid.insert(avoid.end(), arrows.begin(), arrows.end());
+    avoid.insert(avoid.end(), names.begin(), names.end());
     const figure::GlyphRun digit = fonts.Layout(figure::Font::kSerif, "3");
     const double size = style.text.number_pt, middle = 0.5 * digit.metrics.cap_height;
     const LabelBox box{0.5 * digit.advance_em * size, (digit.metrics.ascender - middle) * size,
@@ -149,6 +146,44 @@ figure::Figure PortraitFigure(const Portrait& portrait, const PortraitFigureOpti
                            " in page and is left out (a larger page has room for it)");
   }
   return figure;
+}
+
+}  // namespace
+
+figure::Figure PortraitFigure(const Portrait& portrait, const PortraitFigureOptions& options) {
+  const figure::FontSet fonts(options.font_directory);
+  const figure::Page page{options.width_in, options.height_in, options.dpi,
+                          options.style.background};
+  const std::vector<PortraitCurve> curves = CurvesOf(portrait);
+  const PortraitLegends legends =
+      options.legend ? PortraitLegendsOf(curves, portrait.equilibria.equilibria,
+                                         options.style.portrait, options.class_labels)
+                     : PortraitLegends{};
+  const std::array<AxisArrow, 4> axes = BodyAxes(portrait.energy.d, options.style);
+  const figure::Camera camera{options.azimuth_deg, options.elevation_deg, figure::Point::Zero(),
+                              kPortraitHalfExtent};
+  // Two passes: the plan assumes each axis name beyond its tip; where AddBodyAxes set a name
+  // elsewhere (beside a crowded tip, off a curve), the second plan takes the names where they
+  // went, as offsets from their tips in points (which do not scale with the sphere).
+  std::vector<figure::Point> equilibria;
+  for (const Equilibrium& e : portrait.equilibria.equilibria) equilibria.push_back(e.n);
+  const PortraitLayout first =
+      PlanPortraitLayout(legends, page, camera, axes, equilibria, options.style, fonts);
+  std::vector<figure::PagePoint> names;
+  figure::Figure figure =
+      DrawPortrait(portrait, options, curves, legends, axes, first, fonts, names);
+  std::array<Eigen::Vector2d, 4> offsets;
+  for (std::size_t k = 0; k < axes.size(); ++k) {
+    const figure::PagePoint tip = figure::Project(first.view, axes[k].length * axes[k].direction);
+    offsets[k] = {names[k].x_pt - tip.x_pt, names[k].y_pt - tip.y_pt};
+  }
+  const PortraitLayout second =
+      PlanPortraitLayout(legends, page, camera, axes, equilibria, options.style, fonts, offsets);
+  if (second.view.viewport.x == first.view.viewport.x &&
+      second.view.viewport.y == first.view.viewport.y &&
+      second.view.viewport.width == first.view.viewport.width)
+    return figure;
+  return DrawPortrait(portrait, options, curves, legends, axes, second, fonts, names);
 }
 
 }  // namespace gyrophase::plot

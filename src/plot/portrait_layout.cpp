@@ -25,19 +25,28 @@ struct Placement {
 };
 
 std::vector<Part> ContentParts(const figure::Camera& camera, const std::array<AxisArrow, 4>& axes,
-                               const figure::FigureStyle& style, const figure::FontSet& fonts) {
+                               const std::vector<figure::Point>& equilibria,
+                               const figure::FigureStyle& style, const figure::FontSet& fonts,
+                               const std::optional<std::array<Eigen::Vector2d, 4>>& offsets) {
   const figure::ViewBasis basis = figure::BasisOf(camera);
   const auto plane = [&](const figure::Point& p) {
     return Eigen::Vector2d(p.dot(basis.right), p.dot(basis.up));
   };
   std::vector<Part> parts;
   const double outline = 1.0;  // half the silhouette's line, and a little
+  const figure::PortraitLook& look = style.portrait;
+  double marker = 0.0;  // half the largest equilibrium marker
+  for (const figure::MarkerLook* m : {&look.minimum, &look.maximum, &look.saddle})
+    marker = std::max(marker, 0.5 * (m->front.size_pt + m->front.edge_width_pt));
+  for (const figure::Point& e : equilibria)
+    parts.push_back({plane(e), marker, marker, marker, marker});
   for (int k = 0; k < 96; ++k) {
     const double a = 2.0 * M_PI * k / 96.0;
     parts.push_back({{std::cos(a), std::sin(a)}, outline, outline, outline, outline});
   }
   const double label_pt = AxisLabelPt(style);
-  for (const AxisArrow& arrow : axes) {
+  for (std::size_t k = 0; k < axes.size(); ++k) {
+    const AxisArrow& arrow = axes[k];
     const Eigen::Vector2d tip = plane(arrow.length * arrow.direction);
     const Eigen::Vector2d from = plane(kAxisFrom * arrow.direction);
     const double head = 0.5 * kAxisArrowPt + 0.5;
@@ -51,7 +60,7 @@ std::vector<Part> ContentParts(const figure::Camera& camera, const std::array<Ax
     const double cap_middle = 0.5 * run.metrics.cap_height;
     const double above = (run.metrics.ascender - cap_middle) * label_pt + 0.5;
     const double below = (cap_middle - run.metrics.descender) * label_pt + 0.5;
-    const Eigen::Vector2d offset = kAxisLabelGapPt * dir;
+    const Eigen::Vector2d offset = offsets ? (*offsets)[k] : Eigen::Vector2d(kAxisLabelGapPt * dir);
     parts.push_back({tip, half_width - offset.x(), half_width + offset.x(), below - offset.y(),
                      above + offset.y()});
   }
@@ -164,8 +173,8 @@ Candidate Top(const std::vector<Part>& parts, const figure::Page& page,
   const Placement full = Fit(parts, whole), below = Fit(parts, {0.0, 0.0, W, band});
   const figure::Rect padded{kPagePaddingPt, kPagePaddingPt, W - 2 * kPagePaddingPt,
                             H - 2 * kPagePaddingPt};
-  // From the whole page's scale down: centres on a grid of the feasible ones, nearest the
-  // middle first; the first that clears the legends wins.
+  // From the whole page's scale down: centred across, heights on a grid of the feasible ones,
+  // nearest the middle first; the first that clears the legends wins.
   for (double scale = full.scale; scale > below.scale; scale *= 0.99) {
     const auto x = Centres(parts, 0, scale, padded.x, padded.x + padded.width);
     const auto y = Centres(parts, 1, scale, padded.y, padded.y + padded.height);
@@ -225,11 +234,13 @@ Candidate Right(const std::vector<Part>& parts, const figure::Page& page,
 
 }  // namespace
 
-PortraitLayout PlanPortraitLayout(const PortraitLegends& legends, const figure::Page& page,
-                                  const figure::Camera& camera,
-                                  const std::array<AxisArrow, 4>& axes,
-                                  const figure::FigureStyle& style, const figure::FontSet& fonts) {
-  const std::vector<Part> parts = ContentParts(camera, axes, style, fonts);
+PortraitLayout PlanPortraitLayout(
+    const PortraitLegends& legends, const figure::Page& page, const figure::Camera& camera,
+    const std::array<AxisArrow, 4>& axes, const std::vector<figure::Point>& equilibria,
+    const figure::FigureStyle& style, const figure::FontSet& fonts,
+    const std::optional<std::array<Eigen::Vector2d, 4>>& name_offsets) {
+  const std::vector<Part> parts =
+      ContentParts(camera, axes, equilibria, style, fonts, name_offsets);
   const Placement alone = Fit(parts, {0.0, 0.0, page.WidthPt(), page.HeightPt()});
   PortraitLayout layout;
   layout.view = ViewAt(camera, alone, page);

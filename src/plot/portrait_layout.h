@@ -2,7 +2,7 @@
 // Where the portrait figure's parts go on the page (portrait_figure.h): the sphere's view and
 // the legend boxes, from the true extent of what is drawn.
 //
-// Content: the sphere's silhouette, the body axes and d with their arrow heads and their names
+// Content: the sphere's silhouette, the equilibrium markers, the body axes and d with their arrow heads and their names
 // (each name's box at the tip, kAxisLabelGapPt beyond it along the projected arrow: where
 // body_axes.h sets it unless another arrow crowds it). In the projection of the camera at unit
 // scale each part is a point p plus a box of fixed size in points about it, so at scale s
@@ -15,16 +15,18 @@
 // on a near tie (right's sphere at least kLegendPlaceTie of top's: pages wider than tall) the
 // column beside the sphere, which keeps the key next to what it explains:
 // - top: the curve classes in the top-left corner, the markers in the top-right one (or below
-//   the classes when the two would meet); the content may rise between and beside them, as long
-//   as it keeps kLegendClearancePt from both: the largest such sphere is searched for from the
-//   whole page's fit down to the fit in the band below the legends;
+//   the classes when the two would meet); the content, centred across, may rise between them,
+//   as long as it keeps kLegendClearancePt from both: the largest such sphere is searched for
+//   from the whole page's fit down to the fit in the band below the legends;
 // - right: both legends in one column beside the content, the pair centred on the page (wide
 //   pages: 7 × 5 in).
 // No legend when there is none to draw, or when the best placement leaves the sphere less than
 // kMinLegendScale of its size without legends (the plan says `left_out`).
 
+#include <Eigen/Core>
 #include <array>
 #include <optional>
+#include <vector>
 
 #include "figure/figure.h"
 #include "figure/figure_style.h"
@@ -47,9 +49,14 @@ struct PortraitLayout {
   bool left_out = false;  // legends to draw, but no room for them
 };
 
-PortraitLayout PlanPortraitLayout(const PortraitLegends& legends, const figure::Page& page,
-                                  const figure::Camera& camera,
-                                  const std::array<AxisArrow, 4>& axes,
-                                  const figure::FigureStyle& style, const figure::FontSet& fonts);
+// `equilibria`: where the equilibrium markers go (unit vectors; a marker on the limb reaches
+// beyond the silhouette). `name_offsets`: where the axis names are, from their tips (page
+// points), if known (a figure drawn once); without, each is kAxisLabelGapPt beyond its tip
+// along its arrow.
+PortraitLayout PlanPortraitLayout(
+    const PortraitLegends& legends, const figure::Page& page, const figure::Camera& camera,
+    const std::array<AxisArrow, 4>& axes, const std::vector<figure::Point>& equilibria,
+    const figure::FigureStyle& style, const figure::FontSet& fonts,
+    const std::optional<std::array<Eigen::Vector2d, 4>>& name_offsets = std::nullopt);
 
 }  // namespace gyrophase::plot

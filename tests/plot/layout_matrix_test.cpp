@@ -1,0 +1,139 @@
+// The portrait figure's layout over the matrix of issue 12 §2: every shipped scene
+// (assets/scenes) × the common page sizes {2.5 in, 3.5 in, 89 mm, 7 × 5 in, 7 in} × {paper,
+// colour} × cameras {default, 0,90, 0,0, 200,35}, checked with the layout audit
+// (figure/layout_audit.h) — nothing off the page, no text over text, the content centred on the
+// page across — and, independently of the audit, on rendered pixels: the outer ring of pixels
+// is background.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "figure/layout_audit.h"
+#include "figure_render_test_util.h"
+#include "io/scene_file.h"
+#include "pipeline/scene_energy.h"
+#include "plot/portrait_figure.h"
+
+namespace gyrophase::plot {
+namespace {
+namespace fs = std::filesystem;
+
+struct PageSize {
+  const char* name;
+  double width_in, height_in;
+};
+constexpr PageSize kPages[] = {{"2.5in", 2.5, 2.5},
+                               {"3.5in", 3.5, 3.5},
+                               {"89mm", 89.0 / 25.4, 89.0 / 25.4},
+                               {"7x5in", 7.0, 5.0},
+                               {"7in", 7.0, 7.0}};
+constexpr std::pair<double, double> kCameras[] = {{50.0, 20.0}, {0.0, 90.0}, {0.0, 0.0}, {200.0, 35.0}};
+
+std::vector<fs::path> ShippedScenes() {
+  std::vector<fs::path> scenes;
+  for (const auto& entry : fs::directory_iterator(fs::path(GYROPHASE_SOURCE_DIR) / "assets/scenes"))
+    if (entry.path().extension() == ".toml") scenes.push_back(entry.path());
+  std::sort(scenes.begin(), scenes.end());
+  return scenes;
+}
+
+const Portrait& PortraitOf(const fs::path& scene) {
+  static std::map<fs::path, Portrait> cache;
+  auto it = cache.find(scene);
+  if (it == cache.end()) {
+    PortraitOptions options;
+    options.orbits_per_family = kFigureOrbitsPerFamily;
+    it = cache.emplace(scene, TracePortrait(EnergyFromScene(LoadScene(scene.string())), options))
+             .first;
+  }
+  return it->second;
+}
+
+PortraitFigureOptions OptionsFor(const PageSize& page, figure::StyleName style,
+                                 std::pair<double, double> camera, double dpi) {
+  PortraitFigureOptions o;
+  o.style = figure::MakeStyle(style);
+  o.width_in = page.width_in;
+  o.height_in = page.height_in;
+  o.dpi = dpi;
+  o.azimuth_deg = camera.first;
+  o.elevation_deg = camera.second;
+  return o;
+}
+
+TEST(LayoutMatrix, NothingOffThePageNoTextOverTextContentCentredAcross) {
+  const figure::FontSet fonts;
+  int figures = 0, entries = 0, label_curve = 0;
+  for (const fs::path& scene : ShippedScenes()) {
+    for (const PageSize& page : kPages) {
+      for (figure::StyleName style : {figure::StyleName::kPaper, figure::StyleName::kColor}) {
+        for (const auto& camera : kCameras) {
+          const figure::Figure f =
+              PortraitFigure(PortraitOf(scene), OptionsFor(page, style, camera, 100.0));
+          const figure::LayoutAudit audit = figure::AuditLayout(f, fonts);
+          const std::string where = scene.filename().string() + " " + page.name + " " +
+                                    (style == figure::StyleName::kPaper ? "paper" : "color") +
+                                    " camera " + std::to_string(camera.first) + "," +
+                                    std::to_string(camera.second);
+          EXPECT_EQ(audit.outside_page, 0) << where;
+          EXPECT_EQ(audit.text_overlaps, 0) << where;
+          // Centred across (portrait_layout.h): the drawing (sphere, arrows, names: everything
+          // but the legends) when the legends are at the top or left out, the drawing and the
+          // legend column together when it stands beside the sphere. The margins left and right
+          // differ by at most the view's rounding to a whole pixel (0.72 pt at 100 dpi) plus
+          // the legends' background boxes, 1.5 pt beyond their text.
+          const auto margins = [&](bool with_legends) {
+            double x0 = f.page.WidthPt(), x1 = 0.0;
+            for (const figure::AuditEntry& e : audit.entries) {
+              if (!with_legends && (e.names == "legend" || e.names == "background")) continue;
+              x0 = std::min(x0, e.box.x);
+              x1 = std::max(x1, e.box.x + e.box.width);
+            }
+            return std::abs(x0 - (f.page.WidthPt() - x1));
+          };
+          EXPECT_LE(std::min(margins(false), margins(true)), 0.72 + 2 * 1.5) << where;
+          ++figures;
+          entries += static_cast<int>(audit.entries.size());
+          label_curve += audit.label_curve_overlaps;
+        }
+      }
+    }
+  }
+  EXPECT_EQ(figures, 8 * 5 * 2 * 4);
+  std::cout << figures << " figures, " << entries << " audited items, " << label_curve
+            << " labels crossed by a curve they do not name\n";
+}
+
+// Independent of the audit: rendered, every figure's outermost ring of pixels is the
+// background colour (within 8-bit rounding), so nothing drawn reaches the page's edge.
+TEST(LayoutMatrix, TheOuterRingOfPixelsIsBackground) {
+  for (const fs::path& scene : ShippedScenes()) {
+    for (const PageSize& page : {kPages[0], kPages[3]}) {
+      for (const auto& camera : kCameras) {
+        const PortraitFigureOptions o =
+            OptionsFor(page, figure::StyleName::kColor, camera, 60.0);
+        const figure::Image image =
+            testing::RendererFor(render::Backend::kOsmesa).Render(PortraitFigure(PortraitOf(scene), o));
+        int inked = 0;
+        for (int x = 0; x < image.width; ++x)
+          for (int y : {0, image.height - 1})
+            inked += !testing::Near(image.Pixel(x, y), o.style.background, 2);
+        for (int y = 0; y < image.height; ++y)
+          for (int x : {0, image.width - 1})
+            inked += !testing::Near(image.Pixel(x, y), o.style.background, 2);
+        EXPECT_EQ(inked, 0) << scene.filename() << " " << page.name << " camera " << camera.first
+                            << "," << camera.second;
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace gyrophase::plot
