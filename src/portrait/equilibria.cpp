@@ -115,8 +115,10 @@ struct Candidate {
   double t;
 };
 
-// Newton on F(n, λ) = [(2(Q − λI)n + b)/(2s); (1 − nᵀn)/2] with Q and λ less the offset. Returns
-// false if it did not converge.
+// Newton on F(n, λ) = [(2(Q − λI)n + b)/(2s); (1 − nᵀn)/2] with Q and λ less the offset, in the
+// unknowns (n, λ/s): both Jacobian blocks are then O(1) whatever the size of s (a step in λ
+// itself would give the column −n/s, which LU's pivot threshold reads as 0 when s ~ 1e16, and
+// Newton would never move λ). Returns false if it did not converge.
 bool Polish(const Energy& energy, const SecularProblem& p, const EquilibriumOptions& options,
             Eigen::Vector3d& n, double& lambda, double& residual) {
   const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
@@ -130,15 +132,15 @@ bool Polish(const Energy& energy, const SecularProblem& p, const EquilibriumOpti
   for (int iteration = 0; iteration < options.max_newton_iterations; ++iteration) {
     Eigen::Matrix4d J = Eigen::Matrix4d::Zero();
     J.topLeftCorner<3, 3>() = (energy.Q_traceless - lambda * I) / p.s;
-    J.topRightCorner<3, 1>() = -n / p.s;
+    J.topRightCorner<3, 1>() = -n;
     J.bottomLeftCorner<1, 3>() = -n.transpose();
     const Eigen::Vector4d step = J.fullPivLu().solve(-f);
     if (!step.allFinite()) break;
     n += step.head<3>();
-    lambda += step[3];
+    lambda += p.s * step[3];
     f = F(n, lambda);
     if (step.head<3>().norm() <= options.newton_step_tolerance &&
-        std::abs(step[3]) <= options.newton_step_tolerance * p.s * (1.0 + std::abs(p.c) / p.s))
+        std::abs(step[3]) <= options.newton_step_tolerance * (1.0 + std::abs(p.c) / p.s))
       break;
   }
   n.normalize();
