@@ -25,6 +25,12 @@ struct SecularProblem {
   Eigen::Matrix3d V;
   Eigen::Vector3d t, beta;
   int cluster[3] = {0, 1, 2};  // index of the first member of each index's cluster
+  // The rounding floor of t: Q_traceless = Q − offset·I carries the rounding of ‖Q‖ ~ |offset|,
+  // so its eigenvalues (in units of s) are known to ~eps·(|offset| + ‖Q_traceless‖)/s only.
+  double t_noise = 0.0;
+  // |β_i| at or below this is indistinguishable from 0 (the eigenvector error times |β|), and
+  // was set to 0 exactly (docs/model.md §4: the exact hard case, or a circle).
+  Eigen::Vector3d beta_noise = Eigen::Vector3d::Zero();
 };
 
 SecularProblem MakeSecularProblem(const Energy& energy) {
@@ -42,9 +48,9 @@ SecularProblem MakeSecularProblem(const Energy& energy) {
   p.t = (q.array() - p.c) / p.s;
   // Eigenvalues of Q are accurate to a few ulps of ‖Q‖ (Q_traceless = Q − offset·I carries the
   // rounding of ‖Q‖ ~ |offset|, not of its own size); closer than that they are equal.
-  const double equal =
-      64.0 * kEps *
-      (1.0 + (std::abs(energy.offset) + std::abs(p.c)) / p.s + p.t.cwiseAbs().maxCoeff());
+  p.t_noise =
+      kEps * (1.0 + (std::abs(energy.offset) + std::abs(p.c)) / p.s + p.t.cwiseAbs().maxCoeff());
+  const double equal = 64.0 * p.t_noise;
   for (int i = 1; i < 3; ++i) {
     if (p.t[i] - p.t[p.cluster[i - 1]] <= equal)
       p.cluster[i] = p.cluster[i - 1];
@@ -85,6 +91,19 @@ SecularProblem MakeSecularProblem(const Energy& energy) {
       p.V.col(members[j]) = basis.col(static_cast<Eigen::Index>(j));
       beta[members[j]] = j == 0 ? norm : 0.0;
     }
+  }
+  // The rounding floor of β: an eigenvector whose eigenvalue is a gap g (units of s) from the
+  // other clusters is known to ~t_noise/g, so b's component on it (|β| in size) is known to
+  // ~|β|·t_noise/g, plus the ulps of the projection. Below that β_i is 0 to working precision:
+  // set it to 0 exactly, so that the symmetric cases of docs/model.md §4 (d on a principal axis,
+  // a spherical rotor, an axisymmetric one with d on its axis) are recognised as such however
+  // large |offset|/s is (a spherical rotor at 1e3 rad/s has |offset|/s ~ 1e11).
+  for (int i = 0; i < 3; ++i) {
+    double gap = INFINITY;
+    for (int k = 0; k < 3; ++k)
+      if (p.cluster[k] != p.cluster[i]) gap = std::min(gap, std::abs(p.t[k] - p.t[i]));
+    p.beta_noise[i] = 16.0 * (p.t_noise / std::max(gap, p.t_noise) + kEps) * beta.norm();
+    if (std::abs(beta[i]) <= p.beta_noise[i]) beta[i] = 0.0;
   }
   p.beta = beta;
   return p;
@@ -161,6 +180,73 @@ std::vector<Candidate> PolynomialCandidates(const SecularProblem& p, const std::
   for (const RealRoot& root : isolation.roots) {
     Candidate candidate{Eigen::Vector3d::Zero(), root.value};
     for (int k : S) candidate.m[k] = -p.beta[k] / (p.t[k] - root.value);
+    if (!candidate.m.allFinite() || candidate.m.norm() == 0.0) continue;
+    candidate.m.normalize();
+    candidates.push_back(candidate);
+  }
+  return candidates;
+}
+
+// The secular function f(t) = Σ β_i²/(t_i − t)² − 1 over the poles t_i with β_i ≠ 0, evaluated
+// directly (t_i − t is exact near a pole, which the expanded polynomial's coefficients are not:
+// they cannot resolve roots within ~1e-5 of a pole, nor two poles closer than that).
+double SecularFunction(const SecularProblem& p, double t) {
+  double f = -1.0;
+  for (int i = 0; i < 3; ++i)
+    if (p.beta[i] != 0.0) f += p.beta[i] * p.beta[i] / ((p.t[i] - t) * (p.t[i] - t));
+  return f;
+}
+
+double SecularSlope(const SecularProblem& p, double t) {
+  double g = 0.0;
+  for (int i = 0; i < 3; ++i)
+    if (p.beta[i] != 0.0) {
+      const double r = p.t[i] - t;
+      g += 2.0 * p.beta[i] * p.beta[i] / (r * r * r);
+    }
+  return g;
+}
+
+// Bisection to adjacent doubles of a sign change of g on [lo, hi], g(lo) < 0 < g(hi) (or the
+// reverse when `rising` is false).
+template <typename G>
+double Bisect(G g, double lo, double hi, bool rising) {
+  for (int iteration = 0; iteration < 2100; ++iteration) {
+    const double mid = 0.5 * (lo + hi);
+    if (!(mid > lo && mid < hi)) break;
+    ((g(mid) < 0.0) == rising ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+// Every root of the secular equation, bracketed on the intervals between its poles (the t_i with
+// β_i ≠ 0, docs/model.md §4): f is convex on each, so the outer two hold one root each and an
+// inner one holds two where f is negative at its minimum (the zero of the increasing f') and
+// none otherwise. Independent of the polynomial's conditioning; a candidate per root.
+std::vector<Candidate> BracketedCandidates(const SecularProblem& p) {
+  std::vector<double> poles;
+  for (int i = 0; i < 3; ++i)
+    if (p.beta[i] != 0.0) poles.push_back(p.t[i]);
+  std::vector<Candidate> candidates;
+  if (poles.empty()) return candidates;
+  std::sort(poles.begin(), poles.end());
+  const double reach = 2.0 * p.beta.norm();  // f(t) < 0 farther than |β| from every pole
+  auto f = [&](double t) { return SecularFunction(p, t); };
+  std::vector<double> roots;
+  roots.push_back(Bisect(f, poles.front() - reach, poles.front(), true));
+  roots.push_back(Bisect(f, poles.back(), poles.back() + reach, false));
+  for (size_t j = 0; j + 1 < poles.size(); ++j) {
+    const double lo = poles[j], hi = poles[j + 1];
+    if (!(hi > lo)) continue;
+    const double lowest = Bisect([&](double t) { return SecularSlope(p, t); }, lo, hi, true);
+    if (!(f(lowest) < 0.0)) continue;
+    roots.push_back(Bisect(f, lo, lowest, false));
+    roots.push_back(Bisect(f, lowest, hi, true));
+  }
+  for (double root : roots) {
+    Candidate candidate{Eigen::Vector3d::Zero(), root};
+    for (int k = 0; k < 3; ++k)
+      if (p.beta[k] != 0.0) candidate.m[k] = -p.beta[k] / (p.t[k] - root);
     if (!candidate.m.allFinite() || candidate.m.norm() == 0.0) continue;
     candidate.m.normalize();
     candidates.push_back(candidate);
@@ -254,6 +340,13 @@ EquilibriumSet FindEquilibria(const Energy& energy, const EquilibriumOptions& op
     std::vector<Candidate> reduced = PolynomialCandidates(p, regular, result.secular_roots);
     candidates.insert(candidates.end(), reduced.begin(), reduced.end());
   }
+  // The same roots bracketed on the secular function itself, which resolves what the expanded
+  // polynomial cannot: roots within ~1e-5 of a pole (a small b̃_i above the hard-case threshold)
+  // and near-equal q_i (poles closer than ~1e-4). Duplicates merge after polishing.
+  {
+    std::vector<Candidate> bracketed = BracketedCandidates(p);
+    candidates.insert(candidates.end(), bracketed.begin(), bracketed.end());
+  }
   // The hard case λ = q_i; a cluster whose b̃ vanishes exactly is a circle of equilibria.
   for (int i = 0; i < 3; ++i) {
     if (!hard[static_cast<size_t>(i)]) continue;
@@ -265,13 +358,10 @@ EquilibriumSet FindEquilibria(const Energy& energy, const EquilibriumOptions& op
       if (p.cluster[k] == p.cluster[i]) {
         ++cluster_size;
         if (k != i && p.beta[k] != 0.0) feasible = false;
-        // b̃ on the cluster's span at the rounding level of the rotation that computed it
-        // (a few ulps of |β| times the eigenvectors' error, ‖Q‖/s ulps): exactly 0 in exact
-        // arithmetic (a spherical rotor, or an axisymmetric one with d on its axis), so a circle
-        // (docs/model.md §4).
-        exact_cluster = exact_cluster &&
-                        std::abs(p.beta[k]) <= 16.0 * kEps * (1.0 + std::abs(energy.offset) / p.s) *
-                                                   (1.0 + p.beta.norm());
+        // b̃ on the cluster's span below its rounding floor was set to 0 (MakeSecularProblem):
+        // exactly 0 in exact arithmetic (a spherical rotor, or an axisymmetric one with d on
+        // its axis), so a circle (docs/model.md §4).
+        exact_cluster = exact_cluster && p.beta[k] == 0.0;
         continue;
       }
       m[k] = -p.beta[k] / (p.t[k] - p.t[i]);
@@ -309,6 +399,9 @@ EquilibriumSet FindEquilibria(const Energy& energy, const EquilibriumOptions& op
 
   // Polish, merge, type.
   const double scale = energy.Scale();
+  // A polished point this close to a circle's plane is on the circle (the circle's height is
+  // known to the rounding floor of t over the gap, ≤ 1e-8 where |offset|/s is moderate).
+  const double on_circle_distance = 1e-8 + 1e3 * p.t_noise;
   for (const Candidate& candidate : candidates) {
     Eigen::Vector3d n = p.V * candidate.m;
     double lambda = p.c + p.s * candidate.t;
@@ -316,7 +409,7 @@ EquilibriumSet FindEquilibria(const Energy& energy, const EquilibriumOptions& op
     if (!Polish(energy, p, options, n, lambda, residual)) continue;
     bool on_circle = false;
     for (const EquilibriumCircle& circle : result.circles)
-      on_circle = on_circle || std::abs(n.dot(circle.axis) - circle.height) <= 1e-8;
+      on_circle = on_circle || std::abs(n.dot(circle.axis) - circle.height) <= on_circle_distance;
     if (on_circle) continue;
     auto same = std::find_if(
         result.equilibria.begin(), result.equilibria.end(),

@@ -9,12 +9,17 @@
 //
 //   Π_i (q_i − λ)² − Σ_i (b̃_i²/4) Π_{k≠i} (q_k − λ)² = 0,
 //
-// whose real roots are isolated by CGAL (model/real_roots.h). The hard case b̃_i = 0 (and
-// |b̃_i| tiny, where the polynomial cannot resolve the roots near q_i) adds the candidates
+// whose real roots are isolated by CGAL (model/real_roots.h). The same roots are also bracketed
+// on the secular function itself, pole interval by pole interval (it is convex on each), which
+// resolves roots within ~1e-5 of a pole and nearly equal q_i where the expanded polynomial's
+// double coefficients cannot. The hard case b̃_i = 0 (and |b̃_i| tiny) adds the candidates
 // λ = q_i, n_k = −b̃_k / (2(q_k − q_i)) (k ≠ i), n_i = ±sqrt(1 − Σ n_k²). Every candidate is
 // polished by Newton on the Lagrange system and duplicates are merged. Equal q_i with b̃
-// orthogonal to their eigenspace (an axisymmetric rotor with d on its axis) give a circle of
-// equilibria, reported as such.
+// orthogonal to their eigenspace (an axisymmetric rotor with d on its axis, a spherical rotor
+// with a suspension term) give a circle of equilibria, reported as such. "Equal" and
+// "orthogonal" are to working precision: Q − offset·I carries the rounding of |offset| (which
+// is L²/(2I) and may exceed the spread of Q by 1e11), so q_i closer than ~eps·|offset| are
+// equal and b̃ components below what that rounding leaves of the eigenvectors are 0.
 //
 // Type: the Hessian of U2 on the tangent plane is 2(Q − λI) restricted to T_nS²; definite →
 // centre (minimum or maximum of U2), indefinite → saddle. The Euler characteristic of the sphere
