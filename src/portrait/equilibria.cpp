@@ -51,6 +51,18 @@ SecularProblem MakeSecularProblem(const Energy& energy) {
   p.t_noise =
       kEps * (1.0 + (std::abs(energy.offset) + std::abs(p.c)) / p.s + p.t.cwiseAbs().maxCoeff());
   const double equal = 64.0 * p.t_noise;
+  // Beyond double precision: the variation of U2 over the sphere (the spread of Q and |b|, 2s)
+  // is below ten times what the rounding of its constant part leaves of it, so not even the
+  // number of equilibria is determined by the doubles (docs/model.md §4).
+  if (equal > 0.1) {
+    std::ostringstream message;
+    message.precision(3);
+    message << "portrait: U2 varies over the sphere by " << 2.0 * p.s
+            << " only, below the rounding of its constant part L²/(2I) ~ " << energy.offset
+            << " in double precision (relative resolution " << equal
+            << "): the equilibria cannot be resolved";
+    throw InputError(message.str());
+  }
   for (int i = 1; i < 3; ++i) {
     if (p.t[i] - p.t[p.cluster[i - 1]] <= equal)
       p.cluster[i] = p.cluster[i - 1];
