@@ -15,6 +15,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <iostream>
 #include <limits>
 #include <numbers>
 #include <sstream>
@@ -306,6 +307,63 @@ TEST(EquilibriaPrecision, NearPolesAndNearlyEqualEigenvaluesMatchDenseNewton) {
     k.suspension_term = c.suspension;
     k.unbalance_direction = c.d;
     ExpectMatchesDenseNewton(MakeEnergy(k), c.name);
+  }
+}
+
+// An axisymmetric rotor (A = B) with d tilted by ε from its axis, at |offset|/spread ~ 10 (C/A =
+// 1.1, Q ~ 1 and ~1e18) and ~1e9 (C/A = 1 + 1e-9), ε = 1e-1 … 1e-16 and exactly 0: the circle of equilibria splits into a centre and a
+// saddle once ε·|b| is above the rounding floor. Each answer is one of: an InputError (an honest
+// "too close to a bifurcation"); a circle with ±axis at the closed form of ε = 0 (U2 depends on
+// z only: z* = −b_z / (2(q_z − q_x)), q_x = L²/(2A), q_z = L²/(2C) − S/2, b_z = −Mge cosρ),
+// within the floor plus the O(ε) tilt; or the dense Newton oracle's set. ε = 0 must be a circle.
+TEST(EquilibriaPrecision, NearlyAxisymmetricWithDNearTheAxisIsACircleOrItsSplitting) {
+  struct Scale {
+    double inertia, L, c;  // A = B = inertia, C = c·inertia
+  };
+  for (const Scale& scale :
+       {Scale{1.0, 10.0, 1.1}, Scale{1e-6, 3e6, 1.1}, Scale{2.0, 50.0, 1.0 + 1e-9}}) {
+    std::string outcomes;  // r: refused, c: circle, n: matched the dense Newton oracle
+    for (double epsilon : {1e-1, 1e-3, 1e-5, 1e-7, 1e-9, 1e-12, 1e-14, 1e-16, 0.0}) {
+      EnergyCoefficients k;
+      k.inertia = {scale.inertia, scale.inertia, scale.c * scale.inertia};
+      k.kinetic_moment = scale.L;
+      const double spread = 0.5 * scale.L * scale.L / scale.inertia * (1.0 - 1.0 / scale.c);
+      k.gravity_moment = 0.4 * spread;  // Mge cosρ = 0.2 spread: z* = 0.2 / (2·0.95) ≈ 0.105
+      k.cos_rho = 0.5;
+      k.suspension_term = 0.1 * spread;
+      k.unbalance_direction = {0.6 * epsilon, 0.8 * epsilon, 1.0};
+      const Energy energy = MakeEnergy(k);
+      std::ostringstream what;
+      what << "I = " << scale.inertia << ", ε = " << epsilon;
+      EquilibriumSet set;
+      try {
+        set = FindEquilibria(energy);
+      } catch (const InputError& e) {
+        EXPECT_NE(epsilon, 0.0) << what.str() << ": " << e.what();
+        outcomes += 'r';
+        continue;
+      }
+      if (!set.circles.empty()) {
+        ASSERT_EQ(set.circles.size(), 1u) << what.str();
+        ASSERT_EQ(set.equilibria.size(), 2u) << what.str();
+        const double qx = 0.5 * scale.L * scale.L / scale.inertia;
+        const double qz = qx / scale.c - 0.5 * k.suspension_term;
+        const double z_star = k.gravity_moment * k.cos_rho / (2.0 * (qz - qx));
+        const double tolerance = RoundingFloor(energy, spread) + 10.0 * epsilon;
+        const EquilibriumCircle& circle = set.circles[0];
+        EXPECT_NEAR(std::abs(circle.axis.z()), 1.0, tolerance) << what.str();
+        EXPECT_NEAR(circle.height * circle.axis.z(), z_star, tolerance) << what.str();
+        for (const Equilibrium& e : set.equilibria)
+          EXPECT_NEAR(std::abs(e.n.z()), 1.0, tolerance) << what.str();
+        outcomes += 'c';
+        continue;
+      }
+      EXPECT_NE(epsilon, 0.0) << what.str() << ": no circle";
+      ExpectMatchesDenseNewton(energy, what.str());
+      outcomes += 'n';
+    }
+    std::cout << "I = " << scale.inertia << ", C/A − 1 = " << scale.c - 1.0
+              << ", ε = 1e-1 … 1e-16, 0: " << outcomes << "\n";
   }
 }
 
