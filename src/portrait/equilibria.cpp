@@ -16,6 +16,11 @@ namespace gyrophase {
 namespace {
 
 constexpr double kEps = std::numeric_limits<double>::epsilon();
+// A failed Euler check with an equilibrium this flat (smallest |tangent-Hessian eigenvalue| over
+// the scale of U2) is a bifurcation: its neighbours lie within ~sqrt(ratio) = 1e-3 rad, where
+// Newton's accuracy (~eps/ratio) and the merge distance no longer separate them. The separatrix
+// tracer refuses curvature ratios below 1e-6 too (separatrix.h, min_curvature_ratio).
+constexpr double kBifurcationRatio = 1e-6;
 
 // Q − (offset + c)·I = s·V diag(t) Vᵀ and b = 2s·Vβ: the secular problem in the shifted, scaled
 // variable t = (λ − c)/s, where t_i and β_i are O(1). Clusters of equal t_i are rotated so that β
@@ -360,6 +365,7 @@ EquilibriumSet FindEquilibria(const Energy& energy, const EquilibriumOptions& op
     candidates.insert(candidates.end(), bracketed.begin(), bracketed.end());
   }
   // The hard case λ = q_i; a cluster whose b̃ vanishes exactly is a circle of equilibria.
+  std::vector<double> circle_distance;  // per circle: the on-circle distance below
   for (int i = 0; i < 3; ++i) {
     if (!hard[static_cast<size_t>(i)]) continue;
     Eigen::Vector3d m = Eigen::Vector3d::Zero();
@@ -398,6 +404,10 @@ EquilibriumSet FindEquilibria(const Energy& energy, const EquilibriumOptions& op
           std::abs(curvature[0]) > std::abs(curvature[1]) ? curvature[0] : curvature[1];
       circle.type = circle.curvature > 0.0 ? EquilibriumType::kMinimum : EquilibriumType::kMaximum;
       result.circles.push_back(circle);
+      // Its height −β/(t_axis − t_i) is known to the rounding floor of t over that gap: a
+      // polished point of the (rounded, no longer exactly symmetric) Q this close to the
+      // circle's plane is one of the circle's points.
+      circle_distance.push_back(1e-8 + 64.0 * p.t_noise / std::abs(p.t[k_axis] - p.t[i]));
       continue;
     }
     if (r2 < -1e-6) continue;
@@ -411,17 +421,16 @@ EquilibriumSet FindEquilibria(const Energy& energy, const EquilibriumOptions& op
 
   // Polish, merge, type.
   const double scale = energy.Scale();
-  // A polished point this close to a circle's plane is on the circle (the circle's height is
-  // known to the rounding floor of t over the gap, ≤ 1e-8 where |offset|/s is moderate).
-  const double on_circle_distance = 1e-8 + 1e3 * p.t_noise;
   for (const Candidate& candidate : candidates) {
     Eigen::Vector3d n = p.V * candidate.m;
     double lambda = p.c + p.s * candidate.t;
     double residual = 0.0;
     if (!Polish(energy, p, options, n, lambda, residual)) continue;
     bool on_circle = false;
-    for (const EquilibriumCircle& circle : result.circles)
-      on_circle = on_circle || std::abs(n.dot(circle.axis) - circle.height) <= on_circle_distance;
+    for (size_t c = 0; c < result.circles.size(); ++c) {
+      const EquilibriumCircle& circle = result.circles[c];
+      on_circle = on_circle || std::abs(n.dot(circle.axis) - circle.height) <= circle_distance[c];
+    }
     if (on_circle) continue;
     auto same = std::find_if(
         result.equilibria.begin(), result.equilibria.end(),
@@ -469,9 +478,30 @@ EquilibriumSet FindEquilibria(const Energy& energy, const EquilibriumOptions& op
                                                   b.n.data() + 3);
             });
   if (result.centres - result.saddles != 2) {
+    // Near a bifurcation two or three equilibria lie within the Newton accuracy of each other
+    // (a fold pair ~sqrt(ratio) apart, ratio = the smallest |curvature| / scale) and merge, or
+    // one of them is missed: the count is then not determined by the doubles, an InputError
+    // (docs/model.md §4). Away from one a failed count is a bug of this finder.
+    const Equilibrium* flattest = nullptr;
+    for (const Equilibrium& e : result.equilibria) {
+      if (flattest == nullptr ||
+          e.curvature.cwiseAbs().minCoeff() < flattest->curvature.cwiseAbs().minCoeff())
+        flattest = &e;
+    }
     std::ostringstream message;
+    message.precision(17);
     message << "portrait: Euler check failed: " << result.centres << " centres and "
             << result.saddles << " saddles (#centres − #saddles must be 2)";
+    const double ratio =
+        flattest != nullptr ? flattest->curvature.cwiseAbs().minCoeff() / scale : INFINITY;
+    if (ratio <= kBifurcationRatio) {
+      message << ": the portrait is at a bifurcation to working precision (the equilibrium at "
+              << "n = (" << flattest->n.x() << ", " << flattest->n.y() << ", " << flattest->n.z()
+              << ") has tangent-Hessian eigenvalues " << flattest->curvature[0] << ", "
+              << flattest->curvature[1] << ", " << ratio
+              << " of the scale of U2, so equilibria near it cannot be told apart)";
+      throw InputError(message.str());
+    }
     throw std::logic_error(message.str());
   }
   return result;

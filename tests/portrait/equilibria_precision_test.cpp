@@ -19,6 +19,7 @@
 #include <limits>
 #include <numbers>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -147,6 +148,9 @@ TEST(EquilibriaPrecision, SphericalRotorWithSuspensionIsACircleAtTheClosedFormHe
       {1e-6, 1e3, 1.0, 0.9, 7.0, {0.0, 0.0, 1.0}},
       {2.5, 3e6, -5.0, 0.2, 3.0, {-2.0, 1.0, 3.0}},
       {1e4, 1e6, 1e-3, 1.0, 1e-2, {1.0, 2.0, -3.0}},
+      // Property-test scene 20074: |offset|/S ~ 1e12 (Q' has 3 digits left) and |b| > S, the
+      // circle at |h*| ≈ 0.59 (±d were once taken for points of the circle).
+      {3484.052143629011, 174204.0, 6.16e-6, 0.5, -5.25e-6, {0.0, 1.0, 0.0}},
   };
   for (const Case& c : cases) {
     EnergyCoefficients k;
@@ -160,7 +164,7 @@ TEST(EquilibriaPrecision, SphericalRotorWithSuspensionIsACircleAtTheClosedFormHe
     std::ostringstream what;
     what << "I = " << c.inertia << ", L = " << c.L << ", S = " << c.suspension;
     const double floor = RoundingFloor(energy, std::abs(c.suspension));
-    ASSERT_LT(floor, 1e-2) << what.str() << ": the case must be resolvable";
+    ASSERT_LT(floor, 0.05) << what.str() << ": the case must be resolvable";
     const double h_star = -c.gravity * c.cos_rho / c.suspension;
     ASSERT_LT(std::abs(h_star), 1.0) << what.str();
     const EquilibriumSet set = FindEquilibria(energy);
@@ -197,6 +201,40 @@ TEST(EquilibriaPrecision, VariationBelowTheRoundingOfTheOffsetIsAnInputError) {
               std::string::npos)
         << e.what();
   }
+}
+
+// A failed Euler check is an InputError only at a bifurcation. d = x with Mge cosρ = 2(q_x − q_y)
+// (1 − 1e-9): the hard-case pair n_x = 1 − 1e-9, n_y = ±4.5e-5 is about to merge with +x
+// (a pitchfork; curvature ratio ~1e-9). Found with the default options; with a merge distance of
+// 1e-3 the three merge and the count fails: an InputError naming the bifurcation. Away from one
+// (the pair's partner scene with merge distance 0.9, which merges distinct, well-resolved
+// equilibria) it stays an internal error.
+TEST(EquilibriaPrecision, FailedCountIsAnInputErrorOnlyAtABifurcation) {
+  EnergyCoefficients k;
+  k.inertia = {1.0, 1.05, 1.1};
+  k.kinetic_moment = 10.0;
+  k.cos_rho = 1.0;
+  k.unbalance_direction = Eigen::Vector3d::UnitX();
+  const Energy free_body = MakeEnergy(k);
+  k.gravity_moment = 2.0 * (free_body.Q(0, 0) - free_body.Q(1, 1)) * (1.0 - 1e-9);
+  const Energy energy = MakeEnergy(k);
+  const EquilibriumSet set = FindEquilibria(energy);
+  EXPECT_EQ(set.equilibria.size(), 6u);
+  EXPECT_EQ(set.centres - set.saddles, 2);
+  EquilibriumOptions coarse;
+  coarse.merge_distance = 1e-3;
+  try {
+    FindEquilibria(energy, coarse);
+    ADD_FAILURE() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("at a bifurcation to working precision"),
+              std::string::npos)
+        << e.what();
+  }
+  EquilibriumOptions wrong;
+  wrong.merge_distance = 0.9;
+  k.gravity_moment = 2.0 * (free_body.Q(0, 0) - free_body.Q(1, 1)) * 0.9;  // the pair at n_x = 0.9
+  EXPECT_THROW(FindEquilibria(MakeEnergy(k), wrong), std::logic_error);
 }
 
 // s623, s3668 and their class: d on the principal axis j with Q ~ 1e16 (tiny moments, large L,
