@@ -24,8 +24,11 @@
 // Type: the Hessian of U2 on the tangent plane is 2(Q − λI) restricted to T_nS²; definite →
 // centre (minimum or maximum of U2), indefinite → saddle. The Euler characteristic of the sphere
 // requires #centres − #saddles = 2 (circles count 0); a violation is an internal error
-// (std::logic_error). A degenerate equilibrium (a bifurcation point of the portrait) and a
-// constant U2 are InputErrors.
+// (std::logic_error), unless an equilibrium is flatter than 1e-6 of the scale of U2 (the
+// portrait is at a bifurcation to working precision: an InputError naming it). A degenerate
+// equilibrium (a bifurcation point of the portrait), a constant U2, and a variation of U2 below
+// ten times the rounding of its constant part (nothing of the portrait is resolved) are
+// InputErrors.
 
 #include <Eigen/Core>
 #include <vector>
