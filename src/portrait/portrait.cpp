@@ -35,14 +35,27 @@ void RequireCompleteEquilibria(const Energy& energy, const EquilibriumSet& set) 
     rounding = std::max(rounding, DeviationRoundingError(energy, n));
   };
   for (const Equilibrium& e : set.equilibria) include(e.n);
-  for (const EquilibriumCircle& c : set.circles) include(c.Point(0.0));
+  // A circle of equilibria is one only in exact arithmetic: the doubles of Q − offset·I split
+  // its two equal eigenvalues by their rounding, so U2 varies along it (as cos 2θ) by that
+  // split. Its level range: 64 points round it, and 1 % of the range for what lies between.
+  double circle_slack = 0.0;
+  for (const EquilibriumCircle& c : set.circles) {
+    double lo = INFINITY, hi = -INFINITY;
+    for (int k = 0; k < 64; ++k) {
+      const Eigen::Vector3d n = c.Point(2.0 * M_PI * k / 64.0);
+      include(n);
+      lo = std::min(lo, energy.Deviation(n));
+      hi = std::max(hi, energy.Deviation(n));
+    }
+    circle_slack = std::max(circle_slack, 0.01 * (hi - lo));
+  }
   constexpr int kSamples = 4096;
   const double golden = M_PI * (3.0 - std::sqrt(5.0));
   for (int k = 0; k < kSamples; ++k) {
     const double z = 1.0 - (2.0 * k + 1.0) / kSamples, r = std::sqrt(1.0 - z * z);
     const Eigen::Vector3d n(r * std::cos(golden * k), r * std::sin(golden * k), z);
     const double u = energy.Deviation(n);
-    const double slack = 2.0 * rounding + DeviationRoundingError(energy, n);
+    const double slack = 2.0 * rounding + DeviationRoundingError(energy, n) + circle_slack;
     if (u >= lowest - slack && u <= highest + slack) continue;
     std::ostringstream message;
     message.precision(17);

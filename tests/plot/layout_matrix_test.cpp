@@ -34,7 +34,8 @@ constexpr PageSize kPages[] = {{"2.5in", 2.5, 2.5},
                                {"89mm", 89.0 / 25.4, 89.0 / 25.4},
                                {"7x5in", 7.0, 5.0},
                                {"7in", 7.0, 7.0}};
-constexpr std::pair<double, double> kCameras[] = {{50.0, 20.0}, {0.0, 90.0}, {0.0, 0.0}, {200.0, 35.0}};
+constexpr std::pair<double, double> kCameras[] = {
+    {50.0, 20.0}, {0.0, 90.0}, {0.0, 0.0}, {200.0, 35.0}};
 
 std::vector<fs::path> ShippedScenes() {
   std::vector<fs::path> scenes;
@@ -117,10 +118,9 @@ TEST(LayoutMatrix, TheOuterRingOfPixelsIsBackground) {
   for (const fs::path& scene : ShippedScenes()) {
     for (const PageSize& page : {kPages[0], kPages[3]}) {
       for (const auto& camera : kCameras) {
-        const PortraitFigureOptions o =
-            OptionsFor(page, figure::StyleName::kColor, camera, 60.0);
-        const figure::Image image =
-            testing::RendererFor(render::Backend::kOsmesa).Render(PortraitFigure(PortraitOf(scene), o));
+        const PortraitFigureOptions o = OptionsFor(page, figure::StyleName::kColor, camera, 60.0);
+        const figure::Image image = testing::RendererFor(render::Backend::kOsmesa)
+                                        .Render(PortraitFigure(PortraitOf(scene), o));
         int inked = 0;
         for (int x = 0; x < image.width; ++x)
           for (int y : {0, image.height - 1})

@@ -131,43 +131,24 @@ double IndependentPeriod(const Energy& energy, const Eigen::Vector3d& n0, double
 }
 
 // Seed 626: a spherical rotor spun to L = 1.4e9 (offset L²/2A = 6.8e14, ulp 0.125) with a
-// level spread of 6e-4: U_min == U_max in double, the family was empty, its orbits were refused
-// and its minimum was taken by sort order (the maximum, at equal U). The seed's suspension term
-// (3.6e-9 N·m) is below ulp(L²/2A) = 0.125 and MakeEnergy keeps only its off-diagonal part in Q
-// (model/energy.cpp, outside the tracer), so U2 is not exactly a function of h: the periods are
-// checked against the independent integration, and the spread against 2G to within that
-// perturbation, 2‖Q − offset·I‖.
-TEST(TracerRegression, FamilyUnresolvedInUButResolvedInDeviation) {
+// level spread of 6e-4 (2G, G = M g e cosρ): U_min == U_max in double, and the suspension term
+// (3.6e-9 N·m, below ulp(L²/2A)) survives in Q only off the diagonal (model/energy.cpp), so the
+// doubles do not even hold a function of h. The portrait is beyond double precision, and says
+// so (equilibria.h: U2's variation below ten times the rounding of its constant part) instead
+// of the internal error it was: exit 2 with the reason and the numbers.
+TEST(TracerRegression, AFamilyBelowTheRoundingOfUIsRefusedWithTheReason) {
   const EnergyCoefficients c = Coefficients(
       Eigen::Vector3d::Constant(1359.9298506021582), 1359929966.793977, 5.8730487857086913e-4, 0.5,
       3.6219719852019488e-9, {0.64653744017619608, -0.18793682247946975, -0.68127314339134548});
   const Energy energy = MakeEnergy(c);
-  const Portrait p = TracePortrait(energy, WithOrbits(3));
-  ASSERT_EQ(p.reeb_graph.families.size(), 1u);
-  const OrbitFamily& f = p.reeb_graph.families[0];
-  EXPECT_EQ(f.U_min, f.U_max);  // the premise: U does not resolve the family
-  // U2 − offset = −(s/2)h² − G h: the minimum at h = +1 (G > 0), the spread 2G, up to the
-  // perturbation left in Q (header comment).
-  const double G = c.gravity_moment * c.cos_rho;
-  const double perturbation = 2.0 * energy.Q_traceless.norm();
-  EXPECT_NEAR(f.u_max - f.u_min, 2.0 * G, perturbation + 1e-12 * G);
-  const Eigen::Vector3d& lower = p.equilibria.equilibria[static_cast<size_t>(f.lower)].n;
-  EXPECT_GT(lower.dot(energy.d), 0.99);
-  ASSERT_EQ(p.orbits.size(), 3u);
-  // RK4 with 1e5 steps per period of a near-uniform rotation: (ω dt)^4 ω T ~ 1e-15; the
-  // interpolated crossing ~(ω dt)² ~ 4e-9 of a step, 1e-13 of T. 1e-10 as for the tracer.
-  for (const Orbit& o : p.orbits) {
-    const double independent = IndependentPeriod(energy, o.points.front(), o.period, 100000);
-    EXPECT_NEAR(independent / o.period, 1.0, kPeriodTolerance) << "U - offset = " << o.U;
+  try {
+    TracePortrait(energy, WithOrbits(3));
+    ADD_FAILURE() << "a portrait below the rounding of U was traced";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("cannot be resolved"), std::string::npos) << what;
+    EXPECT_NE(what.find("rounding of its constant part"), std::string::npos) << what;
   }
-  // The fuzz test's start point for this scene.
-  const Orbit through =
-      OrbitThrough(energy, p.equilibria, p.reeb_graph,
-                   {-0.94975715739492672, 0.038077696248555594, 0.31066288968190436});
-  EXPECT_EQ(through.family, 0);
-  EXPECT_NEAR(
-      IndependentPeriod(energy, through.points.front(), through.period, 100000) / through.period,
-      1.0, kPeriodTolerance);
 }
 
 struct SeamScene {
@@ -285,6 +266,40 @@ TEST(TracerRegression, AnIncompleteEquilibriumSetIsNamed) {
     EXPECT_NE(std::string(e.what()).find("FindEquilibria missed equilibria"), std::string::npos)
         << e.what();
   }
+}
+
+}  // namespace
+}  // namespace gyrophase
+
+namespace gyrophase {
+namespace {
+
+// Seed 1243 of the property test: a spherical rotor (2.5e-8 kg·m²) at L = 1.9e4, so that the
+// offset L²/(2I) ~ 7e15 dwarfs the suspension term's spread (4.6e7). Its circle of minima is a
+// circle only in exact arithmetic: the doubles of Q − offset·I split the equal eigenvalues by
+// their rounding (~1.5), and points of the circle lie below the level of the one point that
+// used to stand for it, which the completeness check took for missed equilibria (exit 1). The
+// oracle: U2 = offset − (s/2) h² − G h has its stationary circle at h* = −G/s and the maxima at
+// ±d (s < 0: U2 grows with h²).
+TEST(TracerRegression, CircleOfEquilibriaAtALargeOffset) {
+  const double s = -91473105.750393644, G = 4.1050321143778783 * 9.2418957931299608e-10 * 9.80665;
+  const Eigen::Vector3d d(0.088888913144315573, 0.081064024349150277, -0.10569090912349144);
+  const double I = 2.5376474421108548e-08;
+  const Energy energy = MakeEnergy(Coefficients({I, I, I}, 18780.197645804226, G, 0.5, s, d));
+  PortraitOptions options;
+  options.orbits_per_family = 2;
+  const Portrait p = TracePortrait(energy, options);
+  ASSERT_EQ(p.equilibria.circles.size(), 1u);
+  ASSERT_EQ(p.equilibria.equilibria.size(), 2u);
+  EXPECT_EQ(p.equilibria.circles[0].type, EquilibriumType::kMinimum);
+  // The circle's height is known to its eigenvector error, 64 t_noise / gap (equilibria.cpp):
+  // t_noise ~ eps · offset / spread ~ 3e-8 over a gap of 1.5, so 2e-6.
+  EXPECT_NEAR(std::abs(p.equilibria.circles[0].height), std::abs(-G * 0.5 / s), 2e-6);
+  for (const Equilibrium& e : p.equilibria.equilibria) {
+    EXPECT_EQ(e.type, EquilibriumType::kMaximum);
+    EXPECT_NEAR(std::abs(e.n.dot(d.normalized())), 1.0, 1e-12);
+  }
+  EXPECT_EQ(p.orbits.size(), 4u);  // two centre families, two orbits each
 }
 
 }  // namespace
