@@ -96,22 +96,33 @@ std::vector<ClassLabel> PlaceClassLabels(const figure::View& view,
                                          const std::vector<PortraitCurve>& curves,
                                          const std::vector<figure::Point>& equilibria,
                                          const std::vector<figure::Point>& avoid,
-                                         const LabelBox& box) {
+                                         const LabelBox& box,
+                                         const std::vector<figure::Rect>& texts) {
   std::vector<ClassLabel> labels;
   std::vector<figure::Point> placed;
   const std::vector<std::vector<PageStep>> steps = StepsOf(view, curves);
-  // The other curves' steps that cross the label's box at `at` (grown by kLabelRoomPt).
-  const auto crossings = [&](std::size_t own, const figure::Point& at) {
+  // The label's box at `at`, grown by kLabelRoomPt.
+  const auto box_at = [&](const figure::Point& at) {
     const figure::PagePoint c = figure::Project(view, at);
-    const double x0 = c.x_pt - box.half_width_pt - kLabelRoomPt,
-                 x1 = c.x_pt + box.half_width_pt + kLabelRoomPt,
-                 y0 = c.y_pt - box.below_pt - kLabelRoomPt,
-                 y1 = c.y_pt + box.above_pt + kLabelRoomPt;
+    return figure::Rect{
+        c.x_pt - box.half_width_pt - kLabelRoomPt, c.y_pt - box.below_pt - kLabelRoomPt,
+        2.0 * (box.half_width_pt + kLabelRoomPt), box.below_pt + box.above_pt + 2.0 * kLabelRoomPt};
+  };
+  const auto meets_text = [&](const figure::Point& at) {
+    const figure::Rect b = box_at(at);
+    return std::any_of(texts.begin(), texts.end(), [&](const figure::Rect& r) {
+      return b.x < r.x + r.width && r.x < b.x + b.width && b.y < r.y + r.height &&
+             r.y < b.y + b.height;
+    });
+  };
+  // The other curves' steps that cross the label's box at `at`.
+  const auto crossings = [&](std::size_t own, const figure::Point& at) {
+    const figure::Rect b = box_at(at);
     int n = 0;
     for (std::size_t k = 0; k < steps.size(); ++k)
       if (k != own)
         for (const PageStep& s : steps[k])
-          n += figure::SegmentCrossesRect(s.x0, s.y0, s.x1, s.y1, {x0, y0, x1 - x0, y1 - y0});
+          n += figure::SegmentCrossesRect(s.x0, s.y0, s.x1, s.y1, b);
     return n;
   };
   const auto place = [&](const char* digit, const std::vector<const PortraitCurve*>& candidates) {
@@ -129,7 +140,7 @@ std::vector<ClassLabel> PlaceClassLabels(const figure::View& view,
         if (depth <= 0.0) continue;
         const int ok = FrontPointAwayFrom(view, {p}, avoid, kLabelClearancePt, 0, placed,
                                           kClassLabelSeparationPt);
-        if (ok == 0) order.push_back({-depth, i});
+        if (ok == 0 && !meets_text(p)) order.push_back({-depth, i});
       }
       std::sort(order.begin(), order.end());
       for (const auto& [minus_depth, i] : order) {

@@ -46,11 +46,14 @@ inline constexpr double kLabelRoomPt = 0.5;  // the box grown by this must cross
 // On each candidate curve the near-side points that keep clear are tried front-most first; the
 // first whose `box` (grown by kLabelRoomPt) no other curve crosses wins, and where no candidate
 // has such a point, the point crossed by the fewest (a label always set into its curve).
+// A point whose box meets one of `texts` (page boxes of text already set: the axis names) is
+// not a candidate.
 std::vector<ClassLabel> PlaceClassLabels(const figure::View& view,
                                          const std::vector<PortraitCurve>& curves,
                                          const std::vector<figure::Point>& equilibria,
                                          const std::vector<figure::Point>& avoid,
-                                         const LabelBox& box);
+                                         const LabelBox& box,
+                                         const std::vector<figure::Rect>& texts = {});
 
 // Each label's disc, then its digit (serif, style.text.number_pt, in ink), in the sphere's view;
 // the digit names its curve's id (PortraitCurveId).

@@ -9,11 +9,13 @@
 #include <array>
 #include <cstddef>
 #include <iomanip>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "figure/layout_audit.h"
 #include "figure/view.h"
 #include "plot/body_axes.h"
 #include "plot/class_labels.h"
@@ -27,6 +29,7 @@ namespace gyrophase::plot {
 namespace {
 
 constexpr double kFlowArrowClearancePt = 6.0;  // an orbit's arrow from the equilibria
+constexpr int kLayoutPasses = 4;               // plans of the layout (PortraitFigure)
 
 figure::Point Direction(const std::vector<figure::Point>& points, std::size_t i) {
   const std::size_t next = std::min(i + 1, points.size() - 1), prev = next - 1;
@@ -134,8 +137,12 @@ figure::Figure DrawPortrait(const Portrait& portrait, const PortraitFigureOption
     const double size = style.text.number_pt, middle = 0.5 * digit.metrics.cap_height;
     const LabelBox box{0.5 * digit.advance_em * size, (digit.metrics.ascender - middle) * size,
                        (middle - digit.metrics.descender) * size};
+    std::vector<figure::Rect> texts;  // the axis names set so far
+    for (const figure::AuditEntry& e : figure::AuditLayout(figure, fonts).entries)
+      if (e.kind == figure::AuditKind::kText) texts.push_back(e.box);
     AddClassLabels(
-        figure, PlaceClassLabels(figure.views[kSphereView], curves, equilibrium_points, avoid, box),
+        figure,
+        PlaceClassLabels(figure.views[kSphereView], curves, equilibrium_points, avoid, box, texts),
         style);
   }
   AddPortraitLegends(figure, legends, layout.classes, layout.markers, style, fonts);
@@ -162,28 +169,32 @@ figure::Figure PortraitFigure(const Portrait& portrait, const PortraitFigureOpti
   const std::array<AxisArrow, 4> axes = BodyAxes(portrait.energy.d, options.style);
   const figure::Camera camera{options.azimuth_deg, options.elevation_deg, figure::Point::Zero(),
                               kPortraitHalfExtent};
-  // Two passes: the plan assumes each axis name beyond its tip; where AddBodyAxes set a name
-  // elsewhere (beside a crowded tip, off a curve), the second plan takes the names where they
-  // went, as offsets from their tips in points (which do not scale with the sphere).
+  // The plan assumes each axis name beyond its tip; where AddBodyAxes sets a name elsewhere
+  // (beside a crowded tip, off a curve), the next plan takes the names where they went, as
+  // offsets from their tips in points (which do not scale with the sphere), until the names
+  // stay where the plan put them (at most kLayoutPasses plans).
   std::vector<figure::Point> equilibria;
   for (const Equilibrium& e : portrait.equilibria.equilibria) equilibria.push_back(e.n);
-  const PortraitLayout first =
-      PlanPortraitLayout(legends, page, camera, axes, equilibria, options.style, fonts);
-  std::vector<figure::PagePoint> names;
-  figure::Figure figure =
-      DrawPortrait(portrait, options, curves, legends, axes, first, fonts, names);
-  std::array<Eigen::Vector2d, 4> offsets;
-  for (std::size_t k = 0; k < axes.size(); ++k) {
-    const figure::PagePoint tip = figure::Project(first.view, axes[k].length * axes[k].direction);
-    offsets[k] = {names[k].x_pt - tip.x_pt, names[k].y_pt - tip.y_pt};
+  std::optional<std::array<Eigen::Vector2d, 4>> offsets;
+  figure::Figure figure;
+  for (int pass = 0; pass < kLayoutPasses; ++pass) {
+    const PortraitLayout layout =
+        PlanPortraitLayout(legends, page, camera, axes, equilibria, options.style, fonts, offsets);
+    std::vector<figure::PagePoint> names;
+    figure = DrawPortrait(portrait, options, curves, legends, axes, layout, fonts, names);
+    std::array<Eigen::Vector2d, 4> found;
+    for (std::size_t k = 0; k < axes.size(); ++k) {
+      const figure::PagePoint tip =
+          figure::Project(layout.view, axes[k].length * axes[k].direction);
+      found[k] = {names[k].x_pt - tip.x_pt, names[k].y_pt - tip.y_pt};
+    }
+    bool settled = offsets.has_value();
+    for (std::size_t k = 0; settled && k < axes.size(); ++k)
+      settled = ((*offsets)[k] - found[k]).norm() < 0.01;
+    if (settled) break;
+    offsets = found;
   }
-  const PortraitLayout second =
-      PlanPortraitLayout(legends, page, camera, axes, equilibria, options.style, fonts, offsets);
-  if (second.view.viewport.x == first.view.viewport.x &&
-      second.view.viewport.y == first.view.viewport.y &&
-      second.view.viewport.width == first.view.viewport.width)
-    return figure;
-  return DrawPortrait(portrait, options, curves, legends, axes, second, fonts, names);
+  return figure;
 }
 
 }  // namespace gyrophase::plot

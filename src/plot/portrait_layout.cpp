@@ -181,16 +181,13 @@ Candidate Top(const std::vector<Part>& parts, const figure::Page& page,
     if (x.first > x.second || y.first > y.second) continue;
     std::optional<Placement> best;
     double best_distance = std::numeric_limits<double>::infinity();
-    for (int i = 0; i <= 8; ++i) {
-      for (int j = 0; j <= 8; ++j) {
-        const Placement at{
-            scale,
-            {x.first + (x.second - x.first) * i / 8.0, y.first + (y.second - y.first) * j / 8.0}};
-        const double distance = std::hypot(i - 4.0, j - 4.0);
-        if (distance < best_distance && clear(at)) {
-          best = at;
-          best_distance = distance;
-        }
+    for (int j = 0; j <= 16; ++j) {
+      const Placement at{scale,
+                         {0.5 * (x.first + x.second), y.first + (y.second - y.first) * j / 16.0}};
+      const double distance = std::abs(j - 8.0);
+      if (distance < best_distance && clear(at)) {
+        best = at;
+        best_distance = distance;
       }
     }
     if (best) {
