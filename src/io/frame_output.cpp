@@ -78,8 +78,8 @@ class FrameDirectory {
     list << "# gyrophase animation: PNG frames for LaTeX's animate package\n"
          << "fps = " << fps_ << "\nframes = " << count_ << "\nwidth = " << width_
          << "\nheight = " << height_ << "\nfirst = frame_00000.png\n"
-         << "latex = \\animategraphics[autoplay,loop,width=\\linewidth]{" << fps_
-         << "}{frame_}{00000}{";
+         << "latex = \\animategraphics[autoplay,loop,width=\\linewidth]{" << fps_ << "}{"
+         << target_.filename().string() << "/frame_}{00000}{";
     char last[16];
     std::snprintf(last, sizeof last, "%05d", count_ - 1);
     list << last << "}\n";

@@ -3,7 +3,8 @@
 //   OUT.mp4  H.264 video, OUT.gif  palette GIF (io/video_writer.h)
 //   OUT/ or a name without extension: a directory of PNG frames frame_00000.png … for LaTeX's
 //        animate package, with frames.txt listing the frame rate, the count, the size and the
-//        \animategraphics line. The frames are written into a temporary directory beside the
+//        \animategraphics line (frames named OUT/frame_: it works from the folder holding OUT/,
+//        where the LaTeX document is). The frames are written into a temporary directory beside the
 //        target, renamed into place when complete (replacing an older directory of frames);
 //        every file is written atomically and checked, and an interrupted or failed run
 //        removes the temporary directory (io/temporary_files.h).

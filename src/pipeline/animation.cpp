@@ -69,7 +69,7 @@ std::string Number(double value) {
 }
 
 std::string Title(const Orbit& orbit) {
-  return orbit.orbit_class == OrbitClass::kSeam ? "seam orbit (3)" : "orbit around a centre (2)";
+  return orbit.orbit_class == OrbitClass::kSeam ? "seam orbit (3)" : "about a centre (2)";
 }
 
 }  // namespace

@@ -135,7 +135,7 @@ figure::Figure NutationFigure(const NutationState& s, const AnimationFigureOptio
   f.items.push_back(marker);
 
   std::string clock = "t = " + Number(s.t, 4) + " s";
-  if (s.period > 0) clock += "  (" + Number(s.t / s.period, 3) + " T)";
+  if (s.period > 0) clock += "  (t/T = " + Number(s.t / s.period, 3) + ")";
   f.items.push_back(PageText(clock, kMarginPt, f.page.HeightPt() - kMarginPt,
                              o.style.text.label_pt + 1.0, o.style.ink, figure::HAlign::kLeft,
                              figure::VAlign::kTop));

@@ -90,7 +90,7 @@ figure::Figure SpinUpFigure(const SpinUpAnalysis& analysis, const SpinUpFigureOp
   const double pad = kHeadRoom * (hi - lo);
   const Axis x{range.min, range.max, options.log_omega ? AxisScale::kLog : AxisScale::kLinear,
                "Ω (rad/s)"};
-  const Axis y{lo - pad, hi + pad, AxisScale::kLinear, "Im N₁(jΩ) (N/m)"};
+  const Axis y{lo - pad, hi + pad, AxisScale::kLinear, "Im N₁(jΩ), N/m"};
   const PlotAxes axes(PlotAreaFor(figure.page, x, y, style, fonts, kTopMarginPt), x, y);
   const figure::Rect& area = axes.area();
 

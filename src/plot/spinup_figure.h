@@ -3,7 +3,7 @@
 //
 // The averaged spin torque is L' = −e²(1 − h²) Im N1(jΩ), so the rotor spins up where
 // Im N1 < 0 and is braked where Im N1 > 0. The plot shows
-// - the curve Im N1(jΩ) (axis label "Im N₁(jΩ) (N/m)"), sampled uniformly on the page (in Ω or
+// - the curve Im N1(jΩ) (axis label "Im N₁(jΩ), N/m"), sampled uniformly on the page (in Ω or
 //   in log Ω) with the stationary speeds inserted exactly, clipped to the axes;
 // - the zero line;
 // - the spin-up and braking bands of the analysis shaded across the plot and named at its top;

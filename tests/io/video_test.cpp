@@ -6,7 +6,9 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
+#include "io/frame_output.h"
 #include "io/video_writer.h"
 #include "model/error.h"
 #include "video_decode.h"
@@ -86,6 +88,25 @@ TEST_F(VideoTest, UnfinishedWriterLeavesNoFile) {
     w.AddFrame(Pattern(64, 64, 0));
   }
   EXPECT_TRUE(fs::is_empty(dir_));
+}
+
+// frames.txt's \animategraphics line names the frames from the folder that holds the frame
+// directory (the document's folder), so that it works when pasted as it is.
+TEST_F(VideoTest, FramesTxtGivesTheLineThatWorksFromTheDocumentsFolder) {
+  const fs::path target = dir_ / "anim";
+  FrameOutput out(target.string(), 8, 8, 30, {});
+  figure::Image frame{8, 8, std::vector<std::uint8_t>(4 * 64, 255)};
+  out.Add(frame);
+  out.Add(frame);
+  out.Finish();
+  std::ifstream in(target / "frames.txt");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(
+      text.find(
+          "\\animategraphics[autoplay,loop,width=\\linewidth]{30}{anim/frame_}{00000}{00001}"),
+      std::string::npos)
+      << text;
+  EXPECT_TRUE(fs::exists(target / "frame_00001.png"));
 }
 
 TEST_F(VideoTest, BadOptionsAreInputErrors) {

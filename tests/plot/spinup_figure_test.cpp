@@ -150,7 +150,7 @@ TEST(SpinUpFigure, SpeedsAreLabelledWithTheirValuesAndTheAxesSayWhatIsPlotted) {
     });
     EXPECT_TRUE(labelled) << s.omega;
   }
-  EXPECT_NE(std::find(texts.begin(), texts.end(), "Im N₁(jΩ) (N/m)"), texts.end());
+  EXPECT_NE(std::find(texts.begin(), texts.end(), "Im N₁(jΩ), N/m"), texts.end());
   EXPECT_NE(std::find(texts.begin(), texts.end(), "Ω (rad/s)"), texts.end());
   EXPECT_NE(std::find(texts.begin(), texts.end(), "spin-up"), texts.end());
   EXPECT_NE(std::find(texts.begin(), texts.end(), "braking"), texts.end());
