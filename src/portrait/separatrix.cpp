@@ -67,9 +67,31 @@ SeparatrixBranch TraceBranch(const Energy& energy, const EquilibriumSet& set, in
     n = ProjectOntoLevel(energy, n + h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4), level);
     branch.points.push_back(n);
   }
+  // Near a bifurcation (an equilibrium's curvature ratio within kNearBifurcationRatio of the
+  // limit min_curvature_ratio) the branches run ~sqrt(ratio) rad apart and a step can cross to
+  // a neighbour: the tracer's limit, said as such (InputError); elsewhere a bug of ours.
+  double ratio = 1.0;
+  int flattest = -1;
+  for (size_t k = 0; k < set.equilibria.size(); ++k) {
+    const Eigen::Vector2d c = set.equilibria[k].curvature.cwiseAbs();
+    const double r = c.minCoeff() / c.maxCoeff();
+    if (r < ratio) {
+      ratio = r;
+      flattest = static_cast<int>(k);
+    }
+  }
   std::ostringstream message;
+  message.precision(17);
   message << "portrait: a separatrix branch of the saddle at U = " << s.U
           << " did not reach a saddle within " << options.max_steps << " steps";
+  if (flattest >= 0 && ratio < kNearBifurcationRatio * options.min_curvature_ratio) {
+    message << "; equilibrium " << flattest << " has tangent-Hessian eigenvalue ratio " << ratio
+            << ", within " << kNearBifurcationRatio << " times the separatrix tracer's limit "
+            << options.min_curvature_ratio
+            << " (a portrait that close to a bifurcation, nearly a circle of equilibria, has "
+               "branches ~sqrt(ratio) rad apart, below what the tracer resolves)";
+    throw InputError(message.str());
+  }
   throw std::runtime_error(message.str());
 }
 

@@ -43,6 +43,12 @@ struct SeparatrixOptions {
   double min_curvature_ratio = 1e-6;
 };
 
+// A branch that does not reach a saddle within max_steps where some equilibrium's curvature
+// ratio is below kNearBifurcationRatio · min_curvature_ratio is the same limit, reported as an
+// InputError naming it (seed 7976 of the property test: ratio 3.7e-6); elsewhere an internal
+// error.
+inline constexpr double kNearBifurcationRatio = 100.0;
+
 struct SeparatrixBranch {
   // From the saddle to the saddle where the branch ends (both included), on both surfaces.
   std::vector<Eigen::Vector3d> points;

@@ -63,3 +63,24 @@ TEST(SceneProperties, EveryCommandEndsWithStatusZeroOrTwo) {
 
 }  // namespace
 }  // namespace gyrophase::fuzz
+
+namespace gyrophase::fuzz {
+namespace {
+
+// Seed 7976 (beyond the default sweep): the default rotor with a gravity moment of −1.3e8 N·m
+// and a suspension term of 8.4e7 N·m against an inertia splitting of ~1e2: U2 is nearly a
+// function of h, the saddle's curvature ratio is 3.7e-6, and a separatrix branch crosses to
+// its neighbour (exit 1 before). It is the separatrix tracer's limit, said as such: exit 2
+// naming the ratio, for every command that traces the portrait.
+TEST(SceneProperties, ABranchLostNearABifurcationIsTheTracersLimit) {
+  const WorkloadResult result = RunSceneWorkload(GenerateScene(7976));
+  ASSERT_TRUE(result.parsed);
+  for (std::size_t c : {std::size_t{1}, std::size_t{2}, std::size_t{4}}) {
+    EXPECT_EQ(result.commands[c].status, 2) << kCommands[c] << ": " << result.commands[c].message;
+    EXPECT_NE(result.commands[c].message.find("eigenvalue ratio"), std::string::npos)
+        << result.commands[c].message;
+  }
+}
+
+}  // namespace
+}  // namespace gyrophase::fuzz

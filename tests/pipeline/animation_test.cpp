@@ -80,7 +80,7 @@ TEST_F(AnimateCli, FrameDirectoryHasItsListFile) {
   EXPECT_NE(text.str().find("fps = 10\n"), std::string::npos) << text.str();
   EXPECT_NE(text.str().find("frames = 3\n"), std::string::npos) << text.str();
   EXPECT_NE(text.str().find(
-                "\\animategraphics[autoplay,loop,width=\\linewidth]{10}{frame_}{00000}{00002}"),
+                "\\animategraphics[autoplay,loop,width=\\linewidth]{10}{seq/frame_}{00000}{00002}"),
             std::string::npos)
       << text.str();
   EXPECT_EQ(std::distance(fs::directory_iterator(dir_ / "seq"), fs::directory_iterator()), 4);

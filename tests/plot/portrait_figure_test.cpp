@@ -108,6 +108,9 @@ TEST(PortraitFigure, SphereSilhouetteHasTheProjectedRadiusAndCentre) {
     const double a = 2.0 * std::numbers::pi * k / 720.0;
     for (double r = outer + 6.0; r > outer - 6.0; r -= 0.02) {
       const double x = centre.x + r * std::cos(a), y = centre.y + r * std::sin(a);
+      // The sphere may come within the page padding (3 pt) of an edge: samples off the image
+      // (and its last row and column, which the bilinear read needs beyond) are skipped.
+      if (x < 0.0 || y < 0.0 || x >= image.width - 1.0 || y >= image.height - 1.0) continue;
       if (red(x, y) < half_way) {
         edge.emplace_back(x, y);
         radii.push_back(r);
