@@ -14,10 +14,6 @@ struct Segment {
   double x0, y0, x1, y1;
 };
 
-bool Intersect(const Rect& a, const Rect& b) {
-  return a.x < b.x + b.width && b.x < a.x + a.width && a.y < b.y + b.height && b.y < a.y + a.height;
-}
-
 bool Inside(const Rect& box, const Rect& page) {
   constexpr double kSlackPt = 1e-6;
   return box.x >= page.x - kSlackPt && box.y >= page.y - kSlackPt &&
@@ -73,6 +69,10 @@ Rect TextBox(const Figure& figure, const Text& text, const FontSet& fonts) {
 }
 
 }  // namespace
+
+bool RectsOverlap(const Rect& a, const Rect& b) {
+  return a.x < b.x + b.width && b.x < a.x + a.width && a.y < b.y + b.height && b.y < a.y + a.height;
+}
 
 bool SegmentCrossesRect(double x0, double y0, double x1, double y1, const Rect& r) {
   double t0 = 0.0, t1 = 1.0;
@@ -188,7 +188,7 @@ LayoutAudit AuditLayout(const Figure& figure, const FontSet& fonts) {
     for (std::size_t b = 0; b < n; ++b) {
       if (a == b) continue;
       const AuditEntry& o = audit.entries[b];
-      if (o.kind == AuditKind::kText && Intersect(e.box, o.box)) {
+      if (o.kind == AuditKind::kText && RectsOverlap(e.box, o.box)) {
         e.overlaps.push_back(static_cast<int>(b));
         audit.text_overlaps += a < b;
       } else if (o.kind == AuditKind::kCurve && o.label != "legend" && o.label != "background" &&

@@ -51,6 +51,9 @@ struct LayoutAudit {
 
 LayoutAudit AuditLayout(const Figure& figure, const FontSet& fonts);
 
+// Whether two rectangles share interior points (touching edges do not count).
+bool RectsOverlap(const Rect& a, const Rect& b);
+
 // Whether the segment from (x0, y0) to (x1, y1) meets the rectangle (Liang–Barsky clipping).
 bool SegmentCrossesRect(double x0, double y0, double x1, double y1, const Rect& r);
 

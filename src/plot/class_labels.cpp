@@ -110,10 +110,8 @@ std::vector<ClassLabel> PlaceClassLabels(const figure::View& view,
   };
   const auto meets_text = [&](const figure::Point& at) {
     const figure::Rect b = box_at(at);
-    return std::any_of(texts.begin(), texts.end(), [&](const figure::Rect& r) {
-      return b.x < r.x + r.width && r.x < b.x + b.width && b.y < r.y + r.height &&
-             r.y < b.y + b.height;
-    });
+    return std::any_of(texts.begin(), texts.end(),
+                       [&](const figure::Rect& r) { return figure::RectsOverlap(b, r); });
   };
   // The other curves' steps that cross the label's box at `at`.
   const auto crossings = [&](std::size_t own, const figure::Point& at) {

@@ -6,6 +6,7 @@
 #include <limits>
 #include <vector>
 
+#include "figure/layout_audit.h"
 #include "figure/view.h"
 #include "plot/label_placement.h"
 
@@ -115,10 +116,6 @@ figure::Rect Extent(const std::vector<Part>& parts, const Placement& at) {
   return {x0, y0, x1 - x0, y1 - y0};
 }
 
-bool Overlaps(const figure::Rect& a, const figure::Rect& b) {
-  return a.x < b.x + b.width && b.x < a.x + a.width && a.y < b.y + b.height && b.y < a.y + a.height;
-}
-
 // Whether every part, and the sphere's disc, keeps kLegendClearancePt from the box.
 bool KeepsClear(const std::vector<Part>& parts, const Placement& at, const figure::Rect& box) {
   const double c = kLegendClearancePt;
@@ -126,7 +123,8 @@ bool KeepsClear(const std::vector<Part>& parts, const Placement& at, const figur
   if (DistanceToBox({at.centre.x(), at.centre.y(), 0.0}, r) <= at.scale) return false;
   for (const Part& p : parts) {
     const Eigen::Vector2d q = at.centre + at.scale * p.at;
-    if (Overlaps({q.x() - p.left, q.y() - p.below, p.left + p.right, p.below + p.above}, r))
+    if (figure::RectsOverlap({q.x() - p.left, q.y() - p.below, p.left + p.right, p.below + p.above},
+                             r))
       return false;
   }
   return true;
