@@ -48,7 +48,9 @@ FigureStyle PaperStyle() {
   style.name = StyleName::kPaper;
   style.ink = kBlack;
   style.muted_ink = Rgb8(0x44, 0x44, 0x44);
-  const Rgba far = Rgb8(0xB4, 0xB4, 0xB4);  // the far side of the sphere: light grey
+  // The far side of the sphere: 60 % grey (153/255), the lightest that survives print at the
+  // far side's thinnest line, 0.35 pt (issue 12 §3: 190/255 at 0.5 pt dropped out).
+  const Rgba far = Rgb8(0x99, 0x99, 0x99);
   PortraitLook& p = style.portrait;
   p.sphere_fill = kWhite;
   p.sphere_shading = {1.0, 0.0, {0.0, 0.0, 1.0}};  // flat: a clean outline on white
@@ -80,7 +82,7 @@ FigureStyle ColorStyle() {
   style.muted_ink = Rgb8(0x55, 0x55, 0x55);
   const Rgba orange = kOkabeIto[0], green = kOkabeIto[2], blue = kOkabeIto[4],
              vermillion = kOkabeIto[5], purple = kOkabeIto[6];
-  constexpr double kFade = 0.3;  // alpha of the far side
+  constexpr double kFade = 0.45;  // alpha of the far side: still readable in greyscale print
   const auto curve = [&](Rgba color, double width_pt) {
     return CurveStyle{Solid(color, width_pt), Solid(WithAlpha(color, kFade), 0.75 * width_pt)};
   };
@@ -91,7 +93,9 @@ FigureStyle ColorStyle() {
   p.separatrix = curve(ink, 1.3);
   p.about_min = curve(blue, 0.8);
   p.about_max = curve(vermillion, 0.8);
-  p.seam = curve(green, 1.0);
+  // Classes by dash and weight as in the paper style, not by hue alone, so that they survive
+  // greyscale print and colour-blind readers: the seam orbits dashed.
+  p.seam = {Dashed(green, 1.0, 2.6, 1.4), Dashed(WithAlpha(green, kFade), 0.75, 2.6, 1.4)};
   SetEquilibriumMarkers(p, ink, kWhite, 0.45);
   p.body_axis = {Solid(ink, 0.6), std::nullopt};
   p.unbalance = {Solid(purple, 1.0), std::nullopt};
