@@ -100,10 +100,8 @@ std::vector<figure::Point> AddBodyAxes(figure::Figure& figure,
     figure.items.emplace_back(std::move(head));
     std::vector<PageSegment> others = segments;
     others.erase(others.begin() + static_cast<std::ptrdiff_t>(k));
-    const figure::GlyphRun run = fonts.Layout(figure::Font::kSerifItalic, arrow.name);
-    around.half_width_pt = 0.5 * run.advance_em * AxisLabelPt(style);
-    around.half_height_pt =
-        0.5 * (run.metrics.ascender - run.metrics.descender) * AxisLabelPt(style);
+    around.extent =
+        PortraitTextExtent(fonts, figure::Font::kSerifItalic, arrow.name, AxisLabelPt(style));
     placed.push_back(
         LabelAtTip(segments[k], others, placed, kAxisLabelGapPt, kAxisLabelSeparationPt, &around));
   }

@@ -96,7 +96,7 @@ std::vector<ClassLabel> PlaceClassLabels(const figure::View& view,
                                          const std::vector<PortraitCurve>& curves,
                                          const std::vector<figure::Point>& equilibria,
                                          const std::vector<figure::Point>& avoid,
-                                         const LabelBox& box,
+                                         const TextExtent& box,
                                          const std::vector<figure::Rect>& texts) {
   std::vector<ClassLabel> labels;
   std::vector<figure::Point> placed;
@@ -104,9 +104,7 @@ std::vector<ClassLabel> PlaceClassLabels(const figure::View& view,
   // The label's box at `at`, grown by kLabelRoomPt.
   const auto box_at = [&](const figure::Point& at) {
     const figure::PagePoint c = figure::Project(view, at);
-    return figure::Rect{
-        c.x_pt - box.half_width_pt - kLabelRoomPt, c.y_pt - box.below_pt - kLabelRoomPt,
-        2.0 * (box.half_width_pt + kLabelRoomPt), box.below_pt + box.above_pt + 2.0 * kLabelRoomPt};
+    return box.At(c.x_pt, c.y_pt, kLabelRoomPt);
   };
   const auto meets_text = [&](const figure::Point& at) {
     const figure::Rect b = box_at(at);

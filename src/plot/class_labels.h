@@ -17,6 +17,7 @@
 
 #include "figure/figure.h"
 #include "figure/figure_style.h"
+#include "plot/label_placement.h"
 #include "plot/portrait_curves.h"
 
 namespace gyrophase::plot {
@@ -34,11 +35,6 @@ struct ClassLabel {
 // (index n / 2) first, then outward alternately, the lower side first.
 std::vector<std::size_t> MiddleFirstOrder(std::size_t n);
 
-// A label's box about its centre, in points (the digit's advance, the font's ascender and
-// descender about the middle of its cap height).
-struct LabelBox {
-  double half_width_pt = 0.0, above_pt = 0.0, below_pt = 0.0;
-};
 inline constexpr double kLabelRoomPt = 0.5;  // the box grown by this must cross no other curve
 
 // The labels that find a place, in the order 1, 2, 3. `equilibria` are the positions the
@@ -52,7 +48,7 @@ std::vector<ClassLabel> PlaceClassLabels(const figure::View& view,
                                          const std::vector<PortraitCurve>& curves,
                                          const std::vector<figure::Point>& equilibria,
                                          const std::vector<figure::Point>& avoid,
-                                         const LabelBox& box,
+                                         const TextExtent& box,
                                          const std::vector<figure::Rect>& texts = {});
 
 // Each label's disc, then its digit (serif, style.text.number_pt, in ink), in the sphere's view;

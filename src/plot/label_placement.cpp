@@ -74,7 +74,6 @@ figure::PagePoint LabelAtTip(const PageSegment& arrow, const std::vector<PageSeg
   };
   if (surroundings) {
     const LabelSurroundings& around = *surroundings;
-    const double w = around.half_width_pt, h = around.half_height_pt;
     const figure::Rect& area = around.area;
     std::optional<figure::PagePoint> best;
     int best_covered = std::numeric_limits<int>::max();
@@ -85,12 +84,15 @@ figure::PagePoint LabelAtTip(const PageSegment& arrow, const std::vector<PageSeg
         const double uy = dx * std::sin(a) + dy * std::cos(a);
         const figure::PagePoint c{tip.x_pt + gap * ux, tip.y_pt + gap * uy, 0.0};
         if (clearance(c) < separation_pt) continue;
-        if (c.x_pt - w < area.x || c.x_pt + w > area.x + area.width || c.y_pt - h < area.y ||
-            c.y_pt + h > area.y + area.height)
+        const figure::Rect box = around.extent.At(c.x_pt, c.y_pt);
+        if (box.x < area.x || box.x + box.width > area.x + area.width || box.y < area.y ||
+            box.y + box.height > area.y + area.height)
           continue;
+        const figure::Rect grown = around.extent.At(c.x_pt, c.y_pt, 1.0);
         int covered = 0;
         for (const figure::PagePoint& p : around.drawn)
-          covered += std::abs(p.x_pt - c.x_pt) <= w + 1.0 && std::abs(p.y_pt - c.y_pt) <= h + 1.0;
+          covered += p.x_pt >= grown.x && p.x_pt <= grown.x + grown.width && p.y_pt >= grown.y &&
+                     p.y_pt <= grown.y + grown.height;
         if (covered < best_covered) {
           best = c;
           best_covered = covered;

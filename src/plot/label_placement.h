@@ -42,12 +42,23 @@ int FrontPointAwayFrom(const figure::View& view, const std::vector<figure::Point
                        std::size_t skip = 0, const std::vector<figure::Point>& far_from = {},
                        double separation = 0.0);
 
+// A label's box about its anchor, points: half its width either side, its height above and
+// below (portrait_items.h PortraitTextExtent for the figure's centred labels).
+struct TextExtent {
+  double half_width_pt = 0.0, above_pt = 0.0, below_pt = 0.0;
+  // The box about page point (x, y), grown by `room` on every side.
+  figure::Rect At(double x, double y, double room = 0.0) const {
+    return {x - half_width_pt - room, y - below_pt - room, 2.0 * (half_width_pt + room),
+            below_pt + above_pt + 2.0 * room};
+  }
+};
+
 // What a label near an arrow's tip should keep off: points of what is drawn (curves sampled
 // along their length, markers), the label's box about its centre, and the page area its box
 // must stay in.
 struct LabelSurroundings {
   std::vector<figure::PagePoint> drawn;
-  double half_width_pt = 0.0, half_height_pt = 0.0;
+  TextExtent extent;
   figure::Rect area;
 };
 

@@ -15,7 +15,6 @@
 #include <utility>
 #include <vector>
 
-#include "figure/layout_audit.h"
 #include "figure/view.h"
 #include "plot/body_axes.h"
 #include "plot/class_labels.h"
@@ -133,13 +132,14 @@ figure::Figure DrawPortrait(const Portrait& portrait, const PortraitFigureOption
     std::vector<figure::Point> avoid = equilibrium_points;
     avoid.insert(avoid.end(), arrows.begin(), arrows.end());
     avoid.insert(avoid.end(), names.begin(), names.end());
-    const figure::GlyphRun digit = fonts.Layout(figure::Font::kSerif, "3");
-    const double size = style.text.number_pt, middle = 0.5 * digit.metrics.cap_height;
-    const LabelBox box{0.5 * digit.advance_em * size, (digit.metrics.ascender - middle) * size,
-                       (middle - digit.metrics.descender) * size};
-    std::vector<figure::Rect> texts;  // the axis names set so far
-    for (const figure::AuditEntry& e : figure::AuditLayout(figure, fonts).entries)
-      if (e.kind == figure::AuditKind::kText) texts.push_back(e.box);
+    const TextExtent box =
+        PortraitTextExtent(fonts, figure::Font::kSerif, "3", style.text.number_pt);
+    // The axis names set so far: their boxes where AddBodyAxes put them.
+    std::vector<figure::Rect> texts;
+    for (std::size_t k = 0; k < axes.size(); ++k)
+      texts.push_back(
+          PortraitTextExtent(fonts, figure::Font::kSerifItalic, axes[k].name, AxisLabelPt(style))
+              .At(axis_names[k].x_pt, axis_names[k].y_pt));
     AddClassLabels(
         figure,
         PlaceClassLabels(figure.views[kSphereView], curves, equilibrium_points, avoid, box, texts),

@@ -18,6 +18,14 @@ figure::Polyline PortraitLine(std::vector<figure::Point> points, bool closed,
 
 std::string PortraitCurveId(std::size_t index) { return "curve " + std::to_string(index); }
 
+TextExtent PortraitTextExtent(const figure::FontSet& fonts, figure::Font font,
+                              const std::string& utf8, double size_pt) {
+  const figure::GlyphRun run = fonts.Layout(font, utf8);
+  const double middle = 0.5 * run.metrics.cap_height;
+  return {0.5 * run.advance_em * size_pt, (run.metrics.ascender - middle) * size_pt,
+          (middle - run.metrics.descender) * size_pt};
+}
+
 figure::Text PortraitText(std::string utf8, const figure::Point& anchor, double size_pt,
                           figure::Rgba color, figure::Font font) {
   figure::Text text;

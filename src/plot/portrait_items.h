@@ -9,6 +9,8 @@
 
 #include "figure/figure.h"
 #include "figure/figure_style.h"
+#include "figure/text_layout.h"
+#include "plot/label_placement.h"
 
 namespace gyrophase::plot {
 
@@ -25,6 +27,12 @@ figure::Polyline PortraitLine(std::vector<figure::Point> points, bool closed,
 // Text centred (horizontally and on the cap height) on `anchor` in the sphere's view.
 figure::Text PortraitText(std::string utf8, const figure::Point& anchor, double size_pt,
                           figure::Rgba color, figure::Font font);
+
+// The box of PortraitText(utf8, ·, size_pt, ·, font) about its anchor: half the advance either
+// side, the font's ascender above and its descender below the middle of the cap height (the
+// box the layout audit gives it, figure/layout_audit.h).
+TextExtent PortraitTextExtent(const figure::FontSet& fonts, figure::Font font,
+                              const std::string& utf8, double size_pt);
 
 // An empty marker set of the sphere's view in `look` (positions to be added).
 figure::MarkerSet PortraitMarkers(const figure::MarkerLook& look);

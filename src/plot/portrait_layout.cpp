@@ -9,6 +9,7 @@
 #include "figure/layout_audit.h"
 #include "figure/view.h"
 #include "plot/label_placement.h"
+#include "plot/portrait_items.h"
 
 namespace gyrophase::plot {
 namespace {
@@ -53,14 +54,13 @@ std::vector<Part> ContentParts(const figure::Camera& camera, const std::array<Ax
     const double head = 0.5 * kAxisArrowPt + 0.5;
     parts.push_back({tip, head, head, head, head});
     // The name: centred kAxisLabelGapPt beyond the tip along the projected arrow (page up for
-    // an arrow seen end on), its box from the font's advance, ascender and descender.
+    // an arrow seen end on), its box as drawn (PortraitTextExtent) and half a point.
     const Eigen::Vector2d along = tip - from;
     const Eigen::Vector2d dir = along.norm() > 1e-9 ? along.normalized() : Eigen::Vector2d(0, 1);
-    const figure::GlyphRun run = fonts.Layout(figure::Font::kSerifItalic, arrow.name);
-    const double half_width = 0.5 * run.advance_em * label_pt + 0.5;
-    const double cap_middle = 0.5 * run.metrics.cap_height;
-    const double above = (run.metrics.ascender - cap_middle) * label_pt + 0.5;
-    const double below = (cap_middle - run.metrics.descender) * label_pt + 0.5;
+    const TextExtent name =
+        PortraitTextExtent(fonts, figure::Font::kSerifItalic, arrow.name, label_pt);
+    const double half_width = name.half_width_pt + 0.5;
+    const double above = name.above_pt + 0.5, below = name.below_pt + 0.5;
     const Eigen::Vector2d offset = offsets ? (*offsets)[k] : Eigen::Vector2d(kAxisLabelGapPt * dir);
     parts.push_back({tip, half_width - offset.x(), half_width + offset.x(), below - offset.y(),
                      above + offset.y()});
@@ -257,7 +257,6 @@ PortraitLayout PlanPortraitLayout(
   layout.view = ViewAt(camera, best.at, page);
   layout.classes = best.classes;
   layout.markers = best.markers;
-  layout.place = use_right ? LegendPlace::kRight : LegendPlace::kTop;
   return layout;
 }
 

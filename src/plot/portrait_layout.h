@@ -40,13 +40,10 @@ inline constexpr double kLegendClearancePt = 4.0;  // content from a legend box
 inline constexpr double kLegendPlaceTie = 0.99;    // "right" wins unless 1 % smaller
 inline constexpr double kMinLegendScale = 0.7;     // else the legends are left out
 
-enum class LegendPlace { kNone, kTop, kRight };
-
 struct PortraitLayout {
   figure::View view;                             // the sphere's view
   std::optional<figure::Rect> classes, markers;  // page-frame legend boxes; none when left out
-  LegendPlace place = LegendPlace::kNone;
-  bool left_out = false;  // legends to draw, but no room for them
+  bool left_out = false;                         // legends to draw, but no room for them
 };
 
 // `equilibria`: where the equilibrium markers go (unit vectors; a marker on the limb reaches
