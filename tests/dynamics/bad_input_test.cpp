@@ -11,17 +11,7 @@
 namespace gyrophase {
 namespace {
 
-// Runs `f`, expects an InputError and returns its message.
-template <typename F>
-std::string InputErrorOf(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "expected an InputError";
-  return {};
-}
+using testing::InputErrorOf;
 
 void ExpectMentions(const std::string& message, std::initializer_list<std::string> parts) {
   for (const auto& part : parts)

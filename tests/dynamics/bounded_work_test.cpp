@@ -18,15 +18,7 @@
 namespace gyrophase {
 namespace {
 
-std::string InputErrorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "expected an InputError";
-  return {};
-}
+using testing::InputErrorOf;
 
 // [rotor] unbalance = 1e12 with [suspension] gain = 1e-12: the suspension term e² N1 makes n turn
 // on time scales far below the span; before the budget this ran for minutes.

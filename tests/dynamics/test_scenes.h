@@ -3,6 +3,8 @@
 // default scene (assets/scenes/default.toml: A, B, C = 1, 1.05, 1.1 kg·m², I0 = 1.05 kg·m²,
 // M = 1 kg, an isotropic static regulator with a selective filter tuned to 50 rad/s).
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <string>
 
@@ -14,6 +16,18 @@
 namespace gyrophase::testing {
 
 inline Scene DefaultScene() { return ParseScene(DefaultSceneText(), "default"); }
+
+// Runs `f`, expects an InputError and returns its message (a test failure, and "", otherwise).
+template <typename F>
+std::string InputErrorOf(F&& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "expected an InputError";
+  return {};
+}
 
 // The stable stationary speed of the default suspension (`gyrophase spinup`), rad/s.
 constexpr double kFilterStableSpeed = 50.13808621622852;

@@ -25,6 +25,7 @@
 
 #include "model/energy.h"
 #include "model/error.h"
+#include "oracles.h"
 #include "portrait/equilibria.h"
 
 namespace gyrophase {
@@ -273,20 +274,10 @@ TEST(EquilibriaPrecision, HardCaseAtLargeScaleMatchesTheClosedForm) {
       Eigen::Vector3d q = 0.5 * c.L * c.L * c.inertia.cwiseInverse();
       q[j] -= 0.5 * c.suspension;
       const double bj = -c.gravity * 0.5;
-      std::vector<Eigen::Vector3d> expected = {Eigen::Vector3d::Unit(j), -Eigen::Vector3d::Unit(j)};
+      const std::vector<Eigen::Vector3d> expected = testing::AxisHardCaseEquilibria(q, bj, j);
       double gap = INFINITY;
-      for (int i = 0; i < 3; ++i) {
-        if (i == j) continue;
-        gap = std::min(gap, std::abs(q[j] - q[i]));
-        const double nj = -bj / (2.0 * (q[j] - q[i]));
-        if (std::abs(nj) >= 1.0) continue;
-        for (double sign : {1.0, -1.0}) {
-          Eigen::Vector3d n = Eigen::Vector3d::Zero();
-          n[j] = nj;
-          n[i] = sign * std::sqrt(1.0 - nj * nj);
-          expected.push_back(n);
-        }
-      }
+      for (int i = 0; i < 3; ++i)
+        if (i != j) gap = std::min(gap, std::abs(q[j] - q[i]));
       std::ostringstream what;
       what << "I = " << c.inertia.transpose() << ", d = e" << j;
       const EquilibriumSet set = FindEquilibria(energy);

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "model/error.h"
+#include "oracles.h"
 #include "test_energies.h"
 
 namespace gyrophase {
@@ -66,20 +67,7 @@ TEST(Equilibria, FreeBodyHasTheSixAxisPoints) {
 std::vector<Eigen::Vector3d> AxisClosedForm(int j) {
   Eigen::Vector3d q(50.0, 50.0 / 1.05, 50.0 / 1.1);
   q[j] -= 0.2;
-  const double bj = -1.0;
-  std::vector<Eigen::Vector3d> points = {Eigen::Vector3d::Unit(j), -Eigen::Vector3d::Unit(j)};
-  for (int i = 0; i < 3; ++i) {
-    if (i == j) continue;
-    const double nj = -bj / (2.0 * (q[j] - q[i]));
-    if (std::abs(nj) >= 1.0) continue;
-    for (double sign : {1.0, -1.0}) {
-      Eigen::Vector3d n = Eigen::Vector3d::Zero();
-      n[j] = nj;
-      n[i] = sign * std::sqrt(1.0 - nj * nj);
-      points.push_back(n);
-    }
-  }
-  return points;
+  return testing::AxisHardCaseEquilibria(q, -1.0, j);
 }
 
 TEST(Equilibria, HardCaseDAlongEachAxisMatchesTheClosedForm) {

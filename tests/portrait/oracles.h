@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <cmath>
 #include <utility>
+#include <vector>
 
 namespace gyrophase::testing {
 
@@ -66,6 +67,26 @@ inline FreeBodyOrbit LandauLifshitz(const Eigen::Vector3d& q, const Eigen::Vecto
     if (n[2] < 0) orbit.mean_nz = -orbit.mean_nz;
   }
   return orbit;
+}
+
+// The equilibria of U2 = nᵀ diag(q) n + b_j n_j with b along the axis j (the hard case of
+// docs/model.md §4, in closed form): n = ±e_j, and for every other axis i with
+// |n_j| = |b_j / (2(q_j − q_i))| < 1 the pair n_j = −b_j / (2(q_j − q_i)), n_i = ±sqrt(1 − n_j²).
+inline std::vector<Eigen::Vector3d> AxisHardCaseEquilibria(const Eigen::Vector3d& q, double bj,
+                                                           int j) {
+  std::vector<Eigen::Vector3d> points = {Eigen::Vector3d::Unit(j), -Eigen::Vector3d::Unit(j)};
+  for (int i = 0; i < 3; ++i) {
+    if (i == j) continue;
+    const double nj = -bj / (2.0 * (q[j] - q[i]));
+    if (std::abs(nj) >= 1.0) continue;
+    for (double sign : {1.0, -1.0}) {
+      Eigen::Vector3d n = Eigen::Vector3d::Zero();
+      n[j] = nj;
+      n[i] = sign * std::sqrt(1.0 - nj * nj);
+      points.push_back(n);
+    }
+  }
+  return points;
 }
 
 }  // namespace gyrophase::testing
