@@ -94,9 +94,12 @@ void RegisterPortraitCommand(CLI::App& app) {
       png.emplace(*target, request,
                   args->figure->LayoutReport());  // a bad path fails before the solve
     const Scene scene = LoadScene(args->scene);
-    const Portrait portrait = PortraitOfScene(scene, PortraitOptionsOf(request));
+    // With a figure, the orbits it draws (chosen by page spacing) are the ones reported.
+    const Portrait traced = PortraitOfScene(scene, PortraitOptionsOf(request, png.has_value()));
+    const Portrait portrait =
+        png ? DrawnPortrait(traced, PortraitFigureOptionsOf(request)) : traced;
     if (png)
-      png->Write(plot::PortraitFigure(portrait, PortraitFigureOptionsOf(request)),
+      png->Write(plot::PortraitFigure(traced, PortraitFigureOptionsOf(request)),
                  FigureProvenance(scene, request));
     if (args->json) WriteTextOutput(*args->json, ToJson(portrait).dump(2) + "\n");
     if (args->json != "-") {

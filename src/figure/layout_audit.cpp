@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <variant>
 
 #include "figure/view.h"
@@ -23,6 +24,38 @@ bool Inside(const Rect& box, const Rect& page) {
 
 bool Crosses(const Segment& s, const Rect& r) {
   return SegmentCrossesRect(s.x0, s.y0, s.x1, s.y1, r);
+}
+
+// The part of a segment inside a clip rectangle (Liang–Barsky), if any.
+std::optional<Segment> Clipped(const Segment& s, const Rect& r) {
+  double t0 = 0.0, t1 = 1.0;
+  const double dx = s.x1 - s.x0, dy = s.y1 - s.y0;
+  const double p[4] = {-dx, dx, -dy, dy};
+  const double q[4] = {s.x0 - r.x, r.x + r.width - s.x0, s.y0 - r.y, r.y + r.height - s.y0};
+  for (int i = 0; i < 4; ++i) {
+    if (p[i] == 0.0) {
+      if (q[i] < 0.0) return std::nullopt;
+      continue;
+    }
+    const double t = q[i] / p[i];
+    (p[i] < 0.0 ? t0 : t1) = p[i] < 0.0 ? std::max(t0, t) : std::min(t1, t);
+    if (t0 > t1) return std::nullopt;
+  }
+  return Segment{s.x0 + t0 * dx, s.y0 + t0 * dy, s.x0 + t1 * dx, s.y0 + t1 * dy};
+}
+
+bool InsideClip(const std::optional<Rect>& clip, const PagePoint& p) {
+  return !clip || (p.x_pt >= clip->x && p.x_pt <= clip->x + clip->width && p.y_pt >= clip->y &&
+                   p.y_pt <= clip->y + clip->height);
+}
+
+// A box cut to a clip rectangle.
+Rect Within(const Rect& box, const std::optional<Rect>& clip) {
+  if (!clip) return box;
+  const double x0 = std::max(box.x, clip->x), y0 = std::max(box.y, clip->y);
+  const double x1 = std::min(box.x + box.width, clip->x + clip->width);
+  const double y1 = std::min(box.y + box.height, clip->y + clip->height);
+  return {x0, y0, std::max(0.0, x1 - x0), std::max(0.0, y1 - y0)};
 }
 
 Rect BoxOf(const std::vector<Eigen::Vector2d>& corners) {
@@ -142,9 +175,10 @@ LayoutAudit AuditLayout(const Figure& figure, const FontSet& fonts) {
         const MarkerStyle& style = hidden ? *set->behind : set->style;
         if (style.fill.a == 0.0 && (style.edge.a == 0.0 || style.edge_width_pt == 0.0)) continue;
         const PagePoint at = ProjectInFrame(figure, set->view, p);
+        if (!InsideClip(set->clip, at)) continue;
         const double half = 0.5 * style.size_pt + 0.5 * style.edge_width_pt;
         add(arrow ? AuditKind::kArrowHead : AuditKind::kMarker, index, "",
-            {at.x_pt - half, at.y_pt - half, 2 * half, 2 * half}, {}, set->id);
+            Within({at.x_pt - half, at.y_pt - half, 2 * half, 2 * half}, set->clip), {}, set->id);
       }
     } else if (const Polyline* line = std::get_if<Polyline>(&item)) {
       std::vector<Eigen::Vector2d> drawn;
@@ -156,8 +190,15 @@ LayoutAudit AuditLayout(const Figure& figure, const FontSet& fonts) {
         const Point& b = line->points[(k + 1) % n];
         const bool hidden = Hidden(figure, line->view, 0.5 * (a + b));
         if (hidden && !line->behind) continue;
-        const PagePoint pa = ProjectInFrame(figure, line->view, a);
-        const PagePoint pb = ProjectInFrame(figure, line->view, b);
+        PagePoint pa = ProjectInFrame(figure, line->view, a);
+        PagePoint pb = ProjectInFrame(figure, line->view, b);
+        if (line->clip) {
+          const std::optional<Segment> in =
+              Clipped({pa.x_pt, pa.y_pt, pb.x_pt, pb.y_pt}, *line->clip);
+          if (!in) continue;
+          pa = {in->x0, in->y0, pa.depth};
+          pb = {in->x1, in->y1, pb.depth};
+        }
         s.push_back({pa.x_pt, pa.y_pt, pb.x_pt, pb.y_pt});
         // The segment's stroke: butt caps, so its corners are the ends moved across it.
         Eigen::Vector2d across(pa.y_pt - pb.y_pt, pb.x_pt - pa.x_pt);
@@ -172,7 +213,8 @@ LayoutAudit AuditLayout(const Figure& figure, const FontSet& fonts) {
         }
       }
       if (drawn.empty()) continue;
-      add(AuditKind::kCurve, index, line->id, BoxOf(drawn), std::move(s), line->id);
+      add(AuditKind::kCurve, index, line->id, Within(BoxOf(drawn), line->clip), std::move(s),
+          line->id);
     } else if (const Sphere* sphere = std::get_if<Sphere>(&item)) {
       const View& v = figure.views[static_cast<std::size_t>(sphere->view)];
       const PagePoint c = ProjectInFrame(figure, sphere->view, sphere->center);

@@ -10,6 +10,8 @@
 //   projected position; markers hidden behind a sphere without a `behind` style are not drawn;
 // - curves: the box of their stroked segments (butt caps; for the page check) and their
 //   segments (for the overlaps); parts behind a sphere count only with a `behind` style;
+// - an item's clip rectangle (Polyline::clip, MarkerSet::clip) cuts its segments and boxes, and
+//   markers outside it are not drawn;
 // - spheres: the box of the silhouette (unit sphere about the view's target).
 // Overlaps counted:
 // - text over text: two text boxes that intersect (other than a legend's own rows touching);

@@ -28,9 +28,10 @@ Options WithPage(const FigureRequest& request, Options options) {
 
 }  // namespace
 
-PortraitOptions PortraitOptionsOf(const FigureRequest& request) {
+PortraitOptions PortraitOptionsOf(const FigureRequest& request, bool figure) {
   PortraitOptions options;
-  options.orbits_per_family = request.orbits;
+  // Candidates for the figure's choice by page spacing (PortraitFigureOptionsOf).
+  options.orbits_per_family = request.orbits * (figure ? plot::kFigureCandidatesPerOrbit : 1);
   options.levels = request.levels;
   return options;
 }
@@ -41,7 +42,16 @@ plot::PortraitFigureOptions PortraitFigureOptionsOf(const FigureRequest& request
   options.elevation_deg = request.elevation_deg;
   options.legend = request.legend;
   options.class_labels = request.class_labels;
+  options.orbits_per_family = request.levels.empty() ? request.orbits : 0;
   return options;
+}
+
+Portrait DrawnPortrait(const Portrait& portrait, const plot::PortraitFigureOptions& options) {
+  Portrait drawn = portrait;
+  drawn.orbits.clear();
+  for (int k : plot::ChosenOrbits(plot::PortraitFamiliesOnPage(portrait, options)))
+    drawn.orbits.push_back(portrait.orbits[static_cast<std::size_t>(k)]);
+  return drawn;
 }
 
 plot::SpinUpFigureOptions SpinUpFigureOptionsOf(const FigureRequest& request) {

@@ -23,10 +23,16 @@ Portrait PortraitOfScene(const Scene& scene, const PortraitOptions& options);
 SpinUpAnalysis SpinUpOfScene(const Scene& scene);
 
 // What the request asks of each computation and builder.
-PortraitOptions PortraitOptionsOf(const FigureRequest& request);
+// `figure`: the portrait is for a figure, which chooses its orbits by page spacing from
+// plot::kFigureCandidatesPerOrbit times as many levels (PortraitFigureOptions::orbits_per_family).
+PortraitOptions PortraitOptionsOf(const FigureRequest& request, bool figure = true);
 plot::PortraitFigureOptions PortraitFigureOptionsOf(const FigureRequest& request);
 plot::SpinUpFigureOptions SpinUpFigureOptionsOf(const FigureRequest& request);
 AnimationOptions AnimationOptionsOf(const FigureRequest& request);
+
+// `portrait` with only the orbits its figure draws (plot::PortraitFamiliesOnPage): what the
+// portrait command reports beside the figure.
+Portrait DrawnPortrait(const Portrait& portrait, const plot::PortraitFigureOptions& options);
 
 // The figure of the request: the portrait, the spin-up figure, frame `still` of the animation
 // (0 without one; CheckStill with `source`), or the demo figure.

@@ -35,8 +35,15 @@ const figure::CurveStyle& StyleOf(const figure::PortraitLook& look, CurveClass c
 }
 
 std::vector<PortraitCurve> CurvesOf(const Portrait& portrait) {
+  std::vector<int> all(portrait.orbits.size());
+  for (std::size_t k = 0; k < all.size(); ++k) all[k] = static_cast<int>(k);
+  return CurvesOf(portrait, all);
+}
+
+std::vector<PortraitCurve> CurvesOf(const Portrait& portrait, const std::vector<int>& orbits) {
   std::vector<PortraitCurve> curves;
-  for (const Orbit& orbit : portrait.orbits) {
+  for (int k : orbits) {
+    const Orbit& orbit = portrait.orbits.at(static_cast<std::size_t>(k));
     if (orbit.points.size() < 2) continue;
     const CurveClass c = ClassOf(portrait, orbit);
     const int centre = c != CurveClass::kSeam && orbit.around.size() == 1 ? orbit.around[0] : -1;

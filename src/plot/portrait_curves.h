@@ -3,7 +3,7 @@
 // separatrices "1" (outgoing branches and circles of equilibria), the closed orbits about a
 // minimum or about a maximum of U2 ("2") and the tennis-ball seam orbits ("3").
 //
-// CurvesOf lists the orbits (in the portrait's order, those of fewer than two points left out),
+// CurvesOf lists the orbits (those asked for, in the portrait's order, those of fewer than two points left out),
 // then the outgoing separatrix branches (each homoclinic loop and heteroclinic connection is
 // traced twice, as the unstable branch of one end and the stable branch of the other: the
 // unstable one is kept), then each circle of equilibria as 360 points. Points keep the flow
@@ -37,6 +37,9 @@ struct PortraitCurve {
 };
 
 std::vector<PortraitCurve> CurvesOf(const Portrait& portrait);
+
+// The same with only the orbits `orbits` (indices into Portrait::orbits, ascending).
+std::vector<PortraitCurve> CurvesOf(const Portrait& portrait, const std::vector<int>& orbits);
 
 // The curves of class `c`, in order.
 std::vector<const PortraitCurve*> CurvesOfClass(const std::vector<PortraitCurve>& curves,

@@ -20,6 +20,7 @@
 #include "plot/class_labels.h"
 #include "plot/label_placement.h"
 #include "plot/portrait_curves.h"
+#include "plot/portrait_inset.h"
 #include "plot/portrait_items.h"
 #include "plot/portrait_layout.h"
 #include "plot/portrait_legend.h"
@@ -93,6 +94,7 @@ figure::Figure DrawPortrait(const Portrait& portrait, const PortraitFigureOption
                             const std::vector<PortraitCurve>& curves,
                             const PortraitLegends& legends, const std::array<AxisArrow, 4>& axes,
                             const PortraitLayout& layout, const figure::FontSet& fonts,
+                            const std::vector<figure::Point>& inset_circle,
                             std::vector<figure::PagePoint>& axis_names) {
   const figure::FigureStyle& style = options.style;
   const figure::PortraitLook& look = style.portrait;
@@ -117,10 +119,20 @@ figure::Figure DrawPortrait(const Portrait& portrait, const PortraitFigureOption
       figure.items.emplace_back(std::move(line));
     }
   }
+  if (!inset_circle.empty()) {
+    figure::Polyline ring = PortraitLine(inset_circle, true, look.body_axis);
+    ring.behind = figure::Stroke{figure::WithAlpha(look.body_axis.front.color, 0.45),
+                                 look.body_axis.front.width_pt,
+                                 {},
+                                 0.0};
+    ring.id = "inset circle";
+    figure.items.emplace_back(std::move(ring));
+  }
   const std::vector<figure::Point> arrows =
       options.flow_arrows ? AddFlowArrows(figure, curves, equilibrium_points, look)
                           : std::vector<figure::Point>{};
   std::vector<figure::Point> drawn = equilibrium_points;
+  drawn.insert(drawn.end(), inset_circle.begin(), inset_circle.end());
   for (const PortraitCurve& curve : curves)
     drawn.insert(drawn.end(), curve.points.begin(), curve.points.end());
   drawn.insert(drawn.end(), arrows.begin(), arrows.end());
@@ -130,6 +142,7 @@ figure::Figure DrawPortrait(const Portrait& portrait, const PortraitFigureOption
   AddEquilibria(figure, equilibria, look);
   if (options.class_labels) {
     std::vector<figure::Point> avoid = equilibrium_points;
+    avoid.insert(avoid.end(), inset_circle.begin(), inset_circle.end());
     avoid.insert(avoid.end(), arrows.begin(), arrows.end());
     avoid.insert(avoid.end(), names.begin(), names.end());
     const TextExtent box =
@@ -157,31 +170,110 @@ figure::Figure DrawPortrait(const Portrait& portrait, const PortraitFigureOption
 
 }  // namespace
 
+namespace {
+
+// The families on the page of the figure's first plan (every orbit offered taking part in the
+// legends), with the orbits to draw chosen.
+std::vector<FamilyOnPage> FamiliesOnPage(const Portrait& portrait,
+                                         const PortraitFigureOptions& options,
+                                         const figure::FontSet& fonts) {
+  const figure::Page page{options.width_in, options.height_in, options.dpi,
+                          options.style.background};
+  const PortraitLegends legends =
+      options.legend ? PortraitLegendsOf(CurvesOf(portrait), portrait.equilibria.equilibria,
+                                         options.style.portrait, options.class_labels)
+                     : PortraitLegends{};
+  std::vector<figure::Point> equilibria;
+  for (const Equilibrium& e : portrait.equilibria.equilibria) equilibria.push_back(e.n);
+  const figure::Camera camera{options.azimuth_deg, options.elevation_deg, figure::Point::Zero(),
+                              kPortraitHalfExtent};
+  const PortraitLayout layout =
+      PlanPortraitLayout(legends, page, camera, BodyAxes(portrait.energy.d, options.style),
+                         equilibria, options.style, fonts);
+  return MeasureFamilies(portrait, layout.view, options.orbits_per_family);
+}
+
+// "the seam orbits" / "the orbits about the minimum at n = (0.12, −0.5, 0.86)".
+std::string FamilyName(const Portrait& portrait, const OrbitFamily& family) {
+  if (family.orbit_class == OrbitClass::kSeam) return "the seam orbits (3)";
+  std::ostringstream out;
+  out << std::fixed << std::setprecision(3) << "the orbits about ";
+  const auto& eq = portrait.equilibria.equilibria;
+  for (std::size_t k = 0; k < family.around.size(); ++k) {
+    const Equilibrium& e = eq[static_cast<std::size_t>(family.around[k])];
+    out << (k ? " and " : "") << "the "
+        << (e.type == EquilibriumType::kMinimum ? "minimum" : "maximum") << " at n = (" << e.n.x()
+        << ", " << e.n.y() << ", " << e.n.z() << ")";
+  }
+  return out.str();
+}
+
+}  // namespace
+
+std::vector<FamilyOnPage> PortraitFamiliesOnPage(const Portrait& portrait,
+                                                 const PortraitFigureOptions& options) {
+  return FamiliesOnPage(portrait, options, figure::FontSet(options.font_directory));
+}
+
 figure::Figure PortraitFigure(const Portrait& portrait, const PortraitFigureOptions& options) {
   const figure::FontSet fonts(options.font_directory);
   const figure::Page page{options.width_in, options.height_in, options.dpi,
                           options.style.background};
-  const std::vector<PortraitCurve> curves = CurvesOf(portrait);
-  const PortraitLegends legends =
-      options.legend ? PortraitLegendsOf(curves, portrait.equilibria.equilibria,
-                                         options.style.portrait, options.class_labels)
-                     : PortraitLegends{};
+  const std::vector<FamilyOnPage> families = FamiliesOnPage(portrait, options, fonts);
+  const std::vector<int> chosen = ChosenOrbits(families);
+  const std::vector<PortraitCurve> curves = CurvesOf(portrait, chosen);
   const std::array<AxisArrow, 4> axes = BodyAxes(portrait.energy.d, options.style);
   const figure::Camera camera{options.azimuth_deg, options.elevation_deg, figure::Point::Zero(),
                               kPortraitHalfExtent};
+  std::vector<figure::Point> equilibria;
+  for (const Equilibrium& e : portrait.equilibria.equilibria) equilibria.push_back(e.n);
+  // The inset for the thin families, planned on the first plan's view; its legends list the
+  // classes it shows as well.
+  std::optional<InsetPlan> inset;
+  if (options.orbits_per_family > 0) {
+    const PortraitLayout first =
+        PlanPortraitLayout({}, page, camera, axes, equilibria, options.style, fonts);
+    inset = PlanInset(families, first.view, options.orbits_per_family, InsetSide(page));
+  }
+  const auto legends_of = [&](bool with_inset) {
+    if (!options.legend) return PortraitLegends{};
+    std::vector<int> listed = chosen;
+    for (const FamilyOnPage& f : families)
+      if (with_inset && inset &&
+          std::find(inset->families.begin(), inset->families.end(), f.family) !=
+              inset->families.end())
+        listed.insert(listed.end(), f.orbits.begin(), f.orbits.end());
+    std::sort(listed.begin(), listed.end());
+    return PortraitLegendsOf(CurvesOf(portrait, listed), portrait.equilibria.equilibria,
+                             options.style.portrait, options.class_labels);
+  };
+  PortraitLegends legends = legends_of(true);
+  std::optional<figure::Rect> inset_size;
+  if (inset) inset_size = InsetSize(page, options.style, fonts);
   // The plan assumes each axis name beyond its tip; where AddBodyAxes sets a name elsewhere
   // (beside a crowded tip, off a curve), the next plan takes the names where they went, as
   // offsets from their tips in points (which do not scale with the sphere), until the names
   // stay where the plan put them (at most kLayoutPasses plans).
-  std::vector<figure::Point> equilibria;
-  for (const Equilibrium& e : portrait.equilibria.equilibria) equilibria.push_back(e.n);
   std::optional<std::array<Eigen::Vector2d, 4>> offsets;
   figure::Figure figure;
+  std::vector<int> shown;  // the families the inset shows
   for (int pass = 0; pass < kLayoutPasses; ++pass) {
-    const PortraitLayout layout =
-        PlanPortraitLayout(legends, page, camera, axes, equilibria, options.style, fonts, offsets);
+    PortraitLayout layout = PlanPortraitLayout(legends, page, camera, axes, equilibria,
+                                               options.style, fonts, offsets, inset_size);
+    if (layout.inset_left_out) {  // no room: the legends without the inset's classes
+      inset_size.reset();
+      legends = legends_of(false);
+      layout = PlanPortraitLayout(legends, page, camera, axes, equilibria, options.style, fonts,
+                                  offsets);
+    }
     std::vector<figure::PagePoint> names;
-    figure = DrawPortrait(portrait, options, curves, legends, axes, layout, fonts, names);
+    const std::vector<figure::Point> circle = layout.inset
+                                                  ? InsetCircle(*inset, layout.view, *layout.inset)
+                                                  : std::vector<figure::Point>{};
+    figure = DrawPortrait(portrait, options, curves, legends, axes, layout, fonts, circle, names);
+    shown = layout.inset ? AddInset(figure, *inset, *layout.inset, portrait, chosen,
+                                    options.orbits_per_family, options.style)
+                         : std::vector<int>{};
     std::array<Eigen::Vector2d, 4> found;
     for (std::size_t k = 0; k < axes.size(); ++k) {
       const figure::PagePoint tip =
@@ -193,6 +285,19 @@ figure::Figure PortraitFigure(const Portrait& portrait, const PortraitFigureOpti
       settled = ((*offsets)[k] - found[k]).norm() < 0.01;
     if (settled) break;
     offsets = found;
+  }
+  for (const FamilyOnPage& f : families) {
+    if (!f.thin || std::find(shown.begin(), shown.end(), f.family) != shown.end()) continue;
+    std::ostringstream note;
+    note << std::setprecision(2)
+         << FamilyName(portrait, portrait.reeb_graph.families[static_cast<std::size_t>(f.family)])
+         << " span " << f.width_pt << " pt on this page, too thin to draw one clear of its bounds ("
+         << 2 * kMinOrbitSpacingPt << " pt), and "
+         << (!inset                         ? "no inset magnifies them enough"
+             : !shown.empty() || inset_size ? "they lie outside the inset"
+                                            : "the page has no room for an inset")
+         << ": none is drawn (a larger page or another --camera may show them)";
+    figure.notes.push_back(note.str());
   }
   return figure;
 }

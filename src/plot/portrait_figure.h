@@ -35,10 +35,12 @@
 // Failure: InputError from FontSet when the DejaVu fonts are missing (fonts-dejavu-core).
 
 #include <filesystem>
+#include <vector>
 
 #include "figure/figure.h"
 #include "figure/figure_style.h"
 #include "figure/text_layout.h"
+#include "plot/orbit_choice.h"
 #include "portrait/portrait.h"
 
 namespace gyrophase::plot {
@@ -49,6 +51,8 @@ inline constexpr double kPortraitElevationDeg = 20.0;
 // Orbits per family for a figure: the default scene's five families × 4 orbits read clearly on
 // a 3.5 in page (8 per family crowds it).
 inline constexpr int kFigureOrbitsPerFamily = 4;
+// Levels traced per orbit drawn, for the choice by page spacing to choose from.
+inline constexpr int kFigureCandidatesPerOrbit = 3;
 
 struct PortraitFigureOptions {
   figure::FigureStyle style = figure::MakeStyle(figure::StyleName::kPaper);
@@ -60,9 +64,18 @@ struct PortraitFigureOptions {
   bool flow_arrows = true;
   bool class_labels = true;  // "1", "2", "3"
   bool legend = true;
+  // > 0: of the portrait's orbits (e.g. traced at kFigureCandidatesPerOrbit times this many
+  // levels per family), at most this many per family, chosen by their spacing on the page
+  // (orbit_choice.h); 0: every orbit of the portrait.
+  int orbits_per_family = 0;
   std::filesystem::path font_directory = figure::kDejaVuDirectory;  // for measuring legend text
 };
 
 figure::Figure PortraitFigure(const Portrait& portrait, const PortraitFigureOptions& options = {});
+
+// The families as PortraitFigure measures them on its page, with the orbits it draws
+// (orbit_choice.h): for a report of what the figure shows.
+std::vector<FamilyOnPage> PortraitFamiliesOnPage(const Portrait& portrait,
+                                                 const PortraitFigureOptions& options = {});
 
 }  // namespace gyrophase::plot

@@ -143,14 +143,15 @@ figure::View ViewAt(const figure::Camera& camera, const Placement& at, const fig
 
 struct Candidate {
   Placement at;
-  std::optional<figure::Rect> classes, markers;
+  std::optional<figure::Rect> classes, markers, inset;
 };
 
 // Legends in the top corners (or stacked at the top left); the largest content that keeps
 // clear of them, from the whole page's fit down to the band below them.
 Candidate Top(const std::vector<Part>& parts, const figure::Page& page,
               const std::optional<figure::Rect>& classes,
-              const std::optional<figure::Rect>& markers) {
+              const std::optional<figure::Rect>& markers,
+              const std::optional<figure::Rect>& inset) {
   const double W = page.WidthPt(), H = page.HeightPt();
   const figure::Rect whole{0.0, 0.0, W, H};
   Candidate c;
@@ -164,11 +165,22 @@ Candidate Top(const std::vector<Part>& parts, const figure::Page& page,
     if (box->x < 0.0 || box->y < 0.0 || box->x + box->width > W) return {};  // no room
     band = std::min(band, box->y - kLegendMarginPt);
   }
+  if (inset) {
+    c.inset = LegendBox(*inset, whole, Corner::kBottomRight);
+    for (const auto& box : {c.classes, c.markers})
+      if (box && figure::RectsOverlap(*box, *c.inset)) return {};
+    if (c.inset->x < 0.0 || c.inset->y + c.inset->height > H) return {};
+  }
   const auto clear = [&](const Placement& at) {
     return (!c.classes || KeepsClear(parts, at, *c.classes)) &&
-           (!c.markers || KeepsClear(parts, at, *c.markers));
+           (!c.markers || KeepsClear(parts, at, *c.markers)) &&
+           (!c.inset || KeepsClear(parts, at, *c.inset));
   };
-  const Placement full = Fit(parts, whole), below = Fit(parts, {0.0, 0.0, W, band});
+  const Placement full = Fit(parts, whole);
+  // The band below the legends holds a placement clear of them; with an inset the search goes on
+  // down to the smallest sphere the plan would accept.
+  const Placement below = c.inset ? Placement{kMinLegendScale * 0.99 * full.scale, {}}
+                                  : Fit(parts, {0.0, 0.0, W, band});
   const figure::Rect padded{kPagePaddingPt, kPagePaddingPt, W - 2 * kPagePaddingPt,
                             H - 2 * kPagePaddingPt};
   // From the whole page's scale down: centred across, heights on a grid of the feasible ones,
@@ -193,6 +205,7 @@ Candidate Top(const std::vector<Part>& parts, const figure::Page& page,
       return c;
     }
   }
+  if (c.inset) return {};
   c.at = below;
   return c;
 }
@@ -200,10 +213,11 @@ Candidate Top(const std::vector<Part>& parts, const figure::Page& page,
 // Both legends in a column right of the content; the pair centred on the page.
 Candidate Right(const std::vector<Part>& parts, const figure::Page& page,
                 const std::optional<figure::Rect>& classes,
-                const std::optional<figure::Rect>& markers) {
+                const std::optional<figure::Rect>& markers,
+                const std::optional<figure::Rect>& inset) {
   const double W = page.WidthPt(), H = page.HeightPt(), gap = 4.0;
   double column_width = 0.0, column_height = 0.0;
-  for (const auto& box : {classes, markers}) {
+  for (const auto& box : {classes, markers, inset}) {
     if (!box) continue;
     column_width = std::max(column_width, box->width);
     column_height += box->height + (column_height > 0.0 ? gap : 0.0);
@@ -219,7 +233,8 @@ Candidate Right(const std::vector<Part>& parts, const figure::Page& page,
   const double left = extent.x + shift + extent.width + kLegendMarginPt;
   double top = std::clamp(extent.y + 0.5 * extent.height + 0.5 * column_height,
                           column_height + kLegendMarginPt, H - kLegendMarginPt);
-  for (const auto& [box, out] : {std::pair{classes, &c.classes}, std::pair{markers, &c.markers}}) {
+  for (const auto& [box, out] : {std::pair{classes, &c.classes}, std::pair{markers, &c.markers},
+                                 std::pair{inset, &c.inset}}) {
     if (!box) continue;
     *out = figure::Rect{left, top - box->height, box->width, box->height};
     top -= box->height + gap;
@@ -229,34 +244,52 @@ Candidate Right(const std::vector<Part>& parts, const figure::Page& page,
 
 }  // namespace
 
-PortraitLayout PlanPortraitLayout(
-    const PortraitLegends& legends, const figure::Page& page, const figure::Camera& camera,
-    const std::array<AxisArrow, 4>& axes, const std::vector<figure::Point>& equilibria,
-    const figure::FigureStyle& style, const figure::FontSet& fonts,
-    const std::optional<std::array<Eigen::Vector2d, 4>>& name_offsets) {
+PortraitLayout PlanPortraitLayout(const PortraitLegends& legends, const figure::Page& page,
+                                  const figure::Camera& camera,
+                                  const std::array<AxisArrow, 4>& axes,
+                                  const std::vector<figure::Point>& equilibria,
+                                  const figure::FigureStyle& style, const figure::FontSet& fonts,
+                                  const std::optional<std::array<Eigen::Vector2d, 4>>& name_offsets,
+                                  const std::optional<figure::Rect>& inset) {
   const std::vector<Part> parts =
       ContentParts(camera, axes, equilibria, style, fonts, name_offsets);
   const Placement alone = Fit(parts, {0.0, 0.0, page.WidthPt(), page.HeightPt()});
   PortraitLayout layout;
   layout.view = ViewAt(camera, alone, page);
-  if (legends.classes.empty() && legends.markers.empty()) return layout;
   const auto size_of = [&](const std::vector<LegendEntry>& entries) -> std::optional<figure::Rect> {
     if (entries.empty()) return std::nullopt;
     return LegendSize(entries, style, fonts);
   };
   const std::optional<figure::Rect> classes = size_of(legends.classes),
                                     markers = size_of(legends.markers);
-  const Candidate top = Top(parts, page, classes, markers);
-  const Candidate right = Right(parts, page, classes, markers);
-  const bool use_right = right.at.scale > 0.0 && right.at.scale >= kLegendPlaceTie * top.at.scale;
-  const Candidate& best = use_right ? right : top;
-  if (best.at.scale < kMinLegendScale * alone.scale) {
-    layout.left_out = true;
-    return layout;
+  // The better of the two placements with these boxes, if it keeps the sphere large enough.
+  const auto plan = [&](const std::optional<figure::Rect>& box) -> std::optional<Candidate> {
+    const Candidate top = Top(parts, page, classes, markers, box);
+    const Candidate right = Right(parts, page, classes, markers, box);
+    const bool use_right = right.at.scale > 0.0 && right.at.scale >= kLegendPlaceTie * top.at.scale;
+    const Candidate& best = use_right ? right : top;
+    if (!(best.at.scale > 0.0) || best.at.scale < kMinLegendScale * alone.scale)
+      return std::nullopt;
+    return best;
+  };
+  const auto take = [&](const Candidate& c) {
+    layout.view = ViewAt(camera, c.at, page);
+    layout.classes = c.classes;
+    layout.markers = c.markers;
+    layout.inset = c.inset;
+  };
+  if (inset) {
+    if (const std::optional<Candidate> c = plan(inset)) {
+      take(*c);
+      return layout;
+    }
+    layout.inset_left_out = true;
   }
-  layout.view = ViewAt(camera, best.at, page);
-  layout.classes = best.classes;
-  layout.markers = best.markers;
+  if (!classes && !markers) return layout;
+  if (const std::optional<Candidate> c = plan(std::nullopt))
+    take(*c);
+  else
+    layout.left_out = true;
   return layout;
 }
 

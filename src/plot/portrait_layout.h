@@ -22,6 +22,11 @@
 //   pages: 7 × 5 in).
 // No legend when there is none to draw, or when the best placement leaves the sphere less than
 // kMinLegendScale of its size without legends (the plan says `left_out`).
+//
+// An inset box (portrait_inset.h), when asked for, goes with the legends: in the bottom-right
+// corner with the legends at the top (the content still centred across and clear of it), or
+// last in the column beside the sphere. Where neither keeps the sphere at kMinLegendScale, the
+// legends are placed without it (`inset_left_out`).
 
 #include <Eigen/Core>
 #include <array>
@@ -44,6 +49,8 @@ struct PortraitLayout {
   figure::View view;                             // the sphere's view
   std::optional<figure::Rect> classes, markers;  // page-frame legend boxes; none when left out
   bool left_out = false;                         // legends to draw, but no room for them
+  std::optional<figure::Rect> inset;             // the inset's box (portrait_inset.h)
+  bool inset_left_out = false;                   // an inset asked for, but no room for it
 };
 
 // `equilibria`: where the equilibrium markers go (unit vectors; a marker on the limb reaches
@@ -54,6 +61,7 @@ PortraitLayout PlanPortraitLayout(
     const PortraitLegends& legends, const figure::Page& page, const figure::Camera& camera,
     const std::array<AxisArrow, 4>& axes, const std::vector<figure::Point>& equilibria,
     const figure::FigureStyle& style, const figure::FontSet& fonts,
-    const std::optional<std::array<Eigen::Vector2d, 4>>& name_offsets = std::nullopt);
+    const std::optional<std::array<Eigen::Vector2d, 4>>& name_offsets = std::nullopt,
+    const std::optional<figure::Rect>& inset = std::nullopt);
 
 }  // namespace gyrophase::plot

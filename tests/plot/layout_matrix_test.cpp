@@ -50,7 +50,7 @@ const Portrait& PortraitOf(const fs::path& scene) {
   auto it = cache.find(scene);
   if (it == cache.end()) {
     PortraitOptions options;
-    options.orbits_per_family = kFigureOrbitsPerFamily;
+    options.orbits_per_family = kFigureOrbitsPerFamily * kFigureCandidatesPerOrbit;
     it = cache.emplace(scene, TracePortrait(EnergyFromScene(LoadScene(scene.string())), options))
              .first;
   }
@@ -66,6 +66,7 @@ PortraitFigureOptions OptionsFor(const PageSize& page, figure::StyleName style,
   o.dpi = dpi;
   o.azimuth_deg = camera.first;
   o.elevation_deg = camera.second;
+  o.orbits_per_family = kFigureOrbitsPerFamily;  // chosen by page spacing, as the CLI does
   return o;
 }
 
