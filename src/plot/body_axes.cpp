@@ -35,13 +35,31 @@ void AddPageLabel(figure::Figure& figure, const std::string& utf8, const figure:
 }  // namespace
 
 std::array<AxisArrow, 4> BodyAxes(const figure::Point& unbalance_direction,
-                                  const figure::FigureStyle& style) {
+                                  const figure::FigureStyle& style, const figure::Camera& camera) {
   const figure::PortraitLook& look = style.portrait;
-  return {{{figure::Point::UnitX(), kAxisTo, "x", &look.body_axis, style.ink},
-           {figure::Point::UnitY(), kAxisTo, "y", &look.body_axis, style.ink},
-           {figure::Point::UnitZ(), kAxisTo, "z", &look.body_axis, style.ink},
-           {unbalance_direction.normalized(), kUnbalanceTo, "d", &look.unbalance,
-            look.unbalance_label}}};
+  std::array<AxisArrow, 4> arrows = {
+      {{figure::Point::UnitX(), kAxisTo, "x", &look.body_axis, style.ink},
+       {figure::Point::UnitY(), kAxisTo, "y", &look.body_axis, style.ink},
+       {figure::Point::UnitZ(), kAxisTo, "z", &look.body_axis, style.ink},
+       {unbalance_direction.normalized(), kUnbalanceTo, "d", &look.unbalance,
+        look.unbalance_label}}};
+  const figure::Point toward = figure::BasisOf(camera).toward_viewer;
+  for (AxisArrow& arrow : arrows) {
+    const double along = arrow.direction.dot(toward);
+    const double projected = std::sqrt(std::max(0.0, 1.0 - along * along));
+    if (projected * kMaxAxisTo < kTipClearance) {
+      arrow.end_on = true;
+      arrow.toward_viewer = along > 0.0;
+    } else {
+      arrow.length = std::max(arrow.length, kTipClearance / projected);
+    }
+  }
+  return arrows;
+}
+
+std::string EndOnText(const AxisArrow& arrow) {
+  return std::string(arrow.name) +
+         (arrow.toward_viewer ? " toward the viewer" : " away from the viewer");
 }
 
 double AxisLabelPt(const figure::FigureStyle& style) { return style.text.label_pt + 1.0; }
@@ -88,6 +106,10 @@ std::vector<figure::Point> AddBodyAxes(figure::Figure& figure,
   for (std::size_t k = 0; k < std::size(arrows); ++k) {
     const AxisArrow& arrow = arrows[k];
     const figure::Point tip = arrow.length * arrow.direction;
+    if (arrow.end_on) {  // not drawn (the legend names it); its name "at" the tip
+      placed.push_back(figure::Project(view, tip));
+      continue;
+    }
     figure::Polyline shaft = PortraitLine({kAxisFrom * arrow.direction, tip}, false, *arrow.style);
     shaft.id = std::string("axis ") + arrow.name;
     figure.items.emplace_back(std::move(shaft));
@@ -106,8 +128,9 @@ std::vector<figure::Point> AddBodyAxes(figure::Figure& figure,
         LabelAtTip(segments[k], others, placed, kAxisLabelGapPt, kAxisLabelSeparationPt, &around));
   }
   for (std::size_t k = 0; k < std::size(arrows); ++k)
-    AddPageLabel(figure, arrows[k].name, placed[k], AxisLabelPt(style), arrows[k].label_color,
-                 style);
+    if (!arrows[k].end_on)
+      AddPageLabel(figure, arrows[k].name, placed[k], AxisLabelPt(style), arrows[k].label_color,
+                   style);
   // Back into the view's plane: target + ((x, y) − centre)/s along the screen axes.
   const figure::ViewBasis basis = figure::BasisOf(view.camera);
   const figure::PagePoint centre = figure::Project(view, view.camera.target);

@@ -8,6 +8,7 @@
 // their tips.
 
 #include <array>
+#include <string>
 #include <vector>
 
 #include "figure/figure.h"
@@ -27,12 +28,24 @@ struct AxisArrow {
   const char* name;
   const figure::CurveStyle* style;  // of the shaft; the head in its front colour
   figure::Rgba label_color;
+  // Seen (nearly) end on: even at kMaxAxisTo its tip would project inside the silhouette, where
+  // its name could only sit on the curves. Not drawn; the legend says where it points.
+  bool end_on = false;
+  bool toward_viewer = false;  // where an end-on arrow points
 };
 
+inline constexpr double kTipClearance = 1.12;  // projected tips at least this far out (radii)
+inline constexpr double kMaxAxisTo = 2.2;      // longest arrow (world units)
+
 // x, y, z (to 1.3, in the body-axis look) and d (to 1.6, in the unbalance look: longer, so
-// that its name clears an axis name near it). The styles point into `style`.
+// that its name clears an axis name near it), each lengthened where `camera` foreshortens it
+// until its tip projects kTipClearance radii from the centre, so that its name lies off the
+// sphere (up to kMaxAxisTo; beyond, end_on). The styles point into `style`.
 std::array<AxisArrow, 4> BodyAxes(const figure::Point& unbalance_direction,
-                                  const figure::FigureStyle& style);
+                                  const figure::FigureStyle& style, const figure::Camera& camera);
+
+// "z toward the viewer" for an end-on arrow.
+std::string EndOnText(const AxisArrow& arrow);
 
 // The size of the axis names (points) and how far past an arrow's tip a name reaches.
 double AxisLabelPt(const figure::FigureStyle& style);

@@ -149,7 +149,9 @@ std::vector<ClassLabel> PlaceClassLabels(const figure::View& view,
       }
       if (fallback_crossings == 0) break;
     }
-    if (fallback) {
+    // Only a place that no other curve crosses: a label over a curve it does not name would
+    // read as that curve's (the legend then drops the number, portrait_figure.cpp).
+    if (fallback && fallback_crossings == 0) {
       labels.push_back(*fallback);
       placed.push_back(fallback->at);
     }

@@ -9,8 +9,8 @@
 // the seam orbits, the middle one first. On a candidate the label goes to a near-side point (on
 // an open separatrix branch not within an eighth of its points of either end) that keeps
 // kLabelClearancePt from every point to avoid and kClassLabelSeparationPt from the labels
-// placed before it, where no other curve crosses it (PlaceClassLabels); a class without any
-// candidate point left has no label.
+// placed before it, where no other curve crosses it (PlaceClassLabels); a class without such a
+// point has no label.
 
 #include <cstddef>
 #include <vector>

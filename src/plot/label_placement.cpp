@@ -5,6 +5,8 @@
 #include <limits>
 #include <optional>
 
+#include "figure/layout_audit.h"
+
 namespace gyrophase::plot {
 
 double PageDistance(const figure::PagePoint& p, const figure::PagePoint& q) {
@@ -77,14 +79,20 @@ figure::PagePoint LabelAtTip(const PageSegment& arrow, const std::vector<PageSeg
     const figure::Rect& area = around.area;
     std::optional<figure::PagePoint> best;
     int best_covered = std::numeric_limits<int>::max();
-    for (double gap : {g, 1.6 * g}) {
-      for (int turn : {0, 25, -25, 50, -50, 75, -75, 100, -100, 125, -125, 150, -150}) {
+    // Beyond the tip first, then round it; farther out only where nearer places are covered.
+    for (double gap : {g, 1.6 * g, 2.2 * g}) {
+      for (int turn : {0, 25, -25, 50, -50, 75, -75, 100, -100, 125, -125, 150, -150, 175, -175}) {
         const double a = turn * M_PI / 180.0;
         const double ux = dx * std::cos(a) - dy * std::sin(a);
         const double uy = dx * std::sin(a) + dy * std::cos(a);
         const figure::PagePoint c{tip.x_pt + gap * ux, tip.y_pt + gap * uy, 0.0};
         if (clearance(c) < separation_pt) continue;
         const figure::Rect box = around.extent.At(c.x_pt, c.y_pt);
+        // Nor on an earlier label (taken at this label's extent: the names are single letters).
+        if (std::any_of(placed.begin(), placed.end(), [&](const figure::PagePoint& p) {
+              return figure::RectsOverlap(box, around.extent.At(p.x_pt, p.y_pt));
+            }))
+          continue;
         if (box.x < area.x || box.x + box.width > area.x + area.width || box.y < area.y ||
             box.y + box.height > area.y + area.height)
           continue;
@@ -98,6 +106,7 @@ figure::PagePoint LabelAtTip(const PageSegment& arrow, const std::vector<PageSeg
           best_covered = covered;
         }
       }
+      if (best && best_covered == 0) break;
     }
     if (best) return *best;
   }

@@ -67,9 +67,10 @@ struct LabelSurroundings {
 // that keeps `separation_pt` from every segment of `others` and every point of `placed`
 // (earlier labels); else `gap_pt` beside the tip, on the side (left of the arrow on a tie)
 // further from them. With surroundings: of the places around the tip (turned from the arrow's
-// direction by 0, ±25°, ±50° … ±150°, at gap_pt and 1.6 gap_pt) that keep `separation_pt` from
-// `others` and `placed` and keep the box inside the area, the one whose box (grown by 1 pt)
-// covers the fewest drawn points, the first in that order on a tie; the rule without
+// direction by 0, ±25°, ±50° … ±175°, at gap_pt, then 1.6 and 2.2 gap_pt only where every
+// nearer place covers something) that keep `separation_pt` from `others` and `placed` and keep
+// the box inside the area, the one whose box (grown by 1 pt) covers the fewest drawn points, the
+// first in that order on a tie; the rule without
 // surroundings when none qualifies.
 figure::PagePoint LabelAtTip(const PageSegment& arrow, const std::vector<PageSegment>& others,
                              const std::vector<figure::PagePoint>& placed, double gap_pt,

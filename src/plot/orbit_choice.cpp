@@ -43,7 +43,8 @@ PageCurve BoundCurve(const Portrait& portrait, const figure::View& view, int ind
   if (index < 0) {
     std::vector<figure::Point> points;
     for (const EquilibriumCircle& circle : portrait.equilibria.circles)
-      for (int k = 0; k < 360; ++k) points.push_back(circle.Point(2.0 * std::numbers::pi * k / 360));
+      for (int k = 0; k < 360; ++k)
+        points.push_back(circle.Point(2.0 * std::numbers::pi * k / 360));
     return Project(view, points, true);
   }
   const Equilibrium& e = portrait.equilibria.equilibria[static_cast<std::size_t>(index)];
@@ -51,13 +52,16 @@ PageCurve BoundCurve(const Portrait& portrait, const figure::View& view, int ind
   std::vector<figure::Point> points;
   for (const Separatrix& s : portrait.separatrices) {
     if (s.saddle != index) continue;
-    for (const SeparatrixBranch& b : s.branches) points.insert(points.end(), b.points.begin(), b.points.end());
+    for (const SeparatrixBranch& b : s.branches)
+      points.insert(points.end(), b.points.begin(), b.points.end());
   }
   if (points.empty()) return Project(view, {e.n}, false);
   return Project(view, points, true);
 }
 
-bool Faces(const figure::PagePoint& p, bool front) { return front ? p.depth >= 0.0 : p.depth < 0.0; }
+bool Faces(const figure::PagePoint& p, bool front) {
+  return front ? p.depth >= 0.0 : p.depth < 0.0;
+}
 
 // The median page distance from A's points on its best-seen side to B on that side.
 double Spacing(const PageCurve& a, const PageCurve& b) {
@@ -107,7 +111,8 @@ figure::Point WhereSeen(const Portrait& portrait, const figure::View& view,
                              });
   };
   if (!family.orbits.empty())
-    return nearest(portrait.orbits[static_cast<std::size_t>(family.orbits[family.orbits.size() / 2])].points);
+    return nearest(
+        portrait.orbits[static_cast<std::size_t>(family.orbits[family.orbits.size() / 2])].points);
   // No orbit: between the two bounds, at the point of one bound nearest the other.
   std::vector<figure::Point> lower, upper;
   for (int index : {f.lower, f.upper}) {
@@ -120,7 +125,8 @@ figure::Point WhereSeen(const Portrait& portrait, const figure::View& view,
     points.push_back(portrait.equilibria.equilibria[static_cast<std::size_t>(index)].n);
     for (const Separatrix& s : portrait.separatrices)
       if (s.saddle == index)
-        for (const SeparatrixBranch& b : s.branches) points.insert(points.end(), b.points.begin(), b.points.end());
+        for (const SeparatrixBranch& b : s.branches)
+          points.insert(points.end(), b.points.begin(), b.points.end());
   }
   if (lower.empty() || upper.empty()) return figure::Point::UnitZ();
   // Of the lower bound's points facing the viewer most, the one nearest the upper bound.
@@ -129,7 +135,8 @@ figure::Point WhereSeen(const Portrait& portrait, const figure::View& view,
   const std::size_t stride = std::max<std::size_t>(1, upper.size() / kMaxSamples);
   for (const figure::Point& p : lower) {
     double gap = std::numeric_limits<double>::infinity();
-    for (std::size_t k = 0; k < upper.size(); k += stride) gap = std::min(gap, (upper[k] - p).norm());
+    for (std::size_t k = 0; k < upper.size(); k += stride)
+      gap = std::min(gap, (upper[k] - p).norm());
     const double score = p.dot(toward) - 4.0 * gap;
     if (score > best_score) {
       best_score = score;
@@ -147,13 +154,15 @@ std::vector<FamilyOnPage> MeasureFamilies(const Portrait& portrait, const figure
   std::vector<FamilyOnPage> out(families.size());
   for (std::size_t k = 0; k < portrait.orbits.size(); ++k) {
     const int f = portrait.orbits[k].family;
-    if (f >= 0 && static_cast<std::size_t>(f) < out.size()) out[static_cast<std::size_t>(f)].orbits.push_back(static_cast<int>(k));
+    if (f >= 0 && static_cast<std::size_t>(f) < out.size())
+      out[static_cast<std::size_t>(f)].orbits.push_back(static_cast<int>(k));
   }
   for (std::size_t f = 0; f < families.size(); ++f) {
     FamilyOnPage& family = out[f];
     family.family = static_cast<int>(f);
     std::sort(family.orbits.begin(), family.orbits.end(), [&](int a, int b) {
-      return portrait.orbits[static_cast<std::size_t>(a)].U < portrait.orbits[static_cast<std::size_t>(b)].U;
+      return portrait.orbits[static_cast<std::size_t>(a)].U <
+             portrait.orbits[static_cast<std::size_t>(b)].U;
     });
     std::vector<PageCurve> sequence;
     sequence.push_back(BoundCurve(portrait, view, families[f].lower));
@@ -164,7 +173,8 @@ std::vector<FamilyOnPage> MeasureFamilies(const Portrait& portrait, const figure
     double s = 0.0;
     for (std::size_t k = 0; k + 1 < sequence.size(); ++k) {
       const bool from_next = k == 0 && sequence.size() > 2;
-      s += from_next ? Spacing(sequence[k + 1], sequence[k]) : Spacing(sequence[k], sequence[k + 1]);
+      s +=
+          from_next ? Spacing(sequence[k + 1], sequence[k]) : Spacing(sequence[k], sequence[k + 1]);
       if (k + 2 < sequence.size()) family.position.push_back(s);
     }
     family.width_pt = s;

@@ -140,6 +140,7 @@ figure::Figure DrawPortrait(const Portrait& portrait, const PortraitFigureOption
   axis_names.clear();
   for (const figure::Point& p : names) axis_names.push_back(figure::Project(layout.view, p));
   AddEquilibria(figure, equilibria, look);
+  PortraitLegends listed = legends;
   if (options.class_labels) {
     std::vector<figure::Point> avoid = equilibrium_points;
     avoid.insert(avoid.end(), inset_circle.begin(), inset_circle.end());
@@ -150,15 +151,27 @@ figure::Figure DrawPortrait(const Portrait& portrait, const PortraitFigureOption
     // The axis names set so far: their boxes where AddBodyAxes put them.
     std::vector<figure::Rect> texts;
     for (std::size_t k = 0; k < axes.size(); ++k)
-      texts.push_back(
-          PortraitTextExtent(fonts, figure::Font::kSerifItalic, axes[k].name, AxisLabelPt(style))
-              .At(axis_names[k].x_pt, axis_names[k].y_pt));
-    AddClassLabels(
-        figure,
-        PlaceClassLabels(figure.views[kSphereView], curves, equilibrium_points, avoid, box, texts),
-        style);
+      if (!axes[k].end_on)
+        texts.push_back(
+            PortraitTextExtent(fonts, figure::Font::kSerifItalic, axes[k].name, AxisLabelPt(style))
+                .At(axis_names[k].x_pt, axis_names[k].y_pt));
+    const std::vector<ClassLabel> labels =
+        PlaceClassLabels(figure.views[kSphereView], curves, equilibrium_points, avoid, box, texts);
+    AddClassLabels(figure, labels, style);
+    // A class whose label found no place keeps its legend entry without the number (the box
+    // keeps the numbered entry's size: the layout was planned with it).
+    for (const char* digit : {"1", "2", "3"}) {
+      if (std::any_of(labels.begin(), labels.end(),
+                      [&](const ClassLabel& l) { return std::string(l.digit) == digit; }))
+        continue;
+      const std::string suffix = std::string(" (") + digit + ")";
+      for (LegendEntry& entry : listed.classes)
+        if (entry.text.size() > suffix.size() &&
+            entry.text.compare(entry.text.size() - suffix.size(), suffix.size(), suffix) == 0)
+          entry.text.erase(entry.text.size() - suffix.size());
+    }
   }
-  AddPortraitLegends(figure, legends, layout.classes, layout.markers, style, fonts);
+  AddPortraitLegends(figure, listed, layout.classes, layout.markers, style, fonts);
   if (layout.left_out) {
     figure.notes.push_back("the legend does not fit beside the sphere on a " +
                            FormatInches(options.width_in) + " x " +
@@ -188,7 +201,7 @@ std::vector<FamilyOnPage> FamiliesOnPage(const Portrait& portrait,
   const figure::Camera camera{options.azimuth_deg, options.elevation_deg, figure::Point::Zero(),
                               kPortraitHalfExtent};
   const PortraitLayout layout =
-      PlanPortraitLayout(legends, page, camera, BodyAxes(portrait.energy.d, options.style),
+      PlanPortraitLayout(legends, page, camera, BodyAxes(portrait.energy.d, options.style, camera),
                          equilibria, options.style, fonts);
   return MeasureFamilies(portrait, layout.view, options.orbits_per_family);
 }
@@ -222,9 +235,9 @@ figure::Figure PortraitFigure(const Portrait& portrait, const PortraitFigureOpti
   const std::vector<FamilyOnPage> families = FamiliesOnPage(portrait, options, fonts);
   const std::vector<int> chosen = ChosenOrbits(families);
   const std::vector<PortraitCurve> curves = CurvesOf(portrait, chosen);
-  const std::array<AxisArrow, 4> axes = BodyAxes(portrait.energy.d, options.style);
   const figure::Camera camera{options.azimuth_deg, options.elevation_deg, figure::Point::Zero(),
                               kPortraitHalfExtent};
+  const std::array<AxisArrow, 4> axes = BodyAxes(portrait.energy.d, options.style, camera);
   std::vector<figure::Point> equilibria;
   for (const Equilibrium& e : portrait.equilibria.equilibria) equilibria.push_back(e.n);
   // The inset for the thin families, planned on the first plan's view; its legends list the
@@ -244,8 +257,12 @@ figure::Figure PortraitFigure(const Portrait& portrait, const PortraitFigureOpti
               inset->families.end())
         listed.insert(listed.end(), f.orbits.begin(), f.orbits.end());
     std::sort(listed.begin(), listed.end());
-    return PortraitLegendsOf(CurvesOf(portrait, listed), portrait.equilibria.equilibria,
-                             options.style.portrait, options.class_labels);
+    PortraitLegends l =
+        PortraitLegendsOf(CurvesOf(portrait, listed), portrait.equilibria.equilibria,
+                          options.style.portrait, options.class_labels);
+    for (const AxisArrow& arrow : axes)
+      if (arrow.end_on) l.markers.push_back({EndOnText(arrow), std::nullopt, std::nullopt});
+    return l;
   };
   PortraitLegends legends = legends_of(true);
   std::optional<figure::Rect> inset_size;
@@ -257,6 +274,7 @@ figure::Figure PortraitFigure(const Portrait& portrait, const PortraitFigureOpti
   std::optional<std::array<Eigen::Vector2d, 4>> offsets;
   figure::Figure figure;
   std::vector<int> shown;  // the families the inset shows
+  bool keyless = false;    // no legend drawn
   for (int pass = 0; pass < kLayoutPasses; ++pass) {
     PortraitLayout layout = PlanPortraitLayout(legends, page, camera, axes, equilibria,
                                                options.style, fonts, offsets, inset_size);
@@ -266,6 +284,7 @@ figure::Figure PortraitFigure(const Portrait& portrait, const PortraitFigureOpti
       layout = PlanPortraitLayout(legends, page, camera, axes, equilibria, options.style, fonts,
                                   offsets);
     }
+    keyless = !options.legend || layout.left_out;
     std::vector<figure::PagePoint> names;
     const std::vector<figure::Point> circle = layout.inset
                                                   ? InsetCircle(*inset, layout.view, *layout.inset)
@@ -286,6 +305,9 @@ figure::Figure PortraitFigure(const Portrait& portrait, const PortraitFigureOpti
     if (settled) break;
     offsets = found;
   }
+  for (const AxisArrow& arrow : axes)
+    if (arrow.end_on && keyless)
+      figure.notes.push_back(EndOnText(arrow) + ": seen end on, its arrow is not drawn");
   for (const FamilyOnPage& f : families) {
     if (!f.thin || std::find(shown.begin(), shown.end(), f.family) != shown.end()) continue;
     std::ostringstream note;

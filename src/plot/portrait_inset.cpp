@@ -125,8 +125,8 @@ std::optional<InsetPlan> PlanInset(const std::vector<FamilyOnPage>& families,
   for (const FamilyOnPage& f : families) {
     if (!f.thin) continue;
     const figure::PagePoint p = figure::Project(view, f.where);
-    if (f.where.dot(plan.centre) > 0.0 && p.x_pt >= 0.0 && p.x_pt <= box_side_pt &&
-        p.y_pt >= 0.0 && p.y_pt <= box_side_pt)
+    if (f.where.dot(plan.centre) > 0.0 && p.x_pt >= 0.0 && p.x_pt <= box_side_pt && p.y_pt >= 0.0 &&
+        p.y_pt <= box_side_pt)
       plan.families.push_back(f.family);
   }
   return plan;
@@ -135,8 +135,8 @@ std::optional<InsetPlan> PlanInset(const std::vector<FamilyOnPage>& families,
 std::vector<figure::Point> InsetCircle(const InsetPlan& plan, const figure::View& main,
                                        const figure::Rect& box) {
   const figure::View view = InsetView(plan, main, box);
-  const double half = std::max(view.camera.half_extent,
-                               kMinInsetMarkPt / figure::PointsPerWorldUnit(main));
+  const double half =
+      std::max(view.camera.half_extent, kMinInsetMarkPt / figure::PointsPerWorldUnit(main));
   const figure::ViewBasis basis = figure::BasisOf(view.camera);
   std::vector<figure::Point> square;
   constexpr int kPerSide = 24;  // points per side, so that the square follows the sphere
@@ -146,8 +146,7 @@ std::vector<figure::Point> InsetCircle(const InsetPlan& plan, const figure::View
       const double t = static_cast<double>(k) / kPerSide;
       const double x = corners[side][0] + t * (corners[side + 1][0] - corners[side][0]);
       const double y = corners[side][1] + t * (corners[side + 1][1] - corners[side][1]);
-      square.push_back(
-          (plan.centre + half * (x * basis.right + y * basis.up)).normalized());
+      square.push_back((plan.centre + half * (x * basis.right + y * basis.up)).normalized());
     }
   }
   return square;
@@ -188,7 +187,8 @@ std::vector<int> AddInset(figure::Figure& figure, const InsetPlan& plan, const f
   for (CurveClass k : kCurveDrawingOrder) {
     for (std::size_t i = 0; i < curves.size(); ++i) {
       if (curves[i].curve_class != k) continue;
-      for (std::vector<figure::Point>& run : RunsNear(curves[i].points, curves[i].closed, c, reach)) {
+      for (std::vector<figure::Point>& run :
+           RunsNear(curves[i].points, curves[i].closed, c, reach)) {
         figure::Polyline line;
         line.points = std::move(run);
         line.view = kInsetView;

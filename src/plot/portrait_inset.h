@@ -66,7 +66,7 @@ std::vector<figure::Point> InsetCircle(const InsetPlan& plan, const figure::View
 // Draws the inset into `box` (of InsetSize, caption included);
 // `drawn` are the orbits the main view draws. Returns the families it shows.
 std::vector<int> AddInset(figure::Figure& figure, const InsetPlan& plan, const figure::Rect& box,
-                          const Portrait& portrait, const std::vector<int>& drawn,
-                          int per_family, const figure::FigureStyle& style);
+                          const Portrait& portrait, const std::vector<int>& drawn, int per_family,
+                          const figure::FigureStyle& style);
 
 }  // namespace gyrophase::plot

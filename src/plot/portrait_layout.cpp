@@ -49,6 +49,7 @@ std::vector<Part> ContentParts(const figure::Camera& camera, const std::array<Ax
   const double label_pt = AxisLabelPt(style);
   for (std::size_t k = 0; k < axes.size(); ++k) {
     const AxisArrow& arrow = axes[k];
+    if (arrow.end_on) continue;  // not drawn (body_axes.h)
     const Eigen::Vector2d tip = plane(arrow.length * arrow.direction);
     const Eigen::Vector2d from = plane(kAxisFrom * arrow.direction);
     const double head = 0.5 * kAxisArrowPt + 0.5;

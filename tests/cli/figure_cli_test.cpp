@@ -165,13 +165,15 @@ TEST_F(FigureCli, PortraitLegendLeftOutOnATinyPageIsReported) {
   EXPECT_EQ(r.output.find("note:"), std::string::npos) << r.output;
   const std::string figure = Text(io::ReadPng((dir_ / "bare.png").string()), "gyrophase figure");
   EXPECT_NE(figure.find("legend=off labels=off"), std::string::npos) << figure;
-  // Without the labels the pixels differ from the legend-less figure with them.
-  EXPECT_FALSE(io::ReadPng((dir_ / "bare.png").string()).image ==
-               io::ReadPng((dir_ / "tiny.png").string()).image);
-  // The default page keeps its legend: no note.
+  // The default page keeps its legend: no note. Without the labels its pixels differ (on a
+  // 1.5 in page no class label finds a place that no other curve crosses, class_labels.h).
   r = RunGyrophase("portrait -o default.png", dir_.string());
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_EQ(r.output.find("note:"), std::string::npos) << r.output;
+  r = RunGyrophase("portrait --no-labels -o unlabelled.png", dir_.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_FALSE(io::ReadPng((dir_ / "unlabelled.png").string()).image ==
+               io::ReadPng((dir_ / "default.png").string()).image);
 }
 
 }  // namespace

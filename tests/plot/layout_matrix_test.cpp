@@ -1,8 +1,8 @@
 // The portrait figure's layout over the matrix of issue 12 §2: every shipped scene
 // (assets/scenes) × the common page sizes {2.5 in, 3.5 in, 89 mm, 7 × 5 in, 7 in} × {paper,
 // colour} × cameras {default, 0,90, 0,0, 200,35}, checked with the layout audit
-// (figure/layout_audit.h) — nothing off the page, no text over text, the content centred on the
-// page across — and, independently of the audit, on rendered pixels: the outer ring of pixels
+// (figure/layout_audit.h) — nothing off the page, no text over text, no label over a curve it
+// does not name, the content centred on the page across — and, independently of the audit, on rendered pixels: the outer ring of pixels
 // is background.
 
 #include <gtest/gtest.h>
@@ -70,9 +70,10 @@ PortraitFigureOptions OptionsFor(const PageSize& page, figure::StyleName style,
   return o;
 }
 
-TEST(LayoutMatrix, NothingOffThePageNoTextOverTextContentCentredAcross) {
+TEST(LayoutMatrix, NothingOffThePageNoTextOverTextOrCurvesContentCentredAcross) {
   const figure::FontSet fonts;
   int figures = 0, entries = 0, label_curve = 0;
+  std::map<std::string, int> crossed_by_label;
   for (const fs::path& scene : ShippedScenes()) {
     for (const PageSize& page : kPages) {
       for (figure::StyleName style : {figure::StyleName::kPaper, figure::StyleName::kColor}) {
@@ -86,6 +87,9 @@ TEST(LayoutMatrix, NothingOffThePageNoTextOverTextContentCentredAcross) {
                                     std::to_string(camera.second);
           EXPECT_EQ(audit.outside_page, 0) << where;
           EXPECT_EQ(audit.text_overlaps, 0) << where;
+          // No label on a curve it does not name (class labels only where no other curve
+          // crosses them, axis names off the curves, class_labels.h and body_axes.h).
+          EXPECT_EQ(audit.label_curve_overlaps, 0) << where;
           // Centred across (portrait_layout.h): the drawing (sphere, arrows, names: everything
           // but the legends) when the legends are at the top or left out, the drawing and the
           // legend column together when it stands beside the sphere. The margins left and right
@@ -104,6 +108,12 @@ TEST(LayoutMatrix, NothingOffThePageNoTextOverTextContentCentredAcross) {
           ++figures;
           entries += static_cast<int>(audit.entries.size());
           label_curve += audit.label_curve_overlaps;
+          for (const figure::AuditEntry& e : audit.entries)
+            for (int o : e.overlaps)
+              if (e.kind == figure::AuditKind::kText &&
+                  audit.entries[static_cast<std::size_t>(o)].kind == figure::AuditKind::kCurve)
+                ++crossed_by_label[e.label + " by " +
+                                   audit.entries[static_cast<std::size_t>(o)].label.substr(0, 6)];
         }
       }
     }
@@ -111,6 +121,8 @@ TEST(LayoutMatrix, NothingOffThePageNoTextOverTextContentCentredAcross) {
   EXPECT_EQ(figures, 8 * 5 * 2 * 4);
   std::cout << figures << " figures, " << entries << " audited items, " << label_curve
             << " labels crossed by a curve they do not name\n";
+  for (const auto& [label, count] : crossed_by_label)
+    std::cout << "  " << label << ": " << count << "\n";
 }
 
 // Independent of the audit: rendered, every figure's outermost ring of pixels is the

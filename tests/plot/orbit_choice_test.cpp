@@ -9,6 +9,8 @@
 // family's page width is s (from the pole at height s to the equator at 0), and the chosen
 // orbits should sit at heights s·j/(n + 1).
 
+#include "plot/orbit_choice.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -16,7 +18,6 @@
 #include <vector>
 
 #include "figure/view.h"
-#include "plot/orbit_choice.h"
 #include "portrait/portrait.h"
 
 namespace gyrophase::plot {
@@ -60,9 +61,8 @@ TEST(OrbitChoice, SpreadsLatitudeCirclesEvenlyOnThePageNotEvenlyInU) {
     for (int j = 1; j <= 4; ++j) {
       const double target = j / 5.0;
       const double nearest = *std::min_element(
-          candidates.begin(), candidates.end(), [&](double a, double b) {
-            return std::abs(a - target) < std::abs(b - target);
-          });
+          candidates.begin(), candidates.end(),
+          [&](double a, double b) { return std::abs(a - target) < std::abs(b - target); });
       EXPECT_NEAR(z[static_cast<std::size_t>(j - 1)], nearest, 1e-9) << "target " << target;
     }
   }
@@ -79,8 +79,8 @@ TEST(OrbitChoice, AFamilyThinnerThanTwoSpacingsIsThinAndDrawsNothing) {
     EXPECT_TRUE(f.chosen.empty());
   }
   // Room for exactly n = ⌊W / spacing⌋ − 1 orbits: W = 3.5 spacings holds 2.
-  for (const FamilyOnPage& f : MeasureFamilies(
-           portrait, EquatorView(2.0 * 3.5 * kMinOrbitSpacingPt), 4)) {
+  for (const FamilyOnPage& f :
+       MeasureFamilies(portrait, EquatorView(2.0 * 3.5 * kMinOrbitSpacingPt), 4)) {
     EXPECT_FALSE(f.thin);
     EXPECT_EQ(f.chosen.size(), 2u);
   }

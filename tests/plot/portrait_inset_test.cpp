@@ -3,6 +3,8 @@
 // the main view, the inset magnifies it until it holds orbits clear of its bounds, and the
 // figure neither lists a class nor leaves a thin family unmentioned.
 
+#include "plot/portrait_inset.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -15,7 +17,6 @@
 #include "pipeline/scene_energy.h"
 #include "plot/orbit_choice.h"
 #include "plot/portrait_figure.h"
-#include "plot/portrait_inset.h"
 
 namespace gyrophase::plot {
 namespace {
@@ -24,10 +25,9 @@ const Portrait& Anisotropic() {
   static const Portrait portrait = [] {
     PortraitOptions options;
     options.orbits_per_family = kFigureOrbitsPerFamily * kFigureCandidatesPerOrbit;
-    return TracePortrait(
-        EnergyFromScene(LoadScene(std::string(GYROPHASE_SOURCE_DIR) +
-                                  "/assets/scenes/anisotropic.toml")),
-        options);
+    return TracePortrait(EnergyFromScene(LoadScene(std::string(GYROPHASE_SOURCE_DIR) +
+                                                   "/assets/scenes/anisotropic.toml")),
+                         options);
   }();
   return portrait;
 }
