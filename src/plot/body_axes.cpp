@@ -26,7 +26,7 @@ void AddPageLabel(figure::Figure& figure, const std::string& utf8, const figure:
   const figure::Point anchor(at.x_pt, at.y_pt, 0.0);
   if (PageDistance(at, centre) < radius + 0.5 * kLabelDiscPt)
     figure.items.emplace_back(LabelDisc(anchor, figure::kPageFrame, style.background));
-  figure::Text text = PortraitText(utf8, anchor, size_pt, color, figure::Font::kSerifItalic);
+  figure::Text text = PortraitText(utf8, anchor, size_pt, color, kSymbolFont);
   text.view = figure::kPageFrame;
   text.names = "axis " + utf8;  // the shaft's id (AddBodyAxes)
   figure.items.emplace_back(std::move(text));
@@ -118,12 +118,13 @@ std::vector<figure::Point> AddBodyAxes(figure::Figure& figure,
     head.positions = {tip};
     head.directions = {arrow.direction};
     const figure::Rgba color = arrow.style->front.color;
-    head.style = {figure::MarkerShape::kArrowHead, kAxisArrowPt, color, color, 0.0};
+    // Hollow, unlike the filled heads of the flow arrows.
+    head.style = {figure::MarkerShape::kArrowHead, kAxisArrowPt, style.background, color,
+                  kAxisHeadEdgePt};
     figure.items.emplace_back(std::move(head));
     std::vector<PageSegment> others = segments;
     others.erase(others.begin() + static_cast<std::ptrdiff_t>(k));
-    around.extent =
-        PortraitTextExtent(fonts, figure::Font::kSerifItalic, arrow.name, AxisLabelPt(style));
+    around.extent = PortraitTextExtent(fonts, kSymbolFont, arrow.name, AxisLabelPt(style));
     placed.push_back(
         LabelAtTip(segments[k], others, placed, kAxisLabelGapPt, kAxisLabelSeparationPt, &around));
   }

@@ -20,7 +20,8 @@ namespace gyrophase::plot {
 
 inline constexpr double kAxisFrom = 1.0;        // arrows start on the sphere (world units)
 inline constexpr double kAxisLabelGapPt = 5.5;  // from an arrow tip to the centre of its label
-inline constexpr double kAxisArrowPt = 5.0;     // arrow heads
+inline constexpr double kAxisArrowPt = 5.0;     // arrow heads (hollow: not flow arrows)
+inline constexpr double kAxisHeadEdgePt = 0.6;
 
 struct AxisArrow {
   figure::Point direction;  // unit

@@ -171,7 +171,7 @@ void AddClassLabels(figure::Figure& figure, const std::vector<ClassLabel>& label
   for (const ClassLabel& label : labels) {
     figure.items.emplace_back(LabelDisc(label.at, kSphereView, style.background));
     figure::Text text =
-        PortraitText(label.digit, label.at, style.text.number_pt, style.ink, figure::Font::kSerif);
+        PortraitText(label.digit, label.at, style.text.number_pt, style.ink, kSymbolFont);
     text.names = PortraitCurveId(label.curve);
     figure.items.emplace_back(std::move(text));
   }

@@ -146,15 +146,13 @@ figure::Figure DrawPortrait(const Portrait& portrait, const PortraitFigureOption
     avoid.insert(avoid.end(), inset_circle.begin(), inset_circle.end());
     avoid.insert(avoid.end(), arrows.begin(), arrows.end());
     avoid.insert(avoid.end(), names.begin(), names.end());
-    const TextExtent box =
-        PortraitTextExtent(fonts, figure::Font::kSerif, "3", style.text.number_pt);
+    const TextExtent box = PortraitTextExtent(fonts, kSymbolFont, "3", style.text.number_pt);
     // The axis names set so far: their boxes where AddBodyAxes put them.
     std::vector<figure::Rect> texts;
     for (std::size_t k = 0; k < axes.size(); ++k)
       if (!axes[k].end_on)
-        texts.push_back(
-            PortraitTextExtent(fonts, figure::Font::kSerifItalic, axes[k].name, AxisLabelPt(style))
-                .At(axis_names[k].x_pt, axis_names[k].y_pt));
+        texts.push_back(PortraitTextExtent(fonts, kSymbolFont, axes[k].name, AxisLabelPt(style))
+                            .At(axis_names[k].x_pt, axis_names[k].y_pt));
     const std::vector<ClassLabel> labels =
         PlaceClassLabels(figure.views[kSphereView], curves, equilibrium_points, avoid, box, texts);
     AddClassLabels(figure, labels, style);
@@ -193,9 +191,10 @@ std::vector<FamilyOnPage> FamiliesOnPage(const Portrait& portrait,
   const figure::Page page{options.width_in, options.height_in, options.dpi,
                           options.style.background};
   const PortraitLegends legends =
-      options.legend ? PortraitLegendsOf(CurvesOf(portrait), portrait.equilibria.equilibria,
-                                         options.style.portrait, options.class_labels)
-                     : PortraitLegends{};
+      options.legend
+          ? PortraitLegendsOf(CurvesOf(portrait), portrait.equilibria.equilibria,
+                              options.style.portrait, options.class_labels, options.flow_arrows)
+          : PortraitLegends{};
   std::vector<figure::Point> equilibria;
   for (const Equilibrium& e : portrait.equilibria.equilibria) equilibria.push_back(e.n);
   const figure::Camera camera{options.azimuth_deg, options.elevation_deg, figure::Point::Zero(),
@@ -248,7 +247,9 @@ figure::Figure PortraitFigure(const Portrait& portrait, const PortraitFigureOpti
         PlanPortraitLayout({}, page, camera, axes, equilibria, options.style, fonts);
     inset = PlanInset(families, first.view, options.orbits_per_family, InsetSide(page));
   }
-  const auto legends_of = [&](bool with_inset) {
+  // The legends: with the classes the inset shows (`with_inset`), with the key to the far side
+  // and the flow arrows (`key`).
+  const auto legends_of = [&](bool with_inset, bool key) {
     if (!options.legend) return PortraitLegends{};
     std::vector<int> listed = chosen;
     for (const FamilyOnPage& f : families)
@@ -257,14 +258,13 @@ figure::Figure PortraitFigure(const Portrait& portrait, const PortraitFigureOpti
               inset->families.end())
         listed.insert(listed.end(), f.orbits.begin(), f.orbits.end());
     std::sort(listed.begin(), listed.end());
-    PortraitLegends l =
-        PortraitLegendsOf(CurvesOf(portrait, listed), portrait.equilibria.equilibria,
-                          options.style.portrait, options.class_labels);
+    PortraitLegends l = PortraitLegendsOf(CurvesOf(portrait, listed),
+                                          portrait.equilibria.equilibria, options.style.portrait,
+                                          options.class_labels, options.flow_arrows && key, key);
     for (const AxisArrow& arrow : axes)
       if (arrow.end_on) l.markers.push_back({EndOnText(arrow), std::nullopt, std::nullopt});
     return l;
   };
-  PortraitLegends legends = legends_of(true);
   std::optional<figure::Rect> inset_size;
   if (inset) inset_size = InsetSize(page, options.style, fonts);
   // The plan assumes each axis name beyond its tip; where AddBodyAxes sets a name elsewhere
@@ -275,14 +275,19 @@ figure::Figure PortraitFigure(const Portrait& portrait, const PortraitFigureOpti
   figure::Figure figure;
   std::vector<int> shown;  // the families the inset shows
   bool keyless = false;    // no legend drawn
+  bool placed_inset = false;
   for (int pass = 0; pass < kLayoutPasses; ++pass) {
-    PortraitLayout layout = PlanPortraitLayout(legends, page, camera, axes, equilibria,
-                                               options.style, fonts, offsets, inset_size);
-    if (layout.inset_left_out) {  // no room: the legends without the inset's classes
-      inset_size.reset();
-      legends = legends_of(false);
+    // What the page has room for, in this order: the inset and the key, the inset, the key,
+    // neither (the legend itself left out last, PlanPortraitLayout).
+    PortraitLegends legends;
+    PortraitLayout layout;
+    for (const auto& [with_inset, key] : {std::pair{true, true}, std::pair{true, false},
+                                          std::pair{false, true}, std::pair{false, false}}) {
+      if (with_inset && !inset) continue;
+      legends = legends_of(with_inset, key);
       layout = PlanPortraitLayout(legends, page, camera, axes, equilibria, options.style, fonts,
-                                  offsets);
+                                  offsets, with_inset ? inset_size : std::nullopt);
+      if (with_inset ? layout.inset.has_value() : !layout.left_out) break;
     }
     keyless = !options.legend || layout.left_out;
     std::vector<figure::PagePoint> names;
@@ -290,6 +295,7 @@ figure::Figure PortraitFigure(const Portrait& portrait, const PortraitFigureOpti
                                                   ? InsetCircle(*inset, layout.view, *layout.inset)
                                                   : std::vector<figure::Point>{};
     figure = DrawPortrait(portrait, options, curves, legends, axes, layout, fonts, circle, names);
+    placed_inset = layout.inset.has_value();
     shown = layout.inset ? AddInset(figure, *inset, *layout.inset, portrait, chosen,
                                     options.orbits_per_family, options.style)
                          : std::vector<int>{};
@@ -315,9 +321,9 @@ figure::Figure PortraitFigure(const Portrait& portrait, const PortraitFigureOpti
          << FamilyName(portrait, portrait.reeb_graph.families[static_cast<std::size_t>(f.family)])
          << " span " << f.width_pt << " pt on this page, too thin to draw one clear of its bounds ("
          << 2 * kMinOrbitSpacingPt << " pt), and "
-         << (!inset                         ? "no inset magnifies them enough"
-             : !shown.empty() || inset_size ? "they lie outside the inset"
-                                            : "the page has no room for an inset")
+         << (!inset         ? "no inset magnifies them enough"
+             : placed_inset ? "they lie outside the inset"
+                            : "the page has no room for an inset")
          << ": none is drawn (a larger page or another --camera may show them)";
     figure.notes.push_back(note.str());
   }

@@ -15,7 +15,11 @@
 namespace gyrophase::plot {
 
 inline constexpr int kSphereView = 0;
-inline constexpr double kLabelDiscPt = 10.0;  // background disc under a label over the orbits
+inline constexpr double kLabelDiscPt = 10.0;
+// One typeface for symbols everywhere: the axis names x, y, z, d and the class numbers are set
+// upright in sans, as U₂, N₁ and Ω are in the legends and on the plot axes.
+inline constexpr figure::Font kSymbolFont =
+    figure::Font::kSans;  // background disc under a label over the orbits
 
 // The layout audit's id of the portrait's curve `index` (figure::Polyline::id): "curve K".
 std::string PortraitCurveId(std::size_t index);

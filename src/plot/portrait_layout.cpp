@@ -58,8 +58,7 @@ std::vector<Part> ContentParts(const figure::Camera& camera, const std::array<Ax
     // an arrow seen end on), its box as drawn (PortraitTextExtent) and half a point.
     const Eigen::Vector2d along = tip - from;
     const Eigen::Vector2d dir = along.norm() > 1e-9 ? along.normalized() : Eigen::Vector2d(0, 1);
-    const TextExtent name =
-        PortraitTextExtent(fonts, figure::Font::kSerifItalic, arrow.name, label_pt);
+    const TextExtent name = PortraitTextExtent(fonts, kSymbolFont, arrow.name, label_pt);
     const double half_width = name.half_width_pt + 0.5;
     const double above = name.above_pt + 0.5, below = name.below_pt + 0.5;
     const Eigen::Vector2d offset = offsets ? (*offsets)[k] : Eigen::Vector2d(kAxisLabelGapPt * dir);
@@ -178,15 +177,16 @@ Candidate Top(const std::vector<Part>& parts, const figure::Page& page,
            (!c.inset || KeepsClear(parts, at, *c.inset));
   };
   const Placement full = Fit(parts, whole);
-  // The band below the legends holds a placement clear of them; with an inset the search goes on
-  // down to the smallest sphere the plan would accept.
-  const Placement below = c.inset ? Placement{kMinLegendScale * 0.99 * full.scale, {}}
-                                  : Fit(parts, {0.0, 0.0, W, band});
+  // The band below the legends holds a placement clear of them (not of an inset).
+  const Placement below = Fit(parts, {0.0, 0.0, W, band});
+  // Below kMinLegendScale of the whole page's fit the plan takes no placement (PlanPortraitLayout):
+  // the search stops there.
+  const double floor = std::max(c.inset ? 0.0 : below.scale, kMinLegendScale * 0.99 * full.scale);
   const figure::Rect padded{kPagePaddingPt, kPagePaddingPt, W - 2 * kPagePaddingPt,
                             H - 2 * kPagePaddingPt};
   // From the whole page's scale down: centred across, heights on a grid of the feasible ones,
   // nearest the middle first; the first that clears the legends wins.
-  for (double scale = full.scale; scale > below.scale; scale *= 0.99) {
+  for (double scale = full.scale; scale > floor; scale *= 0.99) {
     const auto x = Centres(parts, 0, scale, padded.x, padded.x + padded.width);
     const auto y = Centres(parts, 1, scale, padded.y, padded.y + padded.height);
     if (x.first > x.second || y.first > y.second) continue;
@@ -206,7 +206,7 @@ Candidate Top(const std::vector<Part>& parts, const figure::Page& page,
       return c;
     }
   }
-  if (c.inset) return {};
+  if (c.inset || below.scale < floor) return {};
   c.at = below;
   return c;
 }

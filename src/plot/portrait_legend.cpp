@@ -6,7 +6,8 @@
 namespace gyrophase::plot {
 PortraitLegends PortraitLegendsOf(const std::vector<PortraitCurve>& curves,
                                   const std::vector<Equilibrium>& equilibria,
-                                  const figure::PortraitLook& look, bool numbered) {
+                                  const figure::PortraitLook& look, bool numbered, bool flow_arrows,
+                                  bool far_side) {
   const auto has = [&](CurveClass c) {
     return std::any_of(curves.begin(), curves.end(),
                        [&](const PortraitCurve& curve) { return curve.curve_class == c; });
@@ -30,6 +31,9 @@ PortraitLegends PortraitLegendsOf(const std::vector<PortraitCurve>& curves,
       classes.push_back({entry("about a maximum", "2"), look.about_max.front, {}});
   }
   if (has(CurveClass::kSeam)) classes.push_back({entry("seam orbit", "3"), look.seam.front, {}});
+  // What is not self-evident: the subdued look of the far side, and the arrow heads.
+  if (far_side && !classes.empty() && look.about_min.behind)
+    classes.push_back({"far side", look.about_min.behind, {}});
 
   const auto has_type = [&](EquilibriumType t) {
     return std::any_of(equilibria.begin(), equilibria.end(),
@@ -41,6 +45,8 @@ PortraitLegends PortraitLegendsOf(const std::vector<PortraitCurve>& curves,
   if (has_type(EquilibriumType::kMaximum))
     markers.push_back({"maximum of U₂", {}, look.maximum.front});
   if (has_type(EquilibriumType::kSaddle)) markers.push_back({"saddle", {}, look.saddle.front});
+  if (flow_arrows && !curves.empty())
+    markers.push_back({"direction of motion", {}, look.flow_arrow.front});
   return legends;
 }
 
