@@ -68,11 +68,72 @@ std::string Number(double value) {
   return out.str();
 }
 
+// The stationary speeds nearest Ω0 and the run's start (animation.h).
+struct SpinUpStart {
+  double omega = 0.0;                        // rad/s, Ω at t = 0
+  const StationarySpeed* target = nullptr;   // the stable speed approached (none: nullptr)
+  const StationarySpeed* nearest = nullptr;  // the speed nearest the start (any stability)
+  double band_from = 0.0;                    // rad/s, the lower end of the band below target
+};
+
+SpinUpStart ChooseSpinUpStart(const SpinUpAnalysis& analysis, double omega0) {
+  SpinUpStart start;
+  start.omega = omega0;
+  for (const StationarySpeed& s : analysis.speeds)
+    if (s.stable && s.slope > 0 &&
+        (!start.target || std::abs(s.omega - omega0) < std::abs(start.target->omega - omega0)))
+      start.target = &s;
+  const StationarySpeed* near = nullptr;
+  for (const StationarySpeed& s : analysis.speeds)
+    if (std::abs(s.omega - omega0) <= kSpinUpStartAway * s.omega) near = &s;
+  if (near && start.target) {
+    for (const SpeedBand& b : analysis.bands)
+      if (b.to == start.target->omega) start.band_from = b.from;
+    start.omega = 0.5 * (start.band_from + start.target->omega);
+  } else if (near) {
+    start.omega = (1.0 + 2.0 * kSpinUpStartAway) * near->omega;
+  }
+  for (const StationarySpeed& s : analysis.speeds)
+    if (!start.nearest ||
+        std::abs(s.omega - start.omega) < std::abs(start.nearest->omega - start.omega))
+      start.nearest = &s;
+  return start;
+}
+
+// The default span: with a stable target, the time the model Ω' = −e²(1 − h0²) Im N1(jΩ) / I0
+// takes from the start to within 5 % of the way left to the target (midpoint rule, 400
+// steps), plus five time constants I0 / (e²(1 − h0²) dImN1/dΩ) at the target; without one,
+// five time constants at the speed nearest the start (|dImN1/dΩ|).
+double DefaultSpinUpSpan(const SpinUpAnalysis& analysis, const SpinUpStart& start,
+                         const RotorParameters& rotor, double h0) {
+  const double rate = rotor.unbalance * rotor.unbalance * (1.0 - h0 * h0) / rotor.mean_inertia;
+  const StationarySpeed& end = start.target ? *start.target : *start.nearest;
+  double span = 5.0 / (rate * std::abs(end.slope));
+  if (start.target && std::abs(start.omega - end.omega) > 0.0) {
+    const double stop = end.omega + 0.05 * (start.omega - end.omega);
+    constexpr int kSteps = 400;
+    const double step = (stop - start.omega) / kSteps;
+    for (int k = 0; k < kSteps; ++k) {
+      const double w = start.omega + (k + 0.5) * step;
+      span += std::abs(step) / (rate * std::abs(analysis.torque.ImN1(w)));
+    }
+  }
+  return span;
+}
+
 std::string Title(const Orbit& orbit) {
   return orbit.orbit_class == OrbitClass::kSeam ? "seam orbit (3)" : "about a centre (2)";
 }
 
 }  // namespace
+
+Eigen::Vector3d DefaultSpinUpDirection(const Eigen::Vector3d& d) {
+  const Eigen::Vector3d unit = d.normalized();
+  const Eigen::Vector3d z = Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d across = z - z.dot(unit) * unit;
+  if (across.norm() < 1e-6) return Eigen::Vector3d::UnitX();
+  return across.normalized();
+}
 
 Animation MakeAnimation(const Scene& scene, const AnimationOptions& o) {
   if (o.fps <= 0) throw InputError("--fps " + std::to_string(o.fps) + ": allowed: fps > 0");
@@ -95,29 +156,29 @@ Animation MakeAnimation(const Scene& scene, const AnimationOptions& o) {
   Animation a;
   a.options_ = o;
   if (o.view == AnimationView::kSpinUp) {
-    const SceneProblem problem = MakeSceneProblem(scene);
+    Scene spun = scene;
+    if (!spun.spin.n) spun.spin.n = DefaultSpinUpDirection(scene.rotor.unbalance_direction);
+    SceneProblem problem = MakeSceneProblem(spun);
     a.analysis_ = problem.analysis;
+    const SpinUpStart start = ChooseSpinUpStart(a.analysis_, problem.omega);
+    a.limit_speed_ = start.target ? std::optional<double>(start.target->omega) : std::nullopt;
+    problem.initial.K *= start.omega / problem.omega;  // L = I0 Ω along the same direction
+    const double h0 = problem.initial.n.normalized().dot(scene.rotor.unbalance_direction);
     double span = 0.0;
     if (o.t_end) {
       span = *o.t_end;
     } else {
-      const StationarySpeed* nearest = nullptr;
-      for (const StationarySpeed& s : a.analysis_.speeds)
-        if (s.stable && s.slope > 0 &&
-            (!nearest ||
-             std::abs(s.omega - problem.omega) < std::abs(nearest->omega - problem.omega)))
-          nearest = &s;
-      if (!nearest || !(scene.rotor.unbalance > 0))
+      if (!start.nearest || !(scene.rotor.unbalance > 0) || !(std::abs(h0) < 1.0))
         throw InputError(
-            "spinup view: the scene has no stable stationary speed to approach; "
+            "spinup view: the scene has no stationary speed to approach or leave; "
             "give the physical span with --t-end");
-      const double e2 = scene.rotor.unbalance * scene.rotor.unbalance;
-      span = 5.0 * scene.rotor.mean_inertia / (e2 * nearest->slope);
+      span = DefaultSpinUpSpan(a.analysis_, start, scene.rotor, h0);
     }
     a.times_ = UniformTimes(frames, span);
     if (!(span <= kMaxSimulationTime))
-      throw InputError("spinup view: the span of five spin-up time constants, " + Number(span) +
-                       " s; allowed: at most " + Number(kMaxSimulationTime) +
+      throw InputError("spinup view: the default span (the approach and five spin-up time "
+                       "constants), " +
+                       Number(span) + " s; allowed: at most " + Number(kMaxSimulationTime) +
                        " s (give a shorter --t-end)");
     SimulationOptions sim;
     sim.t_end = span;
@@ -135,12 +196,10 @@ Animation MakeAnimation(const Scene& scene, const AnimationOptions& o) {
     const auto [lo, hi] = std::minmax_element(a.omegas_.begin(), a.omegas_.end());
     a.omega_lo_ = *lo;
     a.omega_hi_ = *hi;
-    // Show the stable speed being approached when it lies near the run's range.
-    for (const StationarySpeed& s : a.analysis_.speeds)
-      if (s.stable && std::abs(s.omega - a.omegas_.back()) < 10.0 * (*hi - *lo) + 1e-9 * s.omega) {
-        a.omega_lo_ = std::min(a.omega_lo_, s.omega);
-        a.omega_hi_ = std::max(a.omega_hi_, s.omega);
-      }
+    if (a.limit_speed_) {  // the limit speed is on the Ω(t) panel
+      a.omega_lo_ = std::min(a.omega_lo_, *a.limit_speed_);
+      a.omega_hi_ = std::max(a.omega_hi_, *a.limit_speed_);
+    }
     return a;
   }
 
@@ -210,6 +269,7 @@ std::string Animation::Summary() const {
       << run.orbit.mean_sigma_rate << " rad/s";
   if (!omegas_.empty())
     s << "; Omega from " << omegas_.front() << " to " << omegas_.back() << " rad/s";
+  if (limit_speed_) s << " (limit: the stable speed " << *limit_speed_ << " rad/s)";
   return s.str();
 }
 
@@ -222,6 +282,7 @@ plot::DriftState DriftStateAt(const DriftRun& run, double rho, const std::vector
   d.t_end = times.back();
   d.mean_rate = run.orbit.mean_sigma_rate;
   d.title = run.title;
+  d.sigma0 = run.samples.front().sigma;
   d.sigma_lo = run.sigma_lo;
   d.sigma_hi = run.sigma_hi;
   for (size_t i = 0; i <= k; ++i) {
@@ -275,12 +336,17 @@ figure::Figure Animation::FrameFigure(size_t i, const figure::FontSet& fonts) co
       h.omega_lo = omega_lo_;
       h.omega_hi = omega_hi_;
       for (const StationarySpeed& s : analysis_.speeds) h.stationary_speeds.push_back(s.omega);
+      h.limit_speed = limit_speed_;
+      half.text_scale = plot::FrameTextScale(fo);
       plot::SpinUpFigureOptions so;
-      so.style = fo.style;
+      so.style = plot::ScaledText(fo.style, half.text_scale);
       so.width_in = half.width_in;
       so.height_in = fo.height_in;
       so.dpi = fo.dpi;
       so.current_omega = omegas_[i];
+      // The Ω axis holds the whole run (the marker is never clipped): beyond the default range,
+      // it ends at the run's largest Ω plus 5 %.
+      if (omega_hi_ > plot::SpinUpOmegaRange(analysis_, so).max) so.omega_max = 1.05 * omega_hi_;
       return figure::SideBySide(
           {plot::SpinUpPanel(h, half, fonts), plot::SpinUpFigure(analysis_, so)});
     }

@@ -13,9 +13,21 @@
 //   a seam orbit where the portrait has one). The span is `periods` nutation periods.
 // - compare: an orbit around a centre and a seam orbit of the same scene (mid-level of the
 //   first centre family and of the seam family), or the orbits through `from` and `from2`.
-// - spinup: the full averaged equations (dynamics/simulation.h) from the scene's initial
-//   state over `t_end` (default: five spin-up time constants I0 / (e² dImN1/dΩ) of the stable
-//   stationary speed nearest the start).
+// - spinup: the full averaged equations (dynamics/simulation.h) from the scene's initial state,
+//   moved away from the stationary speed so that the spin-up is seen:
+//   * n0 = [spin] n, or without one DefaultSpinUpDirection(d): the unit vector ⊥ d nearest
+//     the body axis z (h = n·d = 0: the full spin torque −e² Im N1);
+//   * Ω0 = the scene's speed, unless it lies within kSpinUpStartAway (relative) of a stationary
+//     speed (as `omega = "stationary"` always does): then the midpoint of the band below the
+//     target, Ω0 = (Ω_below + Ωs)/2, where Ωs is the stable speed nearest the scene's speed and
+//     Ω_below the stationary speed below it (or 0); without a stable speed, (1 + 2·0.1) times
+//     that speed (into the band above it);
+//   * the span `t_end`, default: with a stable target, the time the model
+//     Ω' = −e²(1 − h0²) Im N1(jΩ)/I0 takes from Ω0 to within 5 % of the way left to Ωs plus
+//     five time constants I0 / (e²(1 − h0²) dImN1/dΩ) at Ωs; without one, five time constants
+//     at the speed nearest Ω0.
+//   The limit speed Ωs is drawn and labelled on the Ω(t) panel; the spin-up curve's Ω axis is
+//   widened to hold the whole run, so neither end marker is clipped.
 // The video lasts `duration_s` at `fps` frames per second.
 //
 // Bounded work: at most kMaxFrames frames (fps × duration, checked in double before any
@@ -51,6 +63,11 @@ const char* ToString(AnimationView view);
 inline constexpr int kMaxFrames = 100000;       // about 55 min at 30 fps
 inline constexpr double kMaxPeriods = 10000.0;  // nutation periods of one animation
 inline constexpr double kDefaultPeriods = 2.0;  // the span when neither periods nor t_end is given
+inline constexpr double kSpinUpStartAway = 0.1;  // spinup: a start this near a speed is moved
+
+// The default n0 of the spinup view: the unit vector ⊥ d nearest the body axis z, i.e.
+// (z − (z·d)d)/|z − (z·d)d| (x when d lies along z within 1e-6).
+Eigen::Vector3d DefaultSpinUpDirection(const Eigen::Vector3d& d);
 
 struct AnimationOptions {
   AnimationView view = AnimationView::kNutation;
@@ -93,6 +110,7 @@ class Animation {
   SpinUpAnalysis analysis_;                 // spinup
   std::vector<double> omegas_;              // spinup: Ω at the frame times
   double omega_lo_ = 0.0, omega_hi_ = 0.0;  // spinup: the Ω(t) panel's range
+  std::optional<double> limit_speed_;       // spinup: the stable speed approached, rad/s
   // The key of the frames' static layer (figure.h StaticLayer).
   std::uint64_t static_layer_key_ = figure::NewStaticLayerKey();
 };

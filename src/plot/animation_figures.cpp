@@ -17,7 +17,8 @@ constexpr double kTrailWidthPt = 2.2;
 constexpr double kMarkerPt = 7.0;
 constexpr double kInsetFraction = 0.34;  // of the drift panel's height
 constexpr double kMarginPt = 8.0;
-constexpr double kTitleSpacePt = 24.0;  // drift panel: room for the title lines
+constexpr double kLineSpacing = 1.3;  // text lines, in em of their size
+constexpr double kDefaultFrameWidthIn = 6.4, kDefaultFrameHeightIn = 3.6;
 
 figure::Rgba Accent(const figure::FigureStyle& style) {
   return style.name == figure::StyleName::kColor ? figure::kOkabeIto[5] : style.ink;  // vermillion
@@ -85,7 +86,20 @@ std::pair<double, double> Drawable(double lo, double hi) {
   return {lo - 0.05 * span, hi + 0.05 * span};
 }
 
-// A time-history curve in a 2D plot, clipped to its area, with a marker at its last point.
+// The size at which `text` fits `width_pt` (at most `size_pt`).
+double FittedSize(const figure::FontSet& fonts, const std::string& text, double size_pt,
+                  double width_pt) {
+  const double w = TextWidthPt(fonts, figure::Font::kSans, text, size_pt);
+  return w > width_pt ? size_pt * width_pt / w : size_pt;
+}
+
+// The scale of an animation page: its own, or FrameTextScale of the page.
+double TextScaleOf(const AnimationFigureOptions& o) {
+  return o.text_scale > 0.0 ? o.text_scale : FrameTextScale(o);
+}
+
+// A time-history curve in a 2D plot, clipped to its area, with a marker at its last point
+// (not clipped: the plot's range holds it, and half a marker at the frame's edge reads as lost).
 void AddHistory(figure::Figure& f, const PlotAxes& axes, const std::vector<double>& x,
                 const std::vector<double>& y, const figure::FigureStyle& style) {
   if (x.empty()) return;
@@ -97,15 +111,31 @@ void AddHistory(figure::Figure& f, const PlotAxes& axes, const std::vector<doubl
   figure::MarkerSet now =
       Marker(axes.ToPage(x.back(), y.back()), figure::kPageFrame, Accent(style), style.ink);
   now.style.size_pt = 5.0;
-  now.clip = axes.area();
   f.items.push_back(now);
 }
 
 }  // namespace
 
+double FrameTextScale(const AnimationFigureOptions& o) {
+  return std::clamp(
+      std::min(o.width_in / kDefaultFrameWidthIn, o.height_in / kDefaultFrameHeightIn), 0.6, 1.5);
+}
+
+figure::FigureStyle ScaledText(figure::FigureStyle style, double scale) {
+  style.text.label_pt *= scale;
+  style.text.tick_label_pt *= scale;
+  style.text.number_pt *= scale;
+  return style;
+}
+
+std::pair<double, double> DriftSigmaRange(const DriftState& s) {
+  const double end = s.sigma0 + s.mean_rate * s.t_end;
+  return {std::min({s.sigma_lo, s.sigma0, end}), std::max({s.sigma_hi, s.sigma0, end})};
+}
+
 figure::Figure NutationFigure(const NutationState& s, const AnimationFigureOptions& o) {
   PortraitFigureOptions po;
-  po.style = o.style;
+  po.style = ScaledText(o.style, TextScaleOf(o));
   po.width_in = o.width_in;
   po.height_in = o.height_in;
   po.dpi = o.dpi;
@@ -137,8 +167,8 @@ figure::Figure NutationFigure(const NutationState& s, const AnimationFigureOptio
   std::string clock = "t = " + Number(s.t, 4) + " s";
   if (s.period > 0) clock += "  (t/T = " + Number(s.t / s.period, 3) + ")";
   f.items.push_back(PageText(clock, kMarginPt, f.page.HeightPt() - kMarginPt,
-                             o.style.text.label_pt + 1.0, o.style.ink, figure::HAlign::kLeft,
-                             figure::VAlign::kTop));
+                             po.style.text.label_pt + TextScaleOf(o), o.style.ink,
+                             figure::HAlign::kLeft, figure::VAlign::kTop));
   return f;
 }
 
@@ -147,18 +177,32 @@ figure::Figure DriftFigure(const DriftState& s, const AnimationFigureOptions& o,
   figure::Figure f;
   f.page = {o.width_in, o.height_in, o.dpi, o.style.background};
   const double W = f.page.WidthPt(), H = f.page.HeightPt(), inset_h = kInsetFraction * H;
+  const double scale = TextScaleOf(o);
+  const figure::FigureStyle st = ScaledText(o.style, scale);
+  // The text block at the top left: the title, the mean drift rate, the time; each line at
+  // most the panel's width.
+  const double title_pt = FittedSize(fonts, s.title, st.text.label_pt + scale, W - 2 * kMarginPt);
+  const std::string rate_text = "mean \u03C3\u0307 = " + Number(s.mean_rate, 3) + " rad/s (dashed)";
+  const std::string clock_sample = "t = " + Number(s.t_end, 4) + " s";
+  const double line_pt = std::min(FittedSize(fonts, rate_text, st.text.tick_label_pt + scale,
+                                             W - 2 * kMarginPt),
+                                  FittedSize(fonts, clock_sample + "00",
+                                             st.text.tick_label_pt + scale, W - 2 * kMarginPt));
+  const double text_block = kMarginPt + (s.title.empty() ? 0.0 : kLineSpacing * title_pt) +
+                            2.0 * kLineSpacing * line_pt;
   figure::View view;
   view.camera = {o.azimuth_deg, o.elevation_deg, figure::Point(0.0, 0.0, 0.45), 0.95};
-  view.viewport = {0.0, inset_h, W, H - inset_h - kTitleSpacePt};  // the text block above
+  view.viewport = {0.0, inset_h, W, std::max(H - inset_h - text_block, 0.2 * H)};
   f.views.push_back(view);
 
-  const figure::FigureStyle& st = o.style;
   const figure::Rgba accent = Accent(st), muted = Muted(st);
   // The suspension axes, ξ3 up.
   const char* names[] = {"\u03BE\u2081", "\u03BE\u2082", "\u03BE\u2083"};
   for (int i = 0; i < 3; ++i) {
     const figure::Point tip = 1.15 * figure::Point::Unit(i);
-    f.items.push_back(WorldLine({figure::Point::Zero(), tip}, Pen(st.ink, 0.8)));
+    figure::Polyline axis = WorldLine({figure::Point::Zero(), tip}, Pen(st.ink, 0.8));
+    axis.id = std::string("axis ") + names[i];  // named by its label below
+    f.items.push_back(axis);
     figure::MarkerSet head;
     head.positions = {tip};
     head.directions = {figure::Point::Unit(i)};
@@ -173,6 +217,7 @@ figure::Figure DriftFigure(const DriftState& s, const AnimationFigureOptions& o,
     label.color = st.ink;
     label.halign = figure::HAlign::kCenter;
     label.valign = figure::VAlign::kMiddle;
+    label.names = axis.id;
     f.items.push_back(label);
   }
   figure::Polyline equator = WorldLine(Circle(0.0, 1.0), Pen(muted, 0.5, {2.0, 2.0}), true);
@@ -183,23 +228,29 @@ figure::Figure DriftFigure(const DriftState& s, const AnimationFigureOptions& o,
     f.items.push_back(WorldLine({figure::Point::Zero(), ConeTip(s.rho, k * std::numbers::pi / 2)},
                                 Pen(muted, 0.5)));
   // Text that stays: the title and the mean drift rate; then the inset σ(t)'s axes.
-  const double text_pt = st.text.label_pt + 1.0;
   double y = H - kMarginPt;
   if (!s.title.empty()) {
-    f.items.push_back(PageText(s.title, kMarginPt, y, text_pt, st.ink, figure::HAlign::kLeft,
+    f.items.push_back(PageText(s.title, kMarginPt, y, title_pt, st.ink, figure::HAlign::kLeft,
                                figure::VAlign::kTop));
-    y -= 1.5 * text_pt;
+    y -= kLineSpacing * title_pt;
   }
-  f.items.push_back(PageText("mean \u03C3\u0307 = " + Number(s.mean_rate, 3) + " rad/s", kMarginPt,
-                             y, st.text.tick_label_pt + 1.0, st.ink, figure::HAlign::kLeft,
+  f.items.push_back(PageText(rate_text, kMarginPt, y, line_pt, st.ink, figure::HAlign::kLeft,
                              figure::VAlign::kTop));
-  y -= 1.5 * text_pt;
-  const auto [lo, hi] = Drawable(s.sigma_lo, s.sigma_hi);
+  y -= kLineSpacing * line_pt;
+  const auto [sigma_lo, sigma_hi] = DriftSigmaRange(s);
+  const auto [lo, hi] = Drawable(sigma_lo, sigma_hi);
   const Axis x{0.0, s.t_end, AxisScale::kLinear, "t (s)"};
   const Axis yaxis{lo, hi, AxisScale::kLinear, "\u03C3 (rad)"};
   figure::Page inset_page = f.page;
   inset_page.height_in = inset_h / 72.0;
-  const PlotAxes axes(PlotAreaFor(inset_page, x, yaxis, st, fonts, 4.0), x, yaxis);
+  const PlotAxes axes(PlotAreaFor(inset_page, x, yaxis, st, fonts, 4.0), x, yaxis, st, fonts);
+  // The mean drift σ0 + mean_rate·t, dashed.
+  figure::Polyline mean = figure::Polyline();
+  mean.points = {axes.ToPage(0.0, s.sigma0), axes.ToPage(s.t_end, s.sigma0 + s.mean_rate * s.t_end)};
+  mean.stroke = Pen(st.ink, 0.8, {3.0, 2.0});
+  mean.clip = axes.area();
+  mean.id = "mean drift";
+  f.items.push_back(mean);
   axes.Draw(f, st, fonts);
   f.static_layer.items = f.items.size();  // what follows moves with t
 
@@ -213,9 +264,8 @@ figure::Figure DriftFigure(const DriftState& s, const AnimationFigureOptions& o,
     f.items.push_back(Marker(now, 0, accent, st.ink));
   }
   if (!s.times.empty())
-    f.items.push_back(PageText("t = " + Number(s.times.back(), 4) + " s", kMarginPt, y,
-                               st.text.tick_label_pt + 1.0, st.ink, figure::HAlign::kLeft,
-                               figure::VAlign::kTop));
+    f.items.push_back(PageText("t = " + Number(s.times.back(), 4) + " s", kMarginPt, y, line_pt,
+                               st.ink, figure::HAlign::kLeft, figure::VAlign::kTop));
   AddHistory(f, axes, s.times, s.sigmas, st);
   return f;
 }
@@ -224,34 +274,61 @@ figure::Figure CompareFigure(const DriftState& left, const DriftState& right,
                              const AnimationFigureOptions& options, const figure::FontSet& fonts) {
   AnimationFigureOptions half = options;
   half.width_in = options.width_in / 2.0;
-  return figure::SideBySide({DriftFigure(left, half, fonts), DriftFigure(right, half, fonts)});
+  half.text_scale = TextScaleOf(options);
+  // One σ axis for both: the union of their ranges (and mean-drift lines).
+  const auto [l_lo, l_hi] = DriftSigmaRange(left);
+  const auto [r_lo, r_hi] = DriftSigmaRange(right);
+  DriftState a = left, b = right;
+  a.sigma_lo = b.sigma_lo = std::min(l_lo, r_lo);
+  a.sigma_hi = b.sigma_hi = std::max(l_hi, r_hi);
+  return figure::SideBySide({DriftFigure(a, half, fonts), DriftFigure(b, half, fonts)});
 }
 
 figure::Figure SpinUpPanel(const SpinUpHistory& h, const AnimationFigureOptions& o,
                            const figure::FontSet& fonts) {
   figure::Figure f;
   f.page = {o.width_in, o.height_in, o.dpi, o.style.background};
-  const auto [lo, hi] = Drawable(h.omega_lo, h.omega_hi);
+  const double scale = TextScaleOf(o);
+  const figure::FigureStyle st = ScaledText(o.style, scale);
+  const double readout_pt = st.text.tick_label_pt + scale;
+  // The limit speed's label goes on the side of its line away from the run (above when the
+  // rotor spins up to it); the range leaves a fifth of the span there for it.
+  const bool from_below = h.limit_speed && !h.omegas.empty() && h.omegas.front() < *h.limit_speed;
+  auto [lo, hi] = Drawable(h.omega_lo, h.omega_hi);
+  if (h.limit_speed) (from_below ? hi : lo) += (from_below ? 0.2 : -0.2) * (hi - lo);
   const Axis x{0.0, h.t_end, AxisScale::kLinear, "t (s)"};
   const Axis y{lo, hi, AxisScale::kLinear, "\u03A9 (rad/s)"};
-  const PlotAxes axes(PlotAreaFor(f.page, x, y, o.style, fonts, 16.0), x, y);
+  const double top_pt = 2.0 * kLineSpacing * readout_pt;
+  const PlotAxes axes(PlotAreaFor(f.page, x, y, st, fonts, top_pt), x, y, st, fonts);
+  const figure::Rect& a = axes.area();
   // The stationary speeds and the axes stay; Ω(t) and the readout move.
   for (double w : h.stationary_speeds) {
     if (w < lo || w > hi) continue;
     figure::Polyline line;
     line.points = {axes.ToPage(0.0, w), axes.ToPage(h.t_end, w)};
-    line.stroke = Pen(Muted(o.style), 0.8, {3.0, 2.0});
+    line.stroke = Pen(Muted(st), 0.8, {3.0, 2.0});
+    line.id = "stationary speed";
     f.items.push_back(line);
   }
-  axes.Draw(f, o.style, fonts);
+  if (h.limit_speed && *h.limit_speed >= lo && *h.limit_speed <= hi) {
+    const double Y = axes.PageY(*h.limit_speed) + (from_below ? 2.0 : -2.0);
+    figure::Text label = PageText("limit " + Number(*h.limit_speed, 4) + " rad/s (stable)",
+                                  a.x + a.width - st.plot.major_tick_pt - 2.0, Y,
+                                  st.text.tick_label_pt, st.ink, figure::HAlign::kRight,
+                                  from_below ? figure::VAlign::kBottom : figure::VAlign::kTop);
+    label.names = "stationary speed";
+    f.items.push_back(label);
+  }
+  axes.Draw(f, st, fonts);
   f.static_layer.items = f.items.size();
-  AddHistory(f, axes, h.times, h.omegas, o.style);
-  const figure::Rect& a = axes.area();
+  AddHistory(f, axes, h.times, h.omegas, st);
   if (!h.times.empty())
-    f.items.push_back(PageText("t = " + Number(h.times.back(), 4) +
-                                   " s,  \u03A9 = " + Number(h.omegas.back(), 6) + " rad/s",
-                               a.x, f.page.HeightPt() - 4.0, o.style.text.tick_label_pt + 1.0,
-                               o.style.ink, figure::HAlign::kLeft, figure::VAlign::kTop));
+    f.items.push_back(PageText("t = " + Number(h.times.back(), 4) + " s,  \u03A9 = " +
+                                   Number(h.omegas.back(), 6) + " rad/s",
+                               a.x, f.page.HeightPt() - 4.0,
+                               FittedSize(fonts, "t = 0.0000e+00 s,  \u03A9 = 00.0000 rad/s",
+                                          readout_pt, f.page.WidthPt() - a.x - 4.0),
+                               st.ink, figure::HAlign::kLeft, figure::VAlign::kTop));
   return f;
 }
 

@@ -9,11 +9,17 @@
 // - DriftFigure (suspension frame): the axes ξ1, ξ2, ξ3 (ξ3 up), the cone of half-angle ρ that
 //   the kinetic moment sweeps, the direction l(t) = (sinρ cosσ, sinρ sinσ, cosρ) with the trace
 //   of its tip, and an inset σ(t) that grows as the animation runs; the mean drift rate.
+//   The inset draws the mean drift σ(0) + mean_rate·t as a dashed reference line.
 // - CompareFigure: two drift panels side by side (e.g. an orbit around a centre and a seam
-//   orbit of the same scene) with their mean drift rates: the drift reduction at a glance.
+//   orbit of the same scene) with their mean drift rates on one shared σ axis (the union of
+//   both runs' ranges and reference lines): the drift reduction at a glance.
+// Layout from the frame: text sizes are the style's times FrameTextScale (the frame against
+// the default 6.4 × 3.6 in), titles shrink further to fit their panel's width, and tick density
+// follows the space (plot_axes.h FittedTicks). Markers at the end of a history are not clipped.
 // - SpinUpPanel: Ω(t) approaching the stationary speed (the left panel of the spin-up view;
 //   the right one is the spin-up figure with a marker, figure/spinup_figure.h).
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,7 +37,14 @@ struct AnimationFigureOptions {
   double dpi = 200.0;
   double azimuth_deg = 35.0;  // camera of the 3D views
   double elevation_deg = 22.0;
+  double text_scale = 0.0;  // the text sizes' factor; 0: FrameTextScale(*this)
 };
+
+// clamp(min(width_in / 6.4, height_in / 3.6), 0.6, 1.5): text scales with the frame (the
+// default 1280 × 720 px at 200 dpi is 1), within what stays readable and proportionate.
+double FrameTextScale(const AnimationFigureOptions& options);
+// The style with its text sizes times `scale`.
+figure::FigureStyle ScaledText(figure::FigureStyle style, double scale);
 
 struct NutationState {
   // Equilibria and separatrices of the portrait, and in `orbits` the orbit n(t) follows.
@@ -50,6 +63,7 @@ struct DriftState {
   std::vector<double> times;   // s, samples so far, ascending; the last is now
   std::vector<double> sigmas;  // rad, continuous, one per time
   double t_end = 1.0;          // s, the inset's time range [0, t_end]
+  double sigma0 = 0.0;         // rad, σ(0): the mean-drift line σ0 + mean_rate·t starts there
   double sigma_lo = 0.0;       // rad, the inset's σ range (over the whole run)
   double sigma_hi = 1.0;
   double mean_rate = 0.0;  // rad/s, −(Mge/L)⟨h⟩ over a nutation period
@@ -59,7 +73,10 @@ struct DriftState {
 figure::Figure DriftFigure(const DriftState& state, const AnimationFigureOptions& options,
                            const figure::FontSet& fonts);
 
-// Two DriftFigures, each on half the page width.
+// Two DriftFigures, each on half the page width, on one σ axis (see above).
+// The σ range a drift inset covers: [sigma_lo, sigma_hi] and the mean-drift line's ends.
+std::pair<double, double> DriftSigmaRange(const DriftState& state);
+
 figure::Figure CompareFigure(const DriftState& left, const DriftState& right,
                              const AnimationFigureOptions& options, const figure::FontSet& fonts);
 
@@ -70,6 +87,7 @@ struct SpinUpHistory {
   double omega_lo = 0.0;       // rad/s, the panel's range
   double omega_hi = 1.0;
   std::vector<double> stationary_speeds;  // rad/s, drawn as dashed lines in range
+  std::optional<double> limit_speed;      // rad/s, the speed approached: labelled "limit …"
 };
 
 // Ω(t) on a page of `options`' size.

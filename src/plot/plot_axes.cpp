@@ -11,7 +11,8 @@ namespace gyrophase::plot {
 namespace {
 
 constexpr double kTickLabelGapPt = 2.5;  // between a tick label and the frame
-constexpr double kAxisLabelGapPt = 3.5;  // between tick labels and the axis label
+constexpr double kAxisLabelGapPt = 3.5;  // between the y tick labels and the y axis label
+constexpr double kXLabelGapPt = 1.0;     // between the x tick labels' and axis label's boxes
 constexpr double kPageMarginPt = 3.0;    // around everything
 constexpr double kRelativeSlack = 1e-9;  // ticks this close to a limit (in steps) count as inside
 
@@ -35,18 +36,44 @@ std::string FixedDecimals(double value, int decimals) {
   return WithMinusSign(buffer);
 }
 
-double LogOf(const Axis& axis, double value) {
-  return axis.scale == AxisScale::kLog ? std::log10(value) : value;
+// The axis's scale transform: v, log10 v or S(v) (plot_axes.h).
+double Transformed(const Axis& axis, double value) {
+  switch (axis.scale) {
+    case AxisScale::kLog:
+      return std::log10(value);
+    case AxisScale::kSymLog:
+      return SymLog(value, axis.linear_threshold);
+    case AxisScale::kLinear:
+      break;
+  }
+  return value;
 }
 
 double Fraction(const Axis& axis, double value) {
-  const double lo = LogOf(axis, axis.min), hi = LogOf(axis, axis.max);
-  return (LogOf(axis, value) - lo) / (hi - lo);
+  const double lo = Transformed(axis, axis.min), hi = Transformed(axis, axis.max);
+  return (Transformed(axis, value) - lo) / (hi - lo);
 }
 
-Ticks TicksOf(const Axis& axis) {
-  return axis.scale == AxisScale::kLog ? LogTicks(axis.min, axis.max)
-                                       : LinearTicks(axis.min, axis.max);
+Ticks TicksOf(const Axis& axis, int target = 5) {
+  switch (axis.scale) {
+    case AxisScale::kLog:
+      return LogTicks(axis.min, axis.max);
+    case AxisScale::kSymLog:
+      return SymLogTicks(axis.min, axis.max, axis.linear_threshold);
+    case AxisScale::kLinear:
+      break;
+  }
+  return LinearTicks(axis.min, axis.max, target);
+}
+
+// j × 10^k as a label: fixed decimals for 10⁻³ ≤ |v| < 10⁵, else "j×10ᵏ" (LogTicks' manner).
+std::string PowerLabel(double value) {
+  if (value == 0.0) return "0";
+  const int k = static_cast<int>(std::floor(std::log10(std::abs(value)) + 1e-9));
+  const long j = std::lround(std::abs(value) / std::pow(10.0, k));
+  const std::string sign = value < 0 ? "−" : "";
+  if (k >= -3 && k <= 4) return FixedDecimals(value, std::max(0, -k));
+  return sign + (j == 1 ? "" : std::to_string(j) + "×") + "10" + Superscript(k);
 }
 
 double MaxLabelWidth(const Ticks& ticks, const figure::FontSet& fonts, double size_pt) {
@@ -62,6 +89,59 @@ double LineHeightPt(const figure::FontSet& fonts, double size_pt) {
   return (m.ascender - m.descender) * size_pt;
 }
 
+// A top-aligned text's box reaches (cap − descender) em below its anchor and
+// (ascender − cap) em above it (text_layout.cpp: the baseline is a cap height below).
+double BelowTopAnchor(const figure::FontSet& fonts, double size_pt) {
+  const figure::FontMetrics m = fonts.Layout(figure::Font::kSans, "0").metrics;
+  return (m.cap_height - m.descender) * size_pt;
+}
+double AboveTopAnchor(const figure::FontSet& fonts, double size_pt) {
+  const figure::FontMetrics m = fonts.Layout(figure::Font::kSans, "0").metrics;
+  return (m.ascender - m.cap_height) * size_pt;
+}
+
+// From the frame's bottom down to the x axis label's (top) anchor: the tick labels' boxes,
+// kXLabelGapPt, and the part of the axis label's box above its anchor.
+double XAxisLabelDrop(const figure::FontSet& fonts, double tick_pt, double label_pt) {
+  return kTickLabelGapPt + BelowTopAnchor(fonts, tick_pt) + kXLabelGapPt +
+         AboveTopAnchor(fonts, label_pt);
+}
+
+// Whether the labels of `ticks`, centred on their ticks along `length_pt` points of `axis`,
+// keep kTickLabelMinGapEm apart: widths along a horizontal axis, line heights along a vertical.
+bool LabelsFit(const Ticks& ticks, const Axis& axis, double length_pt, bool horizontal,
+               double size_pt, const figure::FontSet& fonts) {
+  const double gap = kTickLabelMinGapEm * size_pt;
+  double previous_end = -1e300;
+  for (std::size_t i = 0; i < ticks.major.size(); ++i) {
+    const double at = length_pt * Fraction(axis, ticks.major[i]);
+    const double extent = horizontal
+                              ? TextWidthPt(fonts, figure::Font::kSans, ticks.labels[i], size_pt)
+                              : LineHeightPt(fonts, size_pt);
+    if (at - 0.5 * extent < previous_end + gap) return false;
+    previous_end = at + 0.5 * extent;
+  }
+  return true;
+}
+
+// Every m-th major of `ticks`, counted from `anchor` (an index kept); the rest become minors.
+Ticks EveryMth(const Ticks& ticks, std::size_t m, std::size_t anchor) {
+  Ticks out;
+  out.power_of_ten = ticks.power_of_ten;
+  out.minor = ticks.minor;
+  for (std::size_t i = 0; i < ticks.major.size(); ++i) {
+    const std::size_t distance = i > anchor ? i - anchor : anchor - i;
+    if (distance % m == 0) {
+      out.major.push_back(ticks.major[i]);
+      out.labels.push_back(ticks.labels[i]);
+    } else {
+      out.minor.push_back(ticks.major[i]);
+    }
+  }
+  std::sort(out.minor.begin(), out.minor.end());
+  return out;
+}
+
 figure::Polyline PageLine(std::vector<figure::Point> points, const figure::Stroke& stroke,
                           bool closed = false) {
   figure::Polyline line;
@@ -75,7 +155,7 @@ figure::Polyline PageLine(std::vector<figure::Point> points, const figure::Strok
 
 Ticks LinearTicks(double min, double max, int target) {
   Ticks ticks;
-  target = std::max(target, 3);
+  target = std::max(target, 1);
   const double raw = (max - min) / target;
   const double magnitude = std::pow(10.0, std::floor(std::log10(raw)));
   // The step of 1, 2 or 5 × 10^k whose interval count is nearest the target.
@@ -133,6 +213,72 @@ Ticks LogTicks(double min, double max) {
   return ticks;
 }
 
+double SymLog(double value, double c) {
+  return std::copysign(std::log10(1.0 + std::abs(value) / c), value);
+}
+
+Ticks SymLogTicks(double min, double max, double c) {
+  Ticks ticks;
+  const double reach = std::max(std::abs(min), std::abs(max));
+  const auto inside = [&](double v) {
+    const double slack = kRelativeSlack * std::max(std::abs(v), c);
+    return v >= min - slack && v <= max + slack;
+  };
+  std::vector<double> majors = {0.0};
+  for (double p = c; p <= reach * (1.0 + kRelativeSlack); p *= 10.0) {
+    majors.push_back(p);
+    majors.push_back(-p);
+  }
+  std::sort(majors.begin(), majors.end());
+  for (double v : majors) {
+    if (!inside(v)) continue;
+    ticks.major.push_back(v);
+    ticks.labels.push_back(PowerLabel(v));
+  }
+  return ticks;
+}
+
+Ticks FittedTicks(const Axis& axis, double length_pt, bool horizontal, double size_pt,
+                  const figure::FontSet& fonts) {
+  const auto fits = [&](const Ticks& t) {
+    return LabelsFit(t, axis, length_pt, horizontal, size_pt, fonts);
+  };
+  if (axis.scale == AxisScale::kLinear) {
+    Ticks ticks;
+    for (int target = 5; target >= 1; --target) {
+      ticks = LinearTicks(axis.min, axis.max, target);
+      if (fits(ticks)) break;
+    }
+    return ticks;
+  }
+  Ticks all = TicksOf(axis);
+  if (axis.scale == AxisScale::kLog && !fits(all)) {  // first the decades alone
+    Ticks decades = all;
+    decades.major.clear();
+    decades.labels.clear();
+    for (std::size_t i = 0; i < all.major.size(); ++i) {
+      const double k = std::log10(all.major[i]);
+      if (std::abs(k - std::round(k)) < 1e-9) {
+        decades.major.push_back(all.major[i]);
+        decades.labels.push_back(all.labels[i]);
+      } else {
+        decades.minor.push_back(all.major[i]);
+      }
+    }
+    std::sort(decades.minor.begin(), decades.minor.end());
+    all = decades;
+  }
+  // Keep 0 on a symlog axis (the sign change the scale is for).
+  const auto zero = std::find(all.major.begin(), all.major.end(), 0.0);
+  const std::size_t anchor =
+      zero == all.major.end() ? 0 : static_cast<std::size_t>(zero - all.major.begin());
+  for (std::size_t m = 1; m < std::max<std::size_t>(all.major.size(), 2); ++m) {
+    const Ticks thinned = EveryMth(all, m, anchor);
+    if (fits(thinned)) return thinned;
+  }
+  return EveryMth(all, std::max<std::size_t>(all.major.size(), 1), anchor);
+}
+
 void ValidateAxis(const Axis& axis, const char* name) {
   std::ostringstream message;
   message.precision(17);
@@ -142,6 +288,10 @@ void ValidateAxis(const Axis& axis, const char* name) {
   } else if (axis.scale == AxisScale::kLog && axis.min <= 0.0) {
     message << name << " axis range [" << axis.min << ", " << axis.max
             << "]: a logarithmic axis needs min > 0";
+  } else if (axis.scale == AxisScale::kSymLog &&
+             !(std::isfinite(axis.linear_threshold) && axis.linear_threshold > 0.0)) {
+    message << name << " axis linear threshold " << axis.linear_threshold
+            << ": a symmetric-log axis needs a finite threshold > 0";
   } else {
     return;
   }
@@ -152,12 +302,21 @@ PlotAxes::PlotAxes(figure::Rect area, Axis x, Axis y)
     : area_(area), x_(std::move(x)), y_(std::move(y)) {
   ValidateAxis(x_, "x");
   ValidateAxis(y_, "y");
+  x_ticks_ = TicksOf(x_);
+  y_ticks_ = TicksOf(y_);
+}
+
+PlotAxes::PlotAxes(figure::Rect area, Axis x, Axis y, const figure::FigureStyle& style,
+                   const figure::FontSet& fonts)
+    : area_(area), x_(std::move(x)), y_(std::move(y)) {
+  ValidateAxis(x_, "x");
+  ValidateAxis(y_, "y");
+  x_ticks_ = FittedTicks(x_, area_.width, true, style.text.tick_label_pt, fonts);
+  y_ticks_ = FittedTicks(y_, area_.height, false, style.text.tick_label_pt, fonts);
 }
 
 double PlotAxes::PageX(double x) const { return area_.x + area_.width * Fraction(x_, x); }
 double PlotAxes::PageY(double y) const { return area_.y + area_.height * Fraction(y_, y); }
-Ticks PlotAxes::XTicks() const { return TicksOf(x_); }
-Ticks PlotAxes::YTicks() const { return TicksOf(y_); }
 
 void PlotAxes::Draw(figure::Figure& figure, const figure::FigureStyle& style,
                     const figure::FontSet& fonts) const {
@@ -201,10 +360,10 @@ void PlotAxes::Draw(figure::Figure& figure, const figure::FigureStyle& style,
                                        tick_pt, style.ink, figure::HAlign::kRight,
                                        figure::VAlign::kMiddle));
   }
-  // x label below the tick labels (cap height ≈ 0.73 em), y label left of the widest one.
-  figure.items.emplace_back(
-      PageText(x_.label, 0.5 * (x0 + x1), y0 - kTickLabelGapPt - 0.73 * tick_pt - kAxisLabelGapPt,
-               label_pt, style.ink, figure::HAlign::kCenter, figure::VAlign::kTop));
+  // x label below the tick labels' boxes, y label left of the widest one.
+  const double x_label_y = y0 - XAxisLabelDrop(fonts, tick_pt, label_pt);
+  figure.items.emplace_back(PageText(x_.label, 0.5 * (x0 + x1), x_label_y, label_pt, style.ink,
+                                     figure::HAlign::kCenter, figure::VAlign::kTop));
   const double y_label_x =
       x0 - kTickLabelGapPt - MaxLabelWidth(yt, fonts, tick_pt) - kAxisLabelGapPt;
   figure.items.emplace_back(PageText(y_.label, y_label_x, 0.5 * (y0 + y1), label_pt, style.ink,
@@ -216,9 +375,8 @@ void PlotAxes::Draw(figure::Figure& figure, const figure::FigureStyle& style,
       figure.items.emplace_back(PageText(factor, x0, y1 + 2.0, tick_pt, style.ink,
                                          figure::HAlign::kLeft, figure::VAlign::kBottom));
     } else {
-      figure.items.emplace_back(
-          PageText(factor, x1, y0 - kTickLabelGapPt - 0.73 * tick_pt - kAxisLabelGapPt, tick_pt,
-                   style.ink, figure::HAlign::kRight, figure::VAlign::kTop));
+      figure.items.emplace_back(PageText(factor, x1, x_label_y, tick_pt, style.ink,
+                                         figure::HAlign::kRight, figure::VAlign::kTop));
     }
   }
 }
@@ -229,15 +387,23 @@ figure::Rect PlotAreaFor(const figure::Page& page, const Axis& x, const Axis& y,
   ValidateAxis(x, "x");
   ValidateAxis(y, "y");
   const double tick_pt = style.text.tick_label_pt, label_pt = style.text.label_pt;
-  const Ticks yt = TicksOf(y), xt = TicksOf(x);
+  const double bottom = kPageMarginPt + XAxisLabelDrop(fonts, tick_pt, label_pt) +
+                        BelowTopAnchor(fonts, label_pt);
+  const double height = page.HeightPt() - bottom - top_pt;
+  const Ticks yt = FittedTicks(y, height, false, tick_pt, fonts);
   const double left = kPageMarginPt + LineHeightPt(fonts, label_pt) + kAxisLabelGapPt +
                       MaxLabelWidth(yt, fonts, tick_pt) + kTickLabelGapPt;
-  const double bottom = kPageMarginPt + LineHeightPt(fonts, label_pt) + kAxisLabelGapPt +
-                        0.73 * tick_pt + kTickLabelGapPt;
-  const double last_label =
-      xt.labels.empty() ? 0.0 : TextWidthPt(fonts, figure::Font::kSans, xt.labels.back(), tick_pt);
-  const double right = kPageMarginPt + std::max(4.0, 0.5 * last_label);
-  return {left, bottom, page.WidthPt() - left - right, page.HeightPt() - bottom - top_pt};
+  // The right margin holds half the last x label; the labels depend on the width they are
+  // fitted to, so fit twice and keep the wider margin.
+  double right = kPageMarginPt + 4.0;
+  for (int pass = 0; pass < 2; ++pass) {
+    const Ticks xt = FittedTicks(x, page.WidthPt() - left - right, true, tick_pt, fonts);
+    const double last_label =
+        xt.labels.empty() ? 0.0
+                          : TextWidthPt(fonts, figure::Font::kSans, xt.labels.back(), tick_pt);
+    right = std::max(right, kPageMarginPt + 0.5 * last_label);
+  }
+  return {left, bottom, page.WidthPt() - left - right, height};
 }
 
 void AddFilledRect(figure::Figure& figure, const figure::Rect& rect, figure::Rgba color,

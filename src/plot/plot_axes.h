@@ -1,7 +1,7 @@
 #pragma once
-// 2D plot furniture in the page frame (points): axes with linear or logarithmic scales, ticks
-// and tick labels, axis labels, filled rectangles and legends. Used by the spin-up plot and by
-// the portrait's legend (and later by animation insets).
+// 2D plot furniture in the page frame (points): axes with linear, logarithmic or symmetric-log
+// scales, ticks and tick labels, axis labels, filled rectangles and legends. Used by the spin-up
+// plot, the animation panels and the portrait's legend.
 //
 //   PlotAxes axes(PlotAreaFor(page, x, y, style, fonts), x, y);
 //   axes.Draw(figure, style, fonts);          // frame, ticks, labels
@@ -9,8 +9,14 @@
 //
 // Data → page: linear  X = area.x + area.width · (x − min)/(max − min),
 //              log     X = area.x + area.width · (log10 x − log10 min)/(log10 max − log10 min),
+//              symlog X = area.x + area.width · (S(x) − S(min))/(S(max) − S(min)),
+//                     S(v) = sign(v) · log10(1 + |v|/c), c = Axis::linear_threshold > 0:
+//                     linear (slope 1/(c ln 10)) for |v| ≪ c, logarithmic for |v| ≫ c, so that
+//                     a sign change near 0 stays visible next to values 10^k times larger;
 // and the same for y. Tick labels use U+2212 for minus signs; large or small linear ranges
 // are labelled in units of 10^k with "×10^k" written above the axis.
+// Tick density follows the space: PlotAxes built with a style and fonts (and PlotAreaFor) use
+// FittedTicks, so that neighbouring tick labels keep at least kTickLabelMinGapEm apart.
 
 #include <optional>
 #include <string>
@@ -22,14 +28,18 @@
 
 namespace gyrophase::plot {
 
-enum class AxisScale { kLinear, kLog };
+enum class AxisScale { kLinear, kLog, kSymLog };
 
 struct Axis {
   double min = 0.0;
   double max = 1.0;
   AxisScale scale = AxisScale::kLinear;
   std::string label;  // with units, e.g. "Ω (rad/s)"
+  double linear_threshold = 1.0;  // kSymLog: c, the half-width of the linear part (data units)
 };
+
+// S(v) = sign(v) · log10(1 + |v|/c), the symmetric-log transform of kSymLog (c > 0).
+double SymLog(double value, double c);
 
 struct Ticks {
   std::vector<double> major;        // data values, inside [min, max]
@@ -44,13 +54,32 @@ Ticks LinearTicks(double min, double max, int target = 5);
 // decades), minors at 2..9 × 10^k. Requires 0 < min < max.
 Ticks LogTicks(double min, double max);
 
-// Throws InputError when the axis cannot be drawn: min >= max, non-finite limits, or a log axis
-// with min <= 0.
+// Majors at 0 and ±c·10^k (k ≥ 0) inside [min, max], labelled "j×10ᵏ" beyond the fixed-decimal
+// range 10⁻³ … 10⁴; no minors (FittedTicks turns the majors it leaves unlabelled into minors).
+// Requires c > 0 and min < max.
+Ticks SymLogTicks(double min, double max, double c);
+
+// Labels at least this far apart (in em of the tick-label size) along an axis.
+inline constexpr double kTickLabelMinGapEm = 0.6;
+
+// The ticks of `axis` (LinearTicks, LogTicks or SymLogTicks) thinned to fit `length_pt` points
+// of axis: linear, the largest target ≤ 5 intervals (down to 2) whose labels keep
+// kTickLabelMinGapEm apart (across for a horizontal axis, their line height for a vertical
+// one); log and symlog, every m-th major label (the others become minor ticks).
+Ticks FittedTicks(const Axis& axis, double length_pt, bool horizontal, double size_pt,
+                  const figure::FontSet& fonts);
+
+// Throws InputError when the axis cannot be drawn: min >= max, non-finite limits, a log axis
+// with min <= 0, or a symlog axis with a threshold that is not finite and > 0.
 void ValidateAxis(const Axis& axis, const char* name);
 
 class PlotAxes {
  public:
+  // Ticks at the default density (LinearTicks target 5, LogTicks, SymLogTicks).
   PlotAxes(figure::Rect area, Axis x, Axis y);
+  // Ticks fitted to the area (FittedTicks at the style's tick-label size).
+  PlotAxes(figure::Rect area, Axis x, Axis y, const figure::FigureStyle& style,
+           const figure::FontSet& fonts);
 
   double PageX(double x) const;
   double PageY(double y) const;
@@ -58,8 +87,8 @@ class PlotAxes {
   const figure::Rect& area() const { return area_; }
   const Axis& x() const { return x_; }
   const Axis& y() const { return y_; }
-  Ticks XTicks() const;
-  Ticks YTicks() const;
+  const Ticks& XTicks() const { return x_ticks_; }
+  const Ticks& YTicks() const { return y_ticks_; }
 
   // The frame, inward ticks on all four sides, tick labels below and left, axis labels.
   void Draw(figure::Figure& figure, const figure::FigureStyle& style,
@@ -68,10 +97,12 @@ class PlotAxes {
  private:
   figure::Rect area_;
   Axis x_, y_;
+  Ticks x_ticks_, y_ticks_;
 };
 
 // The plot area inside `page` that leaves room for the tick and axis labels of `x` and `y`
-// (measured with `fonts`) and a top margin of `top_pt` (for annotations above the plot).
+// (measured with `fonts`, ticks as FittedTicks) and a top margin of `top_pt` (for annotations
+// above the plot).
 figure::Rect PlotAreaFor(const figure::Page& page, const Axis& x, const Axis& y,
                          const figure::FigureStyle& style, const figure::FontSet& fonts,
                          double top_pt);

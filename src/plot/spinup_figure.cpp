@@ -14,8 +14,11 @@ namespace {
 constexpr double kHeadRoom = 0.08;         // of the Im N1 range, above and below the curve
 constexpr double kLinearSpan = 1.5;        // linear axis: up to 1.5 × the largest speed
 constexpr double kLogDecadesAround = 1.0;  // log axis: a decade either side of the speeds
-constexpr double kTopMarginPt = 16.0;      // room for the marker legend above the plot
 constexpr double kSpeedLabelOffsetPt = 4.0;
+// Below the inward ticks to a band name's top (the text box reaches ~1.5 pt above its
+// top-aligned anchor: the font's ascender over its cap height).
+constexpr double kBandNameGapPt = 3.0;
+constexpr double kSymLogThresholdDivisor = 5.0;  // c ≤ the smallest lobe's peak / 5
 
 std::string SpeedLabel(double omega) {
   char buffer[64];
@@ -37,6 +40,81 @@ std::vector<double> SampleOmegas(const SpinUpAnalysis& analysis, const OmegaRang
     if (s.omega > range.min && s.omega < range.max) omegas.push_back(s.omega);
   std::sort(omegas.begin(), omegas.end());
   return omegas;
+}
+
+// The largest |Im N1| of each lobe of the sampled curve (the stretches between its sign
+// changes, the ends of the range closing the first and last).
+std::vector<double> LobePeaks(const std::vector<double>& values) {
+  std::vector<double> peaks;
+  double peak = 0.0;
+  int sign = 0;
+  for (double v : values) {
+    if (!std::isfinite(v)) continue;
+    const int s = v > 0.0 ? 1 : (v < 0.0 ? -1 : 0);
+    if (s != 0 && sign != 0 && s != sign) {
+      peaks.push_back(peak);
+      peak = 0.0;
+    }
+    if (s != 0) sign = s;
+    peak = std::max(peak, std::abs(v));
+  }
+  if (peak > 0.0) peaks.push_back(peak);
+  return peaks;
+}
+
+// The largest 1, 2 or 5 × 10^k at most `value` (> 0).
+double NiceBelow(double value) {
+  const double decade = std::pow(10.0, std::floor(std::log10(value)));
+  for (double m : {5.0, 2.0, 1.0})
+    if (m * decade <= value * (1.0 + 1e-12)) return m * decade;
+  return decade;
+}
+
+TorqueScale TorqueScaleOf(const std::vector<double>& values, const SpinUpFigureOptions& options) {
+  const std::vector<double> peaks = LobePeaks(values);
+  TorqueScale scale;
+  if (peaks.empty()) return scale;
+  const auto [smallest, largest] = std::minmax_element(peaks.begin(), peaks.end());
+  scale.lobe_ratio = *largest / *smallest;
+  scale.symlog = options.symlog_torque.value_or(scale.lobe_ratio > kSymLogLobeRatio);
+  scale.threshold = NiceBelow(*smallest / kSymLogThresholdDivisor);
+  return scale;
+}
+
+struct BandName {
+  std::string text;
+  double center_x = 0.0;  // page points
+  double width = 0.0;     // points
+  int row = 0;            // 0: the top row
+};
+
+// The band names, each centred on its band's visible part, in the first row (from the top)
+// where it keeps 3 pt from the names already there and inside the plot's inner frame.
+std::vector<BandName> PlaceBandNames(const SpinUpAnalysis& analysis, const OmegaRange& range,
+                                     const Axis& x, const figure::Rect& area, double size_pt,
+                                     const figure::FontSet& fonts) {
+  const PlotAxes axes(area, x, {0.0, 1.0, AxisScale::kLinear, ""});
+  const double inner_x0 = area.x + 4.0, inner_x1 = area.x + area.width - 4.0;
+  std::vector<BandName> names;
+  for (const SpeedBand& band : analysis.bands) {
+    if (band.effect == TorqueEffect::kNone) continue;
+    const double from = std::max(band.from, range.min);
+    const double to = std::isinf(band.to) ? range.max : std::min(band.to, range.max);
+    if (!(to > from)) continue;
+    BandName n;
+    n.text = band.effect == TorqueEffect::kSpinUp ? "spin-up" : "braking";
+    n.width = TextWidthPt(fonts, figure::Font::kSansOblique, n.text, size_pt);
+    n.center_x = std::clamp(0.5 * (axes.PageX(from) + axes.PageX(to)), inner_x0 + 0.5 * n.width,
+                            inner_x1 - 0.5 * n.width);
+    for (n.row = 0;; ++n.row) {
+      const bool free = std::none_of(names.begin(), names.end(), [&](const BandName& o) {
+        return o.row == n.row && std::abs(o.center_x - n.center_x) < 0.5 * (o.width + n.width) + 3.0;
+      });
+      if (free) break;
+    }
+    names.push_back(n);
+  }
+  return names;
 }
 
 }  // namespace
@@ -63,6 +141,16 @@ OmegaRange SpinUpOmegaRange(const SpinUpAnalysis& analysis, const SpinUpFigureOp
   return range;
 }
 
+TorqueScale SpinUpTorqueScale(const SpinUpAnalysis& analysis,
+                              const SpinUpFigureOptions& options) {
+  const OmegaRange range = SpinUpOmegaRange(analysis, options);
+  const std::vector<double> omegas =
+      SampleOmegas(analysis, range, options.log_omega, options.samples);
+  std::vector<double> values;
+  for (double omega : omegas) values.push_back(analysis.torque.ImN1(omega));
+  return TorqueScaleOf(values, options);
+}
+
 figure::Figure SpinUpFigure(const SpinUpAnalysis& analysis, const SpinUpFigureOptions& options) {
   if (analysis.torque_vanishes) {
     throw InputError(
@@ -87,14 +175,45 @@ figure::Figure SpinUpFigure(const SpinUpAnalysis& analysis, const SpinUpFigureOp
     }
   }
   if (!(hi > lo)) hi = lo + 1.0;  // a curve that is 0 on the whole range
-  const double pad = kHeadRoom * (hi - lo);
+  const TorqueScale scale = TorqueScaleOf(values, options);
   const Axis x{range.min, range.max, options.log_omega ? AxisScale::kLog : AxisScale::kLinear,
                "Ω (rad/s)"};
-  const Axis y{lo - pad, hi + pad, AxisScale::kLinear, "Im N₁(jΩ), N/m"};
-  const PlotAxes axes(PlotAreaFor(figure.page, x, y, style, fonts, kTopMarginPt), x, y);
-  const figure::Rect& area = axes.area();
+  Axis y{0.0, 1.0, scale.symlog ? AxisScale::kSymLog : AxisScale::kLinear,
+         scale.symlog ? "Im N₁(jΩ), N/m (symlog, c = " + SymLogTicks(0.0, scale.threshold, scale.threshold).labels.back() + ")"
+                      : "Im N₁(jΩ), N/m",
+         scale.symlog ? scale.threshold : 1.0};
+  // The y range: the curve with kHeadRoom below, and above it room for the rows of band names
+  // (in the scale's transformed coordinate T, so that the curve's top stays below the names).
+  const double band_pt = style.text.tick_label_pt - 0.5;
+  const std::vector<LegendEntry> legend = {
+      {"stable speed", std::nullopt, style.plot.stable_speed},
+      {"unstable speed", std::nullopt, style.plot.unstable_speed}};
+  // The legend's row, 3 pt above the frame, its 1.5 pt background and the 3 pt page margin.
+  const double top_pt = LegendSize(legend, style, fonts, LegendLayout::kRow).height + 7.5;
+  const double row_pt = 1.25 * band_pt;
+  const auto T = [&](double v) { return scale.symlog ? SymLog(v, scale.threshold) : v; };
+  const auto T_inverse = [&](double t) {
+    return scale.symlog ? std::copysign(scale.threshold * (std::pow(10.0, std::abs(t)) - 1.0), t)
+                        : t;
+  };
+  const double t_lo = T(lo), t_hi = T(hi), pad = kHeadRoom * (t_hi - t_lo);
+  std::vector<BandName> names;
+  figure::Rect area;
+  for (int pass = 0; pass < 3; ++pass) {
+    int rows = 1;
+    for (const BandName& n : names) rows = std::max(rows, n.row + 1);
+    area = PlotAreaFor(figure.page, x, y, style, fonts, top_pt);
+    const double need = rows * row_pt + style.plot.major_tick_pt + kBandNameGapPt + 1.0;
+    const double usable = std::max(area.height - need, 0.3 * area.height);
+    y.min = T_inverse(t_lo - pad);
+    y.max = T_inverse((t_lo - pad) + (t_hi + 0.5 * pad - (t_lo - pad)) * area.height / usable);
+    area = PlotAreaFor(figure.page, x, y, style, fonts, top_pt);
+    names = PlaceBandNames(analysis, range, x, area, band_pt, fonts);
+  }
+  const PlotAxes axes(area, x, y, style, fonts);
 
-  // Bands, named at the top of the plot where there is room.
+  // Bands, shaded, and named in rows at the top of the plot, above the curve.
+  std::vector<figure::Rect> taken;
   for (const SpeedBand& band : analysis.bands) {
     if (band.effect == TorqueEffect::kNone) continue;
     const double from = std::max(band.from, range.min);
@@ -104,14 +223,14 @@ figure::Figure SpinUpFigure(const SpinUpAnalysis& analysis, const SpinUpFigureOp
     const bool spin_up = band.effect == TorqueEffect::kSpinUp;
     AddFilledRect(figure, {x0, area.y, x1 - x0, area.height},
                   spin_up ? style.plot.spin_up_band : style.plot.braking_band);
-    const std::string name = spin_up ? "spin-up" : "braking";
-    const double size_pt = style.text.tick_label_pt - 0.5;
-    if (TextWidthPt(fonts, figure::Font::kSansOblique, name, size_pt) + 4.0 < x1 - x0) {
-      figure::Text text = PageText(name, 0.5 * (x0 + x1), area.y + area.height - 3.0, size_pt,
-                                   style.muted_ink, figure::HAlign::kCenter, figure::VAlign::kTop);
-      text.font = figure::Font::kSansOblique;
-      figure.items.emplace_back(std::move(text));
-    }
+  }
+  for (const BandName& n : names) {
+    const double top = area.y + area.height - style.plot.major_tick_pt - kBandNameGapPt - n.row * row_pt;
+    figure::Text text = PageText(n.text, n.center_x, top, band_pt, style.muted_ink,
+                                 figure::HAlign::kCenter, figure::VAlign::kTop);
+    text.font = figure::Font::kSansOblique;
+    figure.items.emplace_back(std::move(text));
+    taken.push_back({n.center_x - 0.5 * n.width, top - row_pt, n.width, row_pt});
   }
 
   figure::Polyline zero;
@@ -136,14 +255,17 @@ figure::Figure SpinUpFigure(const SpinUpAnalysis& analysis, const SpinUpFigureOp
   figure::MarkerSet stable, unstable;
   stable.style = style.plot.stable_speed;
   unstable.style = style.plot.unstable_speed;
-  std::vector<figure::Rect> taken;
   for (const StationarySpeed& s : analysis.speeds) {
     if (s.omega < range.min || s.omega > range.max) continue;
     const figure::Point at = axes.ToPage(s.omega, 0.0);
     (s.stable ? stable : unstable).positions.push_back(at);
     const std::string text = SpeedLabel(s.omega);
     const double size_pt = style.text.tick_label_pt;
-    const double w = TextWidthPt(fonts, figure::Font::kSans, text, size_pt), h = 0.73 * size_pt;
+    // The box of the label as the layout audit measures it: descender to ascender.
+    const figure::FontMetrics metrics = fonts.Layout(figure::Font::kSans, text).metrics;
+    const double w = TextWidthPt(fonts, figure::Font::kSans, text, size_pt);
+    const double h = (metrics.ascender - metrics.descender) * size_pt;
+    const double descent = -metrics.descender * size_pt;
     const bool prefer_left = s.slope > 0.0;
     // Candidates: the four corners beside the marker, then centred one and two rows further
     // above or below it (joined to the marker by a leader line).
@@ -161,7 +283,7 @@ figure::Figure SpinUpFigure(const SpinUpAnalysis& analysis, const SpinUpFigureOp
             above ? at.y() + kSpeedLabelOffsetPt : at.y() - kSpeedLabelOffsetPt - h, w, h},
            false});
     }
-    for (int level = 1; level <= 3; ++level) {
+    for (int level = 1; level <= 5; ++level) {
       const double dy = kSpeedLabelOffsetPt + level * (h + kSpeedLabelOffsetPt);
       for (const bool above : {true, false})
         candidates.push_back(
@@ -173,9 +295,10 @@ figure::Figure SpinUpFigure(const SpinUpAnalysis& analysis, const SpinUpFigureOp
                box.y < other.y + other.height + 2.0 && other.y < box.y + box.height + 2.0;
       });
     };
+    const double inset = style.plot.major_tick_pt + 0.5;  // clear of the inward ticks
     const auto inside = [&](const figure::Rect& box) {
-      return box.x >= area.x && box.x + box.width <= area.x + area.width && box.y >= area.y &&
-             box.y + box.height <= area.y + area.height;
+      return box.x >= area.x + inset && box.x + box.width <= area.x + area.width - inset &&
+             box.y >= area.y + inset && box.y + box.height <= area.y + area.height - inset;
     };
     const auto on_curve = [&](const figure::Rect& box) {
       return std::any_of(curve_page.begin(), curve_page.end(), [&](const figure::Point& p) {
@@ -196,7 +319,7 @@ figure::Figure SpinUpFigure(const SpinUpAnalysis& analysis, const SpinUpFigureOp
       }
       return false;
     };
-    if (!pick(true, true)) pick(false, false);
+    if (!pick(true, true) && !pick(false, false)) pick(false, true);
     const figure::Rect box = chosen->box;
     if (chosen->leader) {
       const bool above = box.y > at.y();
@@ -209,7 +332,7 @@ figure::Figure SpinUpFigure(const SpinUpAnalysis& analysis, const SpinUpFigureOp
       figure.items.emplace_back(std::move(leader));
     }
     taken.push_back(box);
-    figure.items.emplace_back(PageText(text, box.x, box.y, size_pt, style.ink,
+    figure.items.emplace_back(PageText(text, box.x, box.y + descent, size_pt, style.ink,
                                        figure::HAlign::kLeft, figure::VAlign::kBaseline));
   }
   for (figure::MarkerSet* set : {&stable, &unstable})
@@ -217,11 +340,8 @@ figure::Figure SpinUpFigure(const SpinUpAnalysis& analysis, const SpinUpFigureOp
 
   // The marker legend in a row above the plot, right-aligned with it, 3 pt above the frame.
   const figure::Rect above{area.x, area.y + area.height + 3.0 - kLegendMarginPt,
-                           area.width + kLegendMarginPt, kTopMarginPt};
-  AddLegend(figure,
-            {{"stable speed", std::nullopt, style.plot.stable_speed},
-             {"unstable speed", std::nullopt, style.plot.unstable_speed}},
-            above, Corner::kBottomRight, style, fonts, LegendLayout::kRow);
+                           area.width + kLegendMarginPt, top_pt};
+  AddLegend(figure, legend, above, Corner::kBottomRight, style, fonts, LegendLayout::kRow);
 
   // The current state of an animation (figure/animation_figures.h): a marker on the curve,
   // after the items that stay (figure.h StaticLayer).
@@ -233,8 +353,7 @@ figure::Figure SpinUpFigure(const SpinUpAnalysis& analysis, const SpinUpFigureOp
     now.style = {figure::MarkerShape::kCircle, 6.0,
                  style.name == figure::StyleName::kColor ? figure::kOkabeIto[5] : style.ink,
                  style.ink, 0.8};
-    now.clip = area;
-    figure.items.emplace_back(std::move(now));
+    figure.items.emplace_back(std::move(now));  // not clipped: the Ω range holds it
   }
   return figure;
 }
