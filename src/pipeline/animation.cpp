@@ -100,6 +100,23 @@ SpinUpStart ChooseSpinUpStart(const SpinUpAnalysis& analysis, double omega0) {
   return start;
 }
 
+// The departure from the unstable speed next to `target` (above it, else below), from 20 % of
+// the way toward the target; nullopt when there is none.
+std::optional<SpinUpStart> LeaveUnstableStart(const SpinUpAnalysis& analysis,
+                                              const StationarySpeed& target) {
+  const StationarySpeed* unstable = nullptr;
+  for (const StationarySpeed& s : analysis.speeds)
+    if (!s.stable && s.slope < 0 &&
+        (!unstable || std::abs(s.omega - target.omega) < std::abs(unstable->omega - target.omega)))
+      unstable = &s;
+  if (!unstable) return std::nullopt;
+  SpinUpStart start;
+  start.nearest = unstable;
+  start.omega = unstable->omega + 2.0 * kSpinUpStartAway * (target.omega - unstable->omega) /
+                                      std::abs(target.omega - unstable->omega) * unstable->omega;
+  return start;
+}
+
 // The default span: with a stable target, the time the model Ω' = −e²(1 − h0²) Im N1(jΩ) / I0
 // takes from the start to within 5 % of the way left to the target (midpoint rule, 400
 // steps), plus five time constants I0 / (e²(1 − h0²) dImN1/dΩ) at the target; without one,
@@ -158,36 +175,54 @@ Animation MakeAnimation(const Scene& scene, const AnimationOptions& o) {
   if (o.view == AnimationView::kSpinUp) {
     Scene spun = scene;
     if (!spun.spin.n) spun.spin.n = DefaultSpinUpDirection(scene.rotor.unbalance_direction);
-    SceneProblem problem = MakeSceneProblem(spun);
+    const SceneProblem problem = MakeSceneProblem(spun);
     a.analysis_ = problem.analysis;
-    const SpinUpStart start = ChooseSpinUpStart(a.analysis_, problem.omega);
-    a.limit_speed_ = start.target ? std::optional<double>(start.target->omega) : std::nullopt;
-    problem.initial.K *= start.omega / problem.omega;  // L = I0 Ω along the same direction
     const double h0 = problem.initial.n.normalized().dot(scene.rotor.unbalance_direction);
-    double span = 0.0;
-    if (o.t_end) {
-      span = *o.t_end;
-    } else {
-      if (!start.nearest || !(scene.rotor.unbalance > 0) || !(std::abs(h0) < 1.0))
-        throw InputError(
-            "spinup view: the scene has no stationary speed to approach or leave; "
-            "give the physical span with --t-end");
-      span = DefaultSpinUpSpan(a.analysis_, start, scene.rotor, h0);
-    }
-    a.times_ = UniformTimes(frames, span);
-    if (!(span <= kMaxSimulationTime))
-      throw InputError("spinup view: the default span (the approach and five spin-up time "
-                       "constants), " +
-                       Number(span) + " s; allowed: at most " + Number(kMaxSimulationTime) +
-                       " s (give a shorter --t-end)");
-    SimulationOptions sim;
-    sim.t_end = span;
-    sim.dt = span / (frames - 1);
+    // The approach to the stable speed, else (when it does not fit the step budget) the
+    // departure from the unstable speed next to it.
+    std::vector<SpinUpStart> plans = {ChooseSpinUpStart(a.analysis_, problem.omega)};
+    if (!o.t_end && plans.front().target)
+      if (const auto leave = LeaveUnstableStart(a.analysis_, *plans.front().target))
+        plans.push_back(*leave);
     Trajectory trajectory;
-    try {
-      trajectory = Simulate(problem.equations, problem.initial, sim);
-    } catch (const InputError& e) {
-      throw InputError("spinup view over " + Number(span) + " s: " + e.what());
+    for (size_t p = 0; p < plans.size(); ++p) {
+      const SpinUpStart& start = plans[p];
+      const bool last = p + 1 == plans.size();
+      double span = 0.0;
+      if (o.t_end) {
+        span = *o.t_end;
+      } else {
+        if (!start.nearest || !(scene.rotor.unbalance > 0) || !(std::abs(h0) < 1.0))
+          throw InputError(
+              "spinup view: the scene has no stationary speed to approach or leave; "
+              "give the physical span with --t-end");
+        span = DefaultSpinUpSpan(a.analysis_, start, scene.rotor, h0);
+      }
+      if (!(span <= kMaxSimulationTime)) {
+        if (!last) continue;
+        throw InputError("spinup view: the default span (the approach and five spin-up time "
+                         "constants), " +
+                         Number(span) + " s; allowed: at most " + Number(kMaxSimulationTime) +
+                         " s (give a shorter --t-end)");
+      }
+      AveragedState initial = problem.initial;
+      initial.K *= start.omega / problem.omega;  // L = I0 Ω along the same direction
+      SimulationOptions sim;
+      sim.t_end = span;
+      sim.dt = span / (frames - 1);
+      try {
+        trajectory = Simulate(problem.equations, initial, sim);
+      } catch (const InputError& e) {
+        if (!last) continue;
+        throw InputError("spinup view over " + Number(span) + " s: " + e.what());
+      }
+      a.times_ = UniformTimes(frames, span);
+      const StationarySpeed* reference = start.target ? start.target : start.nearest;
+      if (reference) {
+        a.limit_speed_ = reference->omega;
+        a.limit_stable_ = reference->stable;
+      }
+      break;
     }
     // The rows are at k·dt and t_end: exactly the frame times.
     for (size_t k = 0; k < a.times_.size(); ++k)
@@ -269,7 +304,9 @@ std::string Animation::Summary() const {
       << run.orbit.mean_sigma_rate << " rad/s";
   if (!omegas_.empty())
     s << "; Omega from " << omegas_.front() << " to " << omegas_.back() << " rad/s";
-  if (limit_speed_) s << " (limit: the stable speed " << *limit_speed_ << " rad/s)";
+  if (limit_speed_)
+    s << " (" << (limit_stable_ ? "approaching the stable" : "leaving the unstable")
+      << " speed " << *limit_speed_ << " rad/s)";
   return s.str();
 }
 
@@ -337,6 +374,7 @@ figure::Figure Animation::FrameFigure(size_t i, const figure::FontSet& fonts) co
       h.omega_hi = omega_hi_;
       for (const StationarySpeed& s : analysis_.speeds) h.stationary_speeds.push_back(s.omega);
       h.limit_speed = limit_speed_;
+      h.limit_stable = limit_stable_;
       half.text_scale = plot::FrameTextScale(fo);
       plot::SpinUpFigureOptions so;
       so.style = plot::ScaledText(fo.style, half.text_scale);

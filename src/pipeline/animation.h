@@ -26,8 +26,12 @@
 //     Ω' = −e²(1 − h0²) Im N1(jΩ)/I0 takes from Ω0 to within 5 % of the way left to Ωs plus
 //     five time constants I0 / (e²(1 − h0²) dImN1/dΩ) at Ωs; without one, five time constants
 //     at the speed nearest Ω0.
-//   The limit speed Ωs is drawn and labelled on the Ω(t) panel; the spin-up curve's Ω axis is
-//   widened to hold the whole run, so neither end marker is clipped.
+//   When that approach does not fit the step budget (astatic_regulator.toml: Ωs = 1.034 rad/s
+//   with a time constant of 2.7e6 s) and no t_end is given, the view shows the departure from
+//   the unstable speed Ωu nearest Ωs instead: from Ω0 = Ωu ± 0.2 Ωu (toward Ωs) over five time
+//   constants I0 / (e²(1 − h0²)|dImN1/dΩ|) at Ωu.
+//   The speed approached (or left) is drawn and labelled on the Ω(t) panel; the spin-up
+//   curve's Ω axis is widened to hold the whole run, so neither end marker is clipped.
 // The video lasts `duration_s` at `fps` frames per second.
 //
 // Bounded work: at most kMaxFrames frames (fps × duration, checked in double before any
@@ -110,7 +114,8 @@ class Animation {
   SpinUpAnalysis analysis_;                 // spinup
   std::vector<double> omegas_;              // spinup: Ω at the frame times
   double omega_lo_ = 0.0, omega_hi_ = 0.0;  // spinup: the Ω(t) panel's range
-  std::optional<double> limit_speed_;       // spinup: the stable speed approached, rad/s
+  std::optional<double> limit_speed_;       // spinup: the speed approached (or left), rad/s
+  bool limit_stable_ = true;
   // The key of the frames' static layer (figure.h StaticLayer).
   std::uint64_t static_layer_key_ = figure::NewStaticLayerKey();
 };

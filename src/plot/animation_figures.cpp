@@ -293,7 +293,7 @@ figure::Figure SpinUpPanel(const SpinUpHistory& h, const AnimationFigureOptions&
   const double readout_pt = st.text.tick_label_pt + scale;
   // The limit speed's label goes on the side of its line away from the run (above when the
   // rotor spins up to it); the range leaves a fifth of the span there for it.
-  const bool from_below = h.limit_speed && !h.omegas.empty() && h.omegas.front() < *h.limit_speed;
+  const bool from_below = h.limit_speed && h.omega_lo < *h.limit_speed;  // the run lies below
   auto [lo, hi] = Drawable(h.omega_lo, h.omega_hi);
   if (h.limit_speed) (from_below ? hi : lo) += (from_below ? 0.2 : -0.2) * (hi - lo);
   const Axis x{0.0, h.t_end, AxisScale::kLinear, "t (s)"};
@@ -312,7 +312,8 @@ figure::Figure SpinUpPanel(const SpinUpHistory& h, const AnimationFigureOptions&
   }
   if (h.limit_speed && *h.limit_speed >= lo && *h.limit_speed <= hi) {
     const double Y = axes.PageY(*h.limit_speed) + (from_below ? 2.0 : -2.0);
-    figure::Text label = PageText("limit " + Number(*h.limit_speed, 4) + " rad/s (stable)",
+    figure::Text label = PageText((h.limit_stable ? "limit " : "") + Number(*h.limit_speed, 4) +
+                                      (h.limit_stable ? " rad/s (stable)" : " rad/s (unstable)"),
                                   a.x + a.width - st.plot.major_tick_pt - 2.0, Y,
                                   st.text.tick_label_pt, st.ink, figure::HAlign::kRight,
                                   from_below ? figure::VAlign::kBottom : figure::VAlign::kTop);

@@ -87,7 +87,8 @@ struct SpinUpHistory {
   double omega_lo = 0.0;       // rad/s, the panel's range
   double omega_hi = 1.0;
   std::vector<double> stationary_speeds;  // rad/s, drawn as dashed lines in range
-  std::optional<double> limit_speed;      // rad/s, the speed approached: labelled "limit …"
+  std::optional<double> limit_speed;      // rad/s, the speed approached (or left): labelled
+  bool limit_stable = true;               // "limit … (stable)", else "… rad/s (unstable)"
 };
 
 // Ω(t) on a page of `options`' size.
