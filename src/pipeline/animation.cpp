@@ -331,6 +331,13 @@ plot::DriftState DriftStateAt(const DriftRun& run, double rho, const std::vector
 
 }  // namespace
 
+Animation Animation::WithFigureOptions(const plot::AnimationFigureOptions& figure) const {
+  Animation a = *this;
+  a.options_.figure = figure;
+  a.static_layer_key_ = figure::NewStaticLayerKey();
+  return a;
+}
+
 figure::Figure Animation::Frame(int k, const figure::FontSet& fonts) const {
   if (k < 0 || k >= FrameCount())
     throw std::out_of_range("Animation::Frame: no frame " + std::to_string(k));

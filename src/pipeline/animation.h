@@ -100,6 +100,13 @@ class Animation {
   // What the animation shows, e.g. the mean drift rates, for the command's summary.
   std::string Summary() const;
 
+  // spinup: Ω at the frame times, rad/s (empty for the other views).
+  const std::vector<double>& Omegas() const { return omegas_; }
+  // The same animation drawn on other figure options (page size, style): the physics does not
+  // depend on them. Its frames get a static-layer key of their own, so a renderer never reuses
+  // a layer drawn for another page.
+  Animation WithFigureOptions(const plot::AnimationFigureOptions& figure) const;
+
   // Throws std::out_of_range for k outside [0, FrameCount()).
   figure::Figure Frame(int k, const figure::FontSet& fonts) const;
 

@@ -210,6 +210,14 @@ figure::Figure SpinUpFigure(const SpinUpAnalysis& analysis, const SpinUpFigureOp
     area = PlotAreaFor(figure.page, x, y, style, fonts, top_pt);
     names = PlaceBandNames(analysis, range, x, area, band_pt, fonts);
   }
+  // The longest y label that fits the plot's height (the scale's note first shortened).
+  if (scale.symlog) {
+    for (const std::string& label :
+         {y.label, std::string("Im N₁(jΩ), N/m (symlog)"), std::string("Im N₁, N/m (symlog)")}) {
+      y.label = label;
+      if (TextWidthPt(fonts, figure::Font::kSans, label, style.text.label_pt) <= area.height) break;
+    }
+  }
   const PlotAxes axes(area, x, y, style, fonts);
 
   // Bands, shaded, and named in rows at the top of the plot, above the curve.
@@ -236,10 +244,12 @@ figure::Figure SpinUpFigure(const SpinUpAnalysis& analysis, const SpinUpFigureOp
   figure::Polyline zero;
   zero.points = {axes.ToPage(range.min, 0.0), axes.ToPage(range.max, 0.0)};
   zero.stroke = style.plot.zero_line;
+  zero.id = "zero line";
   figure.items.emplace_back(std::move(zero));
 
   figure::Polyline curve;
   curve.stroke = style.plot.curve;
+  curve.id = "Im N1";
   curve.clip = area;
   for (std::size_t i = 0; i < omegas.size(); ++i)
     if (std::isfinite(values[i])) curve.points.push_back(axes.ToPage(omegas[i], values[i]));
@@ -255,6 +265,8 @@ figure::Figure SpinUpFigure(const SpinUpAnalysis& analysis, const SpinUpFigureOp
   figure::MarkerSet stable, unstable;
   stable.style = style.plot.stable_speed;
   unstable.style = style.plot.unstable_speed;
+  stable.id = "stable speeds";
+  unstable.id = "unstable speeds";
   for (const StationarySpeed& s : analysis.speeds) {
     if (s.omega < range.min || s.omega > range.max) continue;
     const figure::Point at = axes.ToPage(s.omega, 0.0);

@@ -3,13 +3,16 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <iostream>
 #include <fstream>
 #include <sstream>
 
 #include "cli_test.h"
 #include "io/png.h"
+#include "figure/layout_audit.h"
 #include "io/scene_file.h"
 #include "model/error.h"
+#include "pipeline/scene_suspension.h"
 #include "render/renderer.h"
 #include "video_decode.h"
 
@@ -236,6 +239,89 @@ TEST(Animation, CompareNeedsSeamOrbitsOrStartPoints) {
   o.from = Eigen::Vector3d(0.3, 0.1, 0.95);
   o.from2 = Eigen::Vector3d(0.95, 0.1, 0.3);
   EXPECT_NO_THROW(MakeAnimation(major, o));
+}
+
+// Layout from the frame size (issue 12 §5): every view's last frame at 640 × 360, 1280 × 720
+// and 1920 × 1080 px at a fixed 200 dpi (3.2 × 1.8 to 9.6 × 5.4 in: the layout changes with the
+// frame; without --dpi the command keeps 6.4 in across, the middle case) has nothing off the
+// page and no text over text — tick labels, titles, legends and readouts alike — by the layout
+// audit of --layout-report. The physics is computed once per view (the frames do not depend on
+// the page size).
+TEST(Animation, EveryViewsLayoutFitsTheFrameAtThreeSizes) {
+  const figure::FontSet fonts;
+  const Scene scene = LoadScene(std::nullopt);
+  constexpr std::pair<int, int> kFrames[] = {{640, 360}, {1280, 720}, {1920, 1080}};
+  for (AnimationView view : {AnimationView::kNutation, AnimationView::kDrift,
+                             AnimationView::kCompare, AnimationView::kSpinUp}) {
+    AnimationOptions o;
+    o.view = view;
+    o.fps = 10;
+    o.duration_s = 0.3;
+    const Animation a = MakeAnimation(scene, o);
+    for (const auto& [w, h] : kFrames) {
+      AnimationOptions sized = o;
+      sized.figure.width_in = w / 200.0;
+      sized.figure.height_in = h / 200.0;
+      sized.figure.dpi = 200.0;
+      const figure::Figure f = a.WithFigureOptions(sized.figure).Frame(2, fonts);
+      const figure::LayoutAudit audit = figure::AuditLayout(f, fonts);
+      const std::string where = std::string(ToString(view)) + " " + std::to_string(w) + "x" +
+                                std::to_string(h);
+      EXPECT_EQ(audit.outside_page, 0) << where;
+      EXPECT_EQ(audit.text_overlaps, 0) << where;
+      std::cout << where << ": " << audit.entries.size() << " items, " << audit.outside_page
+                << " outside, " << audit.text_overlaps << " text overlaps, "
+                << audit.label_curve_overlaps << " label-curve\n";
+    }
+  }
+}
+
+// The spin-up view of the default scene: [spin] omega = 50 lies within 10 % of the stable
+// speed 50.14, so the run starts at the middle of the band below it, (25.68 + 50.14)/2, and
+// within the default span (the approach and five time constants) arrives: its last Ω is within
+// 1 % of the way from the start (e^−5 ≈ 0.7 % left after the approach's 5 %, plus the h
+// variation of the nutation that the 1-D estimate leaves out).
+TEST(Animation, SpinUpViewStartsAwayFromTheStationarySpeedAndArrives) {
+  AnimationOptions o;
+  o.view = AnimationView::kSpinUp;
+  o.fps = 10;
+  o.duration_s = 1.0;
+  const Scene scene = LoadScene(std::nullopt);
+  const Animation a = MakeAnimation(scene, o);
+  const SpinUpAnalysis analysis =
+      AnalyzeSpinUp(MakeSuspension(scene), {scene.spin.rho, scene.spin.sigma});
+  ASSERT_EQ(analysis.speeds.size(), 3u);
+  const double below = analysis.speeds[0].omega, target = analysis.speeds[1].omega;
+  const std::vector<double>& omegas = a.Omegas();
+  // CVODE's first row is the initial state: exact.
+  EXPECT_DOUBLE_EQ(omegas.front(), 0.5 * (below + target));
+  EXPECT_NEAR(omegas.back(), target, 0.01 * (target - omegas.front()));
+  EXPECT_GT(omegas.back(), omegas.front());
+}
+
+// Scenes without [spin] n (static_regulator.toml, astatic_regulator.toml) animate their
+// spin-up with the default n ⊥ d; the astatic regulator's stable speed (time constant ~3e6 s)
+// is out of the step budget, so the view shows the departure from its unstable speed instead.
+TEST(Animation, SpinUpViewNeedsNoSpinDirection) {
+  const Eigen::Vector3d d = Eigen::Vector3d(0.08, 1.0, 0.05).normalized();
+  const Eigen::Vector3d n = DefaultSpinUpDirection(d);
+  EXPECT_NEAR(n.norm(), 1.0, 1e-15);
+  EXPECT_NEAR(n.dot(d), 0.0, 1e-15);
+  EXPECT_GT(n.z(), 0.9);  // the direction ⊥ d nearest z
+  EXPECT_NEAR(DefaultSpinUpDirection(Eigen::Vector3d::UnitZ()).dot(Eigen::Vector3d::UnitX()), 1.0,
+              1e-15);
+  AnimationOptions o;
+  o.view = AnimationView::kSpinUp;
+  o.fps = 10;
+  o.duration_s = 0.3;
+  for (const char* name : {"static_regulator.toml", "astatic_regulator.toml"}) {
+    const Scene scene = LoadScene(std::string(GYROPHASE_SOURCE_DIR) + "/assets/scenes/" + name);
+    ASSERT_FALSE(scene.spin.n) << name;
+    const Animation a = MakeAnimation(scene, o);
+    const std::vector<double>& omegas = a.Omegas();
+    // The marker visibly moves: Ω changes by more than 10 % of its start over the run.
+    EXPECT_GT(std::abs(omegas.back() - omegas.front()), 0.1 * omegas.front()) << name;
+  }
 }
 
 }  // namespace

@@ -3,7 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "figure/figure_style.h"
 #include "model/error.h"
@@ -100,6 +103,60 @@ TEST(PlotAxes, MapsDataToThePlotArea) {
   EXPECT_THROW(
       PlotAxes(area, {5.0, 5.0, AxisScale::kLinear, ""}, {0.0, 1.0, AxisScale::kLinear, ""}),
       InputError);
+}
+
+// The symmetric-log map written out from its definition, S(v) = sign(v) log10(1 + |v|/c):
+// values v_k = ±c(10^k − 1) are evenly spaced on the page, and the axis is odd about 0.
+TEST(PlotAxes, SymLogMapsEqualRatiosToEqualSteps) {
+  const figure::Rect area{40.0, 30.0, 200.0, 120.0};
+  const double c = 0.02;  // N/m
+  const double top = c * (std::pow(10.0, 5.0) - 1.0);
+  Axis y{-top, top, AxisScale::kSymLog, "y"};
+  y.linear_threshold = c;
+  const PlotAxes axes(area, {0.0, 1.0, AxisScale::kLinear, "x"}, y);
+  // Exact in double up to the rounding of log10 and a few additions: 1e-9 pt is generous, and a
+  // wrong transform (log of |v| alone, a missing 1 +) moves the points by whole points.
+  constexpr double kPt = 1e-9;
+  EXPECT_NEAR(axes.PageY(0.0), 90.0, kPt);
+  EXPECT_NEAR(axes.PageY(top), 150.0, kPt);
+  for (int k = 1; k <= 5; ++k) {
+    const double v = c * (std::pow(10.0, k) - 1.0);
+    EXPECT_NEAR(axes.PageY(v), 90.0 + 60.0 * k / 5.0, kPt) << k;
+    EXPECT_NEAR(axes.PageY(-v), 90.0 - 60.0 * k / 5.0, kPt) << k;
+  }
+  const Ticks t = SymLogTicks(-3.0, 25.0, 0.2);
+  EXPECT_EQ(t.major, (std::vector<double>{-2.0, -0.2, 0.0, 0.2, 2.0, 20.0}));
+  EXPECT_EQ(t.labels, (std::vector<std::string>{"−2", "−0.2", "0", "0.2", "2", "20"}));
+  EXPECT_EQ(SymLogTicks(0.0, 6e-4, 5e-5).labels.back(), "5×10⁻⁴");
+  Axis bad = y;
+  bad.linear_threshold = 0.0;
+  EXPECT_THROW(PlotAxes(area, {0.0, 1.0, AxisScale::kLinear, ""}, bad), InputError);
+}
+
+// Neighbouring labels keep kTickLabelMinGapEm apart along short axes, measured with the real
+// font; where there is room the density is the default one (LinearTicks' target 5).
+TEST(PlotAxes, FittedTicksThinOutOnShortAxesOnly) {
+  const figure::FontSet fonts;
+  const double size_pt = 7.0;
+  const Axis x{0.0, 5000.0, AxisScale::kLinear, "t"};
+  EXPECT_EQ(FittedTicks(x, 400.0, true, size_pt, fonts).major, LinearTicks(0.0, 5000.0).major);
+  for (double length : {20.0, 40.0, 60.0, 90.0}) {
+    const Ticks t = FittedTicks(x, length, true, size_pt, fonts);
+    ASSERT_GE(t.major.size(), 1u) << length;
+    for (std::size_t i = 1; i < t.major.size(); ++i) {
+      const double spacing = length * (t.major[i] - t.major[i - 1]) / 5000.0;
+      const double half_widths =
+          0.5 * (TextWidthPt(fonts, figure::Font::kSans, t.labels[i], size_pt) +
+                 TextWidthPt(fonts, figure::Font::kSans, t.labels[i - 1], size_pt));
+      EXPECT_GE(spacing - half_widths, kTickLabelMinGapEm * size_pt - 1e-9) << length;
+    }
+  }
+  // A symlog axis keeps its 0 (the sign change) when it thins.
+  Axis y{-5e4, 5e4, AxisScale::kSymLog, "y"};
+  y.linear_threshold = 5e-5;
+  const Ticks thin = FittedTicks(y, 60.0, false, size_pt, fonts);
+  EXPECT_LT(thin.major.size(), SymLogTicks(-5e4, 5e4, 5e-5).major.size());
+  EXPECT_NE(std::find(thin.major.begin(), thin.major.end(), 0.0), thin.major.end());
 }
 
 }  // namespace
