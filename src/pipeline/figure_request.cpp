@@ -43,6 +43,9 @@ constexpr FigureOptionSpec kSpecs[] = {
     {"log-omega", nullptr, "Plot against a logarithmic Omega axis", false, true, false, false},
     {"omega-min", "W", "Left end of the Omega axis, rad/s", false, true, false, false},
     {"omega-max", "W", "Right end of the Omega axis, rad/s", false, true, false, false},
+    {"torque-scale", "KIND",
+     "Im N1 axis: auto (symlog when lobes differ > 30x), linear or symlog", false, true, false,
+     false},
     {"view", "KIND", "nutation | drift | spinup | compare", false, false, true, false},
     {"fps", "F", "Frames per second", false, false, true, false},
     {"duration", "S", "Length of the video, s", false, false, true, false},
@@ -332,6 +335,13 @@ FigureRequest ParseFigureRequest(FigureCommand command, const std::vector<Reques
   if (has("log-omega")) r.log_omega = p.Flag(get("log-omega"));
   if (has("omega-min")) r.omega_min = p.Real(get("omega-min"), "a finite speed, rad/s");
   if (has("omega-max")) r.omega_max = p.Real(get("omega-max"), "a finite speed, rad/s");
+  if (has("torque-scale")) {
+    const std::string& kind = get("torque-scale").value;
+    if (kind == "linear" || kind == "symlog")
+      r.symlog_torque = kind == "symlog";
+    else if (kind != "auto")
+      p.Fail("torque-scale", kind, "auto, linear, symlog");
+  }
   if (has("view")) {
     try {
       r.view = ParseAnimationView(get("view").value);
@@ -393,6 +403,7 @@ std::string FigureRequest::Describe() const {
     if (log_omega) out << " log-omega";
     if (omega_min) out << " omega-min=" << *omega_min;
     if (omega_max) out << " omega-max=" << *omega_max;
+    if (symlog_torque) out << " torque-scale=" << (*symlog_torque ? "symlog" : "linear");
   }
   if (command == FigureCommand::kAnimate) {
     out << " view=" << ToString(view) << " fps=" << fps << " duration=" << duration_s;

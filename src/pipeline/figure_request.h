@@ -14,7 +14,7 @@
 //   camera    AZ,EL in degrees, −90 <= EL <= 90 (portrait, animate)
 //   render    backend (osmesa | egl | auto), max-framebuffer-mib
 //   portrait  orbits (per family) or levels (U1,U2,...), no-legend, no-labels
-//   spinup    log-omega, omega-min, omega-max (rad/s)
+//   spinup    log-omega, omega-min, omega-max (rad/s), torque-scale (auto, linear, symlog)
 //   animate   view (nutation | drift | spinup | compare), fps, duration (s), periods or t-end
 //             (s), from and from2 (x,y,z), still (a frame index)
 //
@@ -81,6 +81,7 @@ struct FigureRequest {
   // spinup
   bool log_omega = false;
   std::optional<double> omega_min, omega_max;  // rad/s
+  std::optional<bool> symlog_torque;           // --torque-scale; none: auto
   // animate
   AnimationView view = AnimationView::kNutation;
   int fps = 30;

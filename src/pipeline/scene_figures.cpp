@@ -49,6 +49,7 @@ plot::SpinUpFigureOptions SpinUpFigureOptionsOf(const FigureRequest& request) {
   options.log_omega = request.log_omega;
   options.omega_min = request.omega_min;
   options.omega_max = request.omega_max;
+  options.symlog_torque = request.symlog_torque;
   return options;
 }
 

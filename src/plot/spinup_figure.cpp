@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "figure/layout_audit.h"
 #include "model/error.h"
 #include "plot/plot_axes.h"
 
@@ -18,6 +19,10 @@ constexpr double kSpeedLabelOffsetPt = 4.0;
 // Below the inward ticks to a band name's top (the text box reaches ~1.5 pt above its
 // top-aligned anchor: the font's ascender over its cap height).
 constexpr double kBandNameGapPt = 3.0;
+constexpr double kCrowdedPt = 10.0;       // a speed this near the axis start or another
+constexpr double kInsetFraction = 0.4;    // the zoom's box, of the plot's width and height
+constexpr double kInsetTextScale = 0.85;  // the zoom's tick labels, of the figure's
+constexpr int kInsetSamples = 300;
 constexpr double kSymLogThresholdDivisor = 5.0;  // c ≤ the smallest lobe's peak / 5
 
 std::string SpeedLabel(double omega) {
@@ -115,6 +120,118 @@ std::vector<BandName> PlaceBandNames(const SpinUpAnalysis& analysis, const Omega
     names.push_back(n);
   }
   return names;
+}
+
+// The first stationary speed closer than kCrowdedPt on the page to the Ω axis's start or to a
+// neighbouring speed, with the Ω half-width of its zoom (0.9 × the room on its tighter side).
+struct CrowdedSpeed {
+  const StationarySpeed* speed = nullptr;
+  double half_width = 0.0;  // rad/s
+};
+CrowdedSpeed FindCrowdedSpeed(const SpinUpAnalysis& analysis, const PlotAxes& axes) {
+  const Axis& x = axes.x();
+  std::vector<const StationarySpeed*> shown;
+  for (const StationarySpeed& s : analysis.speeds)
+    if (s.omega > x.min && s.omega < x.max) shown.push_back(&s);
+  for (std::size_t i = 0; i < shown.size(); ++i) {
+    const double before = i == 0 ? x.min : shown[i - 1]->omega;
+    const double after = i + 1 == shown.size() ? x.max : shown[i + 1]->omega;
+    const double w = shown[i]->omega;
+    const double page_room = std::min(axes.PageX(w) - axes.PageX(before),
+                                      axes.PageX(after) - axes.PageX(w));
+    if (page_room < kCrowdedPt) return {shown[i], 0.9 * std::min(w - before, after - w)};
+  }
+  return {};
+}
+
+// A zoom on a crowded stationary speed (FindCrowdedSpeed): Im N1 over Ω ∈ [Ωs − Δ, Ωs + Δ] on
+// the figure's torque scale, with its zero line and the speed's marker, in the first corner of
+// the plot (lower left, lower right, upper right, upper left; below the band names) that
+// neither the curve, the zero line nor a label crosses; left out when none is free.
+void AddCrowdedSpeedInset(figure::Figure& figure, const SpinUpAnalysis& analysis,
+                          const PlotAxes& axes, double names_bottom,
+                          const std::vector<figure::Point>& curve_page,
+                          const std::vector<figure::Rect>& taken,
+                          const SpinUpFigureOptions& options, const figure::FontSet& fonts) {
+  const CrowdedSpeed crowded = FindCrowdedSpeed(analysis, axes);
+  if (!crowded.speed || !(crowded.half_width > 0.0)) return;
+  figure::FigureStyle style = options.style;
+  style.text.tick_label_pt *= kInsetTextScale;
+  const double w0 = crowded.speed->omega;
+  const OmegaRange range{w0 - crowded.half_width, w0 + crowded.half_width};
+  std::vector<double> omegas, values;
+  double lo = 0.0, hi = 0.0;
+  for (int k = 0; k < kInsetSamples; ++k) {
+    omegas.push_back(range.min + (range.max - range.min) * k / (kInsetSamples - 1.0));
+    values.push_back(analysis.torque.ImN1(omegas.back()));
+    if (!std::isfinite(values.back())) return;
+    lo = std::min(lo, values.back());
+    hi = std::max(hi, values.back());
+  }
+  Axis y = axes.y();
+  y.label = "";
+  const double t_lo = y.scale == AxisScale::kSymLog ? SymLog(lo, y.linear_threshold) : lo;
+  const double t_hi = y.scale == AxisScale::kSymLog ? SymLog(hi, y.linear_threshold) : hi;
+  const double pad = kHeadRoom * (t_hi - t_lo);
+  const auto inverse = [&](double t) {
+    return y.scale == AxisScale::kSymLog
+               ? std::copysign(y.linear_threshold * (std::pow(10.0, std::abs(t)) - 1.0), t)
+               : t;
+  };
+  y.min = inverse(t_lo - pad);
+  y.max = inverse(t_hi + pad);
+  if (!(y.max > y.min)) return;
+  const Axis x{range.min, range.max, AxisScale::kLinear, ""};
+  const figure::Rect& area = axes.area();
+  const double edge = options.style.plot.major_tick_pt + 2.0;
+  const figure::Rect free{area.x + edge, area.y + edge, area.width - 2 * edge,
+                          names_bottom - 2.0 - area.y - edge};
+  const double bw = kInsetFraction * area.width, bh = kInsetFraction * area.height;
+  if (free.width < bw || free.height < bh) return;
+  const figure::Page page{bw / 72.0, bh / 72.0, figure.page.dpi, style.background};
+  const figure::Rect inner = PlotAreaFor(page, x, y, style, fonts, 2.0);
+  if (!(inner.width > 20.0 && inner.height > 15.0)) return;
+  const double zero_y = axes.PageY(0.0);
+  const auto clear = [&](const figure::Rect& box) {
+    if (zero_y > box.y && zero_y < box.y + box.height) return false;
+    for (std::size_t i = 1; i < curve_page.size(); ++i)
+      if (figure::SegmentCrossesRect(curve_page[i - 1].x(), curve_page[i - 1].y(),
+                                     curve_page[i].x(), curve_page[i].y(), box))
+        return false;
+    return std::none_of(taken.begin(), taken.end(),
+                        [&](const figure::Rect& t) { return figure::RectsOverlap(t, box); });
+  };
+  const double x_left = free.x, x_right = free.x + free.width - bw;
+  const double y_low = free.y, y_high = free.y + free.height - bh;
+  for (const auto& [bx, by] : {std::pair{x_left, y_low}, {x_right, y_low}, {x_right, y_high},
+                               {x_left, y_high}}) {
+    const figure::Rect box{bx, by, bw, bh};
+    if (!clear(box)) continue;
+    AddFilledRect(figure, box, style.background);
+    const PlotAxes zoom({bx + inner.x, by + inner.y, inner.width, inner.height}, x, y, style,
+                        fonts);
+    figure::Polyline zero;
+    zero.points = {zoom.ToPage(range.min, 0.0), zoom.ToPage(range.max, 0.0)};
+    zero.stroke = style.plot.zero_line;
+    zero.id = "zero line";
+    figure.items.emplace_back(std::move(zero));
+    figure::Polyline curve;
+    curve.stroke = style.plot.curve;
+    curve.stroke.width_pt *= 0.8;
+    curve.id = "Im N1 (zoom)";
+    curve.clip = zoom.area();
+    for (std::size_t i = 0; i < omegas.size(); ++i)
+      curve.points.push_back(zoom.ToPage(omegas[i], values[i]));
+    figure.items.emplace_back(std::move(curve));
+    zoom.Draw(figure, style, fonts);
+    figure::MarkerSet marker;
+    marker.positions = {zoom.ToPage(w0, 0.0)};
+    marker.style = crowded.speed->stable ? style.plot.stable_speed : style.plot.unstable_speed;
+    marker.style.size_pt *= 0.8;
+    marker.id = "zoom";
+    figure.items.emplace_back(std::move(marker));
+    return;
+  }
 }
 
 }  // namespace
@@ -240,6 +357,8 @@ figure::Figure SpinUpFigure(const SpinUpAnalysis& analysis, const SpinUpFigureOp
     figure.items.emplace_back(std::move(text));
     taken.push_back({n.center_x - 0.5 * n.width, top - row_pt, n.width, row_pt});
   }
+  double names_bottom = area.y + area.height;  // the lowest band name's box
+  for (const figure::Rect& r : taken) names_bottom = std::min(names_bottom, r.y);
 
   figure::Polyline zero;
   zero.points = {axes.ToPage(range.min, 0.0), axes.ToPage(range.max, 0.0)};
@@ -347,6 +466,7 @@ figure::Figure SpinUpFigure(const SpinUpAnalysis& analysis, const SpinUpFigureOp
     figure.items.emplace_back(PageText(text, box.x, box.y + descent, size_pt, style.ink,
                                        figure::HAlign::kLeft, figure::VAlign::kBaseline));
   }
+  AddCrowdedSpeedInset(figure, analysis, axes, names_bottom, curve_page, taken, options, fonts);
   for (figure::MarkerSet* set : {&stable, &unstable})
     if (!set->positions.empty()) figure.items.emplace_back(std::move(*set));
 

@@ -19,6 +19,10 @@
 // smallest one's; c is the largest 1, 2 or 5 × 10^k at most a fifth of that smallest peak (the
 // smallest lobe then rises to S ≥ log10 6 ≈ 0.78, well clear of the zero line). The axis label
 // says "(symlog, c = …)". SpinUpFigureOptions::symlog_torque forces either scale.
+// A stationary speed closer than 10 pt on the page to the Ω axis's start or to another speed
+// (astatic_regulator.toml on a linear Ω axis: 1.034 rad/s of 0–300) gets a zoom: Im N1 over
+// Ωs ± 0.9 × its room, on the same torque scale, with its zero line and marker, in the first
+// corner of the plot that no curve, zero line or label crosses (left out when none is free).
 // Range: Ω from 0 to 1.5 × the largest stationary speed, rounded up to a major tick (linear),
 // or from a decade below the smallest to a decade above the largest (log), unless given
 // (without stationary speeds: 0–100 rad/s, or 1–1000 rad/s on a log axis); the Im N1 range
