@@ -200,10 +200,11 @@ Animation MakeAnimation(const Scene& scene, const AnimationOptions& o) {
       }
       if (!(span <= kMaxSimulationTime)) {
         if (!last) continue;
-        throw InputError("spinup view: the default span (the approach and five spin-up time "
-                         "constants), " +
-                         Number(span) + " s; allowed: at most " + Number(kMaxSimulationTime) +
-                         " s (give a shorter --t-end)");
+        throw InputError(
+            "spinup view: the default span (the approach and five spin-up time "
+            "constants), " +
+            Number(span) + " s; allowed: at most " + Number(kMaxSimulationTime) +
+            " s (give a shorter --t-end)");
       }
       AveragedState initial = problem.initial;
       initial.K *= start.omega / problem.omega;  // L = I0 Ω along the same direction
@@ -305,8 +306,8 @@ std::string Animation::Summary() const {
   if (!omegas_.empty())
     s << "; Omega from " << omegas_.front() << " to " << omegas_.back() << " rad/s";
   if (limit_speed_)
-    s << " (" << (limit_stable_ ? "approaching the stable" : "leaving the unstable")
-      << " speed " << *limit_speed_ << " rad/s)";
+    s << " (" << (limit_stable_ ? "approaching the stable" : "leaving the unstable") << " speed "
+      << *limit_speed_ << " rad/s)";
   return s.str();
 }
 

@@ -64,9 +64,9 @@ enum class AnimationView { kNutation, kDrift, kSpinUp, kCompare };
 AnimationView ParseAnimationView(std::string_view name);
 const char* ToString(AnimationView view);
 
-inline constexpr int kMaxFrames = 100000;       // about 55 min at 30 fps
-inline constexpr double kMaxPeriods = 10000.0;  // nutation periods of one animation
-inline constexpr double kDefaultPeriods = 2.0;  // the span when neither periods nor t_end is given
+inline constexpr int kMaxFrames = 100000;        // about 55 min at 30 fps
+inline constexpr double kMaxPeriods = 10000.0;   // nutation periods of one animation
+inline constexpr double kDefaultPeriods = 2.0;   // the span when neither periods nor t_end is given
 inline constexpr double kSpinUpStartAway = 0.1;  // spinup: a start this near a speed is moved
 
 // The default n0 of the spinup view: the unit vector ⊥ d nearest the body axis z, i.e.

@@ -184,12 +184,11 @@ figure::Figure DriftFigure(const DriftState& s, const AnimationFigureOptions& o,
   const double title_pt = FittedSize(fonts, s.title, st.text.label_pt + scale, W - 2 * kMarginPt);
   const std::string rate_text = "mean \u03C3\u0307 = " + Number(s.mean_rate, 3) + " rad/s (dashed)";
   const std::string clock_sample = "t = " + Number(s.t_end, 4) + " s";
-  const double line_pt = std::min(FittedSize(fonts, rate_text, st.text.tick_label_pt + scale,
-                                             W - 2 * kMarginPt),
-                                  FittedSize(fonts, clock_sample + "00",
-                                             st.text.tick_label_pt + scale, W - 2 * kMarginPt));
-  const double text_block = kMarginPt + (s.title.empty() ? 0.0 : kLineSpacing * title_pt) +
-                            2.0 * kLineSpacing * line_pt;
+  const double line_pt = std::min(
+      FittedSize(fonts, rate_text, st.text.tick_label_pt + scale, W - 2 * kMarginPt),
+      FittedSize(fonts, clock_sample + "00", st.text.tick_label_pt + scale, W - 2 * kMarginPt));
+  const double text_block =
+      kMarginPt + (s.title.empty() ? 0.0 : kLineSpacing * title_pt) + 2.0 * kLineSpacing * line_pt;
   figure::View view;
   view.camera = {o.azimuth_deg, o.elevation_deg, figure::Point(0.0, 0.0, 0.45), 0.95};
   view.viewport = {0.0, inset_h, W, std::max(H - inset_h - text_block, 0.2 * H)};
@@ -246,7 +245,8 @@ figure::Figure DriftFigure(const DriftState& s, const AnimationFigureOptions& o,
   const PlotAxes axes(PlotAreaFor(inset_page, x, yaxis, st, fonts, 4.0), x, yaxis, st, fonts);
   // The mean drift σ0 + mean_rate·t, dashed.
   figure::Polyline mean = figure::Polyline();
-  mean.points = {axes.ToPage(0.0, s.sigma0), axes.ToPage(s.t_end, s.sigma0 + s.mean_rate * s.t_end)};
+  mean.points = {axes.ToPage(0.0, s.sigma0),
+                 axes.ToPage(s.t_end, s.sigma0 + s.mean_rate * s.t_end)};
   mean.stroke = Pen(st.ink, 0.8, {3.0, 2.0});
   mean.clip = axes.area();
   mean.id = "mean drift";
@@ -324,8 +324,8 @@ figure::Figure SpinUpPanel(const SpinUpHistory& h, const AnimationFigureOptions&
   f.static_layer.items = f.items.size();
   AddHistory(f, axes, h.times, h.omegas, st);
   if (!h.times.empty())
-    f.items.push_back(PageText("t = " + Number(h.times.back(), 4) + " s,  \u03A9 = " +
-                                   Number(h.omegas.back(), 6) + " rad/s",
+    f.items.push_back(PageText("t = " + Number(h.times.back(), 4) +
+                                   " s,  \u03A9 = " + Number(h.omegas.back(), 6) + " rad/s",
                                a.x, f.page.HeightPt() - 4.0,
                                FittedSize(fonts, "t = 0.0000e+00 s,  \u03A9 = 00.0000 rad/s",
                                           readout_pt, f.page.WidthPt() - a.x - 4.0),

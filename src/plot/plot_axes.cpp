@@ -387,8 +387,8 @@ figure::Rect PlotAreaFor(const figure::Page& page, const Axis& x, const Axis& y,
   ValidateAxis(x, "x");
   ValidateAxis(y, "y");
   const double tick_pt = style.text.tick_label_pt, label_pt = style.text.label_pt;
-  const double bottom = kPageMarginPt + XAxisLabelDrop(fonts, tick_pt, label_pt) +
-                        BelowTopAnchor(fonts, label_pt);
+  const double bottom =
+      kPageMarginPt + XAxisLabelDrop(fonts, tick_pt, label_pt) + BelowTopAnchor(fonts, label_pt);
   const double height = page.HeightPt() - bottom - top_pt;
   const Ticks yt = FittedTicks(y, height, false, tick_pt, fonts);
   const double left = kPageMarginPt + LineHeightPt(fonts, label_pt) + kAxisLabelGapPt +

@@ -34,7 +34,7 @@ struct Axis {
   double min = 0.0;
   double max = 1.0;
   AxisScale scale = AxisScale::kLinear;
-  std::string label;  // with units, e.g. "Ω (rad/s)"
+  std::string label;              // with units, e.g. "Ω (rad/s)"
   double linear_threshold = 1.0;  // kSymLog: c, the half-width of the linear part (data units)
 };
 

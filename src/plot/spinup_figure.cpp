@@ -113,7 +113,8 @@ std::vector<BandName> PlaceBandNames(const SpinUpAnalysis& analysis, const Omega
                             inner_x1 - 0.5 * n.width);
     for (n.row = 0;; ++n.row) {
       const bool free = std::none_of(names.begin(), names.end(), [&](const BandName& o) {
-        return o.row == n.row && std::abs(o.center_x - n.center_x) < 0.5 * (o.width + n.width) + 3.0;
+        return o.row == n.row &&
+               std::abs(o.center_x - n.center_x) < 0.5 * (o.width + n.width) + 3.0;
       });
       if (free) break;
     }
@@ -137,8 +138,8 @@ CrowdedSpeed FindCrowdedSpeed(const SpinUpAnalysis& analysis, const PlotAxes& ax
     const double before = i == 0 ? x.min : shown[i - 1]->omega;
     const double after = i + 1 == shown.size() ? x.max : shown[i + 1]->omega;
     const double w = shown[i]->omega;
-    const double page_room = std::min(axes.PageX(w) - axes.PageX(before),
-                                      axes.PageX(after) - axes.PageX(w));
+    const double page_room =
+        std::min(axes.PageX(w) - axes.PageX(before), axes.PageX(after) - axes.PageX(w));
     if (page_room < kCrowdedPt) return {shown[i], 0.9 * std::min(w - before, after - w)};
   }
   return {};
@@ -203,8 +204,8 @@ void AddCrowdedSpeedInset(figure::Figure& figure, const SpinUpAnalysis& analysis
   };
   const double x_left = free.x, x_right = free.x + free.width - bw;
   const double y_low = free.y, y_high = free.y + free.height - bh;
-  for (const auto& [bx, by] : {std::pair{x_left, y_low}, {x_right, y_low}, {x_right, y_high},
-                               {x_left, y_high}}) {
+  for (const auto& [bx, by] :
+       {std::pair{x_left, y_low}, {x_right, y_low}, {x_right, y_high}, {x_left, y_high}}) {
     const figure::Rect box{bx, by, bw, bh};
     if (!clear(box)) continue;
     AddFilledRect(figure, box, style.background);
@@ -258,8 +259,7 @@ OmegaRange SpinUpOmegaRange(const SpinUpAnalysis& analysis, const SpinUpFigureOp
   return range;
 }
 
-TorqueScale SpinUpTorqueScale(const SpinUpAnalysis& analysis,
-                              const SpinUpFigureOptions& options) {
+TorqueScale SpinUpTorqueScale(const SpinUpAnalysis& analysis, const SpinUpFigureOptions& options) {
   const OmegaRange range = SpinUpOmegaRange(analysis, options);
   const std::vector<double> omegas =
       SampleOmegas(analysis, range, options.log_omega, options.samples);
@@ -296,7 +296,8 @@ figure::Figure SpinUpFigure(const SpinUpAnalysis& analysis, const SpinUpFigureOp
   const Axis x{range.min, range.max, options.log_omega ? AxisScale::kLog : AxisScale::kLinear,
                "Ω (rad/s)"};
   Axis y{0.0, 1.0, scale.symlog ? AxisScale::kSymLog : AxisScale::kLinear,
-         scale.symlog ? "Im N₁(jΩ), N/m (symlog, c = " + SymLogTicks(0.0, scale.threshold, scale.threshold).labels.back() + ")"
+         scale.symlog ? "Im N₁(jΩ), N/m (symlog, c = " +
+                            SymLogTicks(0.0, scale.threshold, scale.threshold).labels.back() + ")"
                       : "Im N₁(jΩ), N/m",
          scale.symlog ? scale.threshold : 1.0};
   // The y range: the curve with kHeadRoom below, and above it room for the rows of band names
@@ -350,7 +351,8 @@ figure::Figure SpinUpFigure(const SpinUpAnalysis& analysis, const SpinUpFigureOp
                   spin_up ? style.plot.spin_up_band : style.plot.braking_band);
   }
   for (const BandName& n : names) {
-    const double top = area.y + area.height - style.plot.major_tick_pt - kBandNameGapPt - n.row * row_pt;
+    const double top =
+        area.y + area.height - style.plot.major_tick_pt - kBandNameGapPt - n.row * row_pt;
     figure::Text text = PageText(n.text, n.center_x, top, band_pt, style.muted_ink,
                                  figure::HAlign::kCenter, figure::VAlign::kTop);
     text.font = figure::Font::kSansOblique;

@@ -42,7 +42,7 @@
 
 namespace gyrophase::plot {
 
-inline constexpr double kSpinUpHeightIn = 2.6;  // default page: 3.5 in × 2.6 in
+inline constexpr double kSpinUpHeightIn = 2.6;    // default page: 3.5 in × 2.6 in
 inline constexpr double kSymLogLobeRatio = 30.0;  // largest / smallest lobe peak for symlog
 
 struct SpinUpFigureOptions {

@@ -3,13 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <iostream>
 #include <fstream>
+#include <iostream>
 #include <sstream>
 
 #include "cli_test.h"
-#include "io/png.h"
 #include "figure/layout_audit.h"
+#include "io/png.h"
 #include "io/scene_file.h"
 #include "model/error.h"
 #include "pipeline/scene_suspension.h"
@@ -265,8 +265,8 @@ TEST(Animation, EveryViewsLayoutFitsTheFrameAtThreeSizes) {
       sized.figure.dpi = 200.0;
       const figure::Figure f = a.WithFigureOptions(sized.figure).Frame(2, fonts);
       const figure::LayoutAudit audit = figure::AuditLayout(f, fonts);
-      const std::string where = std::string(ToString(view)) + " " + std::to_string(w) + "x" +
-                                std::to_string(h);
+      const std::string where =
+          std::string(ToString(view)) + " " + std::to_string(w) + "x" + std::to_string(h);
       EXPECT_EQ(audit.outside_page, 0) << where;
       EXPECT_EQ(audit.text_overlaps, 0) << where;
       std::cout << where << ": " << audit.entries.size() << " items, " << audit.outside_page

@@ -93,8 +93,8 @@ TEST(AnimationFigures, CompareDrawsBothRunsOnOneSigmaAxisWithTheirMeanDrift) {
     const double rate = is_left ? centre.mean_rate : seam.mean_rate;
     const figure::Point& a = line->points.front();
     const figure::Point& b = line->points.back();
-    const double slope = ((b.y() - a.y()) / AxisReading::Scale(r.y)) /
-                         ((b.x() - a.x()) / AxisReading::Scale(r.x));
+    const double slope =
+        ((b.y() - a.y()) / AxisReading::Scale(r.y)) / ((b.x() - a.x()) / AxisReading::Scale(r.x));
     EXPECT_NEAR(slope, rate, kRelative * std::abs(rate)) << (is_left ? "left" : "right");
     ++lines;
   }

@@ -42,10 +42,10 @@ const SpinUpAnalysis& AnalysisOf(const fs::path& path) {
   auto it = cache.find(path);
   if (it == cache.end()) {
     const Scene scene = LoadScene(path.string());
-    it = cache
-             .emplace(path,
-                      AnalyzeSpinUp(MakeSuspension(scene), {scene.spin.rho, scene.spin.sigma}))
-             .first;
+    it =
+        cache
+            .emplace(path, AnalyzeSpinUp(MakeSuspension(scene), {scene.spin.rho, scene.spin.sigma}))
+            .first;
   }
   return it->second;
 }
@@ -79,14 +79,15 @@ TEST(SpinUpLayout, EverySceneAndPageLabelsClearOfTheCurveAndEachOther) {
         const SpinUpFigureOptions o = OptionsFor(page, log_omega, 100.0);
         const figure::Figure f = SpinUpFigure(analysis, o);
         const figure::LayoutAudit audit = figure::AuditLayout(f, fonts);
-        const std::string where = scene.filename().string() + " " + page.name +
-                                  (log_omega ? " log" : " linear");
+        const std::string where =
+            scene.filename().string() + " " + page.name + (log_omega ? " log" : " linear");
         EXPECT_EQ(audit.outside_page, 0) << where;
         EXPECT_EQ(audit.text_overlaps, 0) << where;
         EXPECT_EQ(audit.label_curve_overlaps, 0) << where;
         int names = 0;
         for (const figure::AuditEntry& e : audit.entries)
-          names += e.kind == figure::AuditKind::kText && (e.label == "spin-up" || e.label == "braking");
+          names +=
+              e.kind == figure::AuditKind::kText && (e.label == "spin-up" || e.label == "braking");
         EXPECT_EQ(names, VisibleBands(analysis, SpinUpOmegaRange(analysis, o))) << where;
         ++figures;
       }
