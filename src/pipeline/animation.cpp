@@ -79,13 +79,22 @@ struct SpinUpStart {
 SpinUpStart ChooseSpinUpStart(const SpinUpAnalysis& analysis, double omega0) {
   SpinUpStart start;
   start.omega = omega0;
-  for (const StationarySpeed& s : analysis.speeds)
-    if (s.stable && s.slope > 0 &&
-        (!start.target || std::abs(s.omega - omega0) < std::abs(start.target->omega - omega0)))
-      start.target = &s;
   const StationarySpeed* near = nullptr;
   for (const StationarySpeed& s : analysis.speeds)
     if (std::abs(s.omega - omega0) <= kSpinUpStartAway * s.omega) near = &s;
+  // The target: the stable speed nearest Ω0 among those Ω0 can reach (no other speed between
+  // them), or when Ω0 is moved anyway, among all.
+  const auto reachable = [&](const StationarySpeed& t) {
+    return near ||
+           std::none_of(
+               analysis.speeds.begin(), analysis.speeds.end(), [&](const StationarySpeed& o) {
+                 return o.omega > std::min(omega0, t.omega) && o.omega < std::max(omega0, t.omega);
+               });
+  };
+  for (const StationarySpeed& s : analysis.speeds)
+    if (s.stable && s.slope > 0 && reachable(s) &&
+        (!start.target || std::abs(s.omega - omega0) < std::abs(start.target->omega - omega0)))
+      start.target = &s;
   if (near && start.target) {
     for (const SpeedBand& b : analysis.bands)
       if (b.to == start.target->omega) start.band_from = b.from;

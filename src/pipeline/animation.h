@@ -19,7 +19,8 @@
 //     the body axis z (h = n·d = 0: the full spin torque −e² Im N1);
 //   * Ω0 = the scene's speed, unless it lies within kSpinUpStartAway (relative) of a stationary
 //     speed (as `omega = "stationary"` always does): then the midpoint of the band below the
-//     target, Ω0 = (Ω_below + Ωs)/2, where Ωs is the stable speed nearest the scene's speed and
+//     target, Ω0 = (Ω_below + Ωs)/2, where Ωs is the stable speed nearest the scene's speed (a
+//     scene speed kept approaches only a stable speed it can reach, none between) and
 //     Ω_below the stationary speed below it (or 0); without a stable speed, (1 + 2·0.1) times
 //     that speed (into the band above it);
 //   * the span `t_end`, default: with a stable target, the time the model
@@ -41,7 +42,7 @@
 //
 // Failure: InputError for options out of range (fps <= 0, a duration or span <= 0, more than
 // kMaxFrames frames or kMaxPeriods periods), a physics span beyond the step budget, a scene
-// without seam orbits for compare (give from/from2), a spin-up without a stable stationary
+// without seam orbits for compare (give from/from2), a spin-up without any stationary
 // speed and no t_end.
 
 #include <Eigen/Core>

@@ -16,6 +16,9 @@
 #include "figure/layout_audit.h"
 #include "figure_render_test_util.h"
 #include "io/scene_file.h"
+#include "model/error.h"
+#include "pipeline/figure_request.h"
+#include "pipeline/scene_figures.h"
 #include "pipeline/scene_suspension.h"
 #include "plot/spinup_figure.h"
 
@@ -143,6 +146,30 @@ TEST(SpinUpLayout, SymLogShowsTheSmallLobeOfTheAstaticRegulator) {
   // height; linear: 1e-3 of 1e3 N/m, ~1e-6 of it. The bounds sit an order of magnitude apart.
   EXPECT_GT(symlog, 0.04);
   EXPECT_LT(linear, 0.004);
+}
+
+// --torque-scale overrides the rule both ways; anything but auto, linear, symlog is an input
+// error naming the option.
+TEST(SpinUpLayout, TorqueScaleOptionOverridesTheRule) {
+  const auto scale_of = [](const std::string& value, const SpinUpAnalysis& a) {
+    const FigureRequest r =
+        ParseFigureRequest(FigureCommand::kSpinUp, {{"torque-scale", value}}, {"", true});
+    return SpinUpTorqueScale(a, SpinUpFigureOptionsOf(r)).symlog;
+  };
+  const SpinUpAnalysis& astatic =
+      AnalysisOf(fs::path(GYROPHASE_SOURCE_DIR) / "assets/scenes/astatic_regulator.toml");
+  const SpinUpAnalysis& filter =
+      AnalysisOf(fs::path(GYROPHASE_SOURCE_DIR) / "assets/scenes/filter_stationary.toml");
+  EXPECT_TRUE(scale_of("auto", astatic));
+  EXPECT_FALSE(scale_of("linear", astatic));
+  EXPECT_TRUE(scale_of("symlog", filter));
+  try {
+    scale_of("log", filter);
+    ADD_FAILURE() << "no error for --torque-scale log";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("--torque-scale"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("auto, linear, symlog"), std::string::npos) << e.what();
+  }
 }
 
 // Independent of the audit: rendered, the outermost ring of pixels is the background colour
