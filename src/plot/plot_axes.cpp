@@ -362,12 +362,14 @@ void PlotAxes::Draw(figure::Figure& figure, const figure::FigureStyle& style,
   }
   // x label below the tick labels' boxes, y label left of the widest one.
   const double x_label_y = y0 - XAxisLabelDrop(fonts, tick_pt, label_pt);
-  figure.items.emplace_back(PageText(x_.label, 0.5 * (x0 + x1), x_label_y, label_pt, style.ink,
-                                     figure::HAlign::kCenter, figure::VAlign::kTop));
+  if (!x_.label.empty())
+    figure.items.emplace_back(PageText(x_.label, 0.5 * (x0 + x1), x_label_y, label_pt, style.ink,
+                                       figure::HAlign::kCenter, figure::VAlign::kTop));
   const double y_label_x =
       x0 - kTickLabelGapPt - MaxLabelWidth(yt, fonts, tick_pt) - kAxisLabelGapPt;
-  figure.items.emplace_back(PageText(y_.label, y_label_x, 0.5 * (y0 + y1), label_pt, style.ink,
-                                     figure::HAlign::kCenter, figure::VAlign::kBottom, 90.0));
+  if (!y_.label.empty())
+    figure.items.emplace_back(PageText(y_.label, y_label_x, 0.5 * (y0 + y1), label_pt, style.ink,
+                                       figure::HAlign::kCenter, figure::VAlign::kBottom, 90.0));
   for (const auto& [ticks, vertical] : {std::pair{&xt, false}, std::pair{&yt, true}}) {
     if (ticks->power_of_ten == 0) continue;
     const std::string factor = "×10" + Superscript(ticks->power_of_ten);

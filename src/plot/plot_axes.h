@@ -90,7 +90,8 @@ class PlotAxes {
   const Ticks& XTicks() const { return x_ticks_; }
   const Ticks& YTicks() const { return y_ticks_; }
 
-  // The frame, inward ticks on all four sides, tick labels below and left, axis labels.
+  // The frame, inward ticks on all four sides, tick labels below and left, axis labels (none
+  // for an empty label).
   void Draw(figure::Figure& figure, const figure::FigureStyle& style,
             const figure::FontSet& fonts) const;
 

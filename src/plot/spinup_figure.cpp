@@ -19,8 +19,9 @@ constexpr double kSpeedLabelOffsetPt = 4.0;
 // Below the inward ticks to a band name's top (the text box reaches ~1.5 pt above its
 // top-aligned anchor: the font's ascender over its cap height).
 constexpr double kBandNameGapPt = 3.0;
-constexpr double kCrowdedPt = 10.0;       // a speed this near the axis start or another
-constexpr double kInsetFraction = 0.4;    // the zoom's box, of the plot's width and height
+constexpr double kCrowdedPt = 10.0;  // a speed this near the axis start or another
+constexpr double kInsetFractions[] = {0.3, 0.22, 0.16};  // the zoom's plot, of the figure's
+constexpr double kInsetMinPt = 15.0;      // the zoom's plot area at least this wide and tall
 constexpr double kInsetTextScale = 0.85;  // the zoom's tick labels, of the figure's
 constexpr int kInsetSamples = 300;
 constexpr double kSymLogThresholdDivisor = 5.0;  // c ≤ the smallest lobe's peak / 5
@@ -145,6 +146,14 @@ CrowdedSpeed FindCrowdedSpeed(const SpinUpAnalysis& analysis, const PlotAxes& ax
   return {};
 }
 
+// The zoom's drawing in `box`: its background, zero line, curve, axes (plot area `inner`,
+// relative to the box) and the speed's marker.
+void DrawSpeedInset(figure::Figure& figure, const figure::Rect& box, const figure::Rect& inner,
+                    const Axis& x, const Axis& y, const OmegaRange& range,
+                    const std::vector<double>& omegas, const std::vector<double>& values,
+                    const StationarySpeed& speed, const figure::FigureStyle& style,
+                    const figure::FontSet& fonts);
+
 // A zoom on a crowded stationary speed (FindCrowdedSpeed): Im N1 over Ω ∈ [Ωs − Δ, Ωs + Δ] on
 // the figure's torque scale, with its zero line and the speed's marker, in the first corner of
 // the plot (lower left, lower right, upper right, upper left; below the band names) that
@@ -158,6 +167,7 @@ void AddCrowdedSpeedInset(figure::Figure& figure, const SpinUpAnalysis& analysis
   if (!crowded.speed || !(crowded.half_width > 0.0)) return;
   figure::FigureStyle style = options.style;
   style.text.tick_label_pt *= kInsetTextScale;
+  style.text.label_pt = 0.0;  // no axis names: the zoom's axes are the figure's
   const double w0 = crowded.speed->omega;
   const OmegaRange range{w0 - crowded.half_width, w0 + crowded.half_width};
   std::vector<double> omegas, values;
@@ -187,11 +197,6 @@ void AddCrowdedSpeedInset(figure::Figure& figure, const SpinUpAnalysis& analysis
   const double edge = options.style.plot.major_tick_pt + 2.0;
   const figure::Rect free{area.x + edge, area.y + edge, area.width - 2 * edge,
                           names_bottom - 2.0 - area.y - edge};
-  const double bw = kInsetFraction * area.width, bh = kInsetFraction * area.height;
-  if (free.width < bw || free.height < bh) return;
-  const figure::Page page{bw / 72.0, bh / 72.0, figure.page.dpi, style.background};
-  const figure::Rect inner = PlotAreaFor(page, x, y, style, fonts, 2.0);
-  if (!(inner.width > 20.0 && inner.height > 15.0)) return;
   const double zero_y = axes.PageY(0.0);
   const auto clear = [&](const figure::Rect& box) {
     if (zero_y > box.y && zero_y < box.y + box.height) return false;
@@ -202,37 +207,61 @@ void AddCrowdedSpeedInset(figure::Figure& figure, const SpinUpAnalysis& analysis
     return std::none_of(taken.begin(), taken.end(),
                         [&](const figure::Rect& t) { return figure::RectsOverlap(t, box); });
   };
-  const double x_left = free.x, x_right = free.x + free.width - bw;
-  const double y_low = free.y, y_high = free.y + free.height - bh;
-  for (const auto& [bx, by] :
-       {std::pair{x_left, y_low}, {x_right, y_low}, {x_right, y_high}, {x_left, y_high}}) {
-    const figure::Rect box{bx, by, bw, bh};
-    if (!clear(box)) continue;
-    AddFilledRect(figure, box, style.background);
-    const PlotAxes zoom({bx + inner.x, by + inner.y, inner.width, inner.height}, x, y, style,
-                        fonts);
-    figure::Polyline zero;
-    zero.points = {zoom.ToPage(range.min, 0.0), zoom.ToPage(range.max, 0.0)};
-    zero.stroke = style.plot.zero_line;
-    zero.id = "zero line";
-    figure.items.emplace_back(std::move(zero));
-    figure::Polyline curve;
-    curve.stroke = style.plot.curve;
-    curve.stroke.width_pt *= 0.8;
-    curve.id = "Im N1 (zoom)";
-    curve.clip = zoom.area();
-    for (std::size_t i = 0; i < omegas.size(); ++i)
-      curve.points.push_back(zoom.ToPage(omegas[i], values[i]));
-    figure.items.emplace_back(std::move(curve));
-    zoom.Draw(figure, style, fonts);
-    figure::MarkerSet marker;
-    marker.positions = {zoom.ToPage(w0, 0.0)};
-    marker.style = crowded.speed->stable ? style.plot.stable_speed : style.plot.unstable_speed;
-    marker.style.size_pt *= 0.8;
-    marker.id = "zoom";
-    figure.items.emplace_back(std::move(marker));
-    return;
+  // The largest zoom (its plot kInsetFractions of the figure's) whose box, with the room of its
+  // tick labels, fits a free corner.
+  for (const double fraction : kInsetFractions) {
+    const double iw = fraction * area.width, ih = fraction * area.height;
+    if (iw < kInsetMinPt || ih < kInsetMinPt) continue;
+    // The tick labels' room, from a page of about the box's size.
+    const figure::Page probe{(iw + 40.0) / 72.0, (ih + 20.0) / 72.0, figure.page.dpi,
+                             style.background};
+    const figure::Rect fit = PlotAreaFor(probe, x, y, style, fonts, 2.0);
+    const double right = probe.WidthPt() - fit.x - fit.width;
+    const figure::Rect inner{fit.x, fit.y, iw, ih};
+    const double bw = fit.x + iw + right, bh = fit.y + ih + 2.0;
+    if (free.width < bw || free.height < bh) continue;
+    const double x_left = free.x, x_right = free.x + free.width - bw;
+    const double y_low = free.y, y_high = free.y + free.height - bh;
+    for (const auto& [bx, by] :
+         {std::pair{x_left, y_low}, {x_right, y_low}, {x_right, y_high}, {x_left, y_high}}) {
+      const figure::Rect box{bx, by, bw, bh};
+      if (clear(box)) {
+        DrawSpeedInset(figure, box, inner, x, y, range, omegas, values, *crowded.speed, style,
+                       fonts);
+        return;
+      }
+    }
   }
+}
+
+void DrawSpeedInset(figure::Figure& figure, const figure::Rect& box, const figure::Rect& inner,
+                    const Axis& x, const Axis& y, const OmegaRange& range,
+                    const std::vector<double>& omegas, const std::vector<double>& values,
+                    const StationarySpeed& speed, const figure::FigureStyle& style,
+                    const figure::FontSet& fonts) {
+  const double bx = box.x, by = box.y, w0 = speed.omega;
+  AddFilledRect(figure, box, style.background);
+  const PlotAxes zoom({bx + inner.x, by + inner.y, inner.width, inner.height}, x, y, style, fonts);
+  figure::Polyline zero;
+  zero.points = {zoom.ToPage(range.min, 0.0), zoom.ToPage(range.max, 0.0)};
+  zero.stroke = style.plot.zero_line;
+  zero.id = "zero line";
+  figure.items.emplace_back(std::move(zero));
+  figure::Polyline curve;
+  curve.stroke = style.plot.curve;
+  curve.stroke.width_pt *= 0.8;
+  curve.id = "Im N1 (zoom)";
+  curve.clip = zoom.area();
+  for (std::size_t i = 0; i < omegas.size(); ++i)
+    curve.points.push_back(zoom.ToPage(omegas[i], values[i]));
+  figure.items.emplace_back(std::move(curve));
+  zoom.Draw(figure, style, fonts);
+  figure::MarkerSet marker;
+  marker.positions = {zoom.ToPage(w0, 0.0)};
+  marker.style = speed.stable ? style.plot.stable_speed : style.plot.unstable_speed;
+  marker.style.size_pt *= 0.8;
+  marker.id = "zoom";
+  figure.items.emplace_back(std::move(marker));
 }
 
 }  // namespace

@@ -148,6 +148,44 @@ TEST(SpinUpLayout, SymLogShowsTheSmallLobeOfTheAstaticRegulator) {
   EXPECT_LT(linear, 0.004);
 }
 
+// On a linear Ω axis (0–300 rad/s) the stable speed 1.034 rad/s sits on the torque axis; its
+// zoom shows the sign change: the zoomed curve runs at least 1 pt below and above the zoom's
+// zero line (its lobe below the speed peaks at S = log10 6 of the zoom's symlog range, several
+// points on any page here).
+TEST(SpinUpLayout, ACrowdedSpeedGetsAZoomThatShowsItsSignChange) {
+  const SpinUpAnalysis& analysis =
+      AnalysisOf(fs::path(GYROPHASE_SOURCE_DIR) / "assets/scenes/astatic_regulator.toml");
+  for (const PageSize& page : kPages) {
+    const figure::Figure f = SpinUpFigure(analysis, OptionsFor(page, false, 100.0));
+    const figure::Polyline* zoom = nullptr;
+    std::vector<const figure::Polyline*> zeros;
+    for (const figure::Item& item : f.items)
+      if (const auto* line = std::get_if<figure::Polyline>(&item)) {
+        if (line->id == "Im N1 (zoom)") zoom = line;
+        if (line->id == "zero line") zeros.push_back(line);
+      }
+    ASSERT_TRUE(zoom) << page.name;
+    ASSERT_EQ(zeros.size(), 2u) << page.name;  // the figure's and the zoom's
+    const double zero_y = zeros.back()->points.front().y();
+    double below = 0.0, above = 0.0;
+    for (const figure::Point& p : zoom->points) {
+      below = std::max(below, zero_y - p.y());
+      above = std::max(above, p.y() - zero_y);
+    }
+    EXPECT_GT(below, 1.0) << page.name;
+    EXPECT_GT(above, 1.0) << page.name;
+  }
+  // The default scene's speeds are far apart: no zoom.
+  const Scene scene = LoadScene(std::nullopt);
+  const figure::Figure plain =
+      SpinUpFigure(AnalyzeSpinUp(MakeSuspension(scene), {scene.spin.rho, scene.spin.sigma}), {});
+  for (const figure::Item& item : plain.items) {
+    if (const auto* line = std::get_if<figure::Polyline>(&item)) {
+      EXPECT_NE(line->id, "Im N1 (zoom)");
+    }
+  }
+}
+
 // --torque-scale overrides the rule both ways; anything but auto, linear, symlog is an input
 // error naming the option.
 TEST(SpinUpLayout, TorqueScaleOptionOverridesTheRule) {
