@@ -20,6 +20,7 @@
 #include "plot/class_labels.h"
 #include "plot/label_placement.h"
 #include "plot/portrait_curves.h"
+#include "plot/portrait_inset.h"
 #include "plot/portrait_items.h"
 #include "plot/portrait_layout.h"
 #include "plot/portrait_legend.h"
@@ -93,6 +94,7 @@ figure::Figure DrawPortrait(const Portrait& portrait, const PortraitFigureOption
                             const std::vector<PortraitCurve>& curves,
                             const PortraitLegends& legends, const std::array<AxisArrow, 4>& axes,
                             const PortraitLayout& layout, const figure::FontSet& fonts,
+                            const std::vector<figure::Point>& inset_circle,
                             std::vector<figure::PagePoint>& axis_names) {
   const figure::FigureStyle& style = options.style;
   const figure::PortraitLook& look = style.portrait;
@@ -117,10 +119,20 @@ figure::Figure DrawPortrait(const Portrait& portrait, const PortraitFigureOption
       figure.items.emplace_back(std::move(line));
     }
   }
+  if (!inset_circle.empty()) {
+    figure::Polyline ring = PortraitLine(inset_circle, true, look.body_axis);
+    ring.behind = figure::Stroke{figure::WithAlpha(look.body_axis.front.color, 0.45),
+                                 look.body_axis.front.width_pt,
+                                 {},
+                                 0.0};
+    ring.id = "inset circle";
+    figure.items.emplace_back(std::move(ring));
+  }
   const std::vector<figure::Point> arrows =
       options.flow_arrows ? AddFlowArrows(figure, curves, equilibrium_points, look)
                           : std::vector<figure::Point>{};
   std::vector<figure::Point> drawn = equilibrium_points;
+  drawn.insert(drawn.end(), inset_circle.begin(), inset_circle.end());
   for (const PortraitCurve& curve : curves)
     drawn.insert(drawn.end(), curve.points.begin(), curve.points.end());
   drawn.insert(drawn.end(), arrows.begin(), arrows.end());
@@ -128,8 +140,10 @@ figure::Figure DrawPortrait(const Portrait& portrait, const PortraitFigureOption
   axis_names.clear();
   for (const figure::Point& p : names) axis_names.push_back(figure::Project(layout.view, p));
   AddEquilibria(figure, equilibria, look);
+  PortraitLegends listed = legends;
   if (options.class_labels) {
     std::vector<figure::Point> avoid = equilibrium_points;
+    avoid.insert(avoid.end(), inset_circle.begin(), inset_circle.end());
     avoid.insert(avoid.end(), arrows.begin(), arrows.end());
     avoid.insert(avoid.end(), names.begin(), names.end());
     const TextExtent box =
@@ -137,15 +151,27 @@ figure::Figure DrawPortrait(const Portrait& portrait, const PortraitFigureOption
     // The axis names set so far: their boxes where AddBodyAxes put them.
     std::vector<figure::Rect> texts;
     for (std::size_t k = 0; k < axes.size(); ++k)
-      texts.push_back(
-          PortraitTextExtent(fonts, figure::Font::kSerifItalic, axes[k].name, AxisLabelPt(style))
-              .At(axis_names[k].x_pt, axis_names[k].y_pt));
-    AddClassLabels(
-        figure,
-        PlaceClassLabels(figure.views[kSphereView], curves, equilibrium_points, avoid, box, texts),
-        style);
+      if (!axes[k].end_on)
+        texts.push_back(
+            PortraitTextExtent(fonts, figure::Font::kSerifItalic, axes[k].name, AxisLabelPt(style))
+                .At(axis_names[k].x_pt, axis_names[k].y_pt));
+    const std::vector<ClassLabel> labels =
+        PlaceClassLabels(figure.views[kSphereView], curves, equilibrium_points, avoid, box, texts);
+    AddClassLabels(figure, labels, style);
+    // A class whose label found no place keeps its legend entry without the number (the box
+    // keeps the numbered entry's size: the layout was planned with it).
+    for (const char* digit : {"1", "2", "3"}) {
+      if (std::any_of(labels.begin(), labels.end(),
+                      [&](const ClassLabel& l) { return std::string(l.digit) == digit; }))
+        continue;
+      const std::string suffix = std::string(" (") + digit + ")";
+      for (LegendEntry& entry : listed.classes)
+        if (entry.text.size() > suffix.size() &&
+            entry.text.compare(entry.text.size() - suffix.size(), suffix.size(), suffix) == 0)
+          entry.text.erase(entry.text.size() - suffix.size());
+    }
   }
-  AddPortraitLegends(figure, legends, layout.classes, layout.markers, style, fonts);
+  AddPortraitLegends(figure, listed, layout.classes, layout.markers, style, fonts);
   if (layout.left_out) {
     figure.notes.push_back("the legend does not fit beside the sphere on a " +
                            FormatInches(options.width_in) + " x " +
@@ -157,31 +183,116 @@ figure::Figure DrawPortrait(const Portrait& portrait, const PortraitFigureOption
 
 }  // namespace
 
+namespace {
+
+// The families on the page of the figure's first plan (every orbit offered taking part in the
+// legends), with the orbits to draw chosen.
+std::vector<FamilyOnPage> FamiliesOnPage(const Portrait& portrait,
+                                         const PortraitFigureOptions& options,
+                                         const figure::FontSet& fonts) {
+  const figure::Page page{options.width_in, options.height_in, options.dpi,
+                          options.style.background};
+  const PortraitLegends legends =
+      options.legend ? PortraitLegendsOf(CurvesOf(portrait), portrait.equilibria.equilibria,
+                                         options.style.portrait, options.class_labels)
+                     : PortraitLegends{};
+  std::vector<figure::Point> equilibria;
+  for (const Equilibrium& e : portrait.equilibria.equilibria) equilibria.push_back(e.n);
+  const figure::Camera camera{options.azimuth_deg, options.elevation_deg, figure::Point::Zero(),
+                              kPortraitHalfExtent};
+  const PortraitLayout layout =
+      PlanPortraitLayout(legends, page, camera, BodyAxes(portrait.energy.d, options.style, camera),
+                         equilibria, options.style, fonts);
+  return MeasureFamilies(portrait, layout.view, options.orbits_per_family);
+}
+
+// "the seam orbits" / "the orbits about the minimum at n = (0.12, −0.5, 0.86)".
+std::string FamilyName(const Portrait& portrait, const OrbitFamily& family) {
+  if (family.orbit_class == OrbitClass::kSeam) return "the seam orbits (3)";
+  std::ostringstream out;
+  out << std::fixed << std::setprecision(3) << "the orbits about ";
+  const auto& eq = portrait.equilibria.equilibria;
+  for (std::size_t k = 0; k < family.around.size(); ++k) {
+    const Equilibrium& e = eq[static_cast<std::size_t>(family.around[k])];
+    out << (k ? " and " : "") << "the "
+        << (e.type == EquilibriumType::kMinimum ? "minimum" : "maximum") << " at n = (" << e.n.x()
+        << ", " << e.n.y() << ", " << e.n.z() << ")";
+  }
+  return out.str();
+}
+
+}  // namespace
+
+std::vector<FamilyOnPage> PortraitFamiliesOnPage(const Portrait& portrait,
+                                                 const PortraitFigureOptions& options) {
+  return FamiliesOnPage(portrait, options, figure::FontSet(options.font_directory));
+}
+
 figure::Figure PortraitFigure(const Portrait& portrait, const PortraitFigureOptions& options) {
   const figure::FontSet fonts(options.font_directory);
   const figure::Page page{options.width_in, options.height_in, options.dpi,
                           options.style.background};
-  const std::vector<PortraitCurve> curves = CurvesOf(portrait);
-  const PortraitLegends legends =
-      options.legend ? PortraitLegendsOf(curves, portrait.equilibria.equilibria,
-                                         options.style.portrait, options.class_labels)
-                     : PortraitLegends{};
-  const std::array<AxisArrow, 4> axes = BodyAxes(portrait.energy.d, options.style);
+  const std::vector<FamilyOnPage> families = FamiliesOnPage(portrait, options, fonts);
+  const std::vector<int> chosen = ChosenOrbits(families);
+  const std::vector<PortraitCurve> curves = CurvesOf(portrait, chosen);
   const figure::Camera camera{options.azimuth_deg, options.elevation_deg, figure::Point::Zero(),
                               kPortraitHalfExtent};
+  const std::array<AxisArrow, 4> axes = BodyAxes(portrait.energy.d, options.style, camera);
+  std::vector<figure::Point> equilibria;
+  for (const Equilibrium& e : portrait.equilibria.equilibria) equilibria.push_back(e.n);
+  // The inset for the thin families, planned on the first plan's view; its legends list the
+  // classes it shows as well.
+  std::optional<InsetPlan> inset;
+  if (options.orbits_per_family > 0) {
+    const PortraitLayout first =
+        PlanPortraitLayout({}, page, camera, axes, equilibria, options.style, fonts);
+    inset = PlanInset(families, first.view, options.orbits_per_family, InsetSide(page));
+  }
+  const auto legends_of = [&](bool with_inset) {
+    if (!options.legend) return PortraitLegends{};
+    std::vector<int> listed = chosen;
+    for (const FamilyOnPage& f : families)
+      if (with_inset && inset &&
+          std::find(inset->families.begin(), inset->families.end(), f.family) !=
+              inset->families.end())
+        listed.insert(listed.end(), f.orbits.begin(), f.orbits.end());
+    std::sort(listed.begin(), listed.end());
+    PortraitLegends l =
+        PortraitLegendsOf(CurvesOf(portrait, listed), portrait.equilibria.equilibria,
+                          options.style.portrait, options.class_labels);
+    for (const AxisArrow& arrow : axes)
+      if (arrow.end_on) l.markers.push_back({EndOnText(arrow), std::nullopt, std::nullopt});
+    return l;
+  };
+  PortraitLegends legends = legends_of(true);
+  std::optional<figure::Rect> inset_size;
+  if (inset) inset_size = InsetSize(page, options.style, fonts);
   // The plan assumes each axis name beyond its tip; where AddBodyAxes sets a name elsewhere
   // (beside a crowded tip, off a curve), the next plan takes the names where they went, as
   // offsets from their tips in points (which do not scale with the sphere), until the names
   // stay where the plan put them (at most kLayoutPasses plans).
-  std::vector<figure::Point> equilibria;
-  for (const Equilibrium& e : portrait.equilibria.equilibria) equilibria.push_back(e.n);
   std::optional<std::array<Eigen::Vector2d, 4>> offsets;
   figure::Figure figure;
+  std::vector<int> shown;  // the families the inset shows
+  bool keyless = false;    // no legend drawn
   for (int pass = 0; pass < kLayoutPasses; ++pass) {
-    const PortraitLayout layout =
-        PlanPortraitLayout(legends, page, camera, axes, equilibria, options.style, fonts, offsets);
+    PortraitLayout layout = PlanPortraitLayout(legends, page, camera, axes, equilibria,
+                                               options.style, fonts, offsets, inset_size);
+    if (layout.inset_left_out) {  // no room: the legends without the inset's classes
+      inset_size.reset();
+      legends = legends_of(false);
+      layout = PlanPortraitLayout(legends, page, camera, axes, equilibria, options.style, fonts,
+                                  offsets);
+    }
+    keyless = !options.legend || layout.left_out;
     std::vector<figure::PagePoint> names;
-    figure = DrawPortrait(portrait, options, curves, legends, axes, layout, fonts, names);
+    const std::vector<figure::Point> circle = layout.inset
+                                                  ? InsetCircle(*inset, layout.view, *layout.inset)
+                                                  : std::vector<figure::Point>{};
+    figure = DrawPortrait(portrait, options, curves, legends, axes, layout, fonts, circle, names);
+    shown = layout.inset ? AddInset(figure, *inset, *layout.inset, portrait, chosen,
+                                    options.orbits_per_family, options.style)
+                         : std::vector<int>{};
     std::array<Eigen::Vector2d, 4> found;
     for (std::size_t k = 0; k < axes.size(); ++k) {
       const figure::PagePoint tip =
@@ -193,6 +304,22 @@ figure::Figure PortraitFigure(const Portrait& portrait, const PortraitFigureOpti
       settled = ((*offsets)[k] - found[k]).norm() < 0.01;
     if (settled) break;
     offsets = found;
+  }
+  for (const AxisArrow& arrow : axes)
+    if (arrow.end_on && keyless)
+      figure.notes.push_back(EndOnText(arrow) + ": seen end on, its arrow is not drawn");
+  for (const FamilyOnPage& f : families) {
+    if (!f.thin || std::find(shown.begin(), shown.end(), f.family) != shown.end()) continue;
+    std::ostringstream note;
+    note << std::setprecision(2)
+         << FamilyName(portrait, portrait.reeb_graph.families[static_cast<std::size_t>(f.family)])
+         << " span " << f.width_pt << " pt on this page, too thin to draw one clear of its bounds ("
+         << 2 * kMinOrbitSpacingPt << " pt), and "
+         << (!inset                         ? "no inset magnifies them enough"
+             : !shown.empty() || inset_size ? "they lie outside the inset"
+                                            : "the page has no room for an inset")
+         << ": none is drawn (a larger page or another --camera may show them)";
+    figure.notes.push_back(note.str());
   }
   return figure;
 }
