@@ -2,13 +2,14 @@
 // (assets/scenes) × the common page sizes {2.5 in, 3.5 in, 89 mm, 7 × 5 in, 7 in} × {paper,
 // colour} × cameras {default, 0,90, 0,0, 200,35}, checked with the layout audit
 // (figure/layout_audit.h) — nothing off the page, no text over text, no label over a curve it
-// does not name, the content centred on the page across — and, independently of the audit, on rendered pixels: the outer ring of pixels
-// is background.
+// does not name, the content centred on the page across — and, independently of the audit, on
+// rendered pixels: the outer ring of pixels is background.
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <map>
@@ -36,6 +37,14 @@ constexpr PageSize kPages[] = {{"2.5in", 2.5, 2.5},
                                {"7in", 7.0, 7.0}};
 constexpr std::pair<double, double> kCameras[] = {
     {50.0, 20.0}, {0.0, 90.0}, {0.0, 0.0}, {200.0, 35.0}};
+
+// Every `stride`-th figure of the matrix is checked: GYROPHASE_LAYOUT_STRIDE (default 1, every
+// figure; the asan preset sets 4, so that the sanitised suite exercises the same code on a
+// quarter of the figures in CI's time).
+int Stride() {
+  const char* env = std::getenv("GYROPHASE_LAYOUT_STRIDE");
+  return env ? std::max(1, std::atoi(env)) : 1;
+}
 
 std::vector<fs::path> ShippedScenes() {
   std::vector<fs::path> scenes;
@@ -72,12 +81,13 @@ PortraitFigureOptions OptionsFor(const PageSize& page, figure::StyleName style,
 
 TEST(LayoutMatrix, NothingOffThePageNoTextOverTextOrCurvesContentCentredAcross) {
   const figure::FontSet fonts;
-  int figures = 0, entries = 0, label_curve = 0;
+  int figures = 0, entries = 0, label_curve = 0, index = 0;
   std::map<std::string, int> crossed_by_label;
   for (const fs::path& scene : ShippedScenes()) {
     for (const PageSize& page : kPages) {
       for (figure::StyleName style : {figure::StyleName::kPaper, figure::StyleName::kColor}) {
         for (const auto& camera : kCameras) {
+          if (index++ % Stride() != 0) continue;
           const figure::Figure f =
               PortraitFigure(PortraitOf(scene), OptionsFor(page, style, camera, 100.0));
           const figure::LayoutAudit audit = figure::AuditLayout(f, fonts);
@@ -118,7 +128,7 @@ TEST(LayoutMatrix, NothingOffThePageNoTextOverTextOrCurvesContentCentredAcross) 
       }
     }
   }
-  EXPECT_EQ(figures, 8 * 5 * 2 * 4);
+  EXPECT_EQ(figures, (8 * 5 * 2 * 4 + Stride() - 1) / Stride());
   std::cout << figures << " figures, " << entries << " audited items, " << label_curve
             << " labels crossed by a curve they do not name\n";
   for (const auto& [label, count] : crossed_by_label)
@@ -128,9 +138,11 @@ TEST(LayoutMatrix, NothingOffThePageNoTextOverTextOrCurvesContentCentredAcross) 
 // Independent of the audit: rendered, every figure's outermost ring of pixels is the
 // background colour (within 8-bit rounding), so nothing drawn reaches the page's edge.
 TEST(LayoutMatrix, TheOuterRingOfPixelsIsBackground) {
+  int index = 0;
   for (const fs::path& scene : ShippedScenes()) {
     for (const PageSize& page : {kPages[0], kPages[3]}) {
       for (const auto& camera : kCameras) {
+        if (index++ % Stride() != 0) continue;
         const PortraitFigureOptions o = OptionsFor(page, figure::StyleName::kColor, camera, 60.0);
         const figure::Image image = testing::RendererFor(render::Backend::kOsmesa)
                                         .Render(PortraitFigure(PortraitOf(scene), o));
