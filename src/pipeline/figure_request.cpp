@@ -37,6 +37,8 @@ constexpr FigureOptionSpec kSpecs[] = {
     {"orbits", "N", "Representative orbits per family", true, false, false, false},
     {"levels", "U,...", "Orbits at these levels U in every family holding them (not with --orbits)",
      true, false, false, false},
+    {"projection", "KIND", "orthographic, two-hemispheres (near and far discs) or equal-area", true,
+     false, false, false},
     {"no-legend", nullptr, "Leave out the legend", true, false, false, false},
     {"no-labels", nullptr, "Leave out the class labels 1, 2, 3 (figure-eight, centre, seam orbit)",
      true, false, false, false},
@@ -244,6 +246,7 @@ std::string DefaultText(FigureCommand command, std::string_view option) {
   if (option == "backend") return render::BackendName(d.backend);
   if (option == "max-framebuffer-mib") return std::to_string(d.max_framebuffer_mib);
   if (option == "orbits") return std::to_string(d.orbits);
+  if (option == "projection") return ToString(d.projection);
   if (option == "view") return ToString(d.view);
   if (option == "fps") return std::to_string(d.fps);
   if (option == "duration") return Number(d.duration_s);
@@ -281,6 +284,16 @@ FigureRequest ParseFigureRequest(FigureCommand command, const std::vector<Reques
   exclusive("periods", "t-end");
 
   FigureRequest r = DefaultFigureRequest(command);
+  if (has("projection")) {
+    try {
+      r.projection = plot::ParseProjection(get("projection").value);
+    } catch (const InputError&) {
+      p.Fail("projection", get("projection").value, "orthographic, two-hemispheres, equal-area");
+    }
+  }
+  // Two discs side by side: the default page is twice as wide (7 × 3.5 in, double column).
+  FigureRequest d = DefaultFigureRequest(command);
+  if (r.projection == plot::Projection::kTwoHemispheres) r.width_in = d.width_in *= 2.0;
   if (has("style")) {
     try {
       r.style = figure::ParseStyleName(get("style").value);
@@ -289,7 +302,6 @@ FigureRequest ParseFigureRequest(FigureCommand command, const std::vector<Reques
     }
   }
   if (has("dpi")) r.dpi = p.Positive(get("dpi"), "a positive resolution, e.g. 300 or 600");
-  const FigureRequest d = DefaultFigureRequest(command);
   if (has("size")) {
     try {
       const figure::PageSizeIn size = figure::ParsePageSize(get("size").value);
@@ -395,6 +407,8 @@ std::string FigureRequest::Describe() const {
       out << " levels=";
       for (std::size_t i = 0; i < levels.size(); ++i) out << (i ? "," : "") << levels[i];
     }
+    if (projection != plot::Projection::kOrthographic)
+      out << " projection=" << ToString(projection);
     if (!legend) out << " legend=off";
     if (!class_labels) out << " labels=off";
   }

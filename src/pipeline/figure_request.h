@@ -13,7 +13,8 @@
 //             layout (line weights, text) is the default one at any pixel count.
 //   camera    AZ,EL in degrees, −90 <= EL <= 90 (portrait, animate)
 //   render    backend (osmesa | egl | auto), max-framebuffer-mib
-//   portrait  orbits (per family) or levels (U1,U2,...), no-legend, no-labels
+//   portrait  orbits (per family) or levels (U1,U2,...), projection (orthographic |
+//             two-hemispheres | equal-area), no-legend, no-labels
 //   spinup    log-omega, omega-min, omega-max (rad/s), torque-scale (auto, linear, symlog)
 //   animate   view (nutation | drift | spinup | compare), fps, duration (s), periods or t-end
 //             (s), from and from2 (x,y,z), still (a frame index)
@@ -35,6 +36,7 @@
 
 #include "figure/figure_style.h"
 #include "pipeline/animation.h"
+#include "plot/portrait_figure.h"
 #include "render/context.h"
 #include "render/renderer.h"
 
@@ -78,6 +80,7 @@ struct FigureRequest {
   std::vector<double> levels;  // U, instead of orbits
   bool legend = true;
   bool class_labels = true;
+  plot::Projection projection = plot::Projection::kOrthographic;
   // spinup
   bool log_omega = false;
   std::optional<double> omega_min, omega_max;  // rad/s

@@ -43,6 +43,7 @@ plot::PortraitFigureOptions PortraitFigureOptionsOf(const FigureRequest& request
   options.legend = request.legend;
   options.class_labels = request.class_labels;
   options.orbits_per_family = request.levels.empty() ? request.orbits : 0;
+  options.projection = request.projection;
   return options;
 }
 

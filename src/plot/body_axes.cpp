@@ -82,20 +82,7 @@ std::vector<figure::Point> AddBodyAxes(figure::Figure& figure,
   std::vector<PageSegment> segments;
   for (const AxisArrow& arrow : arrows) segments.push_back(ProjectedArrow(view, arrow));
   LabelSurroundings around;
-  // The drawn points on the page, with points added along each step of a curve so that they
-  // lie at most 1 pt apart (a curve crossing a label's box leaves a point in it).
-  for (std::size_t i = 0; i < drawn.size(); ++i) {
-    const figure::PagePoint p = figure::Project(view, drawn[i]);
-    around.drawn.push_back(p);
-    if (i == 0) continue;
-    const figure::PagePoint q = figure::Project(view, drawn[i - 1]);
-    const double step = PageDistance(p, q);
-    if (step > 20.0) continue;  // not one curve's step (the next curve, a marker)
-    for (int k = 1; k < static_cast<int>(std::ceil(step)); ++k) {
-      const double t = k / std::ceil(step);
-      around.drawn.push_back({q.x_pt + t * (p.x_pt - q.x_pt), q.y_pt + t * (p.y_pt - q.y_pt), 0.0});
-    }
-  }
+  around.drawn = DensePagePoints(view, drawn);
   for (const PageSegment& s : segments)  // the arrows' shafts and heads are drawn too
     for (int k = 0; k <= 8; ++k)
       around.drawn.push_back({s.a.x_pt + (s.b.x_pt - s.a.x_pt) * k / 8.0,

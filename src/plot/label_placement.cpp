@@ -9,6 +9,24 @@
 
 namespace gyrophase::plot {
 
+std::vector<figure::PagePoint> DensePagePoints(const figure::View& view,
+                                               const std::vector<figure::Point>& drawn) {
+  std::vector<figure::PagePoint> out;
+  for (std::size_t i = 0; i < drawn.size(); ++i) {
+    const figure::PagePoint p = figure::Project(view, drawn[i]);
+    out.push_back(p);
+    if (i == 0) continue;
+    const figure::PagePoint q = figure::Project(view, drawn[i - 1]);
+    const double step = PageDistance(p, q);
+    if (step > 20.0) continue;  // not one curve's step (the next curve, a marker)
+    for (int k = 1; k < static_cast<int>(std::ceil(step)); ++k) {
+      const double t = k / std::ceil(step);
+      out.push_back({q.x_pt + t * (p.x_pt - q.x_pt), q.y_pt + t * (p.y_pt - q.y_pt), 0.0});
+    }
+  }
+  return out;
+}
+
 double PageDistance(const figure::PagePoint& p, const figure::PagePoint& q) {
   return std::hypot(p.x_pt - q.x_pt, p.y_pt - q.y_pt);
 }

@@ -62,6 +62,13 @@ struct LabelSurroundings {
   figure::Rect area;
 };
 
+// The page points of `drawn` (world points of `view`, in drawing order: curves as runs of
+// consecutive points, then markers), with points added along each step shorter than 20 pt (a
+// curve's, not a jump to the next curve or a marker) so that they lie at most 1 pt apart: a
+// curve crossing a label's box leaves a point in it.
+std::vector<figure::PagePoint> DensePagePoints(const figure::View& view,
+                                               const std::vector<figure::Point>& drawn);
+
 // The centre of the label of `arrow` (running from a to its tip b). Without surroundings:
 // `gap_pt` beyond the tip along the arrow (along page +y for an arrow of zero length), when
 // that keeps `separation_pt` from every segment of `others` and every point of `placed`

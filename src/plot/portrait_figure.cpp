@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "figure/view.h"
+#include "model/error.h"
 #include "plot/body_axes.h"
 #include "plot/class_labels.h"
 #include "plot/label_placement.h"
@@ -24,68 +25,17 @@
 #include "plot/portrait_items.h"
 #include "plot/portrait_layout.h"
 #include "plot/portrait_legend.h"
+#include "plot/portrait_projections.h"
 
 namespace gyrophase::plot {
 namespace {
 
-constexpr double kFlowArrowClearancePt = 6.0;  // an orbit's arrow from the equilibria
-constexpr int kLayoutPasses = 4;               // plans of the layout (PortraitFigure)
-
-figure::Point Direction(const std::vector<figure::Point>& points, std::size_t i) {
-  const std::size_t next = std::min(i + 1, points.size() - 1), prev = next - 1;
-  return points[next] - points[prev];
-}
+constexpr int kLayoutPasses = 4;  // plans of the layout (PortraitFigure)
 
 std::string FormatInches(double inches) {
   std::ostringstream out;
   out << std::setprecision(3) << inches;
   return out.str();
-}
-
-// One arrow head per curve of at least 4 points, in the colour of its class (faded behind the
-// sphere): on an orbit at its point nearest the viewer clear of the equilibria, on a separatrix
-// branch mid-way along it. Returns the arrows' positions.
-std::vector<figure::Point> AddFlowArrows(figure::Figure& figure,
-                                         const std::vector<PortraitCurve>& curves,
-                                         const std::vector<figure::Point>& equilibria,
-                                         const figure::PortraitLook& look) {
-  const figure::View& view = figure.views[kSphereView];
-  std::vector<figure::Point> positions;
-  for (CurveClass c : kCurveDrawingOrder) {
-    figure::MarkerSet arrows = PortraitMarkers(look.flow_arrow);
-    const figure::Rgba color = StyleOf(look, c).front.color;
-    arrows.style.fill = arrows.style.edge = color;
-    if (arrows.behind) arrows.behind->fill = arrows.behind->edge = figure::WithAlpha(color, 0.45);
-    for (const PortraitCurve& curve : curves) {
-      if (curve.curve_class != c || curve.points.size() < 4) continue;
-      const std::size_t i =
-          curve.closed
-              ? static_cast<std::size_t>(std::max(
-                    0, FrontPointAwayFrom(view, curve.points, equilibria, kFlowArrowClearancePt)))
-              : curve.points.size() / 2;
-      arrows.positions.push_back(curve.points[i]);
-      arrows.directions.push_back(Direction(curve.points, i));
-      positions.push_back(curve.points[i]);
-    }
-    if (!arrows.positions.empty()) figure.items.emplace_back(std::move(arrows));
-  }
-  return positions;
-}
-
-// Minima, maxima, saddles: one marker set each (those that occur).
-void AddEquilibria(figure::Figure& figure, const std::vector<Equilibrium>& equilibria,
-                   const figure::PortraitLook& look) {
-  figure::MarkerSet minima = PortraitMarkers(look.minimum), maxima = PortraitMarkers(look.maximum),
-                    saddles = PortraitMarkers(look.saddle);
-  for (const Equilibrium& e : equilibria) {
-    figure::MarkerSet& set = e.type == EquilibriumType::kSaddle    ? saddles
-                             : e.type == EquilibriumType::kMinimum ? minima
-                                                                   : maxima;
-    set.positions.push_back(e.n);
-  }
-  for (figure::MarkerSet* set : {&minima, &maxima, &saddles}) {
-    if (!set->positions.empty()) figure.items.emplace_back(std::move(*set));
-  }
 }
 
 // What the figure draws once its layout is planned; `axis_names` gets the page points of the
@@ -144,6 +94,10 @@ figure::Figure DrawPortrait(const Portrait& portrait, const PortraitFigureOption
   if (options.class_labels) {
     std::vector<figure::Point> avoid = equilibrium_points;
     avoid.insert(avoid.end(), inset_circle.begin(), inset_circle.end());
+    for (const AxisArrow& a : axes)  // the shafts
+      if (!a.end_on)
+        for (int k = 0; k <= 12; ++k)
+          avoid.push_back((kAxisFrom + (a.length - kAxisFrom) * k / 12.0) * a.direction);
     avoid.insert(avoid.end(), arrows.begin(), arrows.end());
     avoid.insert(avoid.end(), names.begin(), names.end());
     const TextExtent box = PortraitTextExtent(fonts, kSymbolFont, "3", style.text.number_pt);
@@ -222,12 +176,67 @@ std::string FamilyName(const Portrait& portrait, const OrbitFamily& family) {
 
 }  // namespace
 
+std::string ThinFamilyNote(const Portrait& portrait, const FamilyOnPage& family,
+                           const std::string& why) {
+  std::ostringstream note;
+  note << std::setprecision(2)
+       << FamilyName(portrait,
+                     portrait.reeb_graph.families[static_cast<std::size_t>(family.family)])
+       << " span " << family.width_pt
+       << " pt on this page, too thin to draw one clear of its bounds (" << 2 * kMinOrbitSpacingPt
+       << " pt), and " << why
+       << ": none is drawn (a larger page or another --camera may show them)";
+  return note.str();
+}
+
+PortraitLegends KeepParts(PortraitLegends legends, LegendParts parts) {
+  if (parts == LegendParts::kClasses) {  // the markers' rows that say where axes point stay
+    for (const LegendEntry& e : legends.markers)
+      if (!e.line && !e.marker) legends.classes.push_back(e);
+    legends.markers.clear();
+  }
+  if (parts == LegendParts::kMarkers) legends.classes.clear();
+  return legends;
+}
+
 std::vector<FamilyOnPage> PortraitFamiliesOnPage(const Portrait& portrait,
                                                  const PortraitFigureOptions& options) {
   return FamiliesOnPage(portrait, options, figure::FontSet(options.font_directory));
 }
 
+Projection ParseProjection(std::string_view name) {
+  if (name == "orthographic") return Projection::kOrthographic;
+  if (name == "two-hemispheres") return Projection::kTwoHemispheres;
+  if (name == "equal-area") return Projection::kEqualArea;
+  throw InputError("projection '" + std::string(name) +
+                   "' is unknown; allowed: orthographic, two-hemispheres, equal-area");
+}
+
+const char* ToString(Projection projection) {
+  switch (projection) {
+    case Projection::kOrthographic:
+      return "orthographic";
+    case Projection::kTwoHemispheres:
+      return "two-hemispheres";
+    case Projection::kEqualArea:
+      return "equal-area";
+  }
+  return "?";
+}
+
 figure::Figure PortraitFigure(const Portrait& portrait, const PortraitFigureOptions& options) {
+  switch (options.projection) {
+    case Projection::kTwoHemispheres:
+      return TwoHemispheresFigure(portrait, options);
+    case Projection::kEqualArea:
+      return EqualAreaFigure(portrait, options);
+    case Projection::kOrthographic:
+      break;
+  }
+  return OrthographicFigure(portrait, options);
+}
+
+figure::Figure OrthographicFigure(const Portrait& portrait, const PortraitFigureOptions& options) {
   const figure::FontSet fonts(options.font_directory);
   const figure::Page page{options.width_in, options.height_in, options.dpi,
                           options.style.background};
@@ -263,7 +272,7 @@ figure::Figure PortraitFigure(const Portrait& portrait, const PortraitFigureOpti
                                           options.class_labels, options.flow_arrows && key, key);
     for (const AxisArrow& arrow : axes)
       if (arrow.end_on) l.markers.push_back({EndOnText(arrow), std::nullopt, std::nullopt});
-    return l;
+    return KeepParts(std::move(l), options.legend_parts);
   };
   std::optional<figure::Rect> inset_size;
   if (inset) inset_size = InsetSize(page, options.style, fonts);
@@ -316,16 +325,10 @@ figure::Figure PortraitFigure(const Portrait& portrait, const PortraitFigureOpti
       figure.notes.push_back(EndOnText(arrow) + ": seen end on, its arrow is not drawn");
   for (const FamilyOnPage& f : families) {
     if (!f.thin || std::find(shown.begin(), shown.end(), f.family) != shown.end()) continue;
-    std::ostringstream note;
-    note << std::setprecision(2)
-         << FamilyName(portrait, portrait.reeb_graph.families[static_cast<std::size_t>(f.family)])
-         << " span " << f.width_pt << " pt on this page, too thin to draw one clear of its bounds ("
-         << 2 * kMinOrbitSpacingPt << " pt), and "
-         << (!inset         ? "no inset magnifies them enough"
-             : placed_inset ? "they lie outside the inset"
-                            : "the page has no room for an inset")
-         << ": none is drawn (a larger page or another --camera may show them)";
-    figure.notes.push_back(note.str());
+    figure.notes.push_back(ThinFamilyNote(portrait, f,
+                                          !inset         ? "no inset magnifies them enough"
+                                          : placed_inset ? "they lie outside the inset"
+                                                         : "the page has no room for an inset"));
   }
   return figure;
 }

@@ -35,6 +35,7 @@
 // Failure: InputError from FontSet when the DejaVu fonts are missing (fonts-dejavu-core).
 
 #include <filesystem>
+#include <string_view>
 #include <vector>
 
 #include "figure/figure.h"
@@ -54,6 +55,22 @@ inline constexpr int kFigureOrbitsPerFamily = 4;
 // Levels traced per orbit drawn, for the choice by page spacing to choose from.
 inline constexpr int kFigureCandidatesPerOrbit = 3;
 
+// How the sphere goes onto the page (--projection):
+// - kOrthographic: the sphere seen from the camera, the far side drawn subdued through it;
+// - kTwoHemispheres: two discs side by side, the near hemisphere from the camera and the far one
+//   from the opposite side (azimuth + 180°, elevation negated), each drawn in front only, the
+//   same orbits in both; the curve legend in the near disc, the marker legend in the far one;
+// - kEqualArea: the whole sphere on one disc by Lambert's azimuthal equal-area map centred on
+//   the camera direction (portrait_map.h): the near hemisphere inside the dashed circle of
+//   radius 1/√2 of the disc, the far one in the ring outside it, the antipode on the rim; the
+//   body axes and d as marked points.
+enum class Projection { kOrthographic, kTwoHemispheres, kEqualArea };
+Projection ParseProjection(std::string_view name);  // InputError naming the allowed ones
+const char* ToString(Projection projection);        // "orthographic", "two-hemispheres", ...
+
+// Which legends a figure draws (two-hemispheres puts one in each disc).
+enum class LegendParts { kBoth, kClasses, kMarkers };
+
 struct PortraitFigureOptions {
   figure::FigureStyle style = figure::MakeStyle(figure::StyleName::kPaper);
   double width_in = figure::kSingleColumnIn;
@@ -68,6 +85,8 @@ struct PortraitFigureOptions {
   // levels per family), at most this many per family, chosen by their spacing on the page
   // (orbit_choice.h); 0: every orbit of the portrait.
   int orbits_per_family = 0;
+  Projection projection = Projection::kOrthographic;
+  LegendParts legend_parts = LegendParts::kBoth;
   std::filesystem::path font_directory = figure::kDejaVuDirectory;  // for measuring legend text
 };
 

@@ -11,6 +11,8 @@
 #include "figure/figure_style.h"
 #include "figure/text_layout.h"
 #include "plot/label_placement.h"
+#include "plot/portrait_curves.h"
+#include "portrait/equilibria.h"
 
 namespace gyrophase::plot {
 
@@ -40,6 +42,18 @@ TextExtent PortraitTextExtent(const figure::FontSet& fonts, figure::Font font,
 
 // An empty marker set of the sphere's view in `look` (positions to be added).
 figure::MarkerSet PortraitMarkers(const figure::MarkerLook& look);
+
+// One arrow head per curve of at least 4 points, in the colour of its class (faded behind the
+// sphere): on a closed curve at its point nearest the viewer clear of the equilibria, on an
+// open one mid-way along it. Returns the arrows' positions.
+std::vector<figure::Point> AddFlowArrows(figure::Figure& figure,
+                                         const std::vector<PortraitCurve>& curves,
+                                         const std::vector<figure::Point>& equilibria,
+                                         const figure::PortraitLook& look);
+
+// Minima, maxima, saddles at their `n`: one marker set each (those that occur).
+void AddEquilibria(figure::Figure& figure, const std::vector<Equilibrium>& equilibria,
+                   const figure::PortraitLook& look);
 
 // A disc of kLabelDiscPt in `background` at `at` in frame `view` (a view or kPageFrame), to set
 // a label on over the orbits.

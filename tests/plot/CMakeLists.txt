@@ -1,5 +1,6 @@
 gyrophase_add_test(test_plot
   SOURCES plot_axes_test.cpp label_placement_test.cpp class_labels_test.cpp orbit_choice_test.cpp
+  portrait_map_test.cpp
   animation_figures_test.cpp
   LIBS gyrophase_plot)
 # Figure builders rendered and checked pixel by pixel (both backends).

@@ -160,5 +160,44 @@ TEST(LayoutMatrix, TheOuterRingOfPixelsIsBackground) {
   }
 }
 
+// The whole-sphere projections (portrait_figure.h, Projection) over every shipped scene × {3.5 in,
+// 7 × 5 in} × {default camera, 200,35}: the same audit, and independently of it the outer ring of
+// pixels.
+TEST(LayoutMatrix, WholeSphereProjectionsKeepTheSameRules) {
+  const figure::FontSet fonts;
+  int index = 0, figures = 0;
+  for (const fs::path& scene : ShippedScenes()) {
+    for (Projection projection : {Projection::kTwoHemispheres, Projection::kEqualArea}) {
+      for (const PageSize& page : {kPages[1], kPages[3]}) {
+        for (const auto& camera : {kCameras[0], kCameras[3]}) {
+          if (index++ % Stride() != 0) continue;
+          PortraitFigureOptions o = OptionsFor(page, figure::StyleName::kPaper, camera, 72.0);
+          o.projection = projection;
+          const figure::Figure f = PortraitFigure(PortraitOf(scene), o);
+          const figure::LayoutAudit audit = figure::AuditLayout(f, fonts);
+          const std::string where = scene.filename().string() + " " + page.name + " " +
+                                    ToString(projection) + " camera " +
+                                    std::to_string(camera.first);
+          EXPECT_EQ(audit.outside_page, 0) << where;
+          EXPECT_EQ(audit.text_overlaps, 0) << where;
+          EXPECT_EQ(audit.label_curve_overlaps, 0) << where;
+          EXPECT_EQ(f.views.size(), projection == Projection::kTwoHemispheres ? 2u : 1u) << where;
+          const figure::Image image = testing::RendererFor(render::Backend::kOsmesa).Render(f);
+          int inked = 0;
+          for (int x = 0; x < image.width; ++x)
+            for (int y : {0, image.height - 1})
+              inked += !testing::Near(image.Pixel(x, y), o.style.background, 2);
+          for (int y = 0; y < image.height; ++y)
+            for (int x : {0, image.width - 1})
+              inked += !testing::Near(image.Pixel(x, y), o.style.background, 2);
+          EXPECT_EQ(inked, 0) << where;
+          ++figures;
+        }
+      }
+    }
+  }
+  EXPECT_EQ(figures, (8 * 2 * 2 * 2 + Stride() - 1) / Stride());
+}
+
 }  // namespace
 }  // namespace gyrophase::plot
