@@ -173,8 +173,8 @@ figure::Figure EqualAreaFigure(const Portrait& portrait, const PortraitFigureOpt
   const std::vector<PortraitCurve> curves = MappedCurves(CurvesOf(portrait, chosen), camera);
   PortraitLegends legends;
   if (options.legend) {
-    legends = PortraitLegendsOf(curves, equilibria, look, options.class_labels,
-                                options.flow_arrows, false);
+    legends = PortraitLegendsOf(curves, equilibria, look, options.class_labels, options.flow_arrows,
+                                false);
     legends.classes.push_back({"edge of the near side", look.body_axis.front, {}});
     legends.classes.back().line->dash_pt = {1.5, 1.5};
     legends = KeepParts(std::move(legends), options.legend_parts);
@@ -182,8 +182,8 @@ figure::Figure EqualAreaFigure(const Portrait& portrait, const PortraitFigureOpt
   std::array<bool, 4> outside{};
   std::array<double, 4> beyond{};  // points from the rim to an outside name's centre
   // The names' offsets from their arrows' tips, for the plan (none while no name is outside).
-  const auto offsets_of = [&](const std::array<AxisArrow, 4>& arrows)
-      -> std::optional<std::array<Eigen::Vector2d, 4>> {
+  const auto offsets_of =
+      [&](const std::array<AxisArrow, 4>& arrows) -> std::optional<std::array<Eigen::Vector2d, 4>> {
     if (outside == std::array<bool, 4>{}) return std::nullopt;
     std::array<Eigen::Vector2d, 4> o{};
     for (std::size_t k = 0; k < arrows.size(); ++k)
@@ -195,151 +195,152 @@ figure::Figure EqualAreaFigure(const Portrait& portrait, const PortraitFigureOpt
   // (as arrows along their marks' radii, which the layout fits with their names).
   figure::Figure figure;
   for (int pass = 0; pass < 2; ++pass) {
-  std::array<AxisArrow, 4> room = axes;
-  for (std::size_t k = 0; k < room.size(); ++k) {
-    if (!outside[k]) continue;
-    const figure::Point m = map(axes[k].direction) - kMapLift * basis_of_camera.toward_viewer;
-    room[k].end_on = false;
-    room[k].length = 1.0;
-    room[k].direction = m.norm() > 1e-12 ? m.normalized() : basis_of_camera.up;
-  }
-  const PortraitLayout layout =
-      PlanPortraitLayout(legends, page, camera, room, marked, style, fonts, offsets_of(room));
-  figure = figure::Figure{};
-  figure.page = page;
-  figure.views.push_back(layout.view);
-  // The disc: the sphere item seen flat (every mapped point lies in front of it).
-  figure::Sphere disc;
-  disc.fill = look.sphere_fill;
-  disc.shading = {1.0, 0.0, {0.0, 0.0, 1.0}};
-  disc.outline = look.sphere_outline;
-  figure.items.emplace_back(disc);
-  std::vector<figure::Point> edge;
-  const figure::ViewBasis basis = figure::BasisOf(camera);
-  for (int k = 0; k < 192; ++k) {
-    const double a = 2.0 * std::numbers::pi * k / 192;
-    edge.push_back(std::sqrt(0.5) * (std::cos(a) * basis.right + std::sin(a) * basis.up) +
-                   kMapLift * basis.toward_viewer);
-  }
-  figure::Polyline limb = PortraitLine(edge, true, look.body_axis);
-  limb.stroke.dash_pt = {1.5, 1.5};
-  limb.id = "near side's edge";
-  figure.items.emplace_back(std::move(limb));
-  for (CurveClass c : kCurveDrawingOrder) {
-    for (std::size_t k = 0; k < curves.size(); ++k) {
-      if (curves[k].curve_class != c) continue;
-      figure::Polyline line = PortraitLine(curves[k].points, curves[k].closed, StyleOf(look, c));
-      line.id = PortraitCurveId(k);
-      figure.items.emplace_back(std::move(line));
+    std::array<AxisArrow, 4> room = axes;
+    for (std::size_t k = 0; k < room.size(); ++k) {
+      if (!outside[k]) continue;
+      const figure::Point m = map(axes[k].direction) - kMapLift * basis_of_camera.toward_viewer;
+      room[k].end_on = false;
+      room[k].length = 1.0;
+      room[k].direction = m.norm() > 1e-12 ? m.normalized() : basis_of_camera.up;
     }
-  }
-  std::vector<figure::Point> equilibrium_points;
-  for (const Equilibrium& e : equilibria) equilibrium_points.push_back(e.n);
-  const std::vector<figure::Point> arrows =
-      options.flow_arrows ? AddFlowArrows(figure, curves, equilibrium_points, look)
-                          : std::vector<figure::Point>{};
-  AddEquilibria(figure, equilibria, look);
+    const PortraitLayout layout =
+        PlanPortraitLayout(legends, page, camera, room, marked, style, fonts, offsets_of(room));
+    figure = figure::Figure{};
+    figure.page = page;
+    figure.views.push_back(layout.view);
+    // The disc: the sphere item seen flat (every mapped point lies in front of it).
+    figure::Sphere disc;
+    disc.fill = look.sphere_fill;
+    disc.shading = {1.0, 0.0, {0.0, 0.0, 1.0}};
+    disc.outline = look.sphere_outline;
+    figure.items.emplace_back(disc);
+    std::vector<figure::Point> edge;
+    const figure::ViewBasis basis = figure::BasisOf(camera);
+    for (int k = 0; k < 192; ++k) {
+      const double a = 2.0 * std::numbers::pi * k / 192;
+      edge.push_back(std::sqrt(0.5) * (std::cos(a) * basis.right + std::sin(a) * basis.up) +
+                     kMapLift * basis.toward_viewer);
+    }
+    figure::Polyline limb = PortraitLine(edge, true, look.body_axis);
+    limb.stroke.dash_pt = {1.5, 1.5};
+    limb.id = "near side's edge";
+    figure.items.emplace_back(std::move(limb));
+    for (CurveClass c : kCurveDrawingOrder) {
+      for (std::size_t k = 0; k < curves.size(); ++k) {
+        if (curves[k].curve_class != c) continue;
+        figure::Polyline line = PortraitLine(curves[k].points, curves[k].closed, StyleOf(look, c));
+        line.id = PortraitCurveId(k);
+        figure.items.emplace_back(std::move(line));
+      }
+    }
+    std::vector<figure::Point> equilibrium_points;
+    for (const Equilibrium& e : equilibria) equilibrium_points.push_back(e.n);
+    const std::vector<figure::Point> arrows =
+        options.flow_arrows ? AddFlowArrows(figure, curves, equilibrium_points, look)
+                            : std::vector<figure::Point>{};
+    AddEquilibria(figure, equilibria, look);
 
-  // The axis points, named where their names cover the fewest drawn points.
-  std::vector<figure::Point> drawn = marked;
-  for (const PortraitCurve& curve : curves)
-    drawn.insert(drawn.end(), curve.points.begin(), curve.points.end());
-  drawn.insert(drawn.end(), edge.begin(), edge.end());
-  drawn.insert(drawn.end(), arrows.begin(), arrows.end());
-  LabelSurroundings around;
-  around.drawn = DensePagePoints(layout.view, drawn);
-  around.area = {kPagePaddingPt, kPagePaddingPt, page.WidthPt() - 2 * kPagePaddingPt,
-                 page.HeightPt() - 2 * kPagePaddingPt};
-  std::vector<figure::PagePoint> placed;
-  std::vector<figure::Rect> name_boxes;
-  figure::MarkerSet points;
-  points.view = kSphereView;
-  points.style = {figure::MarkerShape::kDiamond, kAxisPointPt, style.background, style.ink,
-                  kAxisHeadEdgePt};
-  points.id = "axes";
-  for (const AxisArrow& a : axes) points.positions.push_back(map(a.direction));
-  figure.items.emplace_back(points);
-  // Where no place by the mark is free of curves, the name goes outside the rim, on the mark's
-  // radius, with a leader from the mark.
-  const figure::PagePoint centre = figure::Project(layout.view, kMapLift * basis.toward_viewer);
-  const double radius_pt = figure::PointsPerWorldUnit(layout.view);
-  std::vector<figure::Point> leaders;
-  std::array<bool, 4> wanted{};
-  std::array<double, 4> wanted_beyond{};
-  for (std::size_t k = 0; k < axes.size(); ++k) {
-    const AxisArrow& a = axes[k];
-    const figure::PagePoint at = figure::Project(layout.view, map(a.direction));
-    around.extent = PortraitTextExtent(fonts, kSymbolFont, a.name, AxisLabelPt(style));
-    figure::PagePoint name = LabelAtTip({at, at}, {}, placed, kAxisNameGapPt, 0.0, &around);
-    const figure::Rect grown = around.extent.At(name.x_pt, name.y_pt, 1.0);
-    const bool covered =
-        std::any_of(around.drawn.begin(), around.drawn.end(), [&](const figure::PagePoint& p) {
-          return p.x_pt >= grown.x && p.x_pt <= grown.x + grown.width && p.y_pt >= grown.y &&
-                 p.y_pt <= grown.y + grown.height;
-        });
-    wanted[k] = covered;
-    if (pass == 1 ? outside[k] : covered) {
-      double dx = at.x_pt - centre.x_pt, dy = at.y_pt - centre.y_pt;
-      const double length = std::hypot(dx, dy);
-      dx = length > 1e-9 ? dx / length : 0.0;
-      dy = length > 1e-9 ? dy / length : 1.0;
-      // Beyond the rim, farther out while it would sit on an earlier name.
-      double out = pass == 1 ? beyond[k] : kAxisLabelGapPt;
-      const auto at_out = [&](double d) {
-        return figure::PagePoint{centre.x_pt + (radius_pt + d) * dx,
-                                 centre.y_pt + (radius_pt + d) * dy, 0.0};
-      };
-      for (int step = 0; pass == 0 && step < 4; ++step) {
-        const figure::Rect box = around.extent.At(at_out(out).x_pt, at_out(out).y_pt);
-        if (std::none_of(name_boxes.begin(), name_boxes.end(),
-                         [&](const figure::Rect& r) { return figure::RectsOverlap(box, r); }))
-          break;
-        out += around.extent.above_pt + around.extent.below_pt;
+    // The axis points, named where their names cover the fewest drawn points.
+    std::vector<figure::Point> drawn = marked;
+    for (const PortraitCurve& curve : curves)
+      drawn.insert(drawn.end(), curve.points.begin(), curve.points.end());
+    drawn.insert(drawn.end(), edge.begin(), edge.end());
+    drawn.insert(drawn.end(), arrows.begin(), arrows.end());
+    LabelSurroundings around;
+    around.drawn = DensePagePoints(layout.view, drawn);
+    around.area = {kPagePaddingPt, kPagePaddingPt, page.WidthPt() - 2 * kPagePaddingPt,
+                   page.HeightPt() - 2 * kPagePaddingPt};
+    std::vector<figure::PagePoint> placed;
+    std::vector<figure::Rect> name_boxes;
+    figure::MarkerSet points;
+    points.view = kSphereView;
+    points.style = {figure::MarkerShape::kDiamond, kAxisPointPt, style.background, style.ink,
+                    kAxisHeadEdgePt};
+    points.id = "axes";
+    for (const AxisArrow& a : axes) points.positions.push_back(map(a.direction));
+    figure.items.emplace_back(points);
+    // Where no place by the mark is free of curves, the name goes outside the rim, on the mark's
+    // radius, with a leader from the mark.
+    const figure::PagePoint centre = figure::Project(layout.view, kMapLift * basis.toward_viewer);
+    const double radius_pt = figure::PointsPerWorldUnit(layout.view);
+    std::vector<figure::Point> leaders;
+    std::array<bool, 4> wanted{};
+    std::array<double, 4> wanted_beyond{};
+    for (std::size_t k = 0; k < axes.size(); ++k) {
+      const AxisArrow& a = axes[k];
+      const figure::PagePoint at = figure::Project(layout.view, map(a.direction));
+      around.extent = PortraitTextExtent(fonts, kSymbolFont, a.name, AxisLabelPt(style));
+      figure::PagePoint name = LabelAtTip({at, at}, {}, placed, kAxisNameGapPt, 0.0, &around);
+      const figure::Rect grown = around.extent.At(name.x_pt, name.y_pt, 1.0);
+      const bool covered =
+          std::any_of(around.drawn.begin(), around.drawn.end(), [&](const figure::PagePoint& p) {
+            return p.x_pt >= grown.x && p.x_pt <= grown.x + grown.width && p.y_pt >= grown.y &&
+                   p.y_pt <= grown.y + grown.height;
+          });
+      wanted[k] = covered;
+      if (pass == 1 ? outside[k] : covered) {
+        double dx = at.x_pt - centre.x_pt, dy = at.y_pt - centre.y_pt;
+        const double length = std::hypot(dx, dy);
+        dx = length > 1e-9 ? dx / length : 0.0;
+        dy = length > 1e-9 ? dy / length : 1.0;
+        // Beyond the rim, farther out while it would sit on an earlier name.
+        double out = pass == 1 ? beyond[k] : kAxisLabelGapPt;
+        const auto at_out = [&](double d) {
+          return figure::PagePoint{centre.x_pt + (radius_pt + d) * dx,
+                                   centre.y_pt + (radius_pt + d) * dy, 0.0};
+        };
+        for (int step = 0; pass == 0 && step < 4; ++step) {
+          const figure::Rect box = around.extent.At(at_out(out).x_pt, at_out(out).y_pt);
+          if (std::none_of(name_boxes.begin(), name_boxes.end(),
+                           [&](const figure::Rect& r) { return figure::RectsOverlap(box, r); }))
+            break;
+          out += around.extent.above_pt + around.extent.below_pt;
+        }
+        wanted_beyond[k] = out;
+        name = at_out(out);
+        figure::Polyline leader;
+        leader.points = {
+            {at.x_pt, at.y_pt, 0.0},
+            {centre.x_pt + (radius_pt + 1.0) * dx, centre.y_pt + (radius_pt + 1.0) * dy, 0.0}};
+        leader.stroke = {style.muted_ink, 0.4, {1.0, 1.0}, 0.0};
+        leader.id = std::string("axis ") + a.name;
+        for (int j = 0; j <= 16; ++j) {  // for the class labels to keep off
+          const double t = j / 16.0;
+          leaders.push_back(
+              figure::Point(leader.points[0] + t * (leader.points[1] - leader.points[0])));
+        }
+        figure.items.emplace_back(std::move(leader));
       }
-      wanted_beyond[k] = out;
-      name = at_out(out);
-      figure::Polyline leader;
-      leader.points = {{at.x_pt, at.y_pt, 0.0},
-                       {centre.x_pt + (radius_pt + 1.0) * dx, centre.y_pt + (radius_pt + 1.0) * dy,
-                        0.0}};
-      leader.stroke = {style.muted_ink, 0.4, {1.0, 1.0}, 0.0};
-      leader.id = std::string("axis ") + a.name;
-      for (int j = 0; j <= 16; ++j) {  // for the class labels to keep off
-        const double t = j / 16.0;
-        leaders.push_back(figure::Point(leader.points[0] + t * (leader.points[1] - leader.points[0])));
-      }
-      figure.items.emplace_back(std::move(leader));
+      placed.push_back(name);
+      name_boxes.push_back(around.extent.At(name.x_pt, name.y_pt));
+      figure::Text text = PortraitText(a.name, {name.x_pt, name.y_pt, 0.0}, AxisLabelPt(style),
+                                       a.label_color, kSymbolFont);
+      text.view = figure::kPageFrame;
+      text.names = std::string("axis ") + a.name;
+      if (!(pass == 1 ? outside[k] : covered))
+        figure.items.emplace_back(
+            LabelDisc({name.x_pt, name.y_pt, 0.0}, figure::kPageFrame, style.background));
+      figure.items.emplace_back(std::move(text));
     }
-    placed.push_back(name);
-    name_boxes.push_back(around.extent.At(name.x_pt, name.y_pt));
-    figure::Text text = PortraitText(a.name, {name.x_pt, name.y_pt, 0.0}, AxisLabelPt(style),
-                                     a.label_color, kSymbolFont);
-    text.view = figure::kPageFrame;
-    text.names = std::string("axis ") + a.name;
-    if (!(pass == 1 ? outside[k] : covered))
-      figure.items.emplace_back(
-          LabelDisc({name.x_pt, name.y_pt, 0.0}, figure::kPageFrame, style.background));
-    figure.items.emplace_back(std::move(text));
-  }
-  if (options.class_labels) {
-    std::vector<figure::Point> avoid = marked;
-    avoid.insert(avoid.end(), edge.begin(), edge.end());  // the near side's edge, the leaders
-    for (const figure::Point& p : leaders)  // page points: back into the view's plane
-      avoid.push_back(kMapLift * basis.toward_viewer +
-                      (p.x() - centre.x_pt) / radius_pt * basis.right +
-                      (p.y() - centre.y_pt) / radius_pt * basis.up);
-    avoid.insert(avoid.end(), arrows.begin(), arrows.end());
-    const TextExtent box = PortraitTextExtent(fonts, kSymbolFont, "3", style.text.number_pt);
-    const std::vector<ClassLabel> labels =
-        PlaceClassLabels(layout.view, curves, equilibrium_points, avoid, box, name_boxes);
-    AddClassLabels(figure, labels, style);
-  }
-  AddPortraitLegends(figure, legends, layout.classes, layout.markers, style, fonts);
-  if (layout.left_out)
-    figure.notes.push_back("the legend does not fit beside the map and is left out");
-  if (wanted == std::array<bool, 4>{}) break;  // every name by its mark: one plan is enough
-  outside = wanted;
-  beyond = wanted_beyond;
+    if (options.class_labels) {
+      std::vector<figure::Point> avoid = marked;
+      avoid.insert(avoid.end(), edge.begin(), edge.end());  // the near side's edge, the leaders
+      for (const figure::Point& p : leaders)  // page points: back into the view's plane
+        avoid.push_back(kMapLift * basis.toward_viewer +
+                        (p.x() - centre.x_pt) / radius_pt * basis.right +
+                        (p.y() - centre.y_pt) / radius_pt * basis.up);
+      avoid.insert(avoid.end(), arrows.begin(), arrows.end());
+      const TextExtent box = PortraitTextExtent(fonts, kSymbolFont, "3", style.text.number_pt);
+      const std::vector<ClassLabel> labels =
+          PlaceClassLabels(layout.view, curves, equilibrium_points, avoid, box, name_boxes);
+      AddClassLabels(figure, labels, style);
+    }
+    AddPortraitLegends(figure, legends, layout.classes, layout.markers, style, fonts);
+    if (layout.left_out)
+      figure.notes.push_back("the legend does not fit beside the map and is left out");
+    if (wanted == std::array<bool, 4>{}) break;  // every name by its mark: one plan is enough
+    outside = wanted;
+    beyond = wanted_beyond;
   }
   AddThinNotes(figure, portrait, families);
   return figure;

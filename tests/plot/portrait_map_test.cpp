@@ -28,7 +28,8 @@ TEST(PortraitMap, RadiusIsSinOfHalfThePolarAngleAndDirectionIsKept) {
   for (int k = 0; k < 2000; ++k) {
     // Every 10th point within 1e-3 rad of the antipode, where 1 + p·e would cancel.
     figure::Point p = figure::Point(normal(random), normal(random), normal(random)).normalized();
-    if (k % 10 == 0) p = (-b.toward_viewer + 1e-3 * (p - p.dot(b.toward_viewer) * b.toward_viewer)).normalized();
+    if (k % 10 == 0)
+      p = (-b.toward_viewer + 1e-3 * (p - p.dot(b.toward_viewer) * b.toward_viewer)).normalized();
     const double theta = std::acos(std::clamp(p.dot(b.toward_viewer), -1.0, 1.0));
     const figure::Point m = MapPoint(camera, p);
     const double X = m.dot(b.right), Y = m.dot(b.up);
@@ -52,8 +53,8 @@ TEST(PortraitMap, ParsesTheProjectionsAndRefusesOthers) {
   EXPECT_EQ(ParseProjection("two-hemispheres"), Projection::kTwoHemispheres);
   EXPECT_EQ(ParseProjection("equal-area"), Projection::kEqualArea);
   EXPECT_THROW(ParseProjection("mercator"), InputError);
-  for (Projection p : {Projection::kOrthographic, Projection::kTwoHemispheres,
-                       Projection::kEqualArea})
+  for (Projection p :
+       {Projection::kOrthographic, Projection::kTwoHemispheres, Projection::kEqualArea})
     EXPECT_EQ(ParseProjection(ToString(p)), p);
 }
 
