@@ -8,6 +8,7 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <cstdlib>
 #include <random>
 
 #include "model/error.h"
@@ -82,10 +83,18 @@ void ExpectOnSurfaces(const Energy& energy, const std::vector<Eigen::Vector3d>& 
   }
 }
 
+// GYROPHASE_PORTRAIT_TRIALS: how many random scenes (default 2000; the asan preset sets 500, the
+// same code on a quarter of the scenes in CI's time).
+int Trials() {
+  const char* env = std::getenv("GYROPHASE_PORTRAIT_TRIALS");
+  return env ? std::max(1, std::atoi(env)) : 2000;
+}
+
 TEST(Property, RandomScenes) {
   std::mt19937_64 rng(20250601);
   int scenes = 0, skipped_degenerate = 0, seams = 0, grid_checked = 0;
-  for (int trial = 0; trial < 2000; ++trial) {
+  const int trials = Trials();
+  for (int trial = 0; trial < trials; ++trial) {
     const EnergyCoefficients c = RandomScene(rng);
     const Energy energy = MakeEnergy(c);
     SCOPED_TRACE(::testing::Message()
@@ -157,9 +166,11 @@ TEST(Property, RandomScenes) {
     }
   }
   // The generator must exercise what it claims: nearly all scenes usable, seams present.
-  EXPECT_GE(scenes, 1990);
-  EXPECT_GT(seams, 100);
-  EXPECT_GE(grid_checked, 190);
+  // At most 0.5 % of the scenes degenerate by chance, over 5 % with a seam family, the grid
+  // check on every tenth (less a few): the rates of the full 2000.
+  EXPECT_GE(scenes, trials - trials / 200);
+  EXPECT_GT(seams, trials / 20);
+  EXPECT_GE(grid_checked, trials * 19 / 200);
   std::cout << scenes << " scenes, " << skipped_degenerate << " degenerate, " << seams
             << " seam orbits\n";
 }
