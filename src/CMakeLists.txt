@@ -3,11 +3,11 @@
 #   spinup, portrait, dynamics the numerics, each linking model alone
 #   figure                     the figure core: plain-data figures, styles, views, text, Image
 #   plot                       figure builders: results of the numerics -> figures
-#   render, io                 GL renderer (figure core only); files in and out
+#   render, vector, io         GL renderer and Cairo vector writer (figure core only); files
 #   pipeline                   scene -> inputs of each computation, scene -> figures, requests
 #   regress                    image-hash regression testing
 #   cli                        the gyrophase executable
-foreach(module model spinup portrait dynamics figure plot render io pipeline regress cli)
+foreach(module model spinup portrait dynamics figure plot render vector io pipeline regress cli)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt" AND NOT module IN_LIST GYROPHASE_SKIP_MODULES)
     add_subdirectory(${module})
   endif()

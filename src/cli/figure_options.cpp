@@ -10,6 +10,7 @@
 #include "model/error.h"
 #include "render/context.h"
 #include "render/renderer.h"
+#include "vector/vector_writer.h"
 
 namespace gyrophase::cli {
 
@@ -67,42 +68,65 @@ std::vector<io::PngText> FigureProvenance(const Scene& scene, const FigureReques
                                    " " + RenderOptionsOf(request).Describe()}};
 }
 
-void RequirePngTarget(const std::string& option, const std::string& target) {
+void RequireFigureTarget(const std::string& option, const std::string& target) {
   std::string extension = std::filesystem::path(target).extension().string();
   std::transform(extension.begin(), extension.end(), extension.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  if (extension != ".png")
+  if (extension != ".png" && !vector::VectorFormatOfFile(target))
     throw InputError(option + " '" + target +
-                     "': allowed: a file name ending in .png (figures are PNG)");
+                     "': allowed: a file name ending in .png, .pdf, .svg, .eps or .ps (the "
+                     "format follows the extension)");
 }
 
 FigureOutput::FigureOutput(const std::string& target, const FigureRequest& request,
                            const std::optional<std::string>& layout_report)
     : request_(request),
-      file_((RequirePngTarget("-o", target), target)),
+      file_((RequireFigureTarget("-o", target), target)),
       layout_report_(layout_report) {
   if (layout_report_) RequireDistinctOutputs({{"-o", target}, {"--layout-report", layout_report_}});
 }
 
 std::string FigureOutput::Written() const {
-  const render::PixelSize px = RequestPixels(request_);
   std::ostringstream out;
+  if (vector::VectorFormatOfFile(file_.Target())) {
+    out << "Figure: " << file_.Target() << " (" << 72.0 * request_.width_in << " x "
+        << 72.0 * request_.height_in << " pt, " << request_.width_in << " x " << request_.height_in
+        << " in, vector)\n";
+    return out.str();
+  }
+  const render::PixelSize px = RequestPixels(request_);
   out << "Figure: " << file_.Target() << " (" << px.width << " x " << px.height << " px, "
       << request_.width_in << " x " << request_.height_in << " in at " << request_.dpi << " dpi)\n";
   return out.str();
 }
 
 void FigureOutput::Write(const figure::Figure& figure, const std::vector<io::PngText>& text) {
-  const auto context = render::MakeContext(request_.backend);
-  render::Renderer renderer(*context);
-  const figure::Image image = renderer.Render(figure, RenderOptionsOf(request_));
-  const std::vector<std::uint8_t> png = io::EncodePng(image, text, request_.dpi);
+  std::string bytes;
+  if (const auto format = vector::VectorFormatOfFile(file_.Target())) {
+    // The PNG's provenance as the file's metadata: no GL context is needed.
+    vector::VectorMetadata metadata;
+    for (const io::PngText& t : text) {
+      if (t.key == "Software") metadata.creator = t.value;
+      if (t.key == "gyrophase command") metadata.title = "gyrophase " + t.value;
+      if (t.key == "gyrophase scene") metadata.title += ": " + t.value;
+      if (t.key != "Software")
+        metadata.subject += (metadata.subject.empty() ? "" : "; ") + t.key + ": " + t.value;
+    }
+    const figure::FontSet fonts;
+    bytes = vector::WriteVector(figure, *format, metadata, fonts);
+  } else {
+    const auto context = render::MakeContext(request_.backend);
+    render::Renderer renderer(*context);
+    const figure::Image image = renderer.Render(figure, RenderOptionsOf(request_));
+    const std::vector<std::uint8_t> png = io::EncodePng(image, text, request_.dpi);
+    bytes.assign(reinterpret_cast<const char*>(png.data()), png.size());
+  }
   if (layout_report_) {
     const figure::FontSet fonts;
     WriteTextOutput(*layout_report_,
                     ToJson(figure::AuditLayout(figure, fonts), figure.page).dump(2) + "\n");
   }
-  file_.Write({reinterpret_cast<const char*>(png.data()), png.size()});
+  file_.Write(bytes);
   file_.Commit();
   for (const std::string& note : figure.notes) std::cerr << "gyrophase: note: " << note << "\n";
 }

@@ -79,7 +79,8 @@ class FigureOutput {
   std::optional<std::string> layout_report_;
 };
 
-// Throws InputError unless `target` ends in .png (any case); `option` names it in the message.
-void RequirePngTarget(const std::string& option, const std::string& target);
+// Throws InputError unless `target` ends in .png, .pdf, .svg, .eps or .ps (any case); `option`
+// names it in the message.
+void RequireFigureTarget(const std::string& option, const std::string& target);
 
 }  // namespace gyrophase::cli

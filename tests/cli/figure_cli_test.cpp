@@ -90,6 +90,38 @@ TEST_F(FigureCli, FiguresCarryTheirResolution) {
   EXPECT_NEAR(io::ReadPng((dir_ / "c.png").string()).dpi, 200.0, 0.0254 / 2);
 }
 
+// Vector figures (vector/vector_writer.h): the format from the extension, on every command that
+// writes a figure; run after run the same bytes (no timestamp, across processes); the page in
+// points is the figure's size in inches × 72. An unknown extension is exit 2 naming the allowed
+// ones, and writes nothing.
+TEST_F(FigureCli, VectorFiguresFollowTheExtensionAndAreTheSameRunAfterRun) {
+  const auto bytes = [&](const std::string& name) {
+    std::ifstream in(dir_ / name, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  for (const std::string ext : {"pdf", "svg", "eps", "ps"}) {
+    ASSERT_EQ(RunGyrophase("portrait -o a." + ext, dir_.string()).status, 0) << ext;
+    ASSERT_EQ(RunGyrophase("portrait -o b." + ext, dir_.string()).status, 0) << ext;
+    EXPECT_FALSE(bytes("a." + ext).empty()) << ext;
+    EXPECT_EQ(bytes("a." + ext), bytes("b." + ext)) << ext;
+  }
+  EXPECT_EQ(bytes("a.pdf").rfind("%PDF-", 0), 0u);
+  EXPECT_NE(bytes("a.pdf").find("/MediaBox [ 0 0 252 252 ]"), std::string::npos);
+  EXPECT_NE(bytes("a.svg").find("width=\"252pt\" height=\"252pt\""), std::string::npos);
+  EXPECT_NE(bytes("a.eps").find("%%BoundingBox: 0 0 252 252"), std::string::npos);
+  EXPECT_NE(bytes("a.pdf").find("gyrophase portrait: default"), std::string::npos);  // Title
+  ASSERT_EQ(RunGyrophase("spinup -o s.pdf", dir_.string()).status, 0);
+  EXPECT_NE(bytes("s.pdf").find("/MediaBox [ 0 0 252 187.2 ]"), std::string::npos);
+  ASSERT_EQ(RunGyrophase("animate -o f.svg --still 3", dir_.string()).status, 0);
+  EXPECT_FALSE(bytes("f.svg").empty());
+  const auto r = RunGyrophase("portrait -o x.tiff", dir_.string());
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("allowed: a file name ending in .png, .pdf, .svg, .eps or .ps"),
+            std::string::npos)
+      << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "x.tiff"));
+}
+
 TEST_F(FigureCli, BadFigureOptionsExitTwoAndLeaveNoFile) {
   std::ofstream(dir_ / "keep.png") << "old";
   std::ofstream(dir_ / "plain_file") << "x";

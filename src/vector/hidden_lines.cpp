@@ -1,0 +1,70 @@
+#include "vector/hidden_lines.h"
+
+#include <cmath>
+#include <cstddef>
+#include <utility>
+#include <variant>
+
+#include "figure/view.h"
+
+namespace gyrophase::vector {
+
+bool Hidden(const figure::Figure& figure, int view, const figure::Point& p) {
+  if (view == figure::kPageFrame) return false;
+  const figure::ViewBasis basis = figure::BasisOf(figure.views[static_cast<std::size_t>(view)].camera);
+  for (const figure::Item& item : figure.items) {
+    const auto* sphere = std::get_if<figure::Sphere>(&item);
+    if (!sphere || sphere->view != view) continue;
+    const figure::Point d = p - sphere->center;
+    const double x = d.dot(basis.right), y = d.dot(basis.up), z = d.dot(basis.toward_viewer);
+    const double R = sphere->radius;
+    // On the sphere, or on a chord of a curve drawn on it (inside): the side of the silhouette's
+    // plane.
+    if (d.norm() <= R * (1.0 + kTangentSlack)) {
+      if (z < -kTangentSlack * R) return true;
+      continue;
+    }
+    const double r2 = R * R - x * x - y * y;
+    if (r2 > 0.0 && z < std::sqrt(r2)) return true;
+  }
+  return false;
+}
+
+std::vector<VisibilityRun> SplitByVisibility(const figure::Figure& figure, const figure::Polyline& line) {
+  std::vector<VisibilityRun> runs;
+  const std::size_t n = line.points.size();
+  if (n < 2) return runs;
+  const auto hidden = [&](const figure::Point& p) { return Hidden(figure, line.view, p); };
+  const std::size_t segments = line.closed ? n : n - 1;
+  VisibilityRun run{{line.points[0]}, hidden(line.points[0])};
+  for (std::size_t k = 0; k < segments; ++k) {
+    const figure::Point& a = line.points[k];
+    const figure::Point& b = line.points[(k + 1) % n];
+    const bool hb = hidden(b);
+    if (hb != run.hidden) {
+      // Bisect for the crossing: lo keeps a's visibility, hi b's.
+      double lo = 0.0, hi = 1.0;
+      while (hi - lo > kCrossingTolerance) {
+        const double mid = 0.5 * (lo + hi);
+        (hidden(a + mid * (b - a)) == run.hidden ? lo : hi) = mid;
+      }
+      const figure::Point crossing = a + 0.5 * (lo + hi) * (b - a);
+      run.points.push_back(crossing);
+      if (run.points.size() >= 2) runs.push_back(std::move(run));
+      run = VisibilityRun{{crossing}, hb};
+    }
+    run.points.push_back(b);
+  }
+  if (run.points.size() >= 2) runs.push_back(std::move(run));
+  // A closed curve: the last run ends where the first began; join them when both are alike.
+  if (line.closed && runs.size() >= 2 && runs.front().hidden == runs.back().hidden) {
+    VisibilityRun& last = runs.back();
+    last.points.insert(last.points.end(), runs.front().points.begin() + 1,
+                       runs.front().points.end());
+    runs.front() = std::move(last);
+    runs.pop_back();
+  }
+  return runs;
+}
+
+}  // namespace gyrophase::vector
