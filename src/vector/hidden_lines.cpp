@@ -11,7 +11,8 @@ namespace gyrophase::vector {
 
 bool Hidden(const figure::Figure& figure, int view, const figure::Point& p) {
   if (view == figure::kPageFrame) return false;
-  const figure::ViewBasis basis = figure::BasisOf(figure.views[static_cast<std::size_t>(view)].camera);
+  const figure::ViewBasis basis =
+      figure::BasisOf(figure.views[static_cast<std::size_t>(view)].camera);
   for (const figure::Item& item : figure.items) {
     const auto* sphere = std::get_if<figure::Sphere>(&item);
     if (!sphere || sphere->view != view) continue;
@@ -30,7 +31,8 @@ bool Hidden(const figure::Figure& figure, int view, const figure::Point& p) {
   return false;
 }
 
-std::vector<VisibilityRun> SplitByVisibility(const figure::Figure& figure, const figure::Polyline& line) {
+std::vector<VisibilityRun> SplitByVisibility(const figure::Figure& figure,
+                                             const figure::Polyline& line) {
   std::vector<VisibilityRun> runs;
   const std::size_t n = line.points.size();
   if (n < 2) return runs;

@@ -33,6 +33,7 @@ struct VisibilityRun {
 
 // The polyline's runs in order (a closed polyline's last segment included; its first and last
 // runs joined where they meet at the start with the same visibility).
-std::vector<VisibilityRun> SplitByVisibility(const figure::Figure& figure, const figure::Polyline& line);
+std::vector<VisibilityRun> SplitByVisibility(const figure::Figure& figure,
+                                             const figure::Polyline& line);
 
 }  // namespace gyrophase::vector

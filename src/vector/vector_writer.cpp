@@ -37,8 +37,7 @@ cairo_status_t Append(void* closure, const unsigned char* data, unsigned int len
 
 void Check(cairo_status_t status, const char* what) {
   if (status != CAIRO_STATUS_SUCCESS)
-    throw std::runtime_error(std::string("cairo: ") + what + ": " +
-                             cairo_status_to_string(status));
+    throw std::runtime_error(std::string("cairo: ") + what + ": " + cairo_status_to_string(status));
 }
 
 std::string XmlEscaped(const std::string& text) {
@@ -167,8 +166,8 @@ class Painter {
       const std::vector<VisibilityRun> runs = SplitByVisibility(figure_, line);
       for (const VisibilityRun& run : runs) {
         if (run.hidden != (pass == Pass::kHidden)) continue;
-        const figure::Stroke* stroke = run.hidden ? (line.behind ? &*line.behind : nullptr)
-                                                  : &line.stroke;
+        const figure::Stroke* stroke =
+            run.hidden ? (line.behind ? &*line.behind : nullptr) : &line.stroke;
         // A closed curve wholly on one side stays one closed path.
         const bool whole = line.closed && runs.size() == 1;
         if (stroke) StrokePath(run.points, line.view, whole, *stroke);
@@ -190,8 +189,7 @@ class Painter {
       const Eigen::Vector2d at = Page(set.view, set.positions[i]);
       Eigen::Vector2d direction(1.0, 0.0);
       if (i < set.directions.size() && set.directions[i].norm() > 0.0) {
-        const Eigen::Vector2d d =
-            Page(set.view, set.positions[i] + set.directions[i]) - at;
+        const Eigen::Vector2d d = Page(set.view, set.positions[i] + set.directions[i]) - at;
         if (d.norm() > 0.0) direction = d.normalized();
       }
       Marker(at, direction, style);
@@ -232,8 +230,8 @@ class Painter {
       case figure::MarkerShape::kArrowHead: {
         // Along `direction` (cairo coordinates): tip, back corners, notch.
         const Eigen::Vector2d a = direction, b(-direction.y(), direction.x());
-        const std::array<Eigen::Vector2d, 4> v = {Eigen::Vector2d(1.0, 0.0), {-0.8, 0.6},
-                                                  {-0.45, 0.0}, {-0.8, -0.6}};
+        const std::array<Eigen::Vector2d, 4> v = {
+            Eigen::Vector2d(1.0, 0.0), {-0.8, 0.6}, {-0.45, 0.0}, {-0.8, -0.6}};
         for (std::size_t k = 0; k < v.size(); ++k) {
           const Eigen::Vector2d p = at + r * (v[k].x() * a + v[k].y() * b);
           (k == 0 ? cairo_move_to : cairo_line_to)(cr_, p.x(), p.y());
@@ -310,7 +308,8 @@ class Painter {
       Source(shade(0.0, 0.0));
     } else {
       const Eigen::Vector2d h(l.x(), l.y());  // the highlight, page orientation, units of R
-      const Eigen::Vector2d far = h.norm() > 1e-9 ? Eigen::Vector2d(-h.normalized()) : Eigen::Vector2d(1.0, 0.0);
+      const Eigen::Vector2d far =
+          h.norm() > 1e-9 ? Eigen::Vector2d(-h.normalized()) : Eigen::Vector2d(1.0, 0.0);
       cairo_pattern_t* pattern =
           cairo_pattern_create_radial(c.x() + R * h.x(), c.y() - R * h.y(), 0.0, c.x(), c.y(), R);
       constexpr int kStops = 12;
@@ -356,8 +355,8 @@ class Painter {
       }
       cairo_close_path(cr_);
       const Eigen::Vector3d nc(n.dot(basis.right), n.dot(basis.up), n.dot(basis.toward_viewer));
-      const double k = mesh.shading.ambient +
-                       mesh.shading.diffuse * std::max(0.0, nc.normalized().dot(l));
+      const double k =
+          mesh.shading.ambient + mesh.shading.diffuse * std::max(0.0, nc.normalized().dot(l));
       Source({std::min(1.0, mesh.fill.r * k), std::min(1.0, mesh.fill.g * k),
               std::min(1.0, mesh.fill.b * k), mesh.fill.a});
       cairo_fill_preserve(cr_);
@@ -419,10 +418,8 @@ std::string WriteVector(const figure::Figure& figure, VectorFormat format,
     case VectorFormat::kPdf:
       surface = cairo_pdf_surface_create_for_stream(Append, &out, W, H);
       cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_TITLE, metadata.title.c_str());
-      cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_CREATOR,
-                                     metadata.creator.c_str());
-      cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_SUBJECT,
-                                     metadata.subject.c_str());
+      cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_CREATOR, metadata.creator.c_str());
+      cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_SUBJECT, metadata.subject.c_str());
       cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_CREATE_DATE, kFixedDate);
       break;
     case VectorFormat::kSvg:
@@ -434,8 +431,7 @@ std::string WriteVector(const figure::Figure& figure, VectorFormat format,
       surface = cairo_ps_surface_create_for_stream(Append, &out, W, H);
       cairo_ps_surface_set_eps(surface, format == VectorFormat::kEps);
       cairo_ps_surface_dsc_comment(surface, ("%%Title: " + DscText(metadata.title)).c_str());
-      cairo_ps_surface_dsc_comment(surface,
-                                   ("%%Creator: " + DscText(metadata.creator)).c_str());
+      cairo_ps_surface_dsc_comment(surface, ("%%Creator: " + DscText(metadata.creator)).c_str());
       break;
   }
   Check(cairo_surface_status(surface), "surface");
@@ -449,6 +445,9 @@ std::string WriteVector(const figure::Figure& figure, VectorFormat format,
   cairo_surface_finish(surface);
   const cairo_status_t finished = cairo_surface_status(surface);
   cairo_surface_destroy(surface);
+  // Cairo's font caches hold the FontSet's FreeType faces beyond this call; with every Cairo
+  // object destroyed, this drops them, so a face is never used after its FontSet is gone.
+  cairo_debug_reset_static_data();
   Check(status, "drawing");
   Check(finished, "writing");
   if (format == VectorFormat::kSvg) AddSvgMetadata(out, metadata);

@@ -1,16 +1,16 @@
 // Exact hidden-line removal (vector/hidden_lines.h) against the analytic cases of the unit
 // sphere: the silhouette is the great circle n·e = 0.
 
+#include "vector/hidden_lines.h"
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
-
 #include <cmath>
 #include <numbers>
 #include <vector>
 
 #include "figure/view.h"
-#include "vector/hidden_lines.h"
 
 namespace gyrophase::vector {
 namespace {
@@ -25,8 +25,9 @@ figure::Figure SphereFigure(double azimuth, double elevation) {
 // A circle on the unit sphere about `axis` at polar angle `theta`, `n` points.
 figure::Polyline Circle(const figure::Point& axis, double theta, int n) {
   const figure::Point a = axis.normalized();
-  const figure::Point e1 =
-      (std::abs(a.x()) < 0.9 ? figure::Point::UnitX() : figure::Point::UnitY()).cross(a).normalized();
+  const figure::Point e1 = (std::abs(a.x()) < 0.9 ? figure::Point::UnitX() : figure::Point::UnitY())
+                               .cross(a)
+                               .normalized();
   const figure::Point e2 = a.cross(e1);
   figure::Polyline line;
   line.view = 0;
@@ -56,7 +57,8 @@ TEST(HiddenLines, AGreatCircleThroughTheViewDirectionSplitsIntoEqualHalves) {
   const figure::Point across = e.cross(figure::Point::UnitZ()).normalized();
   // The great circle about `across` contains e. An even count of points: the half turn about
   // `across` maps the polygon onto itself and the visible half onto the hidden one.
-  const std::vector<VisibilityRun> runs = SplitByVisibility(f, Circle(across, 0.5 * std::numbers::pi, 3600));
+  const std::vector<VisibilityRun> runs =
+      SplitByVisibility(f, Circle(across, 0.5 * std::numbers::pi, 3600));
   ASSERT_EQ(runs.size(), 2u);
   EXPECT_NE(runs[0].hidden, runs[1].hidden);
   EXPECT_NEAR(Length(runs[0].points), Length(runs[1].points), 4.0 * kTangentSlack + 1e-12);
@@ -86,7 +88,8 @@ TEST(HiddenLines, ACurveTangentToTheSilhouetteIsNotSplit) {
   const figure::Figure f = SphereFigure(50.0, 20.0);
   const figure::Point e = figure::BasisOf(f.views[0].camera).toward_viewer;
   for (int n : {400, 401, 1000}) {
-    const std::vector<VisibilityRun> runs = SplitByVisibility(f, Circle(e, 0.25 * std::numbers::pi, n));
+    const std::vector<VisibilityRun> runs =
+        SplitByVisibility(f, Circle(e, 0.25 * std::numbers::pi, n));
     // Polar angle π/4 about e: every point has n·e = cos(π/4) > 0. Now the tangent one: a circle
     // of radius π/4 about a point at π/4 from the silhouette.
     ASSERT_EQ(runs.size(), 1u);

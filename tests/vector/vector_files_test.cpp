@@ -84,9 +84,9 @@ double DifferingFraction(const figure::Image& a, const figure::Image& b, int thr
 }
 
 TEST(VectorFiles, EveryShippedPortraitAsPdfSvgEpsIsValidAndEmbedsItsFonts) {
-  for (const char* scene : {"default.toml", "free_body.toml", "major_axis.toml",
-                            "middle_axis.toml", "anisotropic.toml", "astatic_regulator.toml",
-                            "static_regulator.toml", "filter_stationary.toml"}) {
+  for (const char* scene :
+       {"default.toml", "free_body.toml", "major_axis.toml", "middle_axis.toml", "anisotropic.toml",
+        "astatic_regulator.toml", "static_regulator.toml", "filter_stationary.toml"}) {
     const figure::Figure f = Portrait(scene, 100.0);
     const fs::path base = Dir() / fs::path(scene).stem();
     const std::string pdf = WriteVector(f, VectorFormat::kPdf, kMetadata, Fonts());
@@ -152,9 +152,9 @@ TEST(VectorFiles, TheRasterisedPdfLooksLikeThePng) {
   const auto rasterised = [&](const figure::Figure& figure, const std::string& name) {
     const fs::path pdf = Dir() / (name + ".pdf");
     Save(pdf, WriteVector(figure, VectorFormat::kPdf, kMetadata, Fonts()));
-    EXPECT_EQ(Shell("pdftoppm -r 200 -png -singlefile " + pdf.string() + " " +
-                    (Dir() / name).string()),
-              "");
+    EXPECT_EQ(
+        Shell("pdftoppm -r 200 -png -singlefile " + pdf.string() + " " + (Dir() / name).string()),
+        "");
     return io::ReadPng((Dir() / (name + ".png")).string()).image;
   };
   const auto context = render::MakeContext(render::Backend::kOsmesa);
@@ -164,8 +164,8 @@ TEST(VectorFiles, TheRasterisedPdfLooksLikeThePng) {
   const double fraction = DifferingFraction(Blurred(poppler), Blurred(gl), 64);
   const int distance = regress::HammingDistance(regress::ComputePerceptualHash(poppler).luma,
                                                 regress::ComputePerceptualHash(gl).luma);
-  std::cout << "after a 3x3 box filter, pixels differing by more than 64/255: "
-            << 100.0 * fraction << " %; perceptual distance " << distance << " bits\n";
+  std::cout << "after a 3x3 box filter, pixels differing by more than 64/255: " << 100.0 * fraction
+            << " %; perceptual distance " << distance << " bits\n";
   EXPECT_LT(fraction, 0.01);
   EXPECT_LE(distance, 24);
   figure::Figure missing = f;
