@@ -12,7 +12,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev libavfilter-dev
   libssl-dev chromium libxml2-utils clang-format clang
-  libcairo2-dev poppler-utils librsvg2-bin ghostscript
+  libcairo2-dev poppler-utils librsvg2-bin ghostscript texlive-latex-base
 )
 
 missing=()

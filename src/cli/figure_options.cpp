@@ -10,6 +10,7 @@
 #include "model/error.h"
 #include "render/context.h"
 #include "render/renderer.h"
+#include "vector/latex_overlay.h"
 #include "vector/vector_writer.h"
 
 namespace gyrophase::cli {
@@ -83,6 +84,12 @@ FigureOutput::FigureOutput(const std::string& target, const FigureRequest& reque
     : request_(request),
       file_((RequireFigureTarget("-o", target), target)),
       layout_report_(layout_report) {
+  if (request.latex_text) {
+    if (vector::VectorFormatOfFile(target) != vector::VectorFormat::kPdf)
+      throw InputError("--text latex -o " + target +
+                       ": allowed only with -o FILE.pdf (the overlay is FILE.pdf_tex)");
+    overlay_.emplace(target + "_tex");
+  }
   if (layout_report_) RequireDistinctOutputs({{"-o", target}, {"--layout-report", layout_report_}});
 }
 
@@ -113,7 +120,11 @@ void FigureOutput::Write(const figure::Figure& figure, const std::vector<io::Png
         metadata.subject += (metadata.subject.empty() ? "" : "; ") + t.key + ": " + t.value;
     }
     const figure::FontSet fonts;
-    bytes = vector::WriteVector(figure, *format, metadata, fonts);
+    bytes = vector::WriteVector(figure, *format, metadata, fonts, !overlay_);
+    if (overlay_)
+      overlay_->Write(vector::LatexOverlay(
+          figure, fonts, std::filesystem::path(file_.Target()).filename().string(),
+          metadata.creator));
   } else {
     const auto context = render::MakeContext(request_.backend);
     render::Renderer renderer(*context);
@@ -128,6 +139,7 @@ void FigureOutput::Write(const figure::Figure& figure, const std::vector<io::Png
   }
   file_.Write(bytes);
   file_.Commit();
+  if (overlay_) overlay_->Commit();
   for (const std::string& note : figure.notes) std::cerr << "gyrophase: note: " << note << "\n";
 }
 

@@ -76,6 +76,7 @@ class FigureOutput {
  private:
   const FigureRequest& request_;
   AtomicFile file_;
+  std::optional<AtomicFile> overlay_;  // FILE.pdf_tex with --text latex
   std::optional<std::string> layout_report_;
 };
 

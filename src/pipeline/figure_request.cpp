@@ -30,6 +30,9 @@ constexpr FigureOptionSpec kSpecs[] = {
      false},
     {"camera", "AZ,EL", "Camera azimuth,elevation in degrees (-90 <= EL <= 90)", true, false, true,
      false},
+    {"text", "KIND",
+     "embedded, or latex: -o FILE.pdf without its labels plus FILE.pdf_tex, a LaTeX overlay", true,
+     true, true, false},
     {"backend", "NAME", "Off-screen OpenGL: auto (OSMesa, else EGL), osmesa or egl", true, true,
      true, false},
     {"max-framebuffer-mib", "N", "Limit on the renderer's framebuffer memory, MiB", true, true,
@@ -247,6 +250,7 @@ std::string DefaultText(FigureCommand command, std::string_view option) {
   if (option == "max-framebuffer-mib") return std::to_string(d.max_framebuffer_mib);
   if (option == "orbits") return std::to_string(d.orbits);
   if (option == "projection") return ToString(d.projection);
+  if (option == "text") return d.latex_text ? "latex" : "embedded";
   if (option == "view") return ToString(d.view);
   if (option == "fps") return std::to_string(d.fps);
   if (option == "duration") return Number(d.duration_s);
@@ -300,6 +304,13 @@ FigureRequest ParseFigureRequest(FigureCommand command, const std::vector<Reques
     } catch (const InputError&) {
       p.Fail("style", get("style").value, "paper, color");
     }
+  }
+  if (has("text")) {
+    const std::string& kind = get("text").value;
+    if (kind == "latex" || kind == "embedded")
+      r.latex_text = kind == "latex";
+    else
+      p.Fail("text", kind, "embedded, latex");
   }
   if (has("dpi")) r.dpi = p.Positive(get("dpi"), "a positive resolution, e.g. 300 or 600");
   if (has("size")) {
@@ -400,6 +411,7 @@ std::string FigureRequest::Describe() const {
       << "in dpi=" << dpi << " px=" << px.width << "x" << px.height;
   if (command == FigureCommand::kPortrait || command == FigureCommand::kAnimate)
     out << " camera=" << azimuth_deg << "," << elevation_deg;
+  if (latex_text) out << " text=latex";
   if (command == FigureCommand::kPortrait) {
     if (levels.empty()) {
       out << " orbits=" << orbits;

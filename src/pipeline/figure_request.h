@@ -72,6 +72,8 @@ struct FigureRequest {
   // Camera of the 3D views, degrees.
   double azimuth_deg = 0.0;
   double elevation_deg = 0.0;
+  // Labels: in the file (false), or typeset by LaTeX from an overlay (--text latex, PDF only).
+  bool latex_text = false;
   // Rendering.
   render::Backend backend = render::Backend::kAuto;
   std::size_t max_framebuffer_mib = render::RenderOptions{}.max_framebuffer_mib;

@@ -74,8 +74,12 @@ enum class Pass { kHidden, kVisible };
 
 class Painter {
  public:
-  Painter(cairo_t* cr, const figure::Figure& figure, const figure::FontSet& fonts)
-      : cr_(cr), figure_(figure), fonts_(fonts), height_(figure.page.HeightPt()) {
+  Painter(cairo_t* cr, const figure::Figure& figure, const figure::FontSet& fonts, bool with_text)
+      : cr_(cr),
+        figure_(figure),
+        fonts_(fonts),
+        height_(figure.page.HeightPt()),
+        with_text_(with_text) {
     for (const figure::Item& item : figure.items)
       if (const auto* s = std::get_if<figure::Sphere>(&item)) occluded_.insert(s->view);
   }
@@ -149,7 +153,7 @@ class Painter {
           } else if constexpr (std::is_same_v<T, figure::MarkerSet>) {
             DrawMarkers(it, pass);
           } else if constexpr (std::is_same_v<T, figure::Text>) {
-            if (pass == Pass::kVisible) DrawText(it);
+            if (pass == Pass::kVisible && with_text_) DrawText(it);
           } else if constexpr (std::is_same_v<T, figure::Mesh>) {
             if (pass == Pass::kVisible) DrawMesh(it);
           }
@@ -369,6 +373,7 @@ class Painter {
   const figure::Figure& figure_;
   const figure::FontSet& fonts_;
   double height_;
+  bool with_text_;
   std::set<int> occluded_;  // views with spheres
   std::map<figure::Font, cairo_font_face_t*> faces_;
 };
@@ -410,7 +415,8 @@ std::optional<VectorFormat> VectorFormatOfFile(std::string_view path) {
 }
 
 std::string WriteVector(const figure::Figure& figure, VectorFormat format,
-                        const VectorMetadata& metadata, const figure::FontSet& fonts) {
+                        const VectorMetadata& metadata, const figure::FontSet& fonts,
+                        bool with_text) {
   std::string out;
   const double W = figure.page.WidthPt(), H = figure.page.HeightPt();
   cairo_surface_t* surface = nullptr;
@@ -437,7 +443,7 @@ std::string WriteVector(const figure::Figure& figure, VectorFormat format,
   Check(cairo_surface_status(surface), "surface");
   cairo_t* cr = cairo_create(surface);
   {
-    Painter painter(cr, figure, fonts);
+    Painter painter(cr, figure, fonts, with_text);
     painter.Paint();
   }
   const cairo_status_t status = cairo_status(cr);

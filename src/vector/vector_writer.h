@@ -42,7 +42,9 @@ struct VectorMetadata {
   std::string subject;  // the provenance: scene SHA-256, options
 };
 
+// `with_text` false: every Text item left out (for a LaTeX overlay, latex_overlay.h).
 std::string WriteVector(const figure::Figure& figure, VectorFormat format,
-                        const VectorMetadata& metadata, const figure::FontSet& fonts);
+                        const VectorMetadata& metadata, const figure::FontSet& fonts,
+                        bool with_text = true);
 
 }  // namespace gyrophase::vector

@@ -4,6 +4,7 @@
 // partial target, no temporary file, an existing target untouched).
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -120,6 +121,37 @@ TEST_F(FigureCli, VectorFiguresFollowTheExtensionAndAreTheSameRunAfterRun) {
             std::string::npos)
       << r.output;
   EXPECT_FALSE(std::filesystem::exists(dir_ / "x.tiff"));
+}
+
+// --text latex: the PDF without its labels and FILE.pdf_tex, an overlay that a minimal document
+// \input's; pdflatex compiles it and the page's text (pdftotext) holds every label. Skipped
+// where TeX (Debian's texlive-latex-base) is absent; scripts/setup.sh installs it.
+TEST_F(FigureCli, LatexOverlayCompilesAndShowsEveryLabel) {
+  if (std::system("command -v pdflatex >/dev/null 2>&1") != 0)
+    GTEST_SKIP() << "pdflatex is not installed";
+  ASSERT_EQ(RunGyrophase("portrait -o p.pdf --text latex", dir_.string()).status, 0);
+  ASSERT_TRUE(std::filesystem::exists(dir_ / "p.pdf_tex"));
+  std::ofstream(dir_ / "doc.tex")
+      << "\\documentclass{article}\\usepackage{graphicx}\\usepackage{color}\n"
+         "\\begin{document}\\def\\svgwidth{0.8\\textwidth}\\input{p.pdf_tex}\\end{document}\n";
+  const std::string dir = dir_.string();
+  ASSERT_EQ(std::system(("cd '" + dir + "' && pdflatex -interaction=nonstopmode -halt-on-error " +
+                         "doc.tex >latex.log 2>&1 && pdftotext doc.pdf doc.txt")
+                            .c_str()),
+            0);
+  std::ifstream in(dir_ / "doc.txt");
+  const std::string text((std::istreambuf_iterator<char>(in)), {});
+  for (const char* label : {"separatrix (1)", "about a centre (2)", "seam orbit (3)",
+                            "minimum of U2", "saddle", "direction of motion"})
+    EXPECT_NE(text.find(label), std::string::npos) << label << " in:\n" << text;
+  // The labels are in the overlay only: the PDF itself has no text.
+  std::ifstream pdf(dir_ / "p.pdf", std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(pdf)), {});
+  EXPECT_EQ(bytes.find("/FontFile"), std::string::npos);
+  // Only with a PDF.
+  const auto r = RunGyrophase("portrait -o p.svg --text latex", dir_.string());
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("allowed only with -o FILE.pdf"), std::string::npos) << r.output;
 }
 
 TEST_F(FigureCli, BadFigureOptionsExitTwoAndLeaveNoFile) {
