@@ -137,8 +137,8 @@ std::string LatexText(std::string_view utf8) {
       if (dotted) ++i;
     } else if (c < 0x80) {
       // A number stays in the math it follows (−0.07, 10⁻⁵); anything else ends it.
-      if (math && !((c >= U'0' && c <= U'9') || (c == U'.' && i > 0 && text[i - 1] >= U'0' &&
-                                                  text[i - 1] <= U'9')))
+      if (math && !((c >= U'0' && c <= U'9') ||
+                    (c == U'.' && i > 0 && text[i - 1] >= U'0' && text[i - 1] <= U'9')))
         close();
       out += EscapedAscii(static_cast<char>(c));
     } else {

@@ -1,8 +1,8 @@
 // The LaTeX overlay's text (vector/latex_overlay.h): labels as LaTeX, symbols as math.
 
-#include <gtest/gtest.h>
-
 #include "vector/latex_overlay.h"
+
+#include <gtest/gtest.h>
 
 namespace gyrophase::vector {
 namespace {

@@ -142,13 +142,16 @@ figure::Image Blurred(const figure::Image& in) {
   return out;
 }
 
-// The PDF rasterised by poppler at the PNG's resolution (200 dpi) looks like the PNG: after the
+// Every shipped portrait as a PDF rasterised by poppler at the PNG's resolution (200 dpi) looks
+// like the PNG: after the
 // box filter at most 1 % of the pixels differ by more than a quarter of the range, and the
 // perceptual hashes (regress/perceptual_hash.h) are within 24 of 256 bits, the distance `check`
 // accepts between environments. A figure without its sphere breaks both bounds (checked below):
 // they can fail.
-TEST(VectorFiles, TheRasterisedPdfLooksLikeThePng) {
-  const figure::Figure f = Portrait("default.toml", 200.0);
+class RasterisedPdf : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(RasterisedPdf, LooksLikeThePng) {
+  const figure::Figure f = Portrait(GetParam(), 200.0);
   const auto rasterised = [&](const figure::Figure& figure, const std::string& name) {
     const fs::path pdf = Dir() / (name + ".pdf");
     Save(pdf, WriteVector(figure, VectorFormat::kPdf, kMetadata, Fonts()));
@@ -160,12 +163,13 @@ TEST(VectorFiles, TheRasterisedPdfLooksLikeThePng) {
   const auto context = render::MakeContext(render::Backend::kOsmesa);
   render::Renderer renderer(*context);
   const figure::Image gl = renderer.Render(f);
-  const figure::Image poppler = rasterised(f, "compare");
+  const std::string name = fs::path(GetParam()).stem().string();
+  const figure::Image poppler = rasterised(f, name + "-compare");
   const double fraction = DifferingFraction(Blurred(poppler), Blurred(gl), 64);
   const int distance = regress::HammingDistance(regress::ComputePerceptualHash(poppler).luma,
                                                 regress::ComputePerceptualHash(gl).luma);
-  std::cout << "after a 3x3 box filter, pixels differing by more than 64/255: " << 100.0 * fraction
-            << " %; perceptual distance " << distance << " bits\n";
+  std::cout << GetParam() << ": after a 3x3 box filter, pixels differing by more than 64/255: "
+            << 100.0 * fraction << " %; perceptual distance " << distance << " bits\n";
   EXPECT_LT(fraction, 0.01);
   EXPECT_LE(distance, 24);
   figure::Figure missing = f;
@@ -174,9 +178,15 @@ TEST(VectorFiles, TheRasterisedPdfLooksLikeThePng) {
       missing.items.erase(it);
       break;
     }
-  const figure::Image broken = rasterised(missing, "missing");
+  const figure::Image broken = rasterised(missing, name + "-missing");
   EXPECT_GT(DifferingFraction(Blurred(broken), Blurred(gl), 64), 0.01);
 }
+
+INSTANTIATE_TEST_SUITE_P(ShippedScenes, RasterisedPdf,
+                         ::testing::Values("default.toml", "free_body.toml", "major_axis.toml",
+                                           "middle_axis.toml", "anisotropic.toml",
+                                           "astatic_regulator.toml", "static_regulator.toml",
+                                           "filter_stationary.toml"));
 
 // In one process (Cairo's SVG surface numbers its glyph ids across surfaces, so SVG is checked
 // run after run through the CLI, tests/cli/figure_cli_test.cpp).
