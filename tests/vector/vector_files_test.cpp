@@ -4,6 +4,7 @@
 // the GL renderer's PNG of the same figure.
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -30,7 +31,8 @@ namespace fs = std::filesystem;
 
 const fs::path& Dir() {
   static const fs::path dir = [] {
-    fs::path d = fs::temp_directory_path() / "gyrophase_vector_test";
+    // One folder per test process: ctest runs the cases of this binary side by side.
+    fs::path d = fs::temp_directory_path() / ("gyrophase_vector_test_" + std::to_string(getpid()));
     fs::remove_all(d);
     fs::create_directories(d);
     return d;
