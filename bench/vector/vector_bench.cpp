@@ -14,8 +14,9 @@ namespace {
 const figure::Figure& DefaultFigure() {
   static const figure::Figure figure = [] {
     const FigureRequest request = DefaultFigureRequest(FigureCommand::kPortrait);
-    return plot::PortraitFigure(PortraitOfScene(LoadScene(std::nullopt), PortraitOptionsOf(request)),
-                                PortraitFigureOptionsOf(request));
+    return plot::PortraitFigure(
+        PortraitOfScene(LoadScene(std::nullopt), PortraitOptionsOf(request)),
+        PortraitFigureOptionsOf(request));
   }();
   return figure;
 }

@@ -6,8 +6,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <filesystem>
 #include <memory>
 #include <numbers>
+#include <vector>
 
 #include "figure/figure.h"
 #include "figure/image.h"
@@ -122,6 +124,28 @@ inline Blob BlobNear(const figure::Image& image, PixelPoint at, double radius, f
     blob.y /= blob.count;
   }
   return blob;
+}
+
+// Pixels of the image's outermost ring that are not `background` (within `tolerance` per
+// channel): 0 when nothing drawn reaches the page's edge.
+inline int InkedBorderPixels(const figure::Image& image, figure::Rgba background,
+                             int tolerance = 2) {
+  int inked = 0;
+  for (int x = 0; x < image.width; ++x)
+    for (int y : {0, image.height - 1}) inked += !Near(image.Pixel(x, y), background, tolerance);
+  for (int y = 0; y < image.height; ++y)
+    for (int x : {0, image.width - 1}) inked += !Near(image.Pixel(x, y), background, tolerance);
+  return inked;
+}
+
+// The scenes shipped in assets/scenes, sorted.
+inline std::vector<std::filesystem::path> ShippedScenes() {
+  std::vector<std::filesystem::path> scenes;
+  for (const auto& entry : std::filesystem::directory_iterator(
+           std::filesystem::path(GYROPHASE_SOURCE_DIR) / "assets/scenes"))
+    if (entry.path().extension() == ".toml") scenes.push_back(entry.path());
+  std::sort(scenes.begin(), scenes.end());
+  return scenes;
 }
 
 }  // namespace gyrophase::plot::testing

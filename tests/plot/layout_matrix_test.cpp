@@ -46,13 +46,7 @@ int Stride() {
   return env ? std::max(1, std::atoi(env)) : 1;
 }
 
-std::vector<fs::path> ShippedScenes() {
-  std::vector<fs::path> scenes;
-  for (const auto& entry : fs::directory_iterator(fs::path(GYROPHASE_SOURCE_DIR) / "assets/scenes"))
-    if (entry.path().extension() == ".toml") scenes.push_back(entry.path());
-  std::sort(scenes.begin(), scenes.end());
-  return scenes;
-}
+using testing::ShippedScenes;
 
 const Portrait& PortraitOf(const fs::path& scene) {
   static std::map<fs::path, Portrait> cache;
@@ -146,15 +140,9 @@ TEST(LayoutMatrix, TheOuterRingOfPixelsIsBackground) {
         const PortraitFigureOptions o = OptionsFor(page, figure::StyleName::kColor, camera, 60.0);
         const figure::Image image = testing::RendererFor(render::Backend::kOsmesa)
                                         .Render(PortraitFigure(PortraitOf(scene), o));
-        int inked = 0;
-        for (int x = 0; x < image.width; ++x)
-          for (int y : {0, image.height - 1})
-            inked += !testing::Near(image.Pixel(x, y), o.style.background, 2);
-        for (int y = 0; y < image.height; ++y)
-          for (int x : {0, image.width - 1})
-            inked += !testing::Near(image.Pixel(x, y), o.style.background, 2);
-        EXPECT_EQ(inked, 0) << scene.filename() << " " << page.name << " camera " << camera.first
-                            << "," << camera.second;
+        EXPECT_EQ(testing::InkedBorderPixels(image, o.style.background), 0)
+            << scene.filename() << " " << page.name << " camera " << camera.first << ","
+            << camera.second;
       }
     }
   }
@@ -183,14 +171,7 @@ TEST(LayoutMatrix, WholeSphereProjectionsKeepTheSameRules) {
           EXPECT_EQ(audit.label_curve_overlaps, 0) << where;
           EXPECT_EQ(f.views.size(), projection == Projection::kTwoHemispheres ? 2u : 1u) << where;
           const figure::Image image = testing::RendererFor(render::Backend::kOsmesa).Render(f);
-          int inked = 0;
-          for (int x = 0; x < image.width; ++x)
-            for (int y : {0, image.height - 1})
-              inked += !testing::Near(image.Pixel(x, y), o.style.background, 2);
-          for (int y = 0; y < image.height; ++y)
-            for (int x : {0, image.width - 1})
-              inked += !testing::Near(image.Pixel(x, y), o.style.background, 2);
-          EXPECT_EQ(inked, 0) << where;
+          EXPECT_EQ(testing::InkedBorderPixels(image, o.style.background), 0) << where;
           ++figures;
         }
       }

@@ -32,13 +32,7 @@ struct PageSize {
 };
 constexpr PageSize kPages[] = {{"3.5x2.6in", 3.5, 2.6}, {"2.5x2in", 2.5, 2.0}, {"7x5in", 7.0, 5.0}};
 
-std::vector<fs::path> ShippedScenes() {
-  std::vector<fs::path> scenes;
-  for (const auto& entry : fs::directory_iterator(fs::path(GYROPHASE_SOURCE_DIR) / "assets/scenes"))
-    if (entry.path().extension() == ".toml") scenes.push_back(entry.path());
-  std::sort(scenes.begin(), scenes.end());
-  return scenes;
-}
+using testing::ShippedScenes;
 
 const SpinUpAnalysis& AnalysisOf(const fs::path& path) {
   static std::map<fs::path, SpinUpAnalysis> cache;
@@ -221,14 +215,8 @@ TEST(SpinUpLayout, TheOuterRingOfPixelsIsBackground) {
       o.style = figure::MakeStyle(figure::StyleName::kColor);
       const figure::Image image =
           testing::RendererFor(render::Backend::kOsmesa).Render(SpinUpFigure(analysis, o));
-      int inked = 0;
-      for (int x = 0; x < image.width; ++x)
-        for (int y : {0, image.height - 1})
-          inked += !testing::Near(image.Pixel(x, y), o.style.background, 2);
-      for (int y = 0; y < image.height; ++y)
-        for (int x : {0, image.width - 1})
-          inked += !testing::Near(image.Pixel(x, y), o.style.background, 2);
-      EXPECT_EQ(inked, 0) << scene.filename() << (log_omega ? " log" : " linear");
+      EXPECT_EQ(testing::InkedBorderPixels(image, o.style.background), 0)
+          << scene.filename() << (log_omega ? " log" : " linear");
     }
   }
 }
