@@ -6,6 +6,7 @@
 #include <optional>
 #include <variant>
 
+#include "figure/occlusion.h"
 #include "figure/view.h"
 
 namespace gyrophase::figure {
@@ -67,22 +68,6 @@ Rect BoxOf(const std::vector<Eigen::Vector2d>& corners) {
     y1 = std::max(y1, c.y());
   }
   return {x0, y0, x1 - x0, y1 - y0};
-}
-
-// Whether a point of a view lies behind one of the figure's spheres in that view.
-bool Hidden(const Figure& figure, int view, const Point& p) {
-  if (view == kPageFrame) return false;
-  const View& v = figure.views[static_cast<std::size_t>(view)];
-  const ViewBasis basis = BasisOf(v.camera);
-  for (const Item& item : figure.items) {
-    const Sphere* sphere = std::get_if<Sphere>(&item);
-    if (!sphere || sphere->view != view) continue;
-    const Point d = p - sphere->center;
-    const double x = d.dot(basis.right), y = d.dot(basis.up), z = d.dot(basis.toward_viewer);
-    const double r2 = sphere->radius * sphere->radius - x * x - y * y;
-    if (r2 > 0.0 && z < std::sqrt(r2) - 1e-6 * sphere->radius) return true;
-  }
-  return false;
 }
 
 Rect TextBox(const Figure& figure, const Text& text, const FontSet& fonts) {
@@ -170,7 +155,7 @@ LayoutAudit AuditLayout(const Figure& figure, const FontSet& fonts) {
     } else if (const MarkerSet* set = std::get_if<MarkerSet>(&item)) {
       const bool arrow = set->style.shape == MarkerShape::kArrowHead;
       for (const Point& p : set->positions) {
-        const bool hidden = Hidden(figure, set->view, p);
+        const bool hidden = HiddenBySphere(figure, set->view, p);
         if (hidden && !set->behind) continue;
         const MarkerStyle& style = hidden ? *set->behind : set->style;
         if (style.fill.a == 0.0 && (style.edge.a == 0.0 || style.edge_width_pt == 0.0)) continue;
@@ -188,7 +173,7 @@ LayoutAudit AuditLayout(const Figure& figure, const FontSet& fonts) {
       for (std::size_t k = 0; k < count; ++k) {
         const Point& a = line->points[k];
         const Point& b = line->points[(k + 1) % n];
-        const bool hidden = Hidden(figure, line->view, 0.5 * (a + b));
+        const bool hidden = HiddenBySphere(figure, line->view, 0.5 * (a + b));
         if (hidden && !line->behind) continue;
         PagePoint pa = ProjectInFrame(figure, line->view, a);
         PagePoint pb = ProjectInFrame(figure, line->view, b);

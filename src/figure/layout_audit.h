@@ -7,7 +7,7 @@
 // - text: the glyph run's advance by the font's ascender and descender at its size, aligned
 //   and rotated about its offset anchor (text_layout.h);
 // - markers and arrow heads: the square of the marker's size (plus its edge) about its
-//   projected position; markers hidden behind a sphere without a `behind` style are not drawn;
+//   projected position; markers hidden behind a sphere (occlusion.h) without a `behind` style are not drawn;
 // - curves: the box of their stroked segments (butt caps; for the page check) and their
 //   segments (for the overlaps); parts behind a sphere count only with a `behind` style;
 // - an item's clip rectangle (Polyline::clip, MarkerSet::clip) cuts its segments and boxes, and

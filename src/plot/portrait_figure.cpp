@@ -44,7 +44,7 @@ figure::Figure DrawPortrait(const Portrait& portrait, const PortraitFigureOption
                             const std::vector<PortraitCurve>& curves,
                             const PortraitLegends& legends, const std::array<AxisArrow, 4>& axes,
                             const PortraitLayout& layout, const figure::FontSet& fonts,
-                            const std::vector<figure::Point>& inset_circle,
+                            const std::vector<figure::Point>& inset_mark,
                             std::vector<figure::PagePoint>& axis_names) {
   const figure::FigureStyle& style = options.style;
   const figure::PortraitLook& look = style.portrait;
@@ -61,28 +61,21 @@ figure::Figure DrawPortrait(const Portrait& portrait, const PortraitFigureOption
   sphere.shading = look.sphere_shading;
   sphere.outline = look.sphere_outline;
   figure.items.emplace_back(sphere);
-  for (CurveClass c : kCurveDrawingOrder) {
-    for (std::size_t k = 0; k < curves.size(); ++k) {
-      if (curves[k].curve_class != c) continue;
-      figure::Polyline line = PortraitLine(curves[k].points, curves[k].closed, StyleOf(look, c));
-      line.id = PortraitCurveId(k);
-      figure.items.emplace_back(std::move(line));
-    }
-  }
-  if (!inset_circle.empty()) {
-    figure::Polyline ring = PortraitLine(inset_circle, true, look.body_axis);
+  AddPortraitCurves(figure, curves, look);
+  if (!inset_mark.empty()) {
+    figure::Polyline ring = PortraitLine(inset_mark, true, look.body_axis);
     ring.behind = figure::Stroke{figure::WithAlpha(look.body_axis.front.color, 0.45),
                                  look.body_axis.front.width_pt,
                                  {},
                                  0.0};
-    ring.id = "inset circle";
+    ring.id = "inset mark";
     figure.items.emplace_back(std::move(ring));
   }
   const std::vector<figure::Point> arrows =
       options.flow_arrows ? AddFlowArrows(figure, curves, equilibrium_points, look)
                           : std::vector<figure::Point>{};
   std::vector<figure::Point> drawn = equilibrium_points;
-  drawn.insert(drawn.end(), inset_circle.begin(), inset_circle.end());
+  drawn.insert(drawn.end(), inset_mark.begin(), inset_mark.end());
   for (const PortraitCurve& curve : curves)
     drawn.insert(drawn.end(), curve.points.begin(), curve.points.end());
   drawn.insert(drawn.end(), arrows.begin(), arrows.end());
@@ -93,7 +86,7 @@ figure::Figure DrawPortrait(const Portrait& portrait, const PortraitFigureOption
   PortraitLegends listed = legends;
   if (options.class_labels) {
     std::vector<figure::Point> avoid = equilibrium_points;
-    avoid.insert(avoid.end(), inset_circle.begin(), inset_circle.end());
+    avoid.insert(avoid.end(), inset_mark.begin(), inset_mark.end());
     for (const AxisArrow& a : axes)  // the shafts
       if (!a.end_on)
         for (int k = 0; k <= 12; ++k)
@@ -300,9 +293,8 @@ figure::Figure OrthographicFigure(const Portrait& portrait, const PortraitFigure
     }
     keyless = !options.legend || layout.left_out;
     std::vector<figure::PagePoint> names;
-    const std::vector<figure::Point> circle = layout.inset
-                                                  ? InsetCircle(*inset, layout.view, *layout.inset)
-                                                  : std::vector<figure::Point>{};
+    const std::vector<figure::Point> circle =
+        layout.inset ? InsetMark(*inset, layout.view, *layout.inset) : std::vector<figure::Point>{};
     figure = DrawPortrait(portrait, options, curves, legends, axes, layout, fonts, circle, names);
     placed_inset = layout.inset.has_value();
     shown = layout.inset ? AddInset(figure, *inset, *layout.inset, portrait, chosen,

@@ -132,8 +132,8 @@ std::optional<InsetPlan> PlanInset(const std::vector<FamilyOnPage>& families,
   return plan;
 }
 
-std::vector<figure::Point> InsetCircle(const InsetPlan& plan, const figure::View& main,
-                                       const figure::Rect& box) {
+std::vector<figure::Point> InsetMark(const InsetPlan& plan, const figure::View& main,
+                                     const figure::Rect& box) {
   const figure::View view = InsetView(plan, main, box);
   const double half =
       std::max(view.camera.half_extent, kMinInsetMarkPt / figure::PointsPerWorldUnit(main));

@@ -60,8 +60,8 @@ figure::View InsetView(const InsetPlan& plan, const figure::View& main, const fi
 // at least kMinInsetMarkPt in half-side on the page (larger than any marker; the figure draws it
 // with the curves, in the body axes' stroke, so that the labels keep off it).
 inline constexpr double kMinInsetMarkPt = 8.0;
-std::vector<figure::Point> InsetCircle(const InsetPlan& plan, const figure::View& main,
-                                       const figure::Rect& box);
+std::vector<figure::Point> InsetMark(const InsetPlan& plan, const figure::View& main,
+                                     const figure::Rect& box);
 
 // Draws the inset into `box` (of InsetSize, caption included);
 // `drawn` are the orbits the main view draws. Returns the families it shows.

@@ -69,6 +69,18 @@ figure::MarkerSet LabelDisc(const figure::Point& at, int view, figure::Rgba back
   return disc;
 }
 
+void AddPortraitCurves(figure::Figure& figure, const std::vector<PortraitCurve>& curves,
+                       const figure::PortraitLook& look) {
+  for (CurveClass c : kCurveDrawingOrder) {
+    for (std::size_t k = 0; k < curves.size(); ++k) {
+      if (curves[k].curve_class != c) continue;
+      figure::Polyline line = PortraitLine(curves[k].points, curves[k].closed, StyleOf(look, c));
+      line.id = PortraitCurveId(k);
+      figure.items.emplace_back(std::move(line));
+    }
+  }
+}
+
 std::vector<figure::Point> AddFlowArrows(figure::Figure& figure,
                                          const std::vector<PortraitCurve>& curves,
                                          const std::vector<figure::Point>& equilibria,

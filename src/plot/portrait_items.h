@@ -43,6 +43,11 @@ TextExtent PortraitTextExtent(const figure::FontSet& fonts, figure::Font font,
 // An empty marker set of the sphere's view in `look` (positions to be added).
 figure::MarkerSet PortraitMarkers(const figure::MarkerLook& look);
 
+// The curves in kCurveDrawingOrder (thin classes first), each a PortraitLine in its class's
+// look with the audit id PortraitCurveId of its index in `curves`.
+void AddPortraitCurves(figure::Figure& figure, const std::vector<PortraitCurve>& curves,
+                       const figure::PortraitLook& look);
+
 // One arrow head per curve of at least 4 points, in the colour of its class (faded behind the
 // sphere): on a closed curve at its point nearest the viewer clear of the equilibria, on an
 // open one mid-way along it. Returns the arrows' positions.

@@ -225,14 +225,7 @@ figure::Figure EqualAreaFigure(const Portrait& portrait, const PortraitFigureOpt
     limb.stroke.dash_pt = {1.5, 1.5};
     limb.id = "near side's edge";
     figure.items.emplace_back(std::move(limb));
-    for (CurveClass c : kCurveDrawingOrder) {
-      for (std::size_t k = 0; k < curves.size(); ++k) {
-        if (curves[k].curve_class != c) continue;
-        figure::Polyline line = PortraitLine(curves[k].points, curves[k].closed, StyleOf(look, c));
-        line.id = PortraitCurveId(k);
-        figure.items.emplace_back(std::move(line));
-      }
-    }
+    AddPortraitCurves(figure, curves, look);
     std::vector<figure::Point> equilibrium_points;
     for (const Equilibrium& e : equilibria) equilibrium_points.push_back(e.n);
     const std::vector<figure::Point> arrows =

@@ -5,38 +5,18 @@
 #include <utility>
 #include <variant>
 
-#include "figure/view.h"
+#include "figure/occlusion.h"
 
 namespace gyrophase::vector {
-
-bool Hidden(const figure::Figure& figure, int view, const figure::Point& p) {
-  if (view == figure::kPageFrame) return false;
-  const figure::ViewBasis basis =
-      figure::BasisOf(figure.views[static_cast<std::size_t>(view)].camera);
-  for (const figure::Item& item : figure.items) {
-    const auto* sphere = std::get_if<figure::Sphere>(&item);
-    if (!sphere || sphere->view != view) continue;
-    const figure::Point d = p - sphere->center;
-    const double x = d.dot(basis.right), y = d.dot(basis.up), z = d.dot(basis.toward_viewer);
-    const double R = sphere->radius;
-    // On the sphere, or on a chord of a curve drawn on it (inside): the side of the silhouette's
-    // plane.
-    if (d.norm() <= R * (1.0 + kTangentSlack)) {
-      if (z < -kTangentSlack * R) return true;
-      continue;
-    }
-    const double r2 = R * R - x * x - y * y;
-    if (r2 > 0.0 && z < std::sqrt(r2)) return true;
-  }
-  return false;
-}
 
 std::vector<VisibilityRun> SplitByVisibility(const figure::Figure& figure,
                                              const figure::Polyline& line) {
   std::vector<VisibilityRun> runs;
   const std::size_t n = line.points.size();
   if (n < 2) return runs;
-  const auto hidden = [&](const figure::Point& p) { return Hidden(figure, line.view, p); };
+  const auto hidden = [&](const figure::Point& p) {
+    return figure::HiddenBySphere(figure, line.view, p);
+  };
   const std::size_t segments = line.closed ? n : n - 1;
   VisibilityRun run{{line.points[0]}, hidden(line.points[0])};
   for (std::size_t k = 0; k < segments; ++k) {

@@ -21,6 +21,7 @@
 #include <variant>
 #include <vector>
 
+#include "figure/occlusion.h"
 #include "figure/view.h"
 #include "vector/hidden_lines.h"
 
@@ -185,7 +186,7 @@ class Painter {
     ClipTo(set.clip);
     const bool occluded = occluded_.count(set.view) > 0;
     for (std::size_t i = 0; i < set.positions.size(); ++i) {
-      const bool hidden = occluded && Hidden(figure_, set.view, set.positions[i]);
+      const bool hidden = occluded && figure::HiddenBySphere(figure_, set.view, set.positions[i]);
       if (!occluded && pass == Pass::kHidden) continue;
       if (hidden != (pass == Pass::kHidden)) continue;
       if (hidden && !set.behind) continue;

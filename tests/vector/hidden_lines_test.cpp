@@ -10,6 +10,7 @@
 #include <numbers>
 #include <vector>
 
+#include "figure/occlusion.h"
 #include "figure/view.h"
 
 namespace gyrophase::vector {
@@ -48,7 +49,7 @@ double Length(const std::vector<figure::Point>& p) {
 
 // A great circle through the view direction crosses the silhouette at two antipodal points:
 // its visible and hidden halves have the same length (the polyline's, π to its chord error),
-// and each crossing lies on the silhouette. Both to kTangentSlack: a point that far behind the
+// and each crossing lies on the silhouette. Both to figure::kOcclusionSlack: a point that far behind the
 // silhouette's plane still counts as visible, so each crossing sits that far behind it and the
 // visible half is longer by about twice that.
 TEST(HiddenLines, AGreatCircleThroughTheViewDirectionSplitsIntoEqualHalves) {
@@ -61,11 +62,12 @@ TEST(HiddenLines, AGreatCircleThroughTheViewDirectionSplitsIntoEqualHalves) {
       SplitByVisibility(f, Circle(across, 0.5 * std::numbers::pi, 3600));
   ASSERT_EQ(runs.size(), 2u);
   EXPECT_NE(runs[0].hidden, runs[1].hidden);
-  EXPECT_NEAR(Length(runs[0].points), Length(runs[1].points), 4.0 * kTangentSlack + 1e-12);
+  EXPECT_NEAR(Length(runs[0].points), Length(runs[1].points),
+              4.0 * figure::kOcclusionSlack + 1e-12);
   EXPECT_NEAR(Length(runs[0].points) + Length(runs[1].points), 2.0 * std::numbers::pi, 1e-5);
   for (const VisibilityRun& run : runs) {
-    EXPECT_NEAR(run.points.front().dot(e), 0.0, 2.0 * kTangentSlack);
-    EXPECT_NEAR(run.points.back().dot(e), 0.0, 2.0 * kTangentSlack);
+    EXPECT_NEAR(run.points.front().dot(e), 0.0, 2.0 * figure::kOcclusionSlack);
+    EXPECT_NEAR(run.points.back().dot(e), 0.0, 2.0 * figure::kOcclusionSlack);
   }
 }
 
@@ -105,11 +107,11 @@ TEST(HiddenLines, ACurveTangentToTheSilhouetteIsNotSplit) {
 
 // Off the sphere (an axis arrow): hidden only behind the silhouette's disc.
 TEST(HiddenLines, PointsOffTheSphereAreHiddenOnlyBehindItsDisc) {
-  const figure::Figure f = SphereFigure(0.0, 0.0);  // looking from +x
-  EXPECT_FALSE(Hidden(f, 0, {2.0, 0.0, 0.0}));      // in front
-  EXPECT_TRUE(Hidden(f, 0, {-2.0, 0.0, 0.0}));      // behind, inside the disc
-  EXPECT_FALSE(Hidden(f, 0, {-2.0, 1.5, 0.0}));     // behind, outside the disc
-  EXPECT_FALSE(Hidden(f, figure::kPageFrame, {-2.0, 0.0, 0.0}));
+  const figure::Figure f = SphereFigure(0.0, 0.0);               // looking from +x
+  EXPECT_FALSE(figure::HiddenBySphere(f, 0, {2.0, 0.0, 0.0}));   // in front
+  EXPECT_TRUE(figure::HiddenBySphere(f, 0, {-2.0, 0.0, 0.0}));   // behind, inside the disc
+  EXPECT_FALSE(figure::HiddenBySphere(f, 0, {-2.0, 1.5, 0.0}));  // behind, outside the disc
+  EXPECT_FALSE(figure::HiddenBySphere(f, figure::kPageFrame, {-2.0, 0.0, 0.0}));
 }
 
 }  // namespace
