@@ -2,7 +2,8 @@
 //   [figure options]
 // Animations of the nutation, the σ drift and the spin-up (pipeline/animation.h), written as
 // MP4, GIF or a directory of PNG frames (io/frame_output.h); --still K writes frame K alone as
-// a PNG, with exactly the pixels of frame K of the animation. The options are the figure
+// a PNG, with exactly the pixels of frame K of the animation, or as a vector file (PDF, SVG,
+// EPS, PS: vector/vector_writer.h) of the same figure. The options are the figure
 // vocabulary of pipeline/figure_request.h.
 
 #include <unistd.h>
@@ -141,7 +142,8 @@ void RegisterAnimateCommand(CLI::App& app) {
   cmd->add_option("scene", args->scene, "Scene file (TOML); default: the built-in scene");
   cmd->add_option(
       "-o,--output", args->output,
-      "OUT.mp4 (H.264), OUT.gif, or OUT/ (PNG frames + frames.txt); with --still: a PNG");
+      "OUT.mp4 (H.264), OUT.gif, or OUT/ (PNG frames + frames.txt); with --still: FILE.png, "
+      ".pdf, .svg, .eps or .ps");
   args->figure = std::make_unique<FigureCliOptions>(*cmd, FigureCommand::kAnimate);
   cmd->callback([args] { Run(*args); });
 }

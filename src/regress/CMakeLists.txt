@@ -5,5 +5,5 @@ add_library(gyrophase_regress STATIC ${regress_sources})
 target_include_directories(gyrophase_regress PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(gyrophase_regress
   PUBLIC gyrophase_io
-  PRIVATE gyrophase_render gyrophase_pipeline
+  PRIVATE gyrophase_render gyrophase_pipeline gyrophase_vector
   PRIVATE Freetype::Freetype gyrophase_warnings)

@@ -11,8 +11,10 @@
 #include "model/error.h"
 #include "pipeline/figure_request.h"
 #include "pipeline/scene_figures.h"
+#include "regress/pdf_raster.h"
 #include "render/context.h"
 #include "render/renderer.h"
+#include "vector/vector_writer.h"
 
 namespace gyrophase::regress {
 namespace {
@@ -49,7 +51,7 @@ std::string OptionText(const OptionValue& value) {
 // The GL renderer behind every figure kind; the context is made on first use.
 class FigureCaseRenderer final : public CaseRenderer {
  public:
-  EnvironmentInputs Environment() override {
+  EnvironmentInputs Environment(bool vector_cases) override {
     Start();
     using GetString = const unsigned char* (*)(unsigned int);
     const auto get_string = reinterpret_cast<GetString>(context_->GetProcAddress("glGetString"));
@@ -69,6 +71,10 @@ class FigureCaseRenderer final : public CaseRenderer {
       in.font_files.push_back(std::filesystem::path(figure::kDejaVuDirectory) /
                               figure::FontSet::FileName(font));
     in.rendering_version = kRenderingVersion;
+    if (vector_cases) {
+      in.cairo_version = vector::CairoVersion();
+      in.poppler_version = PopplerVersion();
+    }
     return in;
   }
 
@@ -94,6 +100,12 @@ class FigureCaseRenderer final : public CaseRenderer {
         throw InputError(source.where + ": " + message);
       }
     }();
+    if (c.format == "pdf") {
+      const vector::VectorMetadata metadata{"gyrophase check: case " + c.name, "gyrophase", ""};
+      return RasterisePdf(
+          vector::WriteVector(figure, vector::VectorFormat::kPdf, metadata, renderer_->fonts()),
+          request.dpi, source.where);
+    }
     return renderer_->Render(figure, RenderOptionsOf(request));
   }
 

@@ -17,8 +17,9 @@ class CaseRenderer {
  public:
   virtual ~CaseRenderer() = default;
   // What decides the pixels of Render: the GL context's strings, the fonts, FreeType, the
-  // rendering version. Called once per check, before any case is rendered.
-  virtual EnvironmentInputs Environment() = 0;
+  // rendering version, and with `vector_cases` (the manifest has a case of format pdf) the
+  // versions of Cairo and poppler. Called once per check, before any case is rendered.
+  virtual EnvironmentInputs Environment(bool vector_cases) = 0;
   // Renders one case. `scene_file` is the case's scene resolved against the manifest's
   // directory (none: the built-in default scene). Bad options or scene: InputError (see
   // pipeline/figure_request.h); a failed render: std::runtime_error.
@@ -30,8 +31,10 @@ class CaseRenderer {
 // demo) with options {name = value, ...} is exactly `gyrophase K SCENE --name value ...`: its
 // options are the command's figure options (pipeline/figure_request.h), parsed by the same
 // parser, and the figure is drawn by the same pipeline (pipeline/scene_figures.h); an animate
-// case is the frame `still` (default 0), a demo case the renderer's demo figure. Bad options or
-// scene: InputError naming the case's position. The GL context (render/context.h, OSMesa or
+// case is the frame `still` (default 0), a demo case the renderer's demo figure. A case of
+// format pdf is that figure written as `-o FILE.pdf` writes it (vector/vector_writer.h) and
+// rasterised by pdftoppm at the case's dpi (pdf_raster.h). Bad options or scene: InputError
+// naming the case's position. The GL context (render/context.h, OSMesa or
 // EGL) is made on first use; Environment() reads its GL_RENDERER and GL_VERSION, the DejaVu
 // font files the renderer loads, FreeType's version and LP_NATIVE_VECTOR_WIDTH as pinned by
 // MakeContext.

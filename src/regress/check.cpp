@@ -16,7 +16,7 @@ CheckResult RunCheck(const std::filesystem::path& manifest_path, CaseRenderer& r
   r.manifest = manifest_path;
   r.update = options.update;
   r.allow_new_environment = options.allow_new_environment;
-  r.environment = DeriveEnvironment(renderer.Environment());
+  r.environment = DeriveEnvironment(renderer.Environment(m.HasVectorCases()));
   FindNearestEnvironment(m, r);
   std::vector<EvaluatedCase> evaluated;
   for (const Case* c : selected)

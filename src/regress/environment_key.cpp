@@ -47,6 +47,16 @@ std::string FontDigest(std::vector<std::filesystem::path> files) {
   return sha.Finish();
 }
 
+// "-cairo1.16.0-poppler22.02.0" for an environment with vector components, "" otherwise.
+std::string VectorPart(const std::vector<EnvironmentComponent>& components) {
+  const bool vector = std::any_of(components.begin(), components.end(), [](const auto& c) {
+    return c.name == "cairo_version" || c.name == "poppler_version";
+  });
+  if (!vector) return "";
+  return "-cairo" + Slug(Value(components, "cairo_version")) + "-poppler" +
+         Slug(Value(components, "poppler_version"));
+}
+
 }  // namespace
 
 std::string VersionAfter(const std::string& text, const std::string& marker) {
@@ -81,7 +91,7 @@ std::string EnvironmentKey(const std::vector<EnvironmentComponent>& components) 
   return Slug(first_word) + "-llvm" + Slug(Value(components, "llvm_version")) + "-w" +
          Slug(Value(components, "vector_width")) + "-mesa" +
          Slug(Value(components, "mesa_version")) + "-ft" +
-         Slug(Value(components, "freetype_version")) + "-r" +
+         Slug(Value(components, "freetype_version")) + VectorPart(components) + "-r" +
          Slug(Value(components, "rendering_version")) + "-" + digest.substr(0, kKeyHashDigits);
 }
 
@@ -100,6 +110,12 @@ Environment DeriveEnvironment(const EnvironmentInputs& in) {
       {"fonts", FontDigest(in.font_files)},
       {"rendering_version", std::to_string(in.rendering_version)},
   };
+  if (in.cairo_version.empty() != in.poppler_version.empty())
+    throw std::invalid_argument("EnvironmentInputs: cairo_version and poppler_version go together");
+  if (!in.cairo_version.empty()) {
+    e.components.push_back({"cairo_version", in.cairo_version});
+    e.components.push_back({"poppler_version", in.poppler_version});
+  }
   e.key = EnvironmentKey(e.components);
   return e;
 }

@@ -15,12 +15,17 @@
 //                      files, sorted by file name
 //   rendering_version  gyrophase's rendering version (bumped when the renderer's output is
 //                      meant to change)
+// and, only for a manifest with vector cases (manifest.h, format = "pdf"), what decides the
+// pixels of a rasterised PDF:
+//   cairo_version      the Cairo that writes the PDF, e.g. "1.16.0"
+//   poppler_version    the pdftoppm that rasterises it, e.g. "22.02.0" (pdf_raster.h)
 // The backend (OSMesa or EGL) is not a component: on Mesa both reach the same llvmpipe, and
 // the renderer string tells a different driver apart.
 //
 // The key is readable and names the main versions, and ends with 12 hex digits of the SHA-256
 // of all components, so that any difference (a font file, a renderer string) changes it:
 //   llvmpipe-llvm15.0.6-w128-mesa22.3.6-ft2.12.1-r1-0123456789ab
+//   llvmpipe-llvm15.0.6-w128-mesa22.3.6-ft2.12.1-cairo1.16.0-poppler22.02.0-r1-0123456789ab
 // It uses only [a-z0-9.-], so it is also a directory name.
 
 #include <filesystem>
@@ -32,8 +37,8 @@ namespace gyrophase::regress {
 
 // The component names, in their order.
 inline constexpr const char* kEnvironmentComponentNames[] = {
-    "gl_renderer",  "gl_version",       "mesa_version", "llvm_version",
-    "vector_width", "freetype_version", "fonts",        "rendering_version"};
+    "gl_renderer",      "gl_version", "mesa_version",      "llvm_version",  "vector_width",
+    "freetype_version", "fonts",      "rendering_version", "cairo_version", "poppler_version"};
 
 // Filled by the render module from its live GL context and font set.
 struct EnvironmentInputs {
@@ -43,6 +48,9 @@ struct EnvironmentInputs {
   std::string freetype_version;
   std::vector<std::filesystem::path> font_files;
   int rendering_version = 0;
+  // Both set for a manifest with vector cases, both empty otherwise.
+  std::string cairo_version;
+  std::string poppler_version;
 };
 
 struct EnvironmentComponent {

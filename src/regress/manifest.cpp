@@ -29,11 +29,15 @@ bool IsCaseName(std::string_view name) {
   });
 }
 
-std::string KindList() {
+template <std::size_t N>
+std::string ListOf(const std::string_view (&names)[N]) {
   std::string list;
-  for (auto kind : kCaseKinds) list += (list.empty() ? "" : ", ") + std::string(kind);
+  for (auto name : names) list += (list.empty() ? "" : ", ") + std::string(name);
   return list;
 }
+
+std::string KindList() { return ListOf(kCaseKinds); }
+std::string FormatList() { return ListOf(kCaseFormats); }
 
 constexpr const char* kInsideFolder =
     "a path inside the manifest's folder tree (no absolute path, no '..' or symbolic link that "
@@ -84,7 +88,7 @@ OptionValue ParseOption(const Table& t, const io::TomlEntry& option) {
 }
 
 Case ParseCase(const Table& t, const std::filesystem::path& folder) {
-  t.CheckKeys({"name", "kind", "scene", "options", "baseline"});
+  t.CheckKeys({"name", "kind", "format", "scene", "options", "baseline"});
   Case c;
   c.where = t.Position();
   // Also a directory and file name in reports and golden_dir: no '.', '/' or spaces.
@@ -93,6 +97,12 @@ Case ParseCase(const Table& t, const std::filesystem::path& folder) {
   c.kind = t.RequiredString("kind", KindList());
   if (std::find(std::begin(kCaseKinds), std::end(kCaseKinds), c.kind) == std::end(kCaseKinds))
     t.Fail("kind", "unknown case kind", KindList());
+  if (auto format = t.String("format", FormatList())) {
+    if (std::find(std::begin(kCaseFormats), std::end(kCaseFormats), *format) ==
+        std::end(kCaseFormats))
+      t.Fail("format", "unknown case format", FormatList());
+    c.format = *format;
+  }
   c.scene = t.String("scene", "a scene file path relative to the manifest");
   if (auto options = t.Subtable("options", "a table of option = value"))
     for (const io::TomlEntry& option : options->Entries())
@@ -201,6 +211,10 @@ const Environment* Manifest::FindEnvironment(const std::string& key) const {
   return nullptr;
 }
 
+bool Manifest::HasVectorCases() const {
+  return std::any_of(cases.begin(), cases.end(), [](const Case& c) { return c.format != "png"; });
+}
+
 Manifest ParseManifest(std::string_view text, const std::filesystem::path& path) {
   const io::TomlDocument document(
       text, {.file = path.string(),
@@ -256,6 +270,7 @@ std::string FormatManifest(const Manifest& m) {
   }
   for (const Case& c : m.cases) {
     out << "\n[[case]]\nname = " << TomlString(c.name) << "\nkind = " << TomlString(c.kind) << "\n";
+    if (c.format != "png") out << "format = " << TomlString(c.format) << "\n";
     if (c.scene) out << "scene = " << TomlString(*c.scene) << "\n";
     if (!c.options.empty()) {
       out << "options = {";

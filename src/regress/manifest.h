@@ -17,6 +17,8 @@
 //   [[case]]
 //   name = "portrait-free-body"      # [A-Za-z0-9_-]+, unique
 //   kind = "portrait"                # portrait | spinup | animate | demo
+//   format = "pdf"                   # optional: png (the GL render, default) | pdf (the vector
+//                                    # file, rasterised by poppler at the case's dpi: pdf_raster.h)
 //   scene = "../assets/scenes/free_body.toml"   # optional: the built-in default scene
 //   options = { style = "paper" }    # optional, kind-specific: strings, integers, floats, booleans
 //
@@ -49,6 +51,7 @@ namespace gyrophase::regress {
 
 inline constexpr int kManifestVersion = 1;
 inline constexpr std::string_view kCaseKinds[] = {"portrait", "spinup", "animate", "demo"};
+inline constexpr std::string_view kCaseFormats[] = {"png", "pdf"};
 
 using OptionValue = std::variant<bool, std::int64_t, double, std::string>;
 
@@ -62,6 +65,7 @@ struct Baseline {
 struct Case {
   std::string name;
   std::string kind;                  // one of kCaseKinds
+  std::string format = "png";        // one of kCaseFormats
   std::optional<std::string> scene;  // as written (relative to the manifest's directory)
   std::map<std::string, OptionValue> options;
   std::vector<Baseline> baselines;
@@ -90,6 +94,9 @@ struct Manifest {
   // position and key otherwise.
   std::filesystem::path ResolveScene(const Case& c) const;
   const Environment* FindEnvironment(const std::string& key) const;
+  // Whether a case is a rasterised vector file (format other than png): the environment then
+  // has the vector components (environment_key.h).
+  bool HasVectorCases() const;
 };
 
 // `path` is used in messages and to resolve relative paths.

@@ -18,7 +18,7 @@ std::vector<VisibilityRun> SplitByVisibility(const figure::Figure& figure,
     return figure::HiddenBySphere(figure, line.view, p);
   };
   const std::size_t segments = line.closed ? n : n - 1;
-  VisibilityRun run{{line.points[0]}, hidden(line.points[0])};
+  VisibilityRun run{{line.points[0]}, hidden(line.points[0]), 0.0};
   for (std::size_t k = 0; k < segments; ++k) {
     const figure::Point& a = line.points[k];
     const figure::Point& b = line.points[(k + 1) % n];
@@ -30,10 +30,11 @@ std::vector<VisibilityRun> SplitByVisibility(const figure::Figure& figure,
         const double mid = 0.5 * (lo + hi);
         (hidden(a + mid * (b - a)) == run.hidden ? lo : hi) = mid;
       }
-      const figure::Point crossing = a + 0.5 * (lo + hi) * (b - a);
+      const double t = 0.5 * (lo + hi);
+      const figure::Point crossing = a + t * (b - a);
       run.points.push_back(crossing);
       if (run.points.size() >= 2) runs.push_back(std::move(run));
-      run = VisibilityRun{{crossing}, hb};
+      run = VisibilityRun{{crossing}, hb, static_cast<double>(k) + t};
     }
     run.points.push_back(b);
   }

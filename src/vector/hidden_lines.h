@@ -20,6 +20,10 @@ inline constexpr double kCrossingTolerance = 1e-12;
 struct VisibilityRun {
   std::vector<figure::Point> points;  // at least 2
   bool hidden = false;
+  // Where the run begins on the polyline: k + t is the point a + t (b − a) of segment k from
+  // point k to point k + 1 (for a closed polyline, the last segment returns to point 0). The
+  // writer measures a dash pattern's phase from it, as the GL renderer does from point 0.
+  double start = 0.0;
 };
 
 // The polyline's runs in order (a closed polyline's last segment included; its first and last

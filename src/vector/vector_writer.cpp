@@ -123,17 +123,31 @@ class Painter {
     cairo_clip(cr_);
   }
 
-  void SetStroke(const figure::Stroke& s) const {
+  // `arc_pt`: the page length of the curve before this path, which moves the dash pattern on.
+  void SetStroke(const figure::Stroke& s, double arc_pt = 0.0) const {
     Source(s.color);
     cairo_set_line_width(cr_, s.width_pt);
     cairo_set_line_cap(cr_, CAIRO_LINE_CAP_BUTT);
     cairo_set_line_join(cr_, CAIRO_LINE_JOIN_MITER);
     cairo_set_miter_limit(cr_, kMiterLimit);
-    cairo_set_dash(cr_, s.dash_pt.data(), static_cast<int>(s.dash_pt.size()), s.dash_offset_pt);
+    cairo_set_dash(cr_, s.dash_pt.data(), static_cast<int>(s.dash_pt.size()),
+                   s.dash_offset_pt + (s.dash_pt.empty() ? 0.0 : arc_pt));
+  }
+
+  // Page length of `line` from its point 0 to the parameter `at` (hidden_lines.h's start).
+  double ArcLengthTo(const figure::Polyline& line, double at) const {
+    const std::size_t n = line.points.size();
+    double arc = 0.0;
+    for (std::size_t k = 0; k < n && static_cast<double>(k) < at; ++k) {
+      const double segment =
+          (Page(line.view, line.points[(k + 1) % n]) - Page(line.view, line.points[k])).norm();
+      arc += segment * std::min(1.0, at - static_cast<double>(k));
+    }
+    return arc;
   }
 
   void StrokePath(const std::vector<figure::Point>& points, int frame, bool close,
-                  const figure::Stroke& stroke) const {
+                  const figure::Stroke& stroke, double arc_pt = 0.0) const {
     if (points.size() < 2 || stroke.width_pt <= 0.0 || stroke.color.a <= 0.0) return;
     cairo_new_path(cr_);
     for (std::size_t k = 0; k < points.size(); ++k) {
@@ -141,7 +155,7 @@ class Painter {
       (k == 0 ? cairo_move_to : cairo_line_to)(cr_, p.x(), p.y());
     }
     if (close) cairo_close_path(cr_);
-    SetStroke(stroke);
+    SetStroke(stroke, arc_pt);
     cairo_stroke(cr_);
   }
 
@@ -175,7 +189,9 @@ class Painter {
             run.hidden ? (line.behind ? &*line.behind : nullptr) : &line.stroke;
         // A closed curve wholly on one side stays one closed path.
         const bool whole = line.closed && runs.size() == 1;
-        if (stroke) StrokePath(run.points, line.view, whole, *stroke);
+        if (stroke)
+          StrokePath(run.points, line.view, whole, *stroke,
+                     stroke->dash_pt.empty() ? 0.0 : ArcLengthTo(line, run.start));
       }
     }
     cairo_restore(cr_);
@@ -293,40 +309,53 @@ class Painter {
     cairo_restore(cr_);
   }
 
-  // The disc with its Lambert shading as a radial gradient: from the point where the light is
-  // normal to the surface out to the rim, stops at the shading along the diameter through it.
+  // The disc with its Lambert shading (the mesh shader's: fill · min(ambient + diffuse ·
+  // max(0, n·l), 1)) as a radial gradient. Lambert's level sets are not circles, so no radial
+  // gradient is exact; this one is centred on the highlight h (where n = l) and reaches the
+  // farthest rim point, R(1 + |h|), and the colour at distance ρ from h is the mean of the exact
+  // shading over the part of the circle of radius ρ about h that lies on the disc: the best
+  // function of ρ alone in the mean-square sense. For the default light its RMS error over the
+  // disc is 1 % of the fill (tests/vector/sphere_shading_test.cpp), where a gradient from the
+  // highlight to the rim with the stops of one diameter is off by 6 %.
   void DrawSphere(const figure::Sphere& sphere) const {
     const figure::View& view = figure_.views[static_cast<std::size_t>(sphere.view)];
     const Eigen::Vector2d c = Page(sphere.view, sphere.center);
     const double R = sphere.radius * figure::PointsPerWorldUnit(view);
     const figure::Shading& s = sphere.shading;
     const Eigen::Vector3d l = s.light_camera.normalized();
-    const auto shade = [&](double x, double y) {  // x, y in units of R, page orientation
+    const auto lambert = [&](double x, double y) {  // x, y in units of R, page orientation
       const double z = std::sqrt(std::max(0.0, 1.0 - x * x - y * y));
-      const double k = s.ambient + s.diffuse * std::max(0.0, x * l.x() + y * l.y() + z * l.z());
-      return figure::Rgba{std::min(1.0, sphere.fill.r * k), std::min(1.0, sphere.fill.g * k),
-                          std::min(1.0, sphere.fill.b * k), sphere.fill.a};
+      return std::min(1.0,
+                      s.ambient + s.diffuse * std::max(0.0, x * l.x() + y * l.y() + z * l.z()));
     };
     cairo_new_path(cr_);
     cairo_arc(cr_, c.x(), c.y(), R, 0.0, 2.0 * std::numbers::pi);
-    if (s.diffuse == 0.0) {
-      Source(shade(0.0, 0.0));
-    } else {
-      const Eigen::Vector2d h(l.x(), l.y());  // the highlight, page orientation, units of R
-      const Eigen::Vector2d far =
-          h.norm() > 1e-9 ? Eigen::Vector2d(-h.normalized()) : Eigen::Vector2d(1.0, 0.0);
-      cairo_pattern_t* pattern =
-          cairo_pattern_create_radial(c.x() + R * h.x(), c.y() - R * h.y(), 0.0, c.x(), c.y(), R);
-      constexpr int kStops = 12;
-      for (int k = 0; k <= kStops; ++k) {
-        const double t = static_cast<double>(k) / kStops;
-        const Eigen::Vector2d q = h + t * (far - h);
-        const figure::Rgba color = shade(q.x(), q.y());
-        cairo_pattern_add_color_stop_rgba(pattern, t, color.r, color.g, color.b, color.a);
+    const Eigen::Vector2d h(l.x(), l.y());  // the highlight, page orientation, units of R
+    const double reach = 1.0 + h.norm();
+    cairo_pattern_t* pattern = cairo_pattern_create_radial(
+        c.x() + R * h.x(), c.y() - R * h.y(), 0.0, c.x() + R * h.x(), c.y() - R * h.y(), R * reach);
+    constexpr int kStops = 32;         // the shading's curvature is largest at the rim
+    constexpr int kRingSamples = 256;  // per circle about h
+    double previous = lambert(h.x(), h.y());
+    for (int k = 0; k <= kStops; ++k) {
+      const double rho = reach * k / kStops;
+      double sum = 0.0;
+      int inside = 0;
+      for (int j = 0; j < kRingSamples; ++j) {
+        const double a = 2.0 * std::numbers::pi * j / kRingSamples;
+        const double x = h.x() + rho * std::cos(a), y = h.y() + rho * std::sin(a);
+        if (x * x + y * y > 1.0) continue;
+        sum += lambert(x, y);
+        ++inside;
       }
-      cairo_set_source(cr_, pattern);
-      cairo_pattern_destroy(pattern);
+      const double shade = inside > 0 ? sum / inside : previous;  // the last circle grazes the rim
+      previous = shade;
+      cairo_pattern_add_color_stop_rgba(pattern, static_cast<double>(k) / kStops,
+                                        sphere.fill.r * shade, sphere.fill.g * shade,
+                                        sphere.fill.b * shade, sphere.fill.a);
     }
+    cairo_set_source(cr_, pattern);
+    cairo_pattern_destroy(pattern);
     cairo_fill(cr_);
     if (sphere.outline) {
       cairo_new_path(cr_);
@@ -461,5 +490,7 @@ std::string WriteVector(const figure::Figure& figure, VectorFormat format,
   if (format == VectorFormat::kEps || format == VectorFormat::kPs) FixCreationDate(out);
   return out;
 }
+
+std::string CairoVersion() { return cairo_version_string(); }
 
 }  // namespace gyrophase::vector

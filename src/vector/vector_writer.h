@@ -42,6 +42,9 @@ struct VectorMetadata {
   std::string subject;  // the provenance: scene SHA-256, options
 };
 
+// The run-time version of Cairo, e.g. "1.16.0" (part of the golden set's environment key).
+std::string CairoVersion();
+
 // `with_text` false: every Text item left out (for a LaTeX overlay, latex_overlay.h).
 std::string WriteVector(const figure::Figure& figure, VectorFormat format,
                         const VectorMetadata& metadata, const figure::FontSet& fonts,

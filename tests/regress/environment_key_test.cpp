@@ -61,6 +61,37 @@ TEST(EnvironmentKey, EveryComponentChangesTheKey) {
   EXPECT_EQ(DeriveEnvironment(base), reference);  // and it is deterministic
 }
 
+// A manifest with vector cases: Cairo and poppler decide the rasterised PDF's pixels, so they
+// are components, named in the key, and each of them changes it. Without vector cases they are
+// absent, so a PNG-only manifest's key does not move when poppler is upgraded.
+TEST(EnvironmentKey, VectorCasesAddCairoAndPoppler) {
+  const auto dir = FreshDirectory("env-vector");
+  EnvironmentInputs in = TestEnvironment(dir);
+  const Environment raster = DeriveEnvironment(in);
+  in.cairo_version = "1.16.0";
+  in.poppler_version = "22.12.0";
+  const Environment vector = DeriveEnvironment(in);
+  EXPECT_TRUE(std::regex_match(
+      vector.key,
+      std::regex(
+          R"(llvmpipe-llvm15\.0\.6-w128-mesa22\.3\.6-ft2\.12\.1-cairo1\.16\.0-poppler22\.12\.0-r1-[0-9a-f]{12})")))
+      << vector.key;
+  ASSERT_EQ(vector.components.size(), 10u);
+  EXPECT_EQ(vector.components[8].name, "cairo_version");
+  EXPECT_EQ(vector.components[9].name, "poppler_version");
+  EXPECT_EQ(EnvironmentKey(vector.components), vector.key);
+  EXPECT_EQ(DifferingComponents(vector, raster),
+            (std::vector<std::string>{"cairo_version", "poppler_version"}));
+  for (std::string EnvironmentInputs::*field :
+       {&EnvironmentInputs::cairo_version, &EnvironmentInputs::poppler_version}) {
+    EnvironmentInputs other = in;
+    other.*field += "1";
+    EXPECT_NE(DeriveEnvironment(other).key, vector.key);
+  }
+  in.poppler_version.clear();  // one without the other is a bug of the caller
+  EXPECT_THROW(DeriveEnvironment(in), std::invalid_argument);
+}
+
 TEST(EnvironmentKey, FontFileOrderDoesNotMatter) {
   const auto dir = FreshDirectory("env-fonts");
   EnvironmentInputs in = TestEnvironment(dir);

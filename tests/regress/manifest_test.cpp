@@ -38,6 +38,7 @@ golden = "golden/env-one/portrait-free-body.png"
 [[case]]
 name = "spinup"
 kind = "spinup"
+format = "pdf"
 )toml";
 
 // The message of the InputError that parsing `text` throws ("" if none).
@@ -70,6 +71,11 @@ TEST(Manifest, ParsesTheSchema) {
   EXPECT_EQ(c.where, "/data/sets/set.toml:9:1");
   EXPECT_TRUE(m.cases[1].baselines.empty());
   EXPECT_FALSE(m.cases[1].scene);
+  EXPECT_EQ(c.format, "png");  // the default
+  EXPECT_EQ(m.cases[1].format, "pdf");
+  EXPECT_TRUE(m.HasVectorCases());
+  EXPECT_FALSE(ParseManifest("version = 1\n[[case]]\nname = \"a\"\nkind = \"spinup\"\n", "s.toml")
+                   .HasVectorCases());
 }
 
 TEST(Manifest, RoundTripsThroughFormat) {
@@ -82,6 +88,8 @@ TEST(Manifest, RoundTripsThroughFormat) {
   EXPECT_EQ(again.cases[0].baselines[0].golden, m.cases[0].baselines[0].golden);
   EXPECT_EQ(again.environments, m.environments);
   EXPECT_EQ(again.threshold, 8);
+  EXPECT_EQ(again.cases[1].format, "pdf");
+  EXPECT_EQ(text.find("format = \"png\""), std::string::npos);  // the default is not written
 }
 
 TEST(Manifest, ErrorsNameThePositionTheValueAndWhatIsAllowed) {
@@ -93,6 +101,8 @@ TEST(Manifest, ErrorsNameThePositionTheValueAndWhatIsAllowed) {
   EXPECT_EQ(ErrorOf("version = 1\n[[case]]\nname = \"a\"\nkind = \"movie\"\n"),
             "set.toml:4:8: case[0].kind = \"movie\": unknown case kind; allowed: portrait, "
             "spinup, animate, demo");
+  EXPECT_EQ(ErrorOf("version = 1\n[[case]]\nname = \"a\"\nkind = \"spinup\"\nformat = \"svg\"\n"),
+            "set.toml:5:10: case[0].format = \"svg\": unknown case format; allowed: png, pdf");
   EXPECT_EQ(ErrorOf("version = 1\nthreshold = 300\n"),
             "set.toml:2:13: threshold = 300: out of range; allowed: an integer 0..254 (levels "
             "of 255)");
@@ -130,7 +140,7 @@ TEST(Manifest, MisspelledKeysGetTheNearestKeySuggested) {
             "allowed: version, golden_dir, threshold, environments, case");
   EXPECT_EQ(ErrorOf("version = 1\n[[case]]\nname = \"a\"\nknd = \"spinup\"\n"),
             "set.toml:4:1: case[0].knd = \"spinup\": unknown key (did you mean 'kind'?); "
-            "allowed: name, kind, scene, options, baseline");
+            "allowed: name, kind, format, scene, options, baseline");
   EXPECT_NE(ErrorOf("version = 1\n[[case]]\nname = \"a\"\nkind = \"spinup\"\n"
                     "[[case.baseline]]\nenvironment = \"e\"\npixel_hash = [\"" +
                     kHashA + "\"]\n")

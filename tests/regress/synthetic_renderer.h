@@ -16,7 +16,7 @@ class SyntheticRenderer final : public CaseRenderer {
   explicit SyntheticRenderer(EnvironmentInputs environment)
       : environment_(std::move(environment)) {}
 
-  EnvironmentInputs Environment() override { return environment_; }
+  EnvironmentInputs Environment(bool) override { return environment_; }
   figure::Image Render(const Case& c, const std::optional<std::filesystem::path>&) override {
     ++renders;
     if (c.name == fail_on) throw std::runtime_error("synthetic render failure of " + c.name);

@@ -1,2 +1,3 @@
 gyrophase_add_test(test_vector SOURCES hidden_lines_test.cpp vector_files_test.cpp latex_overlay_test.cpp
+  sphere_shading_test.cpp
   LIBS gyrophase_vector gyrophase_pipeline gyrophase_plot gyrophase_render gyrophase_io gyrophase_regress)

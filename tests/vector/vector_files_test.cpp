@@ -1,5 +1,5 @@
-// Vector figures (vector/vector_writer.h) of every shipped scene's portrait and of the spin-up
-// figure, checked with the tools a journal's pipeline uses: poppler (pdffonts, pdftoppm),
+// Vector figures (vector/vector_writer.h) of every shipped scene's portrait, the spin-up figure
+// and a still of every animation view, checked with the tools a journal's pipeline uses: poppler (pdffonts, pdftoppm),
 // xmllint and rsvg-convert for SVG, Ghostscript for EPS. The rasterised PDF is compared with
 // the GL renderer's PNG of the same figure.
 
@@ -7,6 +7,8 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -14,12 +16,13 @@
 #include <map>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "figure/image.h"
 #include "io/png.h"
 #include "io/scene_file.h"
+#include "pipeline/figure_request.h"
 #include "pipeline/scene_figures.h"
-#include "plot/portrait_figure.h"
 #include "regress/perceptual_hash.h"
 #include "render/context.h"
 #include "render/renderer.h"
@@ -40,6 +43,16 @@ const fs::path& Dir() {
   return dir;
 }
 
+// The folder goes when every test of the process passed; it stays for inspection otherwise.
+class RemoveDirWhenPassed : public ::testing::Environment {
+ public:
+  void TearDown() override {
+    if (::testing::UnitTest::GetInstance()->Passed()) fs::remove_all(Dir());
+  }
+};
+const bool kRemoveDirRegistered =
+    (::testing::AddGlobalTestEnvironment(new RemoveDirWhenPassed), true);
+
 std::string Shell(const std::string& command) {
   std::string out;
   FILE* pipe = popen((command + " 2>&1").c_str(), "r");
@@ -59,12 +72,51 @@ const figure::FontSet& Fonts() {
   return fonts;
 }
 
-figure::Figure Portrait(const std::string& scene, double dpi) {
-  FigureRequest request = DefaultFigureRequest(FigureCommand::kPortrait);
-  request.dpi = dpi;
-  const Scene s = LoadScene(std::string(GYROPHASE_SOURCE_DIR) + "/assets/scenes/" + scene);
-  return plot::PortraitFigure(PortraitOfScene(s, PortraitOptionsOf(request)),
-                              PortraitFigureOptionsOf(request));
+// One figure as `gyrophase COMMAND SCENE OPTIONS -o FILE` draws it.
+struct FigureCase {
+  const char* name;
+  FigureCommand command;
+  const char* scene;  // in assets/scenes
+  std::vector<RequestOption> options;
+};
+
+figure::Figure FigureOf(const FigureCase& c, double dpi) {
+  std::vector<RequestOption> options = c.options;
+  options.push_back({"dpi", std::to_string(dpi)});
+  const RequestSource source{c.name, false};
+  const FigureRequest request = ParseFigureRequest(c.command, options, source);
+  const Scene s = LoadScene(std::string(GYROPHASE_SOURCE_DIR) + "/assets/scenes/" + c.scene);
+  return SceneFigure(s, request, Fonts(), source);
+}
+
+// Every shipped scene's portrait, the spin-up figure and a still of each animation view (at the
+// golden set's 640 × 360 px page, frame 36 of a 2 s video).
+std::vector<FigureCase> ShippedFigures() {
+  std::vector<FigureCase> cases;
+  for (const char* scene :
+       {"default.toml", "free_body.toml", "major_axis.toml", "middle_axis.toml", "anisotropic.toml",
+        "astatic_regulator.toml", "static_regulator.toml", "filter_stationary.toml"})
+    cases.push_back({scene, FigureCommand::kPortrait, scene, {}});
+  cases.push_back({"figure", FigureCommand::kSpinUp, "default.toml", {}});
+  for (const char* view : {"nutation", "drift", "spinup", "compare"})
+    cases.push_back({view,
+                     FigureCommand::kAnimate,
+                     "default.toml",
+                     {{"view", view},
+                      {"width", "640"},
+                      {"height", "360"},
+                      {"duration", "2"},
+                      {"still", "36"}}});
+  return cases;
+}
+
+// "portrait_free_body", "animate_compare": [A-Za-z0-9_] for gtest.
+std::string CaseName(const ::testing::TestParamInfo<FigureCase>& info) {
+  std::string name =
+      std::string(ToString(info.param.command)) + "_" + fs::path(info.param.name).stem().string();
+  for (char& ch : name)
+    if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+  return name;
 }
 
 const VectorMetadata kMetadata{"gyrophase portrait: test", "gyrophase test", "sha256 0"};
@@ -85,40 +137,41 @@ double DifferingFraction(const figure::Image& a, const figure::Image& b, int thr
   return static_cast<double>(differing) / (static_cast<double>(a.width) * a.height);
 }
 
-TEST(VectorFiles, EveryShippedPortraitAsPdfSvgEpsIsValidAndEmbedsItsFonts) {
-  for (const char* scene :
-       {"default.toml", "free_body.toml", "major_axis.toml", "middle_axis.toml", "anisotropic.toml",
-        "astatic_regulator.toml", "static_regulator.toml", "filter_stationary.toml"}) {
-    const figure::Figure f = Portrait(scene, 100.0);
-    const fs::path base = Dir() / fs::path(scene).stem();
-    const std::string pdf = WriteVector(f, VectorFormat::kPdf, kMetadata, Fonts());
-    Save(base.string() + ".pdf", pdf);
-    EXPECT_EQ(pdf.rfind("%PDF-", 0), 0u) << scene;
-    EXPECT_LT(pdf.size(), 500u * 1024u) << scene;  // the bound for the default portrait
-    const std::string fonts = Shell("pdffonts " + base.string() + ".pdf");
-    EXPECT_EQ(fonts.find("FAILED"), std::string::npos) << fonts;
-    // Every font row ends "emb sub uni object ID": emb and sub are "yes".
-    std::istringstream rows(fonts);
-    std::string row;
-    int font_rows = 0;
-    while (std::getline(rows, row)) {
-      if (row.find("DejaVu") == std::string::npos) continue;
-      ++font_rows;
-      EXPECT_NE(row.find("yes yes"), std::string::npos) << scene << ": " << row;
-    }
-    EXPECT_GE(font_rows, 1) << fonts;
-    Save(base.string() + ".svg", WriteVector(f, VectorFormat::kSvg, kMetadata, Fonts()));
-    EXPECT_EQ(Shell("xmllint --noout " + base.string() + ".svg"), "") << scene;
-    EXPECT_EQ(Shell("rsvg-convert -o " + base.string() + "-svg.png " + base.string() + ".svg"), "")
-        << scene;
-    const std::string eps = WriteVector(f, VectorFormat::kEps, kMetadata, Fonts());
-    Save(base.string() + ".eps", eps);
-    EXPECT_NE(eps.find("%%BoundingBox: 0 0 252 252"), std::string::npos) << scene;
-    EXPECT_EQ(Shell("gs -q -dSAFER -dNOPAUSE -dBATCH -sDEVICE=nullpage " + base.string() + ".eps")
-                  .find("FAILED"),
-              std::string::npos)
-        << scene;
+class ShippedFigure : public ::testing::TestWithParam<FigureCase> {};
+
+// As PDF (fonts embedded as subsets), SVG (valid XML that rsvg-convert renders) and EPS (a
+// BoundingBox of the page, ceil'ed to whole points, and Ghostscript reads it).
+TEST_P(ShippedFigure, AsPdfSvgEpsIsValidAndEmbedsItsFonts) {
+  const figure::Figure f = FigureOf(GetParam(), 100.0);
+  const fs::path base = Dir() / CaseName({GetParam(), 0});
+  const std::string pdf = WriteVector(f, VectorFormat::kPdf, kMetadata, Fonts());
+  Save(base.string() + ".pdf", pdf);
+  EXPECT_EQ(pdf.rfind("%PDF-", 0), 0u);
+  EXPECT_LT(pdf.size(), 500u * 1024u);  // the bound for the default portrait
+  const std::string fonts = Shell("pdffonts " + base.string() + ".pdf");
+  EXPECT_EQ(fonts.find("FAILED"), std::string::npos) << fonts;
+  // Every font row ends "emb sub uni object ID": emb and sub are "yes".
+  std::istringstream rows(fonts);
+  std::string row;
+  int font_rows = 0;
+  while (std::getline(rows, row)) {
+    if (row.find("DejaVu") == std::string::npos) continue;
+    ++font_rows;
+    EXPECT_NE(row.find("yes yes"), std::string::npos) << row;
   }
+  EXPECT_GE(font_rows, 1) << fonts;
+  Save(base.string() + ".svg", WriteVector(f, VectorFormat::kSvg, kMetadata, Fonts()));
+  EXPECT_EQ(Shell("xmllint --noout " + base.string() + ".svg"), "");
+  EXPECT_EQ(Shell("rsvg-convert -o " + base.string() + "-svg.png " + base.string() + ".svg"), "");
+  const std::string eps = WriteVector(f, VectorFormat::kEps, kMetadata, Fonts());
+  Save(base.string() + ".eps", eps);
+  const std::string box =
+      "%%BoundingBox: 0 0 " + std::to_string(static_cast<int>(std::ceil(f.page.WidthPt() - 1e-9))) +
+      " " + std::to_string(static_cast<int>(std::ceil(f.page.HeightPt() - 1e-9)));
+  EXPECT_NE(eps.find(box + "\n"), std::string::npos) << box;
+  EXPECT_EQ(Shell("gs -q -dSAFER -dNOPAUSE -dBATCH -sDEVICE=nullpage " + base.string() + ".eps")
+                .find("FAILED"),
+            std::string::npos);
 }
 
 // Both images box-filtered over 3 × 3 pixels: the two rasterisers anti-alias edges differently
@@ -144,16 +197,13 @@ figure::Image Blurred(const figure::Image& in) {
   return out;
 }
 
-// Every shipped portrait as a PDF rasterised by poppler at the PNG's resolution (200 dpi) looks
-// like the PNG: after the
-// box filter at most 1 % of the pixels differ by more than a quarter of the range, and the
-// perceptual hashes (regress/perceptual_hash.h) are within 24 of 256 bits, the distance `check`
-// accepts between environments. A figure without its sphere breaks both bounds (checked below):
-// they can fail.
-class RasterisedPdf : public ::testing::TestWithParam<const char*> {};
-
-TEST_P(RasterisedPdf, LooksLikeThePng) {
-  const figure::Figure f = Portrait(GetParam(), 200.0);
+// Every shipped figure as a PDF rasterised by poppler at the PNG's resolution (200 dpi) looks
+// like the PNG: after the box filter at most 1 % of the pixels differ by more than a quarter of
+// the range, and the perceptual hashes (regress/perceptual_hash.h) are within 24 of 256 bits,
+// the distance `check` accepts between environments. A figure without its sphere (the
+// spin-up figure: without its curves) breaks the first bound (checked below): it can fail.
+TEST_P(ShippedFigure, RasterisedPdfLooksLikeThePng) {
+  const figure::Figure f = FigureOf(GetParam(), 200.0);
   const auto rasterised = [&](const figure::Figure& figure, const std::string& name) {
     const fs::path pdf = Dir() / (name + ".pdf");
     Save(pdf, WriteVector(figure, VectorFormat::kPdf, kMetadata, Fonts()));
@@ -165,35 +215,33 @@ TEST_P(RasterisedPdf, LooksLikeThePng) {
   const auto context = render::MakeContext(render::Backend::kOsmesa);
   render::Renderer renderer(*context);
   const figure::Image gl = renderer.Render(f);
-  const std::string name = fs::path(GetParam()).stem().string();
+  const std::string name = CaseName({GetParam(), 0});
   const figure::Image poppler = rasterised(f, name + "-compare");
   const double fraction = DifferingFraction(Blurred(poppler), Blurred(gl), 64);
   const int distance = regress::HammingDistance(regress::ComputePerceptualHash(poppler).luma,
                                                 regress::ComputePerceptualHash(gl).luma);
-  std::cout << GetParam() << ": after a 3x3 box filter, pixels differing by more than 64/255: "
+  std::cout << name << ": after a 3x3 box filter, pixels differing by more than 64/255: "
             << 100.0 * fraction << " %; perceptual distance " << distance << " bits\n";
   EXPECT_LT(fraction, 0.01);
   EXPECT_LE(distance, 24);
   figure::Figure missing = f;
-  for (auto it = missing.items.begin(); it != missing.items.end(); ++it)
-    if (std::holds_alternative<figure::Sphere>(*it)) {
-      missing.items.erase(it);
-      break;
-    }
+  const bool has_sphere = std::any_of(f.items.begin(), f.items.end(), [](const auto& item) {
+    return std::holds_alternative<figure::Sphere>(item);
+  });
+  std::erase_if(missing.items, [&](const figure::Item& item) {
+    return has_sphere ? std::holds_alternative<figure::Sphere>(item)
+                      : std::holds_alternative<figure::Polyline>(item);
+  });
   const figure::Image broken = rasterised(missing, name + "-missing");
   EXPECT_GT(DifferingFraction(Blurred(broken), Blurred(gl), 64), 0.01);
 }
 
-INSTANTIATE_TEST_SUITE_P(ShippedScenes, RasterisedPdf,
-                         ::testing::Values("default.toml", "free_body.toml", "major_axis.toml",
-                                           "middle_axis.toml", "anisotropic.toml",
-                                           "astatic_regulator.toml", "static_regulator.toml",
-                                           "filter_stationary.toml"));
+INSTANTIATE_TEST_SUITE_P(Figures, ShippedFigure, ::testing::ValuesIn(ShippedFigures()), CaseName);
 
 // In one process (Cairo's SVG surface numbers its glyph ids across surfaces, so SVG is checked
 // run after run through the CLI, tests/cli/figure_cli_test.cpp).
 TEST(VectorFiles, TheSameFigureTwiceGivesTheSameBytes) {
-  const figure::Figure f = Portrait("default.toml", 100.0);
+  const figure::Figure f = FigureOf(ShippedFigures().front(), 100.0);
   for (VectorFormat format : {VectorFormat::kPdf, VectorFormat::kEps, VectorFormat::kPs}) {
     EXPECT_EQ(WriteVector(f, format, kMetadata, Fonts()),
               WriteVector(f, format, kMetadata, Fonts()));
