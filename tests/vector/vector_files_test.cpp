@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <ostream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -79,6 +80,11 @@ struct FigureCase {
   const char* scene;  // in assets/scenes
   std::vector<RequestOption> options;
 };
+
+// For gtest's and ctest's test names ("GetParam() = portrait default.toml").
+void PrintTo(const FigureCase& c, std::ostream* os) {
+  *os << ToString(c.command) << " " << c.name;
+}
 
 figure::Figure FigureOf(const FigureCase& c, double dpi) {
   std::vector<RequestOption> options = c.options;
