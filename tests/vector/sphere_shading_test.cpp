@@ -59,8 +59,9 @@ ShadingError ErrorOfSphere(const figure::Shading& shading) {
       const double y = (0.5 * kPagePt - (j + 0.5) * pt_per_px) / R_pt;  // page y points up
       if (x * x + y * y > kInside * kInside) continue;
       const double z = std::sqrt(1.0 - x * x - y * y);
-      const double k = std::min(
-          1.0, shading.ambient + shading.diffuse * std::max(0.0, x * l.x() + y * l.y() + z * l.z()));
+      const double k =
+          std::min(1.0, shading.ambient +
+                            shading.diffuse * std::max(0.0, x * l.x() + y * l.y() + z * l.z()));
       const auto p = image.Pixel(i, j);
       const double fill[3] = {sphere.fill.r, sphere.fill.g, sphere.fill.b};
       for (int c = 0; c < 3; ++c) {

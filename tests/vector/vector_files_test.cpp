@@ -82,9 +82,7 @@ struct FigureCase {
 };
 
 // For gtest's and ctest's test names ("GetParam() = portrait default.toml").
-void PrintTo(const FigureCase& c, std::ostream* os) {
-  *os << ToString(c.command) << " " << c.name;
-}
+void PrintTo(const FigureCase& c, std::ostream* os) { *os << ToString(c.command) << " " << c.name; }
 
 figure::Figure FigureOf(const FigureCase& c, double dpi) {
   std::vector<RequestOption> options = c.options;
