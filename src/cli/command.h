@@ -32,5 +32,6 @@ void RegisterSimulateCommand(CLI::App& app);
 void RegisterHashCommand(CLI::App& app);
 void RegisterCheckCommand(CLI::App& app);
 void RegisterAnimateCommand(CLI::App& app);
+void RegisterValidateCommand(CLI::App& app);
 
 }  // namespace gyrophase::cli

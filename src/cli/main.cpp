@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   gyrophase::cli::RegisterOrbitCommand(app);
   gyrophase::cli::RegisterAnimateCommand(app);
   gyrophase::cli::RegisterSimulateCommand(app);
+  gyrophase::cli::RegisterValidateCommand(app);
   gyrophase::cli::RegisterHashCommand(app);
   gyrophase::cli::RegisterCheckCommand(app);
   try {

@@ -4,7 +4,10 @@ add_library(gyrophase_dynamics STATIC
   averaged_equations.cpp
   cvode_integrator.cpp
   simulation.cpp
-  stationary_regime.cpp)
+  stationary_regime.cpp
+  full_rotor.cpp
+  slow_estimate.cpp
+  validation.cpp)
 target_include_directories(gyrophase_dynamics PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(gyrophase_dynamics
   PUBLIC gyrophase_model

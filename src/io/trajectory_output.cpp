@@ -15,12 +15,6 @@ std::array<double, kTrajectoryColumns.size()> Row(const TrajectorySample& s) {
           s.state.n.x(), s.state.n.y(), s.state.n.z(), o.h,   o.U2};
 }
 
-void AppendNumber(std::string& out, double value) {
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-  out.append(buffer, result.ptr);
-}
-
 std::string_view Unit(std::string_view column) {
   if (column == "t") return "s";
   if (column == "L") return "N m s";
@@ -42,12 +36,18 @@ void AppendRow(std::string& out, const TrajectorySample& s) {
   const auto row = Row(s);
   for (size_t i = 0; i < row.size(); ++i) {
     if (i) out += ',';
-    AppendNumber(out, row[i]);
+    AppendShortest(out, row[i]);
   }
   out += '\n';
 }
 
 }  // namespace
+
+void AppendShortest(std::string& out, double value) {
+  char buffer[32];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+  out.append(buffer, result.ptr);
+}
 
 std::string TrajectoryCsv(const Trajectory& trajectory) {
   std::string out;

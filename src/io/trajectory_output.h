@@ -28,6 +28,9 @@ namespace gyrophase {
 inline constexpr std::array<std::string_view, 10> kTrajectoryColumns = {
     "t", "L", "omega", "rho", "sigma", "nx", "ny", "nz", "h", "U2"};
 
+// `value` in the shortest form that reads back to the same double (std::to_chars).
+void AppendShortest(std::string& out, double value);
+
 std::string TrajectoryCsv(const Trajectory& trajectory);
 
 // The same CSV written as the rows are computed (Simulate's sink overload), so that memory

@@ -10,7 +10,8 @@ add_library(gyrophase_model STATIC
   channel.cpp
   suspension.cpp
   stability.cpp
-  energy.cpp)
+  energy.cpp
+  state_space.cpp)
 target_include_directories(gyrophase_model PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(gyrophase_model PUBLIC Eigen3::Eigen gyrophase_real_roots
                                       PRIVATE gyrophase_warnings)

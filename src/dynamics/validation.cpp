@@ -1,0 +1,214 @@
+#include "dynamics/validation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+#include <numbers>
+#include <sstream>
+#include <string>
+
+#include "dynamics/simulation.h"
+#include "model/error.h"
+
+namespace gyrophase {
+namespace {
+
+template <typename Value>
+[[noreturn]] void Reject(const char* option, const Value& value, const std::string& allowed) {
+  std::ostringstream msg;
+  msg.precision(17);
+  msg << "validation option " << option << " = " << value << "; allowed: " << allowed;
+  throw InputError(msg.str());
+}
+
+// The row times settle + k dt (k = 0, 1, …) up to t_end, then t_end itself: the times
+// Simulate (dynamics/simulation.h) writes rows at, shifted by settle.
+std::vector<double> RowTimes(double settle, double t_end, double dt) {
+  const double span = t_end - settle;
+  const long count = static_cast<long>(std::floor(span / dt * (1.0 + 1e-12)));
+  std::vector<double> times;
+  for (long k = 0; k <= count; ++k) times.push_back(settle + std::min(k * dt, span));
+  if (times.back() < settle + span * (1.0 - 1e-12)) times.push_back(t_end);
+  times.back() = t_end;
+  return times;
+}
+
+struct Sample {
+  double t = 0.0;
+  SlowState slow;
+};
+
+// σ continued from `previous` (no jump of more than π between rows).
+double Continued(double sigma, double previous) {
+  return sigma + 2.0 * std::numbers::pi * std::round((previous - sigma) / (2.0 * std::numbers::pi));
+}
+
+SlowObservation Observe(const Eigen::Vector3d& K, const Eigen::Vector3d& n) {
+  SlowObservation o;
+  o.L = K.norm();
+  o.rho = std::atan2(std::hypot(K.x(), K.y()), K.z());
+  o.sigma = std::atan2(K.y(), K.x());
+  o.n = n.normalized();
+  return o;
+}
+
+}  // namespace
+
+void ValidateValidationOptions(const ValidationOptions& o) {
+  if (!std::isfinite(o.t_end) || !(o.t_end > 0.0) || o.t_end > kMaxSimulationTime)
+    Reject("t_end", o.t_end, "a time in (0, 1e9] s after the settle time");
+  if (o.settle && (!std::isfinite(*o.settle) || *o.settle < 0.0))
+    Reject("settle", *o.settle, "a time >= 0 s (at least half a window)");
+  if (o.window < 1 || o.window > 64) Reject("window", o.window, "1..64 spin periods");
+  if (o.dt && (!std::isfinite(*o.dt) || !(*o.dt > 0.0)))
+    Reject("dt", *o.dt, "a time > 0 s");
+  if (!std::isfinite(o.spin_phase)) Reject("spin_phase", o.spin_phase, "a finite angle, rad");
+  if (!(o.rtol >= 1e-13 && o.rtol <= 1e-4)) Reject("rtol", o.rtol, "1e-13 .. 1e-4");
+  if (o.max_steps <= 0) Reject("max_steps", o.max_steps, "a positive step count");
+  if (o.samples_per_period < 8 || o.samples_per_period > 1024)
+    Reject("samples_per_period", o.samples_per_period, "8..1024");
+  const int columns = o.estimator.degree + 1 + 2 * o.estimator.harmonics;
+  if (o.estimator.degree < 0 || o.estimator.harmonics < 0 ||
+      columns > o.window * o.samples_per_period / 2)
+    Reject("estimator degree", o.estimator.degree,
+           "a degree and harmonics whose coefficients are at most half the window's samples");
+}
+
+ValidationResult Validate(const FullRotorEquations& full, const AveragedEquations& averaged,
+                          const SlowState& initial, const ValidationOptions& o) {
+  ValidateValidationOptions(o);
+  ValidationResult r;
+  const double L0 = initial.K.norm();
+  if (!(L0 > 0.0)) Reject("initial L", L0, "a kinetic moment > 0");
+  const RotorParameters& rotor = full.Rotor();
+  const double omega0 = L0 / rotor.mean_inertia;
+  r.spin_period = 2.0 * std::numbers::pi / omega0;
+  const double half = 0.5 * o.window * r.spin_period;
+  if (o.settle && *o.settle < half)
+    Reject("settle", *o.settle,
+           "at least half a window, " + std::to_string(half) + " s (--window spin periods)");
+  r.settle = o.settle.value_or(
+      std::max(half, full.SlowestDecay() > 0.0 ? kSettleDecays / full.SlowestDecay() : 0.0));
+  if (!(o.t_end > r.settle))
+    Reject("t_end", o.t_end,
+           "a time after the settle time " + std::to_string(r.settle) + " s");
+  const double dt = o.dt.value_or((o.t_end - r.settle) / 200.0);
+  const std::vector<double> times = RowTimes(r.settle, o.t_end, dt);
+
+  r.method = o.method.value_or(full.FastestPole() <= kAdamsPoleRatio * omega0
+                                   ? MultistepMethod::kAdams
+                                   : MultistepMethod::kBdf);
+  const std::vector<double> y0 = full.InitialState(initial, o.spin_phase);
+  CvodeOptions co;
+  co.method = r.method;
+  co.rtol = o.rtol;
+  co.max_steps = o.max_steps;
+  co.atol.resize(y0.size());
+  for (std::size_t k = 0; k < y0.size(); ++k)
+    co.atol[k] = o.rtol * (k < 3 ? L0 : k < 7 ? 1.0 : std::abs(y0[k]) + rotor.unbalance);
+  CvodeIntegrator cvode([&](double, const double* y, double* ydot) { full.Rates(y, ydot); }, 0.0,
+                        y0, co);
+  const double sample_dt = r.spin_period / o.samples_per_period;
+  const double first_sample = r.settle - half;
+  cvode.SetStopTime(o.t_end + half + 2.0 * sample_dt);
+
+  std::deque<Sample> samples;
+  long next_sample = 0;
+  std::size_t row = 0;
+  double previous_sigma = 0.0;
+  const Eigen::Vector3d inverse_inertia = rotor.inertia.cwiseInverse();
+  while (row < times.size()) {
+    CvodeIntegrator::StepResult step;
+    try {
+      step = cvode.Step();
+    } catch (const StepBudgetError& e) {
+      std::ostringstream msg;
+      msg << "the un-averaged rotor spent its step budget of " << o.max_steps << " CVODE steps at t = "
+          << e.T() << " s of " << o.t_end << " s; allowed: a shorter --t-end or a larger step "
+          << "budget (the spin's period is " << r.spin_period << " s)";
+      throw InputError(msg.str());
+    }
+    for (;;) {
+      const double ts = first_sample + static_cast<double>(next_sample) * sample_dt;
+      if (ts > step.t) break;
+      const std::vector<double> y = cvode.Interpolate(ts);
+      samples.push_back({ts, full.Slow(y.data())});
+      ++next_sample;
+    }
+    while (row < times.size() && !samples.empty() &&
+           samples.back().t >= times[row] + half - 1e-9 * sample_dt) {
+      const double tc = times[row];
+      std::vector<double> t;
+      std::vector<const Sample*> in_window;
+      for (const Sample& s : samples)
+        if (std::abs(s.t - tc) <= half + 1e-9 * sample_dt) in_window.push_back(&s);
+      Eigen::MatrixXd values(static_cast<Eigen::Index>(in_window.size()), 6);
+      const Sample* centre = in_window.front();
+      for (std::size_t k = 0; k < in_window.size(); ++k) {
+        t.push_back(in_window[k]->t);
+        values.row(static_cast<Eigen::Index>(k)) << in_window[k]->slow.K.transpose(),
+            in_window[k]->slow.n.transpose();
+        if (std::abs(in_window[k]->t - tc) < std::abs(centre->t - tc)) centre = in_window[k];
+      }
+      // The spin about L: ω·l = L nᵀJ⁻¹n.
+      const double omega_f = centre->slow.K.norm() *
+                             centre->slow.n.dot(inverse_inertia.cwiseProduct(centre->slow.n));
+      const Eigen::VectorXd slow = SlowEstimate(t, values, tc, omega_f, o.estimator);
+      ValidationRow out;
+      out.t = tc;
+      out.full = Observe(slow.head<3>(), slow.tail<3>());
+      if (row > 0) out.full.sigma = Continued(out.full.sigma, previous_sigma);
+      previous_sigma = out.full.sigma;
+      r.rows.push_back(out);
+      ++row;
+      const double keep_from = row < times.size() ? times[row] - half - 1e-9 * sample_dt : 0.0;
+      while (!samples.empty() && samples.front().t < keep_from) samples.pop_front();
+    }
+  }
+  r.full_statistics = cvode.Statistics();
+
+  // The averaged equations from the un-averaged slow state at t = settle.
+  AveragedState start;
+  const ValidationRow& first = r.rows.front();
+  start.K = first.full.L * Eigen::Vector3d(std::sin(first.full.rho) * std::cos(first.full.sigma),
+                                           std::sin(first.full.rho) * std::sin(first.full.sigma),
+                                           std::cos(first.full.rho));
+  start.n = first.full.n;
+  SimulationOptions so;
+  so.t_end = o.t_end - r.settle;
+  so.dt = dt;
+  const Trajectory trajectory = Simulate(averaged, start, so);
+  r.averaged_statistics = trajectory.statistics;
+  if (trajectory.samples.size() != r.rows.size())
+    throw std::logic_error("validation: the averaged run has " +
+                           std::to_string(trajectory.samples.size()) + " rows, the un-averaged " +
+                           std::to_string(r.rows.size()));
+  const double sigma_shift = first.full.sigma - trajectory.samples.front().observed.sigma;
+  for (std::size_t k = 0; k < r.rows.size(); ++k) {
+    const TrajectorySample& s = trajectory.samples[k];
+    SlowObservation& a = r.rows[k].averaged;
+    a.L = s.observed.L;
+    a.rho = s.observed.rho;
+    a.sigma = s.observed.sigma + sigma_shift;
+    a.n = s.state.n.normalized();
+    const SlowObservation& f = r.rows[k].full;
+    r.max_rel_error_L = std::max(r.max_rel_error_L, std::abs(f.L - a.L) / a.L);
+    r.max_error_rho = std::max(r.max_error_rho, std::abs(f.rho - a.rho));
+    r.max_error_sigma = std::max(r.max_error_sigma, std::abs(f.sigma - a.sigma));
+    r.max_error_n = std::max(r.max_error_n, std::atan2(f.n.cross(a.n).norm(), f.n.dot(a.n)));
+  }
+  const auto changes = [&](auto member) {
+    ModelChanges c;
+    const SlowObservation& begin = r.rows.front().*member;
+    const SlowObservation& end = r.rows.back().*member;
+    c.delta_L = end.L - begin.L;
+    c.delta_rho = end.rho - begin.rho;
+    c.delta_sigma = end.sigma - begin.sigma;
+    return c;
+  };
+  r.full = changes(&ValidationRow::full);
+  r.averaged = changes(&ValidationRow::averaged);
+  return r;
+}
+
+}  // namespace gyrophase
