@@ -1,16 +1,18 @@
 // gyrophase validate [SCENE] --t-end T [--window K] [--dt DT] [--settle S] [--spin-phase PHI]
-//                    [--rtol R] [--method auto|adams|bdf] [--max-steps N] [--json FILE|-]
+//                    [--from x,y,z] [--rtol R] [--method auto|adams|bdf] [--max-steps N] [--json FILE|-]
 //                    [--csv FILE|-]
 // The averaged equations against the un-averaged rotor (dynamics/validation.h): both from the
 // scene's slow state, side by side, and how far apart they are (docs/model.md §7).
 
 #include <chrono>
+#include <cmath>
 #include <iomanip>
 #include <iostream>
 #include <memory>
 #include <optional>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "cli/command.h"
 #include "dynamics/validation.h"
@@ -29,6 +31,7 @@ struct ValidateArguments {
   std::string method = "auto";
   std::optional<std::string> csv;
   std::optional<std::string> json;
+  std::vector<double> from;
 };
 
 std::string Report(const Scene& scene, const ValidationRun& run) {
@@ -41,19 +44,19 @@ std::string Report(const Scene& scene, const ValidationRun& run) {
       << "  spin period " << r.spin_period << " s; settle " << r.settle << " s; rows "
       << r.rows.size() << " from t = " << r.settle << " to " << run.options.t_end
       << " s; windows of " << run.options.window << " spin periods\n"
-      << "  un-averaged: " << r.full_statistics.steps << " steps; averaged: "
-      << r.averaged_statistics.steps << " steps; " << std::setprecision(3) << run.wall_seconds
-      << " s wall\n"
+      << "  un-averaged: " << r.full_statistics.steps
+      << " steps; averaged: " << r.averaged_statistics.steps << " steps; " << std::setprecision(3)
+      << run.wall_seconds << " s wall\n"
       << std::setprecision(8) << "\n  change over [settle, t_end]   un-averaged       averaged\n"
-      << "    delta L (N·m·s)          " << std::setw(16) << r.full.delta_L << " "
-      << std::setw(16) << r.averaged.delta_L << "\n"
+      << "    delta L (N·m·s)          " << std::setw(16) << r.full.delta_L << " " << std::setw(16)
+      << r.averaged.delta_L << "\n"
       << "    delta rho (rad)          " << std::setw(16) << r.full.delta_rho << " "
       << std::setw(16) << r.averaged.delta_rho << "\n"
       << "    delta sigma (rad)        " << std::setw(16) << r.full.delta_sigma << " "
       << std::setw(16) << r.averaged.delta_sigma << "\n"
       << std::setprecision(3) << "\n  largest difference over the rows: L " << r.max_rel_error_L
-      << " (relative), rho " << r.max_error_rho << " rad, sigma " << r.max_error_sigma
-      << " rad, n " << r.max_error_n << " rad\n";
+      << " (relative), rho " << r.max_error_rho << " rad, sigma " << r.max_error_sigma << " rad, n "
+      << r.max_error_n << " rad\n";
   return out.str();
 }
 
@@ -76,8 +79,7 @@ void RegisterValidateCommand(CLI::App& app) {
   cmd->add_option("--settle", args->options.settle,
                   "Time for the suspension's transient to decay, s (at least half a window); "
                   "default 10 decay times of its slowest pole");
-  cmd->add_option("--spin-phase", args->options.spin_phase,
-                  "Initial spin phase about L, rad")
+  cmd->add_option("--spin-phase", args->options.spin_phase, "Initial spin phase about L, rad")
       ->capture_default_str();
   cmd->add_option("--rtol", args->options.rtol,
                   "Relative tolerance of the un-averaged run, in [1e-13, 1e-4]")
@@ -90,6 +92,10 @@ void RegisterValidateCommand(CLI::App& app) {
   cmd->add_option("--max-steps", args->options.max_steps,
                   "Step budget of the un-averaged run (CVODE steps, > 0)")
       ->capture_default_str();
+  cmd->add_option("--from", args->from,
+                  "Initial direction n of L in body axes, x,y,z (instead of the scene's [spin] n)")
+      ->delimiter(',')
+      ->expected(3);
   cmd->add_option("--csv", args->csv, "Write the rows as CSV to FILE ('-': stdout)");
   cmd->add_option("--json", args->json, "Write the run as JSON to FILE ('-': stdout)");
   cmd->callback([args] {
@@ -101,7 +107,15 @@ void RegisterValidateCommand(CLI::App& app) {
     if (args->method != "auto")
       options.method = args->method == "bdf" ? MultistepMethod::kBdf : MultistepMethod::kAdams;
     ValidateValidationOptions(options);
-    const Scene scene = LoadScene(args->scene);
+    Scene scene = LoadScene(args->scene);
+    if (!args->from.empty()) {
+      const Eigen::Vector3d n(args->from[0], args->from[1], args->from[2]);
+      if (!std::isfinite(n.norm()) || !(n.norm() > 0.0))
+        throw InputError("--from " + std::to_string(n.x()) + "," + std::to_string(n.y()) + "," +
+                         std::to_string(n.z()) +
+                         ": allowed: x,y,z, three finite numbers, not all zero (body axes)");
+      scene.spin.n = n;
+    }
     const SceneProblem problem = MakeSceneProblem(scene);
     const auto start = std::chrono::steady_clock::now();
     const FullRotorEquations full(scene.rotor, scene.suspension);

@@ -12,9 +12,9 @@
 namespace gyrophase {
 namespace {
 
-constexpr int kKinetic = 0;     // K: 3 components
-constexpr int kAttitude = 3;    // q = (w, x, y, z): 4 components
-constexpr int kFirstAxis = 7;   // the axes' w, one after the other
+constexpr int kKinetic = 0;    // K: 3 components
+constexpr int kAttitude = 3;   // q = (w, x, y, z): 4 components
+constexpr int kFirstAxis = 7;  // the axes' w, one after the other
 
 // Row 1 of w is R_i'': gravity enters there.
 Eigen::VectorXd GravityInput(const AxisLoop& axis, double g_i) {
@@ -35,14 +35,14 @@ AxisLoop MakeAxis(const ChannelParameters& channel, double mass, int offset) {
   a.A = Eigen::MatrixXd::Zero(2 + m, 2 + m);
   a.B = Eigen::VectorXd::Zero(2 + m);
   a.C = Eigen::RowVectorXd::Zero(2 + m);
-  a.A(0, 1) = 1.0;                                // R' = velocity
-  a.A(1, 0) = -stiffness / mass;                  // R'' = g + F/M
+  a.A(0, 1) = 1.0;                // R' = velocity
+  a.A(1, 0) = -stiffness / mass;  // R'' = g + F/M
   a.A.block(1, 2, 1, m) = -k1 / mass * v.C;
-  a.A.block(2, 0, m, 1) = v.B;                    // z' = A z + B x, x = R + e
+  a.A.block(2, 0, m, 1) = v.B;  // z' = A z + B x, x = R + e
   a.A.block(2, 2, m, m) = v.A;
   a.B(1) = -stiffness / mass;
   a.B.segment(2, m) = v.B;
-  a.C(0) = -stiffness;                            // F = −k0 x − k1 (C z + D x)
+  a.C(0) = -stiffness;  // F = −k0 x − k1 (C z + D x)
   a.C.segment(2, m) = -k1 * v.C;
   a.D = -stiffness;
   return a;
@@ -86,16 +86,15 @@ std::vector<double> FullRotorEquations::InitialState(const SlowState& slow, doub
   const double L = slow.K.norm();
   if (!(L > 0.0)) throw InputError("un-averaged rotor: the kinetic moment must not be zero");
   const Eigen::Vector3d l = slow.K / L;
-  const Eigen::Quaterniond q = Eigen::AngleAxisd(phase, l) *
-                               Eigen::Quaterniond::FromTwoVectors(slow.n.normalized(), l);
+  const Eigen::Quaterniond q =
+      Eigen::AngleAxisd(phase, l) * Eigen::Quaterniond::FromTwoVectors(slow.n.normalized(), l);
   std::vector<double> y(static_cast<std::size_t>(size_), 0.0);
   for (int k = 0; k < 3; ++k) y[static_cast<std::size_t>(kKinetic + k)] = slow.K(k);
   y[kAttitude] = q.w();
   y[kAttitude + 1] = q.x();
   y[kAttitude + 2] = q.y();
   y[kAttitude + 3] = q.z();
-  const Eigen::Vector3d e =
-      q.toRotationMatrix() * (rotor_.unbalance * rotor_.unbalance_direction);
+  const Eigen::Vector3d e = q.toRotationMatrix() * (rotor_.unbalance * rotor_.unbalance_direction);
   const Eigen::Vector3d g(0.0, 0.0, -rotor_.gravity);
   for (int i = 0; i < 3; ++i) {
     const AxisLoop& a = axes_[static_cast<std::size_t>(i)];

@@ -38,12 +38,12 @@ namespace gyrophase {
 
 // One suspension axis: translation along it and its regulator.
 struct AxisLoop {
-  Eigen::MatrixXd A;      // (2 + m) × (2 + m)
-  Eigen::VectorXd B;      // input e_i
-  Eigen::RowVectorXd C;   // output F_i
+  Eigen::MatrixXd A;     // (2 + m) × (2 + m)
+  Eigen::VectorXd B;     // input e_i
+  Eigen::RowVectorXd C;  // output F_i
   double D = 0.0;
-  double gain = 1.0;      // g_i
-  int offset = 0;         // where w starts in the state vector
+  double gain = 1.0;  // g_i
+  int offset = 0;     // where w starts in the state vector
 
   int Size() const { return static_cast<int>(A.rows()); }
   // −F_i(p)/e_i(p) = C (pI − A)⁻¹ B + D, negated: W_i/g_i of model/channel.h.

@@ -9,14 +9,14 @@
 
 namespace gyrophase {
 
-Eigen::VectorXd SlowEstimate(const std::vector<double>& t, const Eigen::MatrixXd& values,
-                             double tc, double omega, const SlowEstimateOptions& options) {
+Eigen::VectorXd SlowEstimate(const std::vector<double>& t, const Eigen::MatrixXd& values, double tc,
+                             double omega, const SlowEstimateOptions& options) {
   const int d = options.degree, H = options.harmonics;
   const int columns = d + 1 + 2 * H;
   const int rows = static_cast<int>(t.size());
   if (rows < columns || values.rows() != rows)
-    throw std::invalid_argument("SlowEstimate: " + std::to_string(rows) +
-                                " samples for " + std::to_string(columns) + " coefficients");
+    throw std::invalid_argument("SlowEstimate: " + std::to_string(rows) + " samples for " +
+                                std::to_string(columns) + " coefficients");
   const double half = std::max(tc - t.front(), t.back() - tc);
   if (!(half > 0.0)) throw std::invalid_argument("SlowEstimate: an empty window");
   Eigen::MatrixXd basis(rows, columns);

@@ -31,7 +31,7 @@ struct SlowEstimateOptions {
 // basis); at least degree + 1 + 2 harmonics samples; ω in rad/s; T/2 is the larger distance
 // from tc to an end of t. Returns one estimate per column. Throws std::invalid_argument for
 // too few samples.
-Eigen::VectorXd SlowEstimate(const std::vector<double>& t, const Eigen::MatrixXd& values,
-                             double tc, double omega, const SlowEstimateOptions& options = {});
+Eigen::VectorXd SlowEstimate(const std::vector<double>& t, const Eigen::MatrixXd& values, double tc,
+                             double omega, const SlowEstimateOptions& options = {});
 
 }  // namespace gyrophase

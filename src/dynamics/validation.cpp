@@ -60,8 +60,7 @@ void ValidateValidationOptions(const ValidationOptions& o) {
   if (o.settle && (!std::isfinite(*o.settle) || *o.settle < 0.0))
     Reject("settle", *o.settle, "a time >= 0 s (at least half a window)");
   if (o.window < 1 || o.window > 64) Reject("window", o.window, "1..64 spin periods");
-  if (o.dt && (!std::isfinite(*o.dt) || !(*o.dt > 0.0)))
-    Reject("dt", *o.dt, "a time > 0 s");
+  if (o.dt && (!std::isfinite(*o.dt) || !(*o.dt > 0.0))) Reject("dt", *o.dt, "a time > 0 s");
   if (!std::isfinite(o.spin_phase)) Reject("spin_phase", o.spin_phase, "a finite angle, rad");
   if (!(o.rtol >= 1e-13 && o.rtol <= 1e-4)) Reject("rtol", o.rtol, "1e-13 .. 1e-4");
   if (o.max_steps <= 0) Reject("max_steps", o.max_steps, "a positive step count");
@@ -90,14 +89,13 @@ ValidationResult Validate(const FullRotorEquations& full, const AveragedEquation
   r.settle = o.settle.value_or(
       std::max(half, full.SlowestDecay() > 0.0 ? kSettleDecays / full.SlowestDecay() : 0.0));
   if (!(o.t_end > r.settle))
-    Reject("t_end", o.t_end,
-           "a time after the settle time " + std::to_string(r.settle) + " s");
+    Reject("t_end", o.t_end, "a time after the settle time " + std::to_string(r.settle) + " s");
   const double dt = o.dt.value_or((o.t_end - r.settle) / 200.0);
   const std::vector<double> times = RowTimes(r.settle, o.t_end, dt);
 
-  r.method = o.method.value_or(full.FastestPole() <= kAdamsPoleRatio * omega0
-                                   ? MultistepMethod::kAdams
-                                   : MultistepMethod::kBdf);
+  r.method =
+      o.method.value_or(full.FastestPole() <= kAdamsPoleRatio * omega0 ? MultistepMethod::kAdams
+                                                                       : MultistepMethod::kBdf);
   const std::vector<double> y0 = full.InitialState(initial, o.spin_phase);
   CvodeOptions co;
   co.method = r.method;
@@ -123,8 +121,9 @@ ValidationResult Validate(const FullRotorEquations& full, const AveragedEquation
       step = cvode.Step();
     } catch (const StepBudgetError& e) {
       std::ostringstream msg;
-      msg << "the un-averaged rotor spent its step budget of " << o.max_steps << " CVODE steps at t = "
-          << e.T() << " s of " << o.t_end << " s; allowed: a shorter --t-end or a larger step "
+      msg << "the un-averaged rotor spent its step budget of " << o.max_steps
+          << " CVODE steps at t = " << e.T() << " s of " << o.t_end
+          << " s; allowed: a shorter --t-end or a larger step "
           << "budget (the spin's period is " << r.spin_period << " s)";
       throw InputError(msg.str());
     }
@@ -151,8 +150,8 @@ ValidationResult Validate(const FullRotorEquations& full, const AveragedEquation
         if (std::abs(in_window[k]->t - tc) < std::abs(centre->t - tc)) centre = in_window[k];
       }
       // The spin about L: ω·l = L nᵀJ⁻¹n.
-      const double omega_f = centre->slow.K.norm() *
-                             centre->slow.n.dot(inverse_inertia.cwiseProduct(centre->slow.n));
+      const double omega_f =
+          centre->slow.K.norm() * centre->slow.n.dot(inverse_inertia.cwiseProduct(centre->slow.n));
       const Eigen::VectorXd slow = SlowEstimate(t, values, tc, omega_f, o.estimator);
       ValidationRow out;
       out.t = tc;

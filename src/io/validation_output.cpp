@@ -16,9 +16,9 @@ std::array<double, kValidationColumns.size()> Row(const ValidationRun& run,
                                                   const ValidationRow& r) {
   const SlowObservation &f = r.full, &a = r.averaged;
   const Eigen::Vector3d& d = run.unbalance_direction;
-  return {r.t,        f.L,        a.L,        (f.L - a.L) / a.L, f.rho,      a.rho,
-          f.rho - a.rho, f.sigma, a.sigma,    f.sigma - a.sigma, f.n.x(),    f.n.y(),
-          f.n.z(),    a.n.x(),    a.n.y(),    a.n.z(),           Angle(f.n, a.n), f.n.dot(d),
+  return {r.t,           f.L,     a.L,     (f.L - a.L) / a.L, f.rho,           a.rho,
+          f.rho - a.rho, f.sigma, a.sigma, f.sigma - a.sigma, f.n.x(),         f.n.y(),
+          f.n.z(),       a.n.x(), a.n.y(), a.n.z(),           Angle(f.n, a.n), f.n.dot(d),
           a.n.dot(d)};
 }
 
@@ -62,9 +62,10 @@ nlohmann::ordered_json ValidationJson(const ValidationRun& run) {
                    {"spin_phase", run.options.spin_phase},
                    {"rtol", run.options.rtol},
                    {"method", r.method == MultistepMethod::kAdams ? "adams" : "bdf"},
-                   {"estimator", {{"degree", run.options.estimator.degree},
-                                  {"harmonics", run.options.estimator.harmonics},
-                                  {"samples_per_spin_period", run.options.samples_per_period}}}};
+                   {"estimator",
+                    {{"degree", run.options.estimator.degree},
+                     {"harmonics", run.options.estimator.harmonics},
+                     {"samples_per_spin_period", run.options.samples_per_period}}}};
   j["statistics"] = {{"full_steps", r.full_statistics.steps},
                      {"full_rhs_evaluations", r.full_statistics.rhs_evaluations},
                      {"averaged_steps", r.averaged_statistics.steps},

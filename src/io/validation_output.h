@@ -19,10 +19,10 @@
 namespace gyrophase {
 
 inline constexpr std::array<std::string_view, 19> kValidationColumns = {
-    "t",           "L_full",       "L_averaged",   "dL_rel",         "rho_full",
-    "rho_averaged", "d_rho",       "sigma_full",   "sigma_averaged", "d_sigma",
-    "nx_full",     "ny_full",      "nz_full",      "nx_averaged",    "ny_averaged",
-    "nz_averaged", "d_n",          "h_full",       "h_averaged"};
+    "t",         "L_full",      "L_averaged",     "dL_rel",      "rho_full", "rho_averaged",
+    "d_rho",     "sigma_full",  "sigma_averaged", "d_sigma",     "nx_full",  "ny_full",
+    "nz_full",   "nx_averaged", "ny_averaged",    "nz_averaged", "d_n",      "h_full",
+    "h_averaged"};
 
 struct ValidationRun {
   std::string scene;

@@ -11,10 +11,10 @@ StateSpace Realise(const Polynomial& numerator, const Polynomial& denominator) {
   if (denominator.IsZero()) throw InputError("state-space realisation: the denominator is zero");
   const int m = denominator.Degree();
   if (numerator.Degree() > m)
-    throw InputError("state-space realisation: the transfer function is improper (numerator "
-                     "degree " +
-                     std::to_string(numerator.Degree()) + " > denominator degree " +
-                     std::to_string(m) + ")");
+    throw InputError(
+        "state-space realisation: the transfer function is improper (numerator "
+        "degree " +
+        std::to_string(numerator.Degree()) + " > denominator degree " + std::to_string(m) + ")");
   const double leading = denominator.Coefficient(m);
   StateSpace s;
   s.D = numerator.Coefficient(m) / leading;

@@ -23,10 +23,10 @@
 namespace gyrophase {
 
 struct StateSpace {
-  Eigen::MatrixXd A;      // m × m, 1/s
-  Eigen::VectorXd B;      // m
-  Eigen::RowVectorXd C;   // m
-  double D = 0.0;         // the direct term
+  Eigen::MatrixXd A;     // m × m, 1/s
+  Eigen::VectorXd B;     // m
+  Eigen::RowVectorXd C;  // m
+  double D = 0.0;        // the direct term
   int Order() const { return static_cast<int>(A.rows()); }
 };
 

@@ -121,6 +121,37 @@ TEST_F(Cli, PortraitJsonOfTheDefaultScene) {
   }
 }
 
+// validate: the JSON summary of both models and the rows; the CSV has the JSON's rows; bad
+// options exit 2 and leave no file.
+TEST_F(Cli, ValidateWritesBothModelsAndRefusesBadOptions) {
+  auto r = RunGyrophase("validate --t-end 10 --json out.json --csv out.csv", dir_.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::ifstream in(dir_ / "out.json");
+  const auto j = nlohmann::json::parse(in);
+  for (const char* model : {"full", "averaged"})
+    for (const char* key : {"delta_L", "delta_rho", "delta_sigma"})
+      EXPECT_TRUE(j["summary"][model][key].is_number()) << model << " " << key;
+  for (const char* key : {"max_rel_error_L", "max_error_rho", "max_error_sigma", "max_error_n"})
+    EXPECT_GE(j["summary"][key].get<double>(), 0.0) << key;
+  EXPECT_GT(j["statistics"]["full_steps"].get<long>(), 0);
+  const std::size_t rows = j["series"]["t"].size();
+  EXPECT_EQ(rows, 201u);  // settle, 200 intervals of (T − settle)/200
+  EXPECT_DOUBLE_EQ(j["series"]["t"].back().get<double>(), 10.0);
+  std::ifstream csv(dir_ / "out.csv");
+  std::string line;
+  std::size_t lines = 0;
+  while (std::getline(csv, line)) ++lines;
+  EXPECT_EQ(lines, rows + 1);
+  for (const char* bad : {"--t-end 1", "--t-end 10 --window 0", "--t-end 10 --from 0,0,0",
+                          "--t-end 10 --settle 0.01", "--t-end 10 --rtol 1"}) {
+    SCOPED_TRACE(bad);
+    r = RunGyrophase(std::string("validate ") + bad + " --json bad.json", dir_.string());
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_NE(r.output.find("allowed"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(dir_ / "bad.json"));
+  }
+}
+
 TEST_F(Cli, OrbitThroughAPoint) {
   const auto r = RunGyrophase("orbit --from 0.1,0.9,0.3 --json out.json --points", dir_.string());
   ASSERT_EQ(r.status, 0) << r.output;
