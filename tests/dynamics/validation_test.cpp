@@ -52,7 +52,7 @@ Scene Scaled(Scene s, double f) {
 //   L' = −e²(1 − h²) Im W(jΩ),   σ' = −Mge h / L.
 // Over 20 s the un-averaged changes agree with these closed forms to 1e-2 (the averaging
 // error, of the order of the slow rates over the spin, here below 1e-3).
-TEST(Validation, PassiveDampedSphericalRotorAgainstItsClosedForm) {
+void ExpectClosedForm(double gain) {
   Scene s = DefaultScene();
   s.rotor.inertia = Eigen::Vector3d::Constant(s.rotor.mean_inertia);
   const double k = 100.0, c = 2.0, T_f = 1e-4;
@@ -63,6 +63,7 @@ TEST(Validation, PassiveDampedSphericalRotorAgainstItsClosedForm) {
     axis.regulator.kind = RegulatorKind::kRational;
     axis.regulator.numerator = {0.0, c / k};
     axis.regulator.denominator = {1.0, T_f};
+    axis.gain = gain;
   }
   const double omega = *s.spin.omega, M = s.rotor.mass, e = s.rotor.unbalance;
   const std::complex<double> p(0.0, omega);
@@ -73,13 +74,18 @@ TEST(Validation, PassiveDampedSphericalRotorAgainstItsClosedForm) {
   const double L = s.rotor.mean_inertia * omega, Mge = M * s.rotor.gravity * e;
   const ValidationResult r = ValidateScene(s, 20.0);
   const double span = 20.0 - r.settle;
-  const double dL = -e * e * (1.0 - h * h) * W.imag() * span;
+  const double dL = -e * e * (1.0 - h * h) * gain * W.imag() * span;
   const double dsigma = -Mge * h / L * span;
-  std::cout << "closed form dL " << dL << " dsigma " << dsigma << "; un-averaged " << r.full.delta_L
-            << " " << r.full.delta_sigma << "\n";
+  std::cout << "gain " << gain << ": closed form dL " << dL << " dsigma " << dsigma
+            << "; un-averaged " << r.full.delta_L << " " << r.full.delta_sigma << "\n";
   EXPECT_LE(Relative(r.full.delta_L, dL), 1e-2);
   EXPECT_LE(Relative(r.full.delta_sigma, dsigma), 1e-2);
 }
+
+TEST(Validation, PassiveDampedSphericalRotorAgainstItsClosedForm) { ExpectClosedForm(1.0); }
+
+// A gain g on every axis multiplies W, and so L', by g; the weight, and so σ', stays.
+TEST(Validation, AGainMultipliesWAndNotTheWeight) { ExpectClosedForm(1.5); }
 
 // (b) The shipped scenes away from a stationary speed (where L changes at the rate of the
 // averaged L' = −e²(1 − h²) Im N1, not at the rate of its error): the changes of L and σ agree
