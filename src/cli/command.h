@@ -28,6 +28,7 @@ class ExitStatus {
 void RegisterSpinupCommand(CLI::App& app);
 void RegisterPortraitCommand(CLI::App& app);
 void RegisterOrbitCommand(CLI::App& app);
+void RegisterDriftCommand(CLI::App& app);
 void RegisterSimulateCommand(CLI::App& app);
 void RegisterHashCommand(CLI::App& app);
 void RegisterCheckCommand(CLI::App& app);

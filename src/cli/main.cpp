@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   gyrophase::cli::RegisterSpinupCommand(app);
   gyrophase::cli::RegisterPortraitCommand(app);
   gyrophase::cli::RegisterOrbitCommand(app);
+  gyrophase::cli::RegisterDriftCommand(app);
   gyrophase::cli::RegisterAnimateCommand(app);
   gyrophase::cli::RegisterSimulateCommand(app);
   gyrophase::cli::RegisterHashCommand(app);

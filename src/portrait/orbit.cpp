@@ -8,6 +8,7 @@
 
 #include "model/error.h"
 #include "model/option_check.h"
+#include "portrait/bracketed_root.h"
 #include "portrait/level_set.h"
 #include "portrait/taylor_flow.h"
 
@@ -38,28 +39,12 @@ double SectionCrossing(const TaylorFlow& flow, const Eigen::Vector3d& w, const E
   return tau;
 }
 
-// The root of h'(τ) = d·n'(τ) in [lo, hi], where h' changes sign: bisection safeguarding the
-// secant (the Illinois variant), to the resolution of τ relative to the bracket (as in
-// SectionCrossing); then h there, from the dense output.
+// The extremum of h in [lo, hi], where h' = d·n' changes sign: h at the root of h'
+// (bracketed_root.h), from the dense output.
 double ExtremumOfH(const TaylorFlow& flow, const Eigen::Vector3d& d, double lo, double hi,
                    double slope_lo, double slope_hi) {
-  const double resolution = std::max(std::abs(lo), std::abs(hi));
-  for (int iteration = 0; iteration < 100 && hi - lo > 1e-16 * resolution; ++iteration) {
-    double tau = (lo * slope_hi - hi * slope_lo) / (slope_hi - slope_lo);
-    if (!(tau > lo && tau < hi)) tau = 0.5 * (lo + hi);
-    const double slope = d.dot(flow.Derivative(tau));
-    if (slope == 0.0) return d.dot(flow.Position(tau));
-    if ((slope < 0.0) == (slope_lo < 0.0)) {
-      lo = tau;
-      slope_lo = slope;
-      slope_hi *= 0.5;
-    } else {
-      hi = tau;
-      slope_hi = slope;
-      slope_lo *= 0.5;
-    }
-  }
-  return d.dot(flow.Position(0.5 * (lo + hi)));
+  auto slope = [&](double tau) { return d.dot(flow.Derivative(tau)); };
+  return d.dot(flow.Position(BracketedRoot(slope, lo, hi, slope_lo, slope_hi)));
 }
 
 // Scans h' = d·n' over the sample times of one Taylor step and records the extrema of h between
@@ -118,12 +103,16 @@ void Validate(const OrbitOptions& o) {
   RequireOption(o.max_steps >= 1, "OrbitOptions", "max_steps", o.max_steps, "at least 1");
 }
 
+bool IsEquilibrium(const Energy& energy, const Eigen::Vector3d& n) {
+  return energy.Velocity(n).norm() <= 1e-12 * energy.Scale() / energy.L;
+}
+
 ClosedOrbit TraceClosedOrbit(const Energy& energy, const Eigen::Vector3d& start,
                              const OrbitOptions& options) {
   Validate(options);
   const Eigen::Vector3d n0 = NormalizedStartPoint(start);
   const Eigen::Vector3d v0 = energy.Velocity(n0);
-  if (v0.norm() <= 1e-12 * energy.Scale() / energy.L) {
+  if (IsEquilibrium(energy, n0)) {
     std::ostringstream message;
     message.precision(17);
     message << "orbit: the start point (" << n0.x() << ", " << n0.y() << ", " << n0.z()
@@ -148,6 +137,7 @@ ClosedOrbit TraceClosedOrbit(const Energy& energy, const Eigen::Vector3d& start,
   bool armed = false;  // the orbit has been behind the section (g < 0)
   for (int step = 0; step < options.max_steps; ++step) {
     flow.Expand(energy, n);
+    if (options.keep_taylor_steps) orbit.taylor_steps.push_back({time, n, h_integral});
     const double speed = energy.Velocity(n).norm();
     // At most ~0.5 rad per step, so that at most one section crossing hides between samples.
     const double tau = std::min(flow.StepSize(options.step_tolerance), 0.5 / speed);

@@ -26,7 +26,19 @@ struct OrbitOptions {
   double max_point_spacing = 0.03;
   double max_point_turn = 0.05;
   bool keep_points = true;
+  // Keep the start of every Taylor step (ClosedOrbit::taylor_steps): the orbit's dense output.
+  bool keep_taylor_steps = false;
   int max_steps = 1000000;
+};
+
+// The start of one Taylor step of the tracer: time t since the orbit's start point, the point
+// n(t) the step is expanded about (after the projection onto the level), and ∫_0^t h dt. The
+// step runs to the next one's t (the last to the period); TaylorFlow::Expand(energy, n) gives
+// its dense output, exactly as the tracer used it.
+struct TaylorStepStart {
+  double t = 0.0;
+  Eigen::Vector3d n = Eigen::Vector3d::Zero();
+  double h_integral = 0.0;
 };
 
 struct ClosedOrbit {
@@ -43,6 +55,7 @@ struct ClosedOrbit {
   // the integration error). Kept even if !keep_points when the caller needs it (see OrbitThrough).
   std::vector<Eigen::Vector3d> points;
   int steps = 0;
+  std::vector<TaylorStepStart> taylor_steps;  // with OrbitOptions::keep_taylor_steps, ascending t
   double closing_error = 0.0;  // |n(T) − n(0)| before closing
 };
 
@@ -53,8 +66,12 @@ Eigen::Vector3d NormalizedStartPoint(const Eigen::Vector3d& start);
 // max_point_turn are positive and finite (the last two below 1 rad) and max_steps >= 1.
 void Validate(const OrbitOptions& options);
 
+// Whether the unit vector n is an equilibrium of the flow to working precision:
+// |n'| ≤ 1e-12 · scale / L (Energy::Scale).
+bool IsEquilibrium(const Energy& energy, const Eigen::Vector3d& n);
+
 // Throws InputError for a start point of zero or non-finite length, and for a start point at an
-// equilibrium (no orbit: |n'| ≤ 1e-12 · scale / L). Throws std::runtime_error if the orbit does
+// equilibrium (no orbit: IsEquilibrium). Throws std::runtime_error if the orbit does
 // not close within max_steps.
 ClosedOrbit TraceClosedOrbit(const Energy& energy, const Eigen::Vector3d& start,
                              const OrbitOptions& options = {});

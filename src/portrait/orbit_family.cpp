@@ -164,21 +164,28 @@ double LevelResolution(const Energy& energy, const EquilibriumSet& set, const Or
   return 2.0 * (NodeRounding(energy, set, family.lower) + NodeRounding(energy, set, family.upper));
 }
 
-Orbit OrbitThrough(const Energy& energy, const EquilibriumSet& set, const ReebGraph& graph,
-                   const Eigen::Vector3d& point, const OrbitOptions& options) {
-  const Eigen::Vector3d n = NormalizedStartPoint(point);
+int SeparatrixSaddleOf(const Energy& energy, const EquilibriumSet& set, const Eigen::Vector3d& n) {
   const double u = energy.Deviation(n);
   for (size_t i = 0; i < set.equilibria.size(); ++i) {
     const Equilibrium& e = set.equilibria[i];
     if (e.type == EquilibriumType::kSaddle &&
-        std::abs(u - energy.Deviation(e.n)) <= 1e-13 * energy.Scale()) {
-      std::ostringstream message;
-      message.precision(17);
-      message << "orbit: the point is on the separatrix level U = " << e.U << " of saddle " << i
-              << " (|U − U_saddle| = " << std::abs(u - energy.Deviation(e.n))
-              << " <= 1e-13 · scale): its period is infinite";
-      throw InputError(message.str());
-    }
+        std::abs(u - energy.Deviation(e.n)) <= 1e-13 * energy.Scale())
+      return static_cast<int>(i);
+  }
+  return -1;
+}
+
+Orbit OrbitThrough(const Energy& energy, const EquilibriumSet& set, const ReebGraph& graph,
+                   const Eigen::Vector3d& point, const OrbitOptions& options) {
+  const Eigen::Vector3d n = NormalizedStartPoint(point);
+  if (const int saddle = SeparatrixSaddleOf(energy, set, n); saddle >= 0) {
+    const Equilibrium& e = set.equilibria[static_cast<size_t>(saddle)];
+    std::ostringstream message;
+    message.precision(17);
+    message << "orbit: the point is on the separatrix level U = " << e.U << " of saddle "
+            << saddle << " (|U − U_saddle| = " << std::abs(energy.Deviation(n) - energy.Deviation(e.n))
+            << " <= 1e-13 · scale): its period is infinite";
+    throw InputError(message.str());
   }
   OrbitOptions with_points = options;
   with_points.keep_points = true;

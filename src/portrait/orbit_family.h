@@ -19,6 +19,12 @@ struct Orbit : ClosedOrbit {
   std::vector<int> around;  // as in OrbitFamily
 };
 
+// The saddle on whose separatrix level the unit vector n lies to working precision,
+// |U(n) − U_saddle| ≤ 1e-13 · scale (Energy::Scale): an index into equilibria, or -1. Through
+// such a point the motion takes infinite time to reach the saddle (or came from it).
+int SeparatrixSaddleOf(const Energy& energy, const EquilibriumSet& equilibria,
+                       const Eigen::Vector3d& n);
+
 // The orbit through `point` (normalised). Its family is decided from its level u = U2 − offset
 // and, where two centre families share that level, from the gradient line out of the orbit to
 // their centres (orbit_family.cpp, Classify; no polyline side test). Throws InputError for a
