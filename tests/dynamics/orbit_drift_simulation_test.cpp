@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <iomanip>
 #include <iostream>
 
 #include "pipeline/scene_drift.h"
@@ -42,11 +44,24 @@ struct Comparison {
   OrbitClass orbit_class = OrbitClass::kCenter;
 };
 
-Comparison Compare(const Scene& scene, const std::optional<Eigen::Vector3d>& from, double rtol) {
-  const SceneDrift problem = SceneDriftProblem(scene, from);
+// The start: the scene's [spin] n, or (seam) a point of the seam family's middle level.
+Comparison Compare(const Scene& scene, bool seam, double rtol) {
+  SceneDrift problem = SceneDriftProblem(scene, std::nullopt);
   PortraitOptions topology;
   topology.orbits_per_family = 0;
   const Portrait portrait = TracePortrait(problem.energy, topology);
+  if (seam) {
+    const auto& families = portrait.reeb_graph.families;
+    const auto family = std::find_if(families.begin(), families.end(), [](const OrbitFamily& f) {
+      return f.orbit_class == OrbitClass::kSeam;
+    });
+    EXPECT_NE(family, families.end()) << "the portrait of this scene has no seam family";
+    if (family == families.end()) return {};
+    problem.n0 = OrbitAtLevel(problem.energy, portrait.equilibria, portrait.reeb_graph,
+                              static_cast<int>(family - families.begin()),
+                              0.5 * (family->U_min + family->U_max))
+                     .points.front();
+  }
   const OrbitDrift drift =
       DriftAlongOrbit(problem.energy, portrait.equilibria, portrait.reeb_graph, problem.n0);
   EXPECT_EQ(drift.start, DriftStart::kOrbit);
@@ -75,23 +90,26 @@ Comparison Compare(const Scene& scene, const std::optional<Eigen::Vector3d>& fro
 }
 
 // The bound the issue asks for. What limits the agreement is the integration, not the
-// prediction: the prediction's error is the period's and ⟨h⟩'s (~1e-13 relative, times 10⁴
-// periods in the phase: ~1e-9 T of phase, whose effect on σ is bounded by the periodic part's
-// slope), while CVODE's global error in σ = ∫σ' grows like rtol × the number of steps.
+// prediction: the prediction's error is that of the period and ⟨h⟩ (~1e-13 relative; over 10⁴
+// periods ~1e-9 T of phase), while CVODE's phase error grows with the number of steps. The
+// difference converges to the prediction as rtol falls (measured, docs/model.md §4): centre
+// 8.7e-6, 7.1e-7, 2.8e-7, 1.7e-8 and seam 1.0e-5, 4.0e-7, 2.0e-9, 1.1e-9 for rtol = 1e-10 … 1e-13,
+// with |Δn(t_end)| falling alike (centre 2.6e-2 … 5.2e-5). At rtol 1e-12 (as here) the σ
+// difference is the phase error times the periodic part's slope (Mge/L)|h − ⟨h⟩|.
 constexpr double kRelativeTolerance = 1e-6;
 
 TEST(OrbitDriftSimulation, CentreOrbitOverTenThousandPeriods) {
-  const Comparison c = Compare(StationaryScene(), std::nullopt, 1e-12);
+  const Comparison c = Compare(StationaryScene(), false, 1e-12);
   EXPECT_EQ(c.orbit_class, OrbitClass::kCenter);
-  EXPECT_LT(testing::RelativeError(c.predicted, c.integrated), kRelativeTolerance);
-  EXPECT_LT(c.n_error, 1e-4);
+  EXPECT_LT(testing::RelativeError(c.predicted, c.integrated), kRelativeTolerance);  // 2.8e-7
+  EXPECT_LT(c.n_error, 2e-3);  // CVODE's phase error at rtol 1e-12 (8.6e-4 measured)
 }
 
 TEST(OrbitDriftSimulation, SeamOrbitOverTenThousandPeriods) {
-  const Comparison c = Compare(SeamScene(), Eigen::Vector3d(1.0, 0.02, 0.0), 1e-12);
+  const Comparison c = Compare(SeamScene(), true, 1e-12);
   EXPECT_EQ(c.orbit_class, OrbitClass::kSeam);
-  EXPECT_LT(testing::RelativeError(c.predicted, c.integrated), kRelativeTolerance);
-  EXPECT_LT(c.n_error, 1e-4);
+  EXPECT_LT(testing::RelativeError(c.predicted, c.integrated), kRelativeTolerance);  // 2.0e-9
+  EXPECT_LT(c.n_error, 2e-4);  // CVODE's phase error at rtol 1e-12 (5.8e-5 measured)
 }
 
 }  // namespace

@@ -170,7 +170,9 @@ TEST(OrbitDrift, PeriodicPartStaysWithinItsExtremes) {
       const DriftPrediction p = *drift.Predict(0.0, orbit.period * k / 200.0);
       EXPECT_GE(p.periodic, drift.periodic_min - slack);
       EXPECT_LE(p.periodic, drift.periodic_max + slack);
-      if (k == 0 || k == 200) EXPECT_NEAR(p.periodic, 0.0, slack);
+      if (k == 0 || k == 200) {
+        EXPECT_NEAR(p.periodic, 0.0, slack);
+      }
     }
   }
 }
