@@ -59,7 +59,8 @@ void BM_DriftPredict(benchmark::State& state) {
   const OrbitDrift drift =
       DriftAlongOrbit(problem.energy, portrait.equilibria, portrait.reeb_graph, problem.n0);
   std::vector<double> times(1024);
-  for (size_t i = 0; i < times.size(); ++i) times[i] = 1e9 * std::pow(0.987, static_cast<double>(i));
+  for (size_t i = 0; i < times.size(); ++i)
+    times[i] = 1e9 * std::pow(0.987, static_cast<double>(i));
   size_t i = 0;
   for (auto _ : state) {
     benchmark::DoNotOptimize(drift.Predict(problem.sigma0, times[i++ & 1023])->sigma);

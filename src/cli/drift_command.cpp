@@ -51,8 +51,8 @@ std::string Report(const SceneDrift& problem, const OrbitDrift& drift,
     for (const std::string& key : problem.overrides) out << " " << key;
     out << " (as `portrait` and `orbit`; `simulate` uses the rotor's own)\n";
   }
-  out << "Start n = " << Vector(drift.n0) << ", h = " << drift.h0
-      << ", sigma0 = " << problem.sigma0 << " rad\n";
+  out << "Start n = " << Vector(drift.n0) << ", h = " << drift.h0 << ", sigma0 = " << problem.sigma0
+      << " rad\n";
   switch (drift.start) {
     case DriftStart::kEquilibrium:
       out << "  n is an equilibrium: it stays there, no period; sigma drifts at the constant "
@@ -62,16 +62,17 @@ std::string Report(const SceneDrift& problem, const OrbitDrift& drift,
     case DriftStart::kSeparatrix:
       out << "  n lies on a separatrix: the period is infinite and n tends to a saddle of its "
              "level, where sigma' = -(Mge/L) h_saddle; no prediction of sigma(t)\n";
-      for (int s : drift.saddles) out << "  saddle " << s << "\n";
+      for (const OrbitDrift::SaddleLimit& s : drift.saddles)
+        out << "  saddle " << s.index << " at " << Vector(s.n) << ": h = " << s.h
+            << ", sigma rate = " << s.sigma_rate << " rad/s\n";
       break;
     case DriftStart::kOrbit: {
       const Orbit& o = *drift.orbit;
-      out << "  orbit: class " << ToString(o.orbit_class) << ", family " << o.family
-          << ", around";
+      out << "  orbit: class " << ToString(o.orbit_class) << ", family " << o.family << ", around";
       for (int centre : o.around) out << " " << centre;
       out << ", U = " << o.U << " J\n  period T = " << o.period << " s\n  <h> = " << o.mean_h
-          << " (h in [" << o.h_min << ", " << o.h_max << "])\n  mean sigma rate = -(Mge/L)<h> = "
-          << o.mean_sigma_rate
+          << " (h in [" << o.h_min << ", " << o.h_max
+          << "])\n  mean sigma rate = -(Mge/L)<h> = " << o.mean_sigma_rate
           << " rad/s\n  periodic part P(t) = sigma - sigma0 - rate t in [" << drift.periodic_min
           << ", " << drift.periodic_max << "] rad, peak to peak " << drift.PeriodicAmplitude()
           << " rad\n";
@@ -108,7 +109,8 @@ void RegisterDriftCommand(CLI::App& app) {
     if (args->t_end && !(std::isfinite(*args->t_end) && *args->t_end >= 0.0)) {
       std::ostringstream message;
       message.precision(17);
-      message << "drift: --t-end " << *args->t_end << " is not allowed; allowed: a finite time >= 0 s";
+      message << "drift: --t-end " << *args->t_end
+              << " is not allowed; allowed: a finite time >= 0 s";
       throw InputError(message.str());
     }
     const Scene scene = LoadScene(args->scene);
@@ -123,8 +125,8 @@ void RegisterDriftCommand(CLI::App& app) {
     const std::optional<DriftPrediction> prediction =
         args->t_end ? drift.Predict(problem.sigma0, *args->t_end) : std::nullopt;
     if (args->json) {
-      const auto json =
-          ToJson(drift, prediction, problem.coefficients, problem.omega, problem.overrides);
+      const auto json = ToJson(drift, problem.sigma0, prediction, problem.coefficients,
+                               problem.omega, problem.overrides);
       WriteTextOutput(*args->json, json.dump(2) + "\n");
     }
     if (args->json != "-") std::cout << Report(problem, drift, prediction);

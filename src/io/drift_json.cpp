@@ -16,30 +16,39 @@ json OrNull(const std::optional<T>& value) {
 
 }  // namespace
 
-json ToJson(const OrbitDrift& drift, const std::optional<DriftPrediction>& prediction,
-            const EnergyCoefficients& c, const std::optional<double>& omega,
-            const std::vector<std::string>& overrides) {
+json ToJson(const OrbitDrift& drift, double sigma0,
+            const std::optional<DriftPrediction>& prediction, const EnergyCoefficients& c,
+            const std::optional<double>& omega, const std::vector<std::string>& overrides) {
   json regime = {{"omega", OrNull(omega)},
                  {"portrait_overrides", overrides},
                  {"kinetic_moment", c.kinetic_moment},
                  {"gravity_moment", c.gravity_moment},
                  {"cos_rho", c.cos_rho},
                  {"suspension_term", c.suspension_term}};
-  json out = {
-      {"units",
-       {{"time", "s"}, {"angle", "rad"}, {"sigma_rate", "rad/s"}, {"kinetic_moment", "N m s"},
-        {"gravity_moment", "N m"}, {"suspension_term", "N m"}, {"U", "J"}, {"omega", "rad/s"}}},
-      {"regime", regime},
-      {"start", {{"n", Vector(drift.n0)}, {"h", drift.h0}}},
-      {"kind", ToString(drift.start)},
-      {"orbit", drift.orbit ? ToJson(*drift.orbit, false) : json(nullptr)},
-      {"period", drift.orbit ? json(drift.orbit->period) : json(nullptr)},
-      {"mean_sigma_rate", OrNull(drift.mean_sigma_rate)},
-      {"periodic",
-       {{"min", drift.periodic_min},
-        {"max", drift.periodic_max},
-        {"peak_to_peak", drift.PeriodicAmplitude()}}},
-      {"saddles", drift.saddles}};
+  json saddles = json::array();
+  for (const OrbitDrift::SaddleLimit& s : drift.saddles)
+    saddles.push_back(
+        {{"index", s.index}, {"n", Vector(s.n)}, {"h", s.h}, {"sigma_rate", s.sigma_rate}});
+  json out = {{"units",
+               {{"time", "s"},
+                {"angle", "rad"},
+                {"sigma_rate", "rad/s"},
+                {"kinetic_moment", "N m s"},
+                {"gravity_moment", "N m"},
+                {"suspension_term", "N m"},
+                {"U", "J"},
+                {"omega", "rad/s"}}},
+              {"regime", regime},
+              {"start", {{"n", Vector(drift.n0)}, {"h", drift.h0}, {"sigma", sigma0}}},
+              {"kind", ToString(drift.start)},
+              {"orbit", drift.orbit ? ToJson(*drift.orbit, false) : json(nullptr)},
+              {"period", drift.orbit ? json(drift.orbit->period) : json(nullptr)},
+              {"mean_sigma_rate", OrNull(drift.mean_sigma_rate)},
+              {"periodic",
+               {{"min", drift.periodic_min},
+                {"max", drift.periodic_max},
+                {"peak_to_peak", drift.PeriodicAmplitude()}}},
+              {"saddles", saddles}};
   if (prediction) {
     out["prediction"] = {{"t_end", prediction->t},
                          {"phase", prediction->phase},

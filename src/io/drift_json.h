@@ -18,7 +18,9 @@ namespace gyrophase {
 
 // `omega`: the stationary speed the coefficients were taken at (rad/s), if any; `overrides`:
 // the [portrait] keys that set coefficients.
-nlohmann::json ToJson(const OrbitDrift& drift, const std::optional<DriftPrediction>& prediction,
+// `sigma0`: σ at t = 0 (rad).
+nlohmann::json ToJson(const OrbitDrift& drift, double sigma0,
+                      const std::optional<DriftPrediction>& prediction,
                       const EnergyCoefficients& coefficients, const std::optional<double>& omega,
                       const std::vector<std::string>& overrides);
 

@@ -27,8 +27,8 @@ inline constexpr double kStationarySpeedTolerance = 1e-9;
 struct SceneDrift {
   EnergyCoefficients coefficients;
   Energy energy;
-  std::optional<double> omega;         // rad/s, the stationary speed used (when needed)
-  std::vector<std::string> overrides;  // the [portrait] keys that set coefficients
+  std::optional<double> omega;                    // rad/s, the stationary speed used (when needed)
+  std::vector<std::string> overrides;             // the [portrait] keys that set coefficients
   Eigen::Vector3d n0 = Eigen::Vector3d::UnitZ();  // body axes (not normalised)
   double sigma0 = 0.0;                            // rad
 };

@@ -56,7 +56,7 @@ struct ClosedOrbit {
   std::vector<Eigen::Vector3d> points;
   int steps = 0;
   std::vector<TaylorStepStart> taylor_steps;  // with OrbitOptions::keep_taylor_steps, ascending t
-  double closing_error = 0.0;  // |n(T) − n(0)| before closing
+  double closing_error = 0.0;                 // |n(T) − n(0)| before closing
 };
 
 // start / |start|; throws InputError for a start point of zero or non-finite length.

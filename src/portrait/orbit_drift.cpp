@@ -87,7 +87,8 @@ OrbitDrift DriftAlongOrbit(const Energy& energy, const EquilibriumSet& equilibri
       const Equilibrium& e = equilibria.equilibria[i];
       if (e.type == EquilibriumType::kSaddle &&
           std::abs(energy.Deviation(e.n) - u) <= 1e-13 * energy.Scale())
-        drift.saddles.push_back(static_cast<int>(i));
+        drift.saddles.push_back(
+            {static_cast<int>(i), e.n, e.n.dot(energy.d), energy.SigmaRate(e.n.dot(energy.d))});
     }
     return drift;
   }

@@ -34,10 +34,10 @@ const char* ToString(DriftStart start);  // "orbit", "equilibrium", "separatrix"
 
 // σ and n at one time t of the stationary regime.
 struct DriftPrediction {
-  double t = 0.0;         // time since the start, in the time unit of L
-  double phase = 0.0;     // t mod T, in [0, T) (0 for an equilibrium)
-  double sigma = 0.0;     // σ(t), rad, continuous (not wrapped)
-  double periodic = 0.0;  // P(phase), rad
+  double t = 0.0;                               // time since the start, in the time unit of L
+  double phase = 0.0;                           // t mod T, in [0, T) (0 for an equilibrium)
+  double sigma = 0.0;                           // σ(t), rad, continuous (not wrapped)
+  double periodic = 0.0;                        // P(phase), rad
   Eigen::Vector3d n = Eigen::Vector3d::Zero();  // n(t), body axes
 };
 
@@ -48,9 +48,15 @@ class OrbitDrift {
   double h0 = 0.0;                               // n0·d
   // kOrbit: the orbit through n0 (class, family, period, ⟨h⟩, ⟨σ'⟩); its polyline not kept.
   std::optional<Orbit> orbit;
-  // kSeparatrix: the saddles at the level of n0 (indices into the equilibria), one of which n
-  // tends to.
-  std::vector<int> saddles;
+  // kSeparatrix: the saddles at the level of n0, one of which n tends to, with the rate σ' tends
+  // to there.
+  struct SaddleLimit {
+    int index = -1;  // into the equilibria
+    Eigen::Vector3d n = Eigen::Vector3d::Zero();
+    double h = 0.0;
+    double sigma_rate = 0.0;  // −(M g e / L) h
+  };
+  std::vector<SaddleLimit> saddles;
   // ⟨σ'⟩ (rad per time unit of L): the orbit's −(M g e / L)⟨h⟩, or at an equilibrium its exact
   // constant rate −(M g e / L) h0; not set for a separatrix.
   std::optional<double> mean_sigma_rate;

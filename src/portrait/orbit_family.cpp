@@ -182,8 +182,8 @@ Orbit OrbitThrough(const Energy& energy, const EquilibriumSet& set, const ReebGr
     const Equilibrium& e = set.equilibria[static_cast<size_t>(saddle)];
     std::ostringstream message;
     message.precision(17);
-    message << "orbit: the point is on the separatrix level U = " << e.U << " of saddle "
-            << saddle << " (|U − U_saddle| = " << std::abs(energy.Deviation(n) - energy.Deviation(e.n))
+    message << "orbit: the point is on the separatrix level U = " << e.U << " of saddle " << saddle
+            << " (|U − U_saddle| = " << std::abs(energy.Deviation(n) - energy.Deviation(e.n))
             << " <= 1e-13 · scale): its period is infinite";
     throw InputError(message.str());
   }

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -33,11 +34,11 @@ OrbitDrift DriftFrom(const Energy& energy, const Eigen::Vector3d& n0) {
 // free body, while σ' = −(M g e / L) h still drifts (the σ line of (1.12)).
 Energy FreeBodyWithDrift(const Eigen::Vector3d& inertia, const Eigen::Vector3d& d) {
   EnergyCoefficients c;
-  c.inertia = inertia;       // kg·m²
-  c.kinetic_moment = 10.0;   // N·m·s
-  c.gravity_moment = 2.0;    // N·m
-  c.cos_rho = 0.0;           // ρ = 90°
-  c.suspension_term = 0.0;   // N·m
+  c.inertia = inertia;      // kg·m²
+  c.kinetic_moment = 10.0;  // N·m·s
+  c.gravity_moment = 2.0;   // N·m
+  c.cos_rho = 0.0;          // ρ = 90°
+  c.suspension_term = 0.0;  // N·m
   c.unbalance_direction = d;
   return MakeEnergy(c);
 }
@@ -118,8 +119,7 @@ TEST(OrbitDrift, EquilibriumStartDriftsAtAConstantRate) {
   const Portrait portrait = TracePortrait(energy, TopologyOnly());
   ASSERT_EQ(portrait.equilibria.equilibria.size(), 6u);
   for (const Equilibrium& e : portrait.equilibria.equilibria) {
-    const OrbitDrift drift =
-        DriftAlongOrbit(energy, portrait.equilibria, portrait.reeb_graph, e.n);
+    const OrbitDrift drift = DriftAlongOrbit(energy, portrait.equilibria, portrait.reeb_graph, e.n);
     ASSERT_EQ(drift.start, DriftStart::kEquilibrium) << ToString(e.type);
     EXPECT_FALSE(drift.orbit);
     const double rate = -energy.gravity_moment / energy.L * e.n.dot(energy.d);
@@ -141,11 +141,14 @@ TEST(OrbitDrift, SeparatrixStartIsReported) {
   for (const Separatrix& s : portrait.separatrices) {
     const std::vector<Eigen::Vector3d>& points = s.branches[0].points;
     const Eigen::Vector3d n0 = points[points.size() / 2];
-    const OrbitDrift drift =
-        DriftAlongOrbit(energy, portrait.equilibria, portrait.reeb_graph, n0);
+    const OrbitDrift drift = DriftAlongOrbit(energy, portrait.equilibria, portrait.reeb_graph, n0);
     ASSERT_EQ(drift.start, DriftStart::kSeparatrix);
-    EXPECT_NE(std::find(drift.saddles.begin(), drift.saddles.end(), s.saddle),
-              drift.saddles.end());
+    const auto limit =
+        std::find_if(drift.saddles.begin(), drift.saddles.end(),
+                     [&](const OrbitDrift::SaddleLimit& l) { return l.index == s.saddle; });
+    ASSERT_NE(limit, drift.saddles.end());
+    EXPECT_DOUBLE_EQ(limit->sigma_rate, -energy.gravity_moment / energy.L * limit->h);
+    EXPECT_TRUE(std::isfinite(limit->h));
     EXPECT_FALSE(drift.mean_sigma_rate);
     EXPECT_FALSE(drift.orbit);
     EXPECT_FALSE(drift.Predict(0.0, 10.0));
