@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iostream>
 #include <numbers>
 
 #include "model/error.h"
@@ -68,6 +69,10 @@ TEST(OrbitDrift, AxisymmetricPrecessionInClosedForm) {
   EXPECT_NEAR(*drift.mean_sigma_rate, rate, kTolerance * std::abs(rate));
   EXPECT_NEAR(drift.PeriodicAmplitude(), amplitude, kTolerance * amplitude);
   EXPECT_NEAR(drift.periodic_max, -drift.periodic_min, kTolerance * amplitude);
+  std::cout << "[ measured ] axisymmetric: relative errors of T "
+            << std::abs(drift.orbit->period / period - 1.0) << ", <sigma'> "
+            << std::abs(*drift.mean_sigma_rate / rate - 1.0) << ", peak to peak "
+            << std::abs(drift.PeriodicAmplitude() / amplitude - 1.0) << "\n";
 
   auto exact = [&](double t) {
     return sigma0 - Mge / L *
@@ -90,6 +95,8 @@ TEST(OrbitDrift, AxisymmetricPrecessionInClosedForm) {
     const double t = periods * period;
     const DriftPrediction p = *drift.Predict(sigma0, t);
     EXPECT_NEAR(p.sigma, exact(t), 1e-11 * std::abs(exact(t))) << "t = " << t;
+    std::cout << "[ measured ] axisymmetric: sigma after " << periods << " periods, relative error "
+              << std::abs(p.sigma / exact(t) - 1.0) << "\n";
     EXPECT_NEAR(p.phase, (periods - std::floor(periods)) * period, 1e-6 * period);
   }
 }
@@ -106,6 +113,9 @@ TEST(OrbitDrift, TriaxialFreeBodyMeanRate) {
   const double kTolerance = 1e-12;                   // relative, as above
   EXPECT_NEAR(drift.orbit->period, oracle.period, kTolerance * oracle.period);
   EXPECT_NEAR(*drift.mean_sigma_rate, rate, kTolerance * std::abs(rate));
+  std::cout << "[ measured ] triaxial free body: relative errors of T "
+            << std::abs(drift.orbit->period / oracle.period - 1.0) << ", <sigma'> "
+            << std::abs(*drift.mean_sigma_rate / rate - 1.0) << "\n";
   EXPECT_GT(drift.PeriodicAmplitude(), 0.0);
   const DriftPrediction p = *drift.Predict(0.0, 100.0 * drift.orbit->period);
   EXPECT_NEAR(p.periodic, 0.0, 1e-12 * drift.PeriodicAmplitude());
