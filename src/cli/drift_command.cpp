@@ -34,8 +34,8 @@ std::string Vector(const Eigen::Vector3d& v) {
   return out.str();
 }
 
-std::string Report(const SceneDrift& problem, const OrbitDrift& drift,
-                   const std::optional<DriftPrediction>& prediction) {
+std::string Report(const SceneDrift& problem, const EquilibriumSet& equilibria,
+                   const OrbitDrift& drift, const std::optional<DriftPrediction>& prediction) {
   const EnergyCoefficients& c = problem.coefficients;
   std::ostringstream out;
   out << std::setprecision(12);
@@ -69,7 +69,9 @@ std::string Report(const SceneDrift& problem, const OrbitDrift& drift,
     case DriftStart::kOrbit: {
       const Orbit& o = *drift.orbit;
       out << "  orbit: class " << ToString(o.orbit_class) << ", family " << o.family << ", around";
-      for (int centre : o.around) out << " " << centre;
+      for (int centre : o.around)
+        out << " " << centre << " ("
+            << ToString(equilibria.equilibria[static_cast<size_t>(centre)].type) << ")";
       out << ", U = " << o.U << " J\n  period T = " << o.period << " s\n  <h> = " << o.mean_h
           << " (h in [" << o.h_min << ", " << o.h_max
           << "])\n  mean sigma rate = -(Mge/L)<h> = " << o.mean_sigma_rate
@@ -129,7 +131,7 @@ void RegisterDriftCommand(CLI::App& app) {
                                problem.omega, problem.overrides);
       WriteTextOutput(*args->json, json.dump(2) + "\n");
     }
-    if (args->json != "-") std::cout << Report(problem, drift, prediction);
+    if (args->json != "-") std::cout << Report(problem, portrait.equilibria, drift, prediction);
   });
 }
 
