@@ -8,8 +8,6 @@
 
 #include "io/scene_file.h"
 #include "pipeline/scene_drift.h"
-#include "portrait/orbit_drift.h"
-#include "portrait/portrait.h"
 
 namespace gyrophase {
 namespace {
@@ -21,29 +19,20 @@ Scene StationaryScene() {
   return scene;
 }
 
-PortraitOptions TopologyOnly() {
-  PortraitOptions options;
-  options.orbits_per_family = 0;
-  return options;
-}
-
 // Everything before the first prediction, as `gyrophase drift` does it.
 void BM_DriftSetup(benchmark::State& state) {
   const Scene scene = StationaryScene();
   for (auto _ : state) {
-    const SceneDrift problem = SceneDriftProblem(scene, std::nullopt);
-    const Portrait portrait = TracePortrait(problem.energy, TopologyOnly());
-    const OrbitDrift drift =
-        DriftAlongOrbit(problem.energy, portrait.equilibria, portrait.reeb_graph, problem.n0);
-    benchmark::DoNotOptimize(drift.mean_sigma_rate);
+    const SceneDrift problem = DriftOfScene(scene, std::nullopt);
+    benchmark::DoNotOptimize(problem.drift.mean_sigma_rate);
   }
 }
 BENCHMARK(BM_DriftSetup)->Unit(benchmark::kMillisecond);
 
 // The orbit alone (its trace, the step expansions and the extremes of the periodic part).
 void BM_DriftAlongOrbit(benchmark::State& state) {
-  const SceneDrift problem = SceneDriftProblem(StationaryScene(), std::nullopt);
-  const Portrait portrait = TracePortrait(problem.energy, TopologyOnly());
+  const SceneDrift problem = DriftOfScene(StationaryScene(), std::nullopt);
+  const Portrait& portrait = problem.portrait;
   for (auto _ : state) {
     const OrbitDrift drift =
         DriftAlongOrbit(problem.energy, portrait.equilibria, portrait.reeb_graph, problem.n0);
@@ -54,10 +43,8 @@ BENCHMARK(BM_DriftAlongOrbit)->Unit(benchmark::kMicrosecond);
 
 // One prediction σ(t_end), n(t_end); t_end cycles through 1024 times up to 1e9 s.
 void BM_DriftPredict(benchmark::State& state) {
-  const SceneDrift problem = SceneDriftProblem(StationaryScene(), std::nullopt);
-  const Portrait portrait = TracePortrait(problem.energy, TopologyOnly());
-  const OrbitDrift drift =
-      DriftAlongOrbit(problem.energy, portrait.equilibria, portrait.reeb_graph, problem.n0);
+  const SceneDrift problem = DriftOfScene(StationaryScene(), std::nullopt);
+  const OrbitDrift& drift = problem.drift;
   std::vector<double> times(1024);
   for (size_t i = 0; i < times.size(); ++i)
     times[i] = 1e9 * std::pow(0.987, static_cast<double>(i));

@@ -15,8 +15,6 @@
 #include "io/scene_file.h"
 #include "model/error.h"
 #include "pipeline/scene_drift.h"
-#include "portrait/orbit_drift.h"
-#include "portrait/portrait.h"
 
 namespace gyrophase::cli {
 namespace {
@@ -34,9 +32,10 @@ std::string Vector(const Eigen::Vector3d& v) {
   return out.str();
 }
 
-std::string Report(const SceneDrift& problem, const EquilibriumSet& equilibria,
-                   const OrbitDrift& drift, const std::optional<DriftPrediction>& prediction) {
+std::string Report(const SceneDrift& problem, const std::optional<DriftPrediction>& prediction) {
   const EnergyCoefficients& c = problem.coefficients;
+  const OrbitDrift& drift = problem.drift;
+  const EquilibriumSet& equilibria = problem.portrait.equilibria;
   std::ostringstream out;
   out << std::setprecision(12);
   out << "Stationary regime (isotropic suspension";
@@ -118,12 +117,8 @@ void RegisterDriftCommand(CLI::App& app) {
     const Scene scene = LoadScene(args->scene);
     std::optional<Eigen::Vector3d> from;
     if (!args->from.empty()) from = Eigen::Vector3d(args->from[0], args->from[1], args->from[2]);
-    const SceneDrift problem = SceneDriftProblem(scene, from);
-    PortraitOptions options;
-    options.orbits_per_family = 0;
-    const Portrait portrait = TracePortrait(problem.energy, options);
-    const OrbitDrift drift =
-        DriftAlongOrbit(problem.energy, portrait.equilibria, portrait.reeb_graph, problem.n0);
+    const SceneDrift problem = DriftOfScene(scene, from);
+    const OrbitDrift& drift = problem.drift;
     const std::optional<DriftPrediction> prediction =
         args->t_end ? drift.Predict(problem.sigma0, *args->t_end) : std::nullopt;
     if (args->json) {
@@ -131,7 +126,7 @@ void RegisterDriftCommand(CLI::App& app) {
                                problem.omega, problem.overrides);
       WriteTextOutput(*args->json, json.dump(2) + "\n");
     }
-    if (args->json != "-") std::cout << Report(problem, portrait.equilibria, drift, prediction);
+    if (args->json != "-") std::cout << Report(problem, prediction);
   });
 }
 

@@ -33,7 +33,7 @@ double StationarySpeedOf(const Scene& scene, const Suspension& suspension) {
 
 }  // namespace
 
-SceneDrift SceneDriftProblem(const Scene& scene, const std::optional<Eigen::Vector3d>& from) {
+SceneDrift DriftOfScene(const Scene& scene, const std::optional<Eigen::Vector3d>& from) {
   const Suspension suspension = MakeSuspension(scene);
   if (!suspension.IsIsotropic()) {
     throw InputError(
@@ -65,6 +65,11 @@ SceneDrift SceneDriftProblem(const Scene& scene, const std::optional<Eigen::Vect
                      "--from x,y,z or [spin] n = [x, y, z]");
   }
   drift.sigma0 = scene.spin.sigma;
+  PortraitOptions topology;
+  topology.orbits_per_family = 0;
+  drift.portrait = TracePortrait(drift.energy, topology);
+  drift.drift =
+      DriftAlongOrbit(drift.energy, drift.portrait.equilibria, drift.portrait.reeb_graph, drift.n0);
   return drift;
 }
 

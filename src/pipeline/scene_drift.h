@@ -1,6 +1,7 @@
 #pragma once
-// The stationary regime a scene states, for the long-run σ drift (portrait/orbit_drift.h,
-// docs/model.md §4): U2 with the coefficients of EnergyCoefficientsFromScene (those of
+// The long-run σ drift of a scene (portrait/orbit_drift.h, docs/model.md §4), as `gyrophase
+// drift` computes it: the stationary regime the scene states, the portrait's topology (no
+// orbits) and the drift along the orbit of the start. The regime: U2 with the coefficients of EnergyCoefficientsFromScene (those of
 // `portrait` and `orbit`: a scene's [portrait] overrides apply), at the spin speed
 //   Ω = the stable stationary speed for [spin] omega = "stationary" (ResolveSpinSpeed), or
 //   Ω = [spin] omega where that is a stationary speed: within kStationarySpeedTolerance
@@ -19,6 +20,8 @@
 
 #include "model/energy.h"
 #include "model/scene.h"
+#include "portrait/orbit_drift.h"
+#include "portrait/portrait.h"
 
 namespace gyrophase {
 
@@ -31,8 +34,10 @@ struct SceneDrift {
   std::vector<std::string> overrides;             // the [portrait] keys that set coefficients
   Eigen::Vector3d n0 = Eigen::Vector3d::UnitZ();  // body axes (not normalised)
   double sigma0 = 0.0;                            // rad
+  Portrait portrait;                              // equilibria, separatrices, Reeb graph
+  OrbitDrift drift;                               // from n0
 };
 
-SceneDrift SceneDriftProblem(const Scene& scene, const std::optional<Eigen::Vector3d>& from);
+SceneDrift DriftOfScene(const Scene& scene, const std::optional<Eigen::Vector3d>& from);
 
 }  // namespace gyrophase

@@ -44,27 +44,28 @@ struct Comparison {
   OrbitClass orbit_class = OrbitClass::kCenter;
 };
 
+// A point of the seam family's middle level.
+Eigen::Vector3d SeamStart(const SceneDrift& problem) {
+  const Portrait& portrait = problem.portrait;
+  const auto& families = portrait.reeb_graph.families;
+  const auto family = std::find_if(families.begin(), families.end(), [](const OrbitFamily& f) {
+    return f.orbit_class == OrbitClass::kSeam;
+  });
+  EXPECT_NE(family, families.end()) << "the portrait of this scene has no seam family";
+  if (family == families.end()) return problem.n0;
+  return OrbitAtLevel(problem.energy, portrait.equilibria, portrait.reeb_graph,
+                      static_cast<int>(family - families.begin()),
+                      0.5 * (family->U_min + family->U_max))
+      .points.front();
+}
+
 // The start: the scene's [spin] n, or (seam) a point of the seam family's middle level.
 Comparison Compare(const Scene& scene, bool seam, double rtol) {
-  SceneDrift problem = SceneDriftProblem(scene, std::nullopt);
-  PortraitOptions topology;
-  topology.orbits_per_family = 0;
-  const Portrait portrait = TracePortrait(problem.energy, topology);
-  if (seam) {
-    const auto& families = portrait.reeb_graph.families;
-    const auto family = std::find_if(families.begin(), families.end(), [](const OrbitFamily& f) {
-      return f.orbit_class == OrbitClass::kSeam;
-    });
-    EXPECT_NE(family, families.end()) << "the portrait of this scene has no seam family";
-    if (family == families.end()) return {};
-    problem.n0 = OrbitAtLevel(problem.energy, portrait.equilibria, portrait.reeb_graph,
-                              static_cast<int>(family - families.begin()),
-                              0.5 * (family->U_min + family->U_max))
-                     .points.front();
-  }
-  const OrbitDrift drift =
-      DriftAlongOrbit(problem.energy, portrait.equilibria, portrait.reeb_graph, problem.n0);
+  SceneDrift problem = DriftOfScene(scene, std::nullopt);
+  if (seam) problem = DriftOfScene(scene, SeamStart(problem));
+  const OrbitDrift& drift = problem.drift;
   EXPECT_EQ(drift.start, DriftStart::kOrbit);
+  if (!drift.orbit) return {};
   const double t_end = kPeriods * drift.orbit->period;
   const DriftPrediction predicted = *drift.Predict(problem.sigma0, t_end);
 

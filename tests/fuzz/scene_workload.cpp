@@ -9,12 +9,14 @@
 #include <string>
 #include <vector>
 
+#include "io/drift_json.h"
 #include "io/portrait_json.h"
 #include "io/scene_file.h"
 #include "io/spinup_json.h"
 #include "io/trajectory_output.h"
 #include "model/error.h"
 #include "pipeline/animation.h"
+#include "pipeline/scene_drift.h"
 #include "pipeline/scene_energy.h"
 #include "pipeline/scene_figures.h"
 #include "pipeline/scene_problem.h"
@@ -36,6 +38,8 @@ class BrokenPromise : public std::runtime_error {
 using NullPaths = std::vector<std::string>;
 const NullPaths kSpinupNulls = {"/bands/*/to", "/stationary_speeds/*/slope"};
 const NullPaths kPortraitNulls = {"/separatrices/*/to", "/families/*/lower", "/families/*/upper"};
+const NullPaths kDriftNulls = {"/regime/omega", "/orbit", "/period", "/mean_sigma_rate",
+                               "/prediction"};
 const NullPaths kNoNulls = {};
 
 void CheckJson(const json& j, const std::string& path, const NullPaths& allowed) {
@@ -134,6 +138,12 @@ WorkloadResult RunSceneWorkload(std::string_view scene_text) {
     if (animation.FrameCount() != 4) throw BrokenPromise("animation: not 4 frames");
     for (int k = 0; k < animation.FrameCount(); ++k)
       if (!std::isfinite(animation.FrameTime(k))) throw BrokenPromise("animation: non-finite time");
+  });
+  result.commands[5] = Run([&] {
+    const SceneDrift d = DriftOfScene(*scene, StartPoint(scene_text));
+    const auto prediction = d.drift.Predict(d.sigma0, 1e6);
+    CheckJson(ToJson(d.drift, d.sigma0, prediction, d.coefficients, d.omega, d.overrides), "",
+              kDriftNulls);
   });
   return result;
 }

@@ -9,6 +9,7 @@
 //   orbit     OrbitThrough a start point derived from the text (not an equilibrium)
 //   simulate  MakeSceneProblem + Simulate over 1 s (at most 20,000 CVODE steps) + its JSON
 //   animate   MakeAnimation, view nutation, 1 period in 4 frames (the physics, no pixels)
+//   drift     DriftOfScene from the orbit's start point, predicted at 1e6 s + its JSON
 //
 // Each command's outcome is its CLI exit status: 0, 2 (InputError: the user's mistake or a
 // documented limit) or 1 (any other exception: our bug). A command that returns normally but
@@ -22,8 +23,8 @@
 
 namespace gyrophase::fuzz {
 
-inline constexpr std::array<const char*, 5> kCommands = {"spinup", "portrait", "orbit", "simulate",
-                                                         "animate"};
+inline constexpr std::array<const char*, 6> kCommands = {"spinup",   "portrait", "orbit",
+                                                         "simulate", "animate",  "drift"};
 
 struct CommandOutcome {
   int status = 0;       // 0, 2 or 1, as the CLI's exit status
