@@ -17,8 +17,6 @@
 namespace gyrophase {
 namespace {
 
-constexpr double kPeriods = 1e4 + 0.37;
-
 // The default scene at its stable stationary speed (50.138 rad/s), without the [portrait]
 // overrides: the drift and the simulation then both use the rotor's own L, Mge and e² Re N1.
 Scene StationaryScene() {
@@ -60,13 +58,13 @@ Eigen::Vector3d SeamStart(const SceneDrift& problem) {
 }
 
 // The start: the scene's [spin] n, or (seam) a point of the seam family's middle level.
-Comparison Compare(const Scene& scene, bool seam, double rtol) {
+Comparison Compare(const Scene& scene, bool seam, double periods, double rtol) {
   SceneDrift problem = DriftOfScene(scene, std::nullopt);
   if (seam) problem = DriftOfScene(scene, SeamStart(problem));
   const OrbitDrift& drift = problem.drift;
   EXPECT_EQ(drift.start, DriftStart::kOrbit);
   if (!drift.orbit) return {};
-  const double t_end = kPeriods * drift.orbit->period;
+  const double t_end = periods * drift.orbit->period;
   const DriftPrediction predicted = *drift.Predict(problem.sigma0, t_end);
 
   SceneProblem simulation = MakeSceneProblem(scene);
@@ -81,7 +79,7 @@ Comparison Compare(const Scene& scene, bool seam, double rtol) {
   Comparison c{predicted.sigma, end.observed.sigma, (predicted.n - end.state.n.normalized()).norm(),
                drift.orbit->orbit_class};
   std::cout << "[ measured ] " << ToString(c.orbit_class) << " orbit, T = " << drift.orbit->period
-            << " s, t_end = " << t_end << " s (" << kPeriods << " periods), rtol " << rtol
+            << " s, t_end = " << t_end << " s (" << periods << " periods), rtol " << rtol
             << ": sigma predicted " << std::setprecision(15) << c.predicted << " rad, integrated "
             << c.integrated << " rad, relative difference " << std::setprecision(3)
             << testing::RelativeError(c.predicted - problem.sigma0, c.integrated - problem.sigma0)
@@ -100,17 +98,19 @@ Comparison Compare(const Scene& scene, bool seam, double rtol) {
 constexpr double kRelativeTolerance = 1e-6;
 
 TEST(OrbitDriftSimulation, CentreOrbitOverTenThousandPeriods) {
-  const Comparison c = Compare(StationaryScene(), false, 1e-12);
+  const Comparison c = Compare(StationaryScene(), false, 1e4 + 0.37, 1e-12);
   EXPECT_EQ(c.orbit_class, OrbitClass::kCenter);
   EXPECT_LT(testing::RelativeError(c.predicted, c.integrated), kRelativeTolerance);  // 2.8e-7
   EXPECT_LT(c.n_error, 2e-3);  // CVODE's phase error at rtol 1e-12 (8.6e-4 measured)
 }
 
-TEST(OrbitDriftSimulation, SeamOrbitOverTenThousandPeriods) {
-  const Comparison c = Compare(SeamScene(), true, 1e-12);
+// 10³ periods (5e5 CVODE steps, ~1.5 s; over 10⁴ periods, 5e6 steps and ~13 s, the difference
+// is 2.0e-9 and |Δn| 5.8e-5, docs/model.md §4).
+TEST(OrbitDriftSimulation, SeamOrbitOverAThousandPeriods) {
+  const Comparison c = Compare(SeamScene(), true, 1e3 + 0.37, 1e-12);
   EXPECT_EQ(c.orbit_class, OrbitClass::kSeam);
-  EXPECT_LT(testing::RelativeError(c.predicted, c.integrated), kRelativeTolerance);  // 2.0e-9
-  EXPECT_LT(c.n_error, 2e-4);  // CVODE's phase error at rtol 1e-12 (5.8e-5 measured)
+  EXPECT_LT(testing::RelativeError(c.predicted, c.integrated), kRelativeTolerance);
+  EXPECT_LT(c.n_error, 2e-4);  // CVODE's phase error at rtol 1e-12
 }
 
 }  // namespace
