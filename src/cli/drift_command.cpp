@@ -58,6 +58,16 @@ std::string Report(const SceneDrift& problem, const std::optional<DriftPredictio
              "rate\n  sigma rate = -(Mge/L) h = "
           << *drift.mean_sigma_rate << " rad/s\n";
       break;
+    case DriftStart::kCentre: {
+      const Equilibrium& centre = equilibria.equilibria[static_cast<size_t>(drift.centre)];
+      out << "  n lies next to centre " << drift.centre << " (" << ToString(centre.type) << ") at "
+          << Vector(centre.n) << ", at a level double precision cannot tell from the centre's: its "
+          << "orbit, " << (drift.n0 - centre.n).norm()
+          << " rad from the centre, is too small to trace; taken as the centre\n  period T = "
+          << *drift.period << " s (the small-orbit limit)\n  sigma rate = -(Mge/L) h_centre = "
+          << *drift.mean_sigma_rate << " rad/s\n";
+      break;
+    }
     case DriftStart::kSeparatrix:
       out << "  n lies on a separatrix: the period is infinite and n tends to a saddle of its "
              "level, where sigma' = -(Mge/L) h_saddle; no prediction of sigma(t)\n";
@@ -83,8 +93,8 @@ std::string Report(const SceneDrift& problem, const std::optional<DriftPredictio
   if (prediction) {
     out << "sigma(t_end = " << prediction->t << " s) = " << std::setprecision(15)
         << prediction->sigma << std::setprecision(12) << " rad";
-    if (drift.orbit)
-      out << " (" << std::floor(prediction->t / drift.orbit->period) << " periods + phase "
+    if (drift.period)
+      out << " (" << std::floor(prediction->t / *drift.period) << " periods + phase "
           << prediction->phase << " s; periodic part " << prediction->periodic << " rad)";
     out << "\nn(t_end) = " << Vector(prediction->n) << "\n";
   }

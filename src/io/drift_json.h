@@ -3,7 +3,7 @@
 // regime's coefficients, the start, the orbit (as `gyrophase orbit --json`, without points), the
 // mean σ rate, the periodic part's extremes and the prediction at t_end. Units: SI (s, rad,
 // rad/s, N·m·s, N·m), vectors in body axes; null where a quantity does not exist (the orbit and
-// period of an equilibrium or separatrix, the mean rate and the prediction on a separatrix, the
+// period of an equilibrium or separatrix, the centre of a start that is no centre, the mean rate and the prediction on a separatrix, the
 // speed of a regime stated by [portrait] overrides, the prediction without --t-end).
 
 #include <nlohmann/json.hpp>

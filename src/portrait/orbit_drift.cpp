@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <sstream>
 
 #include "model/error.h"
 #include "portrait/bracketed_root.h"
+#include "portrait/level_set.h"
 
 namespace gyrophase {
 namespace {
@@ -17,6 +19,26 @@ namespace {
 // extremes of P by the third power of the gap.
 constexpr int kSamplesPerStep = 8;
 
+// The centre next to n whose level double precision cannot tell from n's (orbit_drift.h), or -1.
+// The rounding allowed is that of n plus twice the largest of the equilibria's: at least the
+// slack of OrbitThrough's refusal of a level next to a family's bound (orbit_family.cpp).
+int CentreAtLevelOf(const Energy& energy, const EquilibriumSet& set, const Eigen::Vector3d& n) {
+  double node_rounding = 0.0;
+  for (const Equilibrium& e : set.equilibria)
+    node_rounding = std::max(node_rounding, DeviationRoundingError(energy, e.n));
+  const double rounding = DeviationRoundingError(energy, n) + 2.0 * node_rounding;
+  const double u = energy.Deviation(n);
+  for (size_t i = 0; i < set.equilibria.size(); ++i) {
+    const Equilibrium& c = set.equilibria[i];
+    if (c.type == EquilibriumType::kSaddle) continue;
+    const double mu = c.curvature.cwiseAbs().minCoeff();
+    if (std::abs(u - energy.Deviation(c.n)) <= rounding &&
+        (n - c.n).norm() <= 4.0 * std::sqrt(2.0 * rounding / mu))
+      return static_cast<int>(i);
+  }
+  return -1;
+}
+
 }  // namespace
 
 const char* ToString(DriftStart start) {
@@ -25,6 +47,8 @@ const char* ToString(DriftStart start) {
       return "orbit";
     case DriftStart::kEquilibrium:
       return "equilibrium";
+    case DriftStart::kCentre:
+      return "centre";
     case DriftStart::kSeparatrix:
       return "separatrix";
   }
@@ -53,10 +77,8 @@ std::optional<DriftPrediction> OrbitDrift::Predict(double sigma0, double t) cons
   DriftPrediction p;
   p.t = t;
   p.n = n0;
-  if (start == DriftStart::kOrbit) {
-    p.phase = std::fmod(t, orbit->period);  // exact in floating point
-    AtPhase(p.phase, p.periodic, p.n);
-  }
+  if (period) p.phase = std::fmod(t, *period);  // exact in floating point
+  if (start == DriftStart::kOrbit) AtPhase(p.phase, p.periodic, p.n);
   p.sigma = sigma0 + *mean_sigma_rate * t + p.periodic;
   if (!std::isfinite(p.sigma)) {
     std::ostringstream message;
@@ -92,6 +114,14 @@ OrbitDrift DriftAlongOrbit(const Energy& energy, const EquilibriumSet& equilibri
     }
     return drift;
   }
+  if (const int centre = CentreAtLevelOf(energy, equilibria, drift.n0); centre >= 0) {
+    const Equilibrium& c = equilibria.equilibria[static_cast<size_t>(centre)];
+    drift.start = DriftStart::kCentre;
+    drift.centre = centre;
+    drift.mean_sigma_rate = energy.SigmaRate(c.n.dot(energy.d));
+    drift.period = 2.0 * std::numbers::pi * energy.L / std::sqrt(c.curvature.prod());
+    return drift;
+  }
   OrbitOptions traced = options;
   traced.keep_points = false;
   traced.keep_taylor_steps = true;
@@ -99,6 +129,7 @@ OrbitDrift DriftAlongOrbit(const Energy& energy, const EquilibriumSet& equilibri
   drift.steps_ = std::move(orbit.taylor_steps);
   orbit.taylor_steps.clear();
   drift.mean_sigma_rate = orbit.mean_sigma_rate;
+  drift.period = orbit.period;
   drift.orbit = std::move(orbit);
 
   // The expansions of the steps, and the extremes of P at the roots of h − ⟨h⟩ in each.

@@ -14,6 +14,11 @@
 // Degenerate starts, reported rather than refused:
 //   * an equilibrium (IsEquilibrium): n stays at n0, σ' = −(M g e / L) h0 for all t, P ≡ 0, no
 //     period;
+//   * next to a centre c, at a level that double precision cannot tell from c's (within the
+//     rounding errors of U, DeviationRoundingError, and within 4 sqrt(2 · rounding / μ_min) of
+//     c): the orbit is too small to trace (OrbitThrough refuses it); n circles c at a distance
+//     r = |n0 − c|, ⟨σ'⟩ = −(M g e / L) h_c to O(r²), the period is the small-orbit limit
+//     2πL/√(μ0 μ1) (docs/model.md §4), and |P| ≤ (M g e / L) r T / π is neglected (P ≡ 0);
 //   * a separatrix level (SeparatrixSaddleOf): the period is infinite; n tends to a saddle of
 //     that level, where σ' = −(M g e / L) h_saddle; no prediction.
 // Accuracy: the period and ⟨h⟩ are the tracer's (~1e-13 relative); P to ~1e-16 · T · M g e / L.
@@ -29,16 +34,18 @@
 
 namespace gyrophase {
 
-enum class DriftStart { kOrbit, kEquilibrium, kSeparatrix };
-const char* ToString(DriftStart start);  // "orbit", "equilibrium", "separatrix"
+enum class DriftStart { kOrbit, kEquilibrium, kCentre, kSeparatrix };
+// "orbit", "equilibrium", "centre", "separatrix"
+const char* ToString(DriftStart start);
 
 // σ and n at one time t of the stationary regime.
 struct DriftPrediction {
-  double t = 0.0;                               // time since the start, in the time unit of L
-  double phase = 0.0;                           // t mod T, in [0, T) (0 for an equilibrium)
-  double sigma = 0.0;                           // σ(t), rad, continuous (not wrapped)
-  double periodic = 0.0;                        // P(phase), rad
-  Eigen::Vector3d n = Eigen::Vector3d::Zero();  // n(t), body axes
+  double t = 0.0;         // time since the start, in the time unit of L
+  double phase = 0.0;     // t mod T, in [0, T) (0 for an equilibrium)
+  double sigma = 0.0;     // σ(t), rad, continuous (not wrapped)
+  double periodic = 0.0;  // P(phase), rad
+  // n(t), body axes: n0 at an equilibrium and, to within 2|n0 − c|, next to a centre c.
+  Eigen::Vector3d n = Eigen::Vector3d::Zero();
 };
 
 class OrbitDrift {
@@ -48,6 +55,9 @@ class OrbitDrift {
   double h0 = 0.0;                               // n0·d
   // kOrbit: the orbit through n0 (class, family, period, ⟨h⟩, ⟨σ'⟩); its polyline not kept.
   std::optional<Orbit> orbit;
+  // kOrbit: the orbit's period; kCentre: the small-orbit limit. In the time unit of L.
+  std::optional<double> period;
+  int centre = -1;  // kCentre: the centre n0 lies next to (index into the equilibria)
   // kSeparatrix: the saddles at the level of n0, one of which n tends to, with the rate σ' tends
   // to there.
   struct SaddleLimit {
@@ -57,8 +67,8 @@ class OrbitDrift {
     double sigma_rate = 0.0;  // −(M g e / L) h
   };
   std::vector<SaddleLimit> saddles;
-  // ⟨σ'⟩ (rad per time unit of L): the orbit's −(M g e / L)⟨h⟩, or at an equilibrium its exact
-  // constant rate −(M g e / L) h0; not set for a separatrix.
+  // ⟨σ'⟩ (rad per time unit of L): the orbit's −(M g e / L)⟨h⟩, at an equilibrium its exact
+  // constant rate −(M g e / L) h0, next to a centre −(M g e / L) h_c; not set for a separatrix.
   std::optional<double> mean_sigma_rate;
   // The extremes of P over one period (P(0) = 0 lies between them); 0 at an equilibrium.
   double periodic_min = 0.0, periodic_max = 0.0;

@@ -38,8 +38,8 @@ class BrokenPromise : public std::runtime_error {
 using NullPaths = std::vector<std::string>;
 const NullPaths kSpinupNulls = {"/bands/*/to", "/stationary_speeds/*/slope"};
 const NullPaths kPortraitNulls = {"/separatrices/*/to", "/families/*/lower", "/families/*/upper"};
-const NullPaths kDriftNulls = {"/regime/omega", "/orbit", "/period", "/mean_sigma_rate",
-                               "/prediction"};
+const NullPaths kDriftNulls = {"/regime/omega", "/orbit",           "/period",
+                               "/centre",       "/mean_sigma_rate", "/prediction"};
 const NullPaths kNoNulls = {};
 
 void CheckJson(const json& j, const std::string& path, const NullPaths& allowed) {

@@ -142,6 +142,79 @@ TEST(OrbitDrift, EquilibriumStartDriftsAtAConstantRate) {
   }
 }
 
+// Starts ever closer to each centre, from 1e-3 to 1e-13 rad along its tangent: an orbit while
+// the tracer resolves it, then the centre itself (kCentre: its level cannot be told from the
+// centre's) or an equilibrium — never a refusal. Next to the centre the mean rate is −(M g e /
+// L) h_c to O(r²) (at an "equilibrium" n0 itself, h0 = h_c + O(r)) and the period the small-orbit
+// limit 2πL/√(μ0 μ1), which the traced orbits approach to O(r²) — down to those whose level lies
+// a few rounding errors from the centre's (r ~ 1e-7), whose period the poorly resolved level
+// leaves good to ~1e-10.
+TEST(OrbitDrift, StartsNextToACentreAreNeverRefused) {
+  const Energy energy = testing::MakeScene({0.08, 1.0, 0.05});
+  const Portrait portrait = TracePortrait(energy, TopologyOnly());
+  int centres = 0;
+  for (size_t i = 0; i < portrait.equilibria.equilibria.size(); ++i) {
+    const Equilibrium& c = portrait.equilibria.equilibria[i];
+    if (c.type == EquilibriumType::kSaddle) continue;
+    const double rate = -energy.gravity_moment / energy.L * c.n.dot(energy.d);
+    const double limit = 2.0 * std::numbers::pi * energy.L / std::sqrt(c.curvature.prod());
+    for (double r = 1e-3; r > 1e-13; r /= 10.0) {
+      const Eigen::Vector3d n0 = c.n * std::cos(r) + c.tangent[0] * std::sin(r);
+      const OrbitDrift drift =
+          DriftAlongOrbit(energy, portrait.equilibria, portrait.reeb_graph, n0);
+      ASSERT_NE(drift.start, DriftStart::kSeparatrix) << "r = " << r;
+      const double kSecondOrder = 10.0 * r * r + 1e-12;  // relative, O(r²) with room
+      // At an "equilibrium" n0 itself: |h0 − h_c| ≤ |n0 − c| = r.
+      const double rate_tolerance = drift.start == DriftStart::kEquilibrium
+                                        ? 1.01 * energy.gravity_moment / energy.L * r
+                                        : kSecondOrder * std::abs(rate);
+      EXPECT_NEAR(*drift.mean_sigma_rate, rate, rate_tolerance) << "r = " << r;
+      if (drift.start == DriftStart::kCentre) {
+        ++centres;
+        EXPECT_EQ(drift.centre, static_cast<int>(i));
+        EXPECT_DOUBLE_EQ(*drift.period, limit);
+      }
+      if (drift.start == DriftStart::kOrbit) {
+        EXPECT_NEAR(*drift.period, limit, (kSecondOrder + 1e-9) * limit) << "r = " << r;
+      }
+      EXPECT_TRUE(std::isfinite(drift.Predict(0.0, 1e6)->sigma));
+    }
+  }
+  EXPECT_GT(centres, 0);  // the case is reached
+}
+
+// Starts ever closer to each saddle, across its separatrix (along its ascending direction), from
+// 1e-2 to 1e-14 rad: an orbit, its period growing like log(1/r), until the level is on the
+// separatrix's to 1e-13 · scale, and at last the saddle itself to working precision
+// (an equilibrium, r ≤ 1e-12) — never a refusal, a hang or a NaN.
+TEST(OrbitDrift, StartsNextToASaddleAreNeverRefused) {
+  const Energy energy = testing::MakeScene({0.08, 1.0, 0.05});
+  const Portrait portrait = TracePortrait(energy, TopologyOnly());
+  int separatrices = 0;
+  for (const Equilibrium& s : portrait.equilibria.equilibria) {
+    if (s.type != EquilibriumType::kSaddle) continue;
+    double previous_period = 0.0;
+    for (double r = 1e-2; r > 1e-14; r /= 10.0) {
+      const Eigen::Vector3d n0 = s.n * std::cos(r) + s.tangent[1] * std::sin(r);
+      const OrbitDrift drift =
+          DriftAlongOrbit(energy, portrait.equilibria, portrait.reeb_graph, n0);
+      if (drift.start == DriftStart::kSeparatrix) {
+        ++separatrices;
+        continue;
+      }
+      if (drift.start == DriftStart::kEquilibrium) {
+        EXPECT_LT(r, 1e-11);
+        continue;
+      }
+      ASSERT_EQ(drift.start, DriftStart::kOrbit) << "r = " << r;
+      EXPECT_GT(*drift.period, previous_period) << "r = " << r;
+      previous_period = *drift.period;
+      EXPECT_TRUE(std::isfinite(drift.Predict(0.0, 1e6)->sigma));
+    }
+  }
+  EXPECT_GT(separatrices, 0);
+}
+
 // A point of a traced separatrix branch (on the saddle's level to ~1e-15): reported as a
 // separatrix with its saddle, no mean rate and no prediction — no hang, no NaN.
 TEST(OrbitDrift, SeparatrixStartIsReported) {
