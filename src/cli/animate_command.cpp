@@ -18,12 +18,14 @@
 
 #include "cli/command.h"
 #include "cli/figure_options.h"
+#include "cli/validity_guard.h"
 #include "io/frame_output.h"
 #include "io/png.h"
 #include "io/scene_file.h"
 #include "model/error.h"
 #include "pipeline/animation.h"
 #include "pipeline/scene_figures.h"
+#include "pipeline/scene_validity.h"
 #include "render/context.h"
 #include "render/renderer.h"
 
@@ -40,6 +42,7 @@ struct AnimateArguments {
   std::optional<std::string> scene;
   std::optional<std::string> output;
   std::unique_ptr<FigureCliOptions> figure;
+  std::unique_ptr<ValidityGuard> validity;
 };
 
 // Progress on a terminal: a bar with frames, frames per second and the time left.
@@ -86,6 +89,10 @@ void Run(const AnimateArguments& args) {
 
   const auto t0 = Clock::now();
   const Scene scene = LoadScene(args.scene);
+  // The spinup view integrates the rotor's averaged equations; the others follow the portrait.
+  const Validity validity = ValidityOfScene(
+      scene, o.view == AnimationView::kSpinUp ? ValidityScope::kRotor : ValidityScope::kPortrait);
+  args.validity->Check(validity);
   const auto provenance = FigureProvenance(scene, request);
   const Animation animation = MakeAnimation(scene, o);
   const double simulate_s = Since(t0);
@@ -96,6 +103,7 @@ void Run(const AnimateArguments& args) {
     still_file->Write(animation.Frame(*request.still, fonts), provenance);
     std::cout << "animate: frame " << *request.still << " of " << animation.FrameCount() << " -> "
               << *args.output << "\n";
+    args.validity->Finish(validity);
     return;
   }
   const auto context = render::MakeContext(request.backend);
@@ -129,6 +137,7 @@ void Run(const AnimateArguments& args) {
           << frames_out->EncodeSeconds() << " s (worker thread)\n"
           << "  " << animation.Summary() << "\n";
   std::cout << summary.str();
+  args.validity->Finish(validity);
 }
 
 }  // namespace
@@ -145,6 +154,7 @@ void RegisterAnimateCommand(CLI::App& app) {
       "OUT.mp4 (H.264), OUT.gif, or OUT/ (PNG frames + frames.txt); with --still: FILE.png, "
       ".pdf, .svg, .eps or .ps");
   args->figure = std::make_unique<FigureCliOptions>(*cmd, FigureCommand::kAnimate);
+  args->validity = std::make_unique<ValidityGuard>(*cmd, ValidityGuard::Policy::kRefuseInvalid);
   cmd->callback([args] { Run(*args); });
 }
 

@@ -9,11 +9,14 @@
 #include <vector>
 
 #include "cli/command.h"
+#include "cli/validity_guard.h"
 #include "io/atomic_output.h"
 #include "io/portrait_json.h"
 #include "io/scene_file.h"
+#include "io/validity_json.h"
 #include "model/error.h"
 #include "pipeline/scene_energy.h"
+#include "pipeline/scene_validity.h"
 #include "portrait/portrait.h"
 
 namespace gyrophase::cli {
@@ -26,6 +29,7 @@ struct OrbitArguments {
   std::optional<double> level;
   std::optional<int> family;
   bool points = false;
+  std::unique_ptr<ValidityGuard> validity;
 };
 
 // The family for --level: the one given, or the only one holding the level.
@@ -51,16 +55,17 @@ int FamilyOf(const ReebGraph& graph, double U, const std::optional<int>& family)
   throw InputError(message.str());
 }
 
-std::string Report(const Orbit& o) {
+std::string Report(const Orbit& o, const Validity& validity) {
   std::ostringstream out;
-  out << std::setprecision(12);
+  out << ValidityHeader(validity) << std::setprecision(12);
   out << "Orbit at U = " << o.U << ": class " << ToString(o.orbit_class) << ", family " << o.family
       << ", around";
   for (int c : o.around) out << " " << c;
   out << "\n  period T = " << o.period << "\n  <h> = " << o.mean_h
       << "\n  mean sigma rate = " << o.mean_sigma_rate
       << " rad/s\n  h changes sign: " << (o.h_changes_sign ? "yes" : "no") << " (h in [" << o.h_min
-      << ", " << o.h_max << "])\n";
+      << ", " << o.h_max << "])\n\n"
+      << ValidityReport(validity);
   return out.str();
 }
 
@@ -82,11 +87,14 @@ void RegisterOrbitCommand(CLI::App& app) {
   from->excludes(level);
   cmd->add_option("--json", args->json, "Write the orbit as JSON to FILE ('-': stdout)");
   cmd->add_flag("--points", args->points, "Include the polyline in the JSON output");
+  args->validity = std::make_unique<ValidityGuard>(*cmd, ValidityGuard::Policy::kWarn);
   cmd->callback([args] {
     if (args->from.empty() && !args->level) {
       throw InputError("orbit: give the orbit by --from x,y,z or by --level U");
     }
     const Scene scene = LoadScene(args->scene);
+    const Validity validity = ValidityOfScene(scene, ValidityScope::kPortrait);
+    args->validity->Check(validity);
     const Energy energy = EnergyFromScene(scene);
     PortraitOptions options;
     options.orbits_per_family = 0;
@@ -97,8 +105,13 @@ void RegisterOrbitCommand(CLI::App& app) {
                            FamilyOf(portrait.reeb_graph, *args->level, args->family), *args->level)
             : OrbitThrough(energy, portrait.equilibria, portrait.reeb_graph,
                            Eigen::Vector3d(args->from[0], args->from[1], args->from[2]));
-    if (args->json) WriteTextOutput(*args->json, ToJson(orbit, args->points).dump(2) + "\n");
-    if (args->json != "-") std::cout << Report(orbit);
+    if (args->json) {
+      nlohmann::json json = ToJson(orbit, args->points);
+      json["validity"] = ToJson(validity);
+      WriteTextOutput(*args->json, json.dump(2) + "\n");
+    }
+    if (args->json != "-") std::cout << Report(orbit, validity);
+    args->validity->Finish(validity);
   });
 }
 

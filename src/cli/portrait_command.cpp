@@ -10,11 +10,14 @@
 #include <vector>
 
 #include "cli/command.h"
+#include "cli/validity_guard.h"
 #include "cli/figure_options.h"
 #include "io/atomic_output.h"
 #include "io/portrait_json.h"
 #include "io/scene_file.h"
+#include "io/validity_json.h"
 #include "pipeline/scene_figures.h"
+#include "pipeline/scene_validity.h"
 #include "portrait/portrait.h"
 
 namespace gyrophase::cli {
@@ -25,11 +28,12 @@ struct PortraitArguments {
   std::optional<std::string> json;
   std::optional<std::string> output;
   std::unique_ptr<FigureCliOptions> figure;
+  std::unique_ptr<ValidityGuard> validity;
 };
 
-std::string Report(const Scene& scene, const Portrait& p) {
+std::string Report(const Scene& scene, const Portrait& p, const Validity& validity) {
   std::ostringstream out;
-  out << std::setprecision(10);
+  out << std::setprecision(10) << ValidityHeader(validity);
   out << "Phase portrait of scene '" << scene.name << "': L = " << p.energy.L
       << ", U2 = nᵀQn + bᵀn, |b| = " << p.energy.b.norm() << "\n\nEquilibria (sorted by U):\n";
   for (size_t i = 0; i < p.equilibria.equilibria.size(); ++i) {
@@ -61,6 +65,7 @@ std::string Report(const Scene& scene, const Portrait& p) {
         << "  <h> = " << o.mean_h << "  sigma' = " << o.mean_sigma_rate << " rad/s"
         << (o.h_changes_sign ? "  (h changes sign)" : "") << "\n";
   }
+  out << "\n" << ValidityReport(validity);
   return out.str();
 }
 
@@ -79,6 +84,7 @@ void RegisterPortraitCommand(CLI::App& app) {
       "-o,--output", args->output,
       "Write the figure as PNG to FILE.png (default: portrait.png, unless only --json)");
   args->figure = std::make_unique<FigureCliOptions>(*cmd, FigureCommand::kPortrait);
+  args->validity = std::make_unique<ValidityGuard>(*cmd, ValidityGuard::Policy::kWarn);
   cmd->callback([args] {
     const FigureRequest request = args->figure->Request();
     std::optional<std::string> target = args->output;
@@ -94,6 +100,8 @@ void RegisterPortraitCommand(CLI::App& app) {
       png.emplace(*target, request,
                   args->figure->LayoutReport());  // a bad path fails before the solve
     const Scene scene = LoadScene(args->scene);
+    const Validity validity = ValidityOfScene(scene, ValidityScope::kPortrait);
+    args->validity->Check(validity);
     // With a figure, the orbits it draws (chosen by page spacing) are the ones reported.
     const Portrait traced = PortraitOfScene(scene, PortraitOptionsOf(request, png.has_value()));
     const Portrait portrait =
@@ -101,11 +109,16 @@ void RegisterPortraitCommand(CLI::App& app) {
     if (png)
       png->Write(plot::PortraitFigure(traced, PortraitFigureOptionsOf(request)),
                  FigureProvenance(scene, request));
-    if (args->json) WriteTextOutput(*args->json, ToJson(portrait).dump(2) + "\n");
+    if (args->json) {
+      nlohmann::json json = ToJson(portrait);
+      json["validity"] = ToJson(validity);
+      WriteTextOutput(*args->json, json.dump(2) + "\n");
+    }
     if (args->json != "-") {
-      std::cout << Report(scene, portrait);
+      std::cout << Report(scene, portrait, validity);
       if (png) std::cout << "\n" << png->Written();
     }
+    args->validity->Finish(validity);
   });
 }
 

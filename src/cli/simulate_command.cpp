@@ -12,12 +12,15 @@
 #include <vector>
 
 #include "cli/command.h"
+#include "cli/validity_guard.h"
 #include "dynamics/simulation.h"
 #include "io/atomic_output.h"
 #include "io/scene_file.h"
 #include "io/trajectory_output.h"
+#include "io/validity_json.h"
 #include "model/error.h"
 #include "pipeline/scene_problem.h"
+#include "pipeline/scene_validity.h"
 
 namespace gyrophase::cli {
 namespace {
@@ -35,13 +38,15 @@ struct SimulateArguments {
   double atol = SimulationOptions{}.atol;
   std::string method = "adams";
   double stationary_tolerance = 1e-6;
+  std::unique_ptr<ValidityGuard> validity;
 };
 
-std::string Summary(const Scene& scene, const SceneProblem& problem, const Trajectory& t) {
+std::string Summary(const Scene& scene, const SceneProblem& problem, const Trajectory& t,
+                    const Validity& validity) {
   const AveragedObservables& first = t.samples.front().observed;
   const AveragedObservables& last = t.samples.back().observed;
   std::ostringstream out;
-  out << std::setprecision(10);
+  out << std::setprecision(10) << ValidityHeader(validity);
   out << "Simulation of scene '" << scene.name << "' (averaged equations, CVODE)\n"
       << "  start: Ω = " << problem.omega << " rad/s, L = " << first.L
       << " N·m·s, rho = " << first.rho << " rad, sigma = " << first.sigma << " rad\n"
@@ -50,7 +55,8 @@ std::string Summary(const Scene& scene, const SceneProblem& problem, const Traje
   out << "), Ω = " << last.omega << " rad/s, rho = " << last.rho << " rad, sigma = " << last.sigma
       << " rad, U2 = " << last.U2 << " J\n"
       << "  " << t.row_count << " rows, " << t.statistics.steps << " steps, "
-      << t.statistics.rhs_evaluations << " right-hand side evaluations\n";
+      << t.statistics.rhs_evaluations << " right-hand side evaluations\n\n"
+      << ValidityReport(validity);
   return out.str();
 }
 
@@ -84,6 +90,7 @@ void RegisterSimulateCommand(CLI::App& app) {
                   "Stop when Ω comes within this relative distance of a stationary speed "
                   "(0: run to T)")
       ->capture_default_str();
+  args->validity = std::make_unique<ValidityGuard>(*cmd, ValidityGuard::Policy::kRefuseInvalid);
   cmd->callback([args] {
     if (args->csv && args->json && *args->csv == "-" && *args->json == "-")
       throw InputError(
@@ -91,6 +98,8 @@ void RegisterSimulateCommand(CLI::App& app) {
           "them is '-'");
     RequireDistinctOutputs({{"--csv", args->csv}, {"--json", args->json}});
     const Scene scene = LoadScene(args->scene);
+    const Validity validity = ValidityOfScene(scene, ValidityScope::kRotor);
+    args->validity->Check(validity);
     const SceneProblem problem = MakeSceneProblem(scene);
     SimulationOptions options;
     options.t_end = args->t_end;
@@ -122,11 +131,15 @@ void RegisterSimulateCommand(CLI::App& app) {
     if (args->json) {
       const std::size_t row_count = trajectory.row_count;
       std::swap(trajectory.samples, kept);
-      WriteTextOutput(*args->json, TrajectoryJson(trajectory, options, scene.name).dump() + "\n");
+      nlohmann::json json = TrajectoryJson(trajectory, options, scene.name);
+      json["validity"] = ToJson(validity);
+      WriteTextOutput(*args->json, json.dump() + "\n");
       std::swap(trajectory.samples, kept);
       trajectory.row_count = row_count;
     }
-    if (args->csv != "-" && args->json != "-") std::cout << Summary(scene, problem, trajectory);
+    if (args->csv != "-" && args->json != "-")
+      std::cout << Summary(scene, problem, trajectory, validity);
+    args->validity->Finish(validity);
   });
 }
 

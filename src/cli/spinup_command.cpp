@@ -10,11 +10,13 @@
 
 #include "cli/command.h"
 #include "cli/figure_options.h"
+#include "cli/validity_guard.h"
 #include "io/atomic_output.h"
 #include "io/scene_file.h"
 #include "io/spinup_json.h"
 #include "pipeline/scene_figures.h"
 #include "pipeline/scene_suspension.h"
+#include "pipeline/scene_validity.h"
 
 namespace gyrophase::cli {
 namespace {
@@ -24,11 +26,12 @@ struct SpinupArguments {
   std::optional<std::string> json;
   std::optional<std::string> output;
   std::unique_ptr<FigureCliOptions> figure;
+  std::unique_ptr<ValidityGuard> validity;
 };
 
-std::string Report(const Scene& scene, const SpinUpAnalysis& a) {
+std::string Report(const Scene& scene, const SpinUpAnalysis& a, const Validity& validity) {
   std::ostringstream out;
-  out << std::setprecision(10);
+  out << std::setprecision(10) << ValidityHeader(validity);
   out << "Spin-up analysis of scene '" << scene.name << "' ("
       << (a.isotropic ? "isotropic" : "anisotropic") << " suspension), L at rho = " << a.options.rho
       << " rad, sigma = " << a.options.sigma << " rad\n\n";
@@ -46,8 +49,11 @@ std::string Report(const Scene& scene, const SpinUpAnalysis& a) {
   else if (a.speeds.empty())
     out << "  none: Im N1(jΩ) keeps one sign for all Ω > 0\n";
   for (const auto& s : a.speeds) {
-    out << "  Ω = " << std::setprecision(16) << s.omega << std::setprecision(10) << " rad/s  "
-        << ToString(s.stability);
+    out << "  Ω = " << std::setprecision(16) << s.omega << std::setprecision(10) << " rad/s  ";
+    if (validity.SuspensionHolds())
+      out << ToString(s.stability);
+    else
+      out << "invalid (the suspension does not hold the rotor)";
     if (s.multiplicity > 1) out << " (multiplicity " << s.multiplicity << ")";
     out << "\n";
   }
@@ -65,6 +71,7 @@ std::string Report(const Scene& scene, const SpinUpAnalysis& a) {
     for (const auto& c : a.closed_forms)
       out << "  " << c.formula << ": Ω " << (c.approximate ? "≈ " : "= ") << c.omega << " rad/s\n";
   }
+  out << "\n" << ValidityReport(validity);
   return out.str();
 }
 
@@ -81,6 +88,7 @@ void RegisterSpinupCommand(CLI::App& app) {
   cmd->add_option("-o,--output", args->output,
                   "Write the spin-up figure (Im N1 against Omega) as PNG to FILE.png");
   args->figure = std::make_unique<FigureCliOptions>(*cmd, FigureCommand::kSpinUp);
+  args->validity = std::make_unique<ValidityGuard>(*cmd, ValidityGuard::Policy::kWarn);
   cmd->callback([args] {
     if (!args->output)
       args->figure->RequireNoneGiven("only with -o FILE.png (without it spinup draws no figure)");
@@ -93,15 +101,18 @@ void RegisterSpinupCommand(CLI::App& app) {
       png.emplace(*args->output, request,
                   args->figure->LayoutReport());  // a bad path fails before the analysis
     const Scene scene = LoadScene(args->scene);
+    const Validity validity = ValidityOfScene(scene, ValidityScope::kRotor);
+    args->validity->Check(validity);
     const SpinUpAnalysis analysis = SpinUpOfScene(scene);
     if (png)
       png->Write(plot::SpinUpFigure(analysis, SpinUpFigureOptionsOf(request)),
                  FigureProvenance(scene, request));
-    if (args->json) WriteTextOutput(*args->json, ToJson(analysis).dump(2) + "\n");
+    if (args->json) WriteTextOutput(*args->json, ToJson(analysis, validity).dump(2) + "\n");
     if (args->json != "-") {
-      std::cout << Report(scene, analysis);
+      std::cout << Report(scene, analysis, validity);
       if (png) std::cout << "\n" << png->Written();
     }
+    args->validity->Finish(validity);
   });
 }
 

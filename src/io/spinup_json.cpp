@@ -2,9 +2,11 @@
 
 #include <cmath>
 
+#include "io/validity_json.h"
+
 namespace gyrophase {
 
-nlohmann::json ToJson(const SpinUpAnalysis& a) {
+nlohmann::json ToJson(const SpinUpAnalysis& a, const Validity& validity) {
   using nlohmann::json;
   json closed_loop = json::object();
   const char* axes[] = {"x", "y", "z"};
@@ -17,14 +19,22 @@ nlohmann::json ToJson(const SpinUpAnalysis& a) {
                             {"poles", poles},
                             {"margin", s.margin}};
   }
+  // Where the suspension does not hold the rotor, a zero of Im N1 is no regime of the rotor:
+  // it gets no stability verdict (docs/model.md §6).
+  const bool holds = validity.SuspensionHolds();
   json speeds = json::array();
-  for (const auto& s : a.speeds)
-    speeds.push_back({{"omega", s.omega},
-                      {"stable", s.stable},
-                      {"stability", std::string(ToString(s.stability))},
-                      {"multiplicity", s.multiplicity},
-                      {"interval", {s.lower, s.upper}},
-                      {"slope", s.slope}});
+  for (const auto& s : a.speeds) {
+    json speed = {{"omega", s.omega},
+                  {"regime", holds ? std::string(ToString(s.stability)) : "invalid"},
+                  {"multiplicity", s.multiplicity},
+                  {"interval", {s.lower, s.upper}},
+                  {"slope", s.slope}};
+    if (holds) {
+      speed["stable"] = s.stable;
+      speed["stability"] = std::string(ToString(s.stability));
+    }
+    speeds.push_back(speed);
+  }
   json bands = json::array();
   for (const auto& b : a.bands)
     bands.push_back({{"from", b.from},
@@ -41,7 +51,8 @@ nlohmann::json ToJson(const SpinUpAnalysis& a) {
           {"closed_loop", closed_loop},
           {"stationary_speeds", speeds},
           {"bands", bands},
-          {"closed_forms", closed_forms}};
+          {"closed_forms", closed_forms},
+          {"validity", ToJson(validity)}};
 }
 
 }  // namespace gyrophase

@@ -10,6 +10,7 @@ add_library(gyrophase_model STATIC
   channel.cpp
   suspension.cpp
   stability.cpp
+  validity.cpp
   energy.cpp
   state_space.cpp)
 target_include_directories(gyrophase_model PUBLIC ${PROJECT_SOURCE_DIR}/src)

@@ -2,7 +2,7 @@
 # U2's coefficients, the simulation problem, animation samples) and into figures. The numerics
 # rooms never see a Scene's adapters; the commands and the golden sets share these.
 add_library(gyrophase_pipeline STATIC
-  scene_suspension.cpp scene_energy.cpp scene_problem.cpp animation.cpp figure_request.cpp
+  scene_suspension.cpp scene_validity.cpp scene_energy.cpp scene_problem.cpp animation.cpp figure_request.cpp
   scene_figures.cpp)
 target_include_directories(gyrophase_pipeline PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(gyrophase_pipeline

@@ -13,11 +13,13 @@
 #include "io/scene_file.h"
 #include "io/spinup_json.h"
 #include "io/trajectory_output.h"
+#include "io/validity_json.h"
 #include "model/error.h"
 #include "pipeline/animation.h"
 #include "pipeline/scene_energy.h"
 #include "pipeline/scene_figures.h"
 #include "pipeline/scene_problem.h"
+#include "pipeline/scene_validity.h"
 #include "portrait/portrait.h"
 
 namespace gyrophase::fuzz {
@@ -34,7 +36,9 @@ class BrokenPromise : public std::runtime_error {
 // The JSON paths (array indices written as *) where README.md documents a `null`; a
 // non-finite double is written as `null` by the JSON writer, so it counts as one.
 using NullPaths = std::vector<std::string>;
-const NullPaths kSpinupNulls = {"/bands/*/to", "/stationary_speeds/*/slope"};
+const NullPaths kSpinupNulls = {"/bands/*/to", "/stationary_speeds/*/slope",
+                                "/validity/averaging/suspension_bandwidth/value"};
+const NullPaths kValidityNulls = {"/averaging/suspension_bandwidth/value"};
 const NullPaths kPortraitNulls = {"/separatrices/*/to", "/families/*/lower", "/families/*/upper"};
 const NullPaths kNoNulls = {};
 
@@ -100,11 +104,15 @@ WorkloadResult RunSceneWorkload(std::string_view scene_text) {
     result.commands.fill(parse);
     return result;
   }
-  result.commands[0] = Run([&] { CheckJson(ToJson(SpinUpOfScene(*scene)), "", kSpinupNulls); });
+  result.commands[0] = Run([&] {
+    CheckJson(ToJson(SpinUpOfScene(*scene), ValidityOfScene(*scene, ValidityScope::kRotor)), "",
+              kSpinupNulls);
+  });
   result.commands[1] = Run([&] {
     PortraitOptions options;
     options.orbits_per_family = 2;
     CheckJson(ToJson(TracePortrait(EnergyFromScene(*scene), options)), "", kPortraitNulls);
+    CheckJson(ToJson(ValidityOfScene(*scene, ValidityScope::kPortrait)), "", kValidityNulls);
   });
   result.commands[2] = Run([&] {
     const Energy energy = EnergyFromScene(*scene);
