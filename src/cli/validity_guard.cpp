@@ -36,6 +36,23 @@ std::string Padded(const std::string& text, size_t width) {
   return text + std::string(width > characters ? width - characters : 0, ' ');
 }
 
+// "axis x is" / "axes x, z are", with the margins, for the axes of `verdict`; empty if none.
+std::string AxesOf(const Validity& v, StabilityVerdict verdict) {
+  std::ostringstream names, margins;
+  margins << std::setprecision(6);
+  int count = 0;
+  for (size_t i = 0; i < 3; ++i)
+    if (v.closed_loop[i].verdict == verdict) {
+      names << (count ? ", " : "") << kAxes[i];
+      margins << (count ? ", " : "") << v.closed_loop[i].margin;
+      ++count;
+    }
+  if (count == 0) return "";
+  return (count == 1 ? "axis " : "axes ") + names.str() + " of the suspension " +
+         (count == 1 ? "is " : "are ") + std::string(ToString(verdict)) + " (closed-loop margin" +
+         (count == 1 ? " " : "s ") + margins.str() + " 1/s";
+}
+
 }  // namespace
 
 ValidityGuard::ValidityGuard(CLI::App& command, Policy policy) : policy_(policy) {
@@ -53,14 +70,10 @@ void ValidityGuard::Check(const Validity& validity) const {
   for (const std::string& warning : ValidityWarnings(validity))
     std::cerr << "gyrophase: warning: " << warning << "\n";
   if (policy_ != Policy::kRefuseInvalid || allow_invalid_ || validity.SuspensionHolds()) return;
-  std::ostringstream msg;
-  msg << std::setprecision(6) << "the suspension does not hold the rotor:";
-  for (size_t i = 0; i < 3; ++i)
-    if (validity.closed_loop[i].verdict == StabilityVerdict::kUnstable)
-      msg << " axis " << kAxes[i] << " is unstable (margin " << validity.closed_loop[i].margin
-          << " 1/s);";
-  msg << " the averaged equations do not apply; --allow-invalid integrates them anyway";
-  throw InputError(msg.str());
+  throw InputError("the suspension does not hold the rotor: " +
+                   AxesOf(validity, StabilityVerdict::kUnstable) +
+                   "), so the averaged equations do not apply; --allow-invalid integrates them "
+                   "anyway");
 }
 
 void ValidityGuard::Finish(const Validity& validity) const {
@@ -69,24 +82,16 @@ void ValidityGuard::Finish(const Validity& validity) const {
 
 std::vector<std::string> ValidityWarnings(const Validity& v) {
   std::vector<std::string> warnings;
-  if (v.suspension_used)
-    for (size_t i = 0; i < 3; ++i) {
-      const ClosedLoopStability& s = v.closed_loop[i];
-      std::ostringstream w;
-      w << std::setprecision(6);
-      if (s.verdict == StabilityVerdict::kUnstable)
-        w << "axis " << kAxes[i] << " of the suspension is unstable (closed-loop margin "
-          << s.margin
-          << " 1/s: a pole in the right half-plane): the suspension does not hold the rotor, "
-             "so the stationary speeds and the averaged motion do not apply";
-      else if (s.verdict == StabilityVerdict::kMarginal)
-        w << "axis " << kAxes[i] << " of the suspension is marginally stable (margin " << s.margin
-          << " 1/s: poles on the imaginary axis): its free oscillation never decays, and the "
-             "averaged motion is only the forced response";
-      else
-        continue;
-      warnings.push_back(w.str());
-    }
+  if (v.suspension_used) {
+    if (const std::string axes = AxesOf(v, StabilityVerdict::kUnstable); !axes.empty())
+      warnings.push_back(axes +
+                         ": a pole in the right half-plane): the suspension does not hold the "
+                         "rotor, so the stationary speeds and the averaged motion do not apply");
+    if (const std::string axes = AxesOf(v, StabilityVerdict::kMarginal); !axes.empty())
+      warnings.push_back(axes +
+                         ": poles on the imaginary axis): the free oscillation never decays, "
+                         "and the averaged motion is only the forced response");
+  }
   for (const AveragingCheck& c : v.checks) {
     if (c.ok) continue;
     std::ostringstream w;

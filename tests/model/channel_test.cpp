@@ -8,6 +8,7 @@
 #include "model/regulator.h"
 #include "model/stability.h"
 #include "model/suspension.h"
+#include "routh_hurwitz.h"
 
 namespace gyrophase {
 namespace {
@@ -60,23 +61,8 @@ TEST(Channel, ClosedLoopIsP2VOverP2PlusVOverM) {
   }
 }
 
-// Routh–Hurwitz: all roots in the open left half-plane iff the first column of the Routh array
-// is positive (for a positive leading coefficient) — an oracle independent of the eigenvalues.
 bool RouthHurwitzStable(const Polynomial& p) {
-  const int n = p.Degree();
-  std::vector<std::vector<double>> rows(static_cast<size_t>(n) + 1);
-  for (int k = n, i = 0; k >= 0; --k, ++i)
-    rows[static_cast<size_t>(i % 2)].push_back(p.Coefficient(k));
-  const double sign = p.Coefficient(n) > 0 ? 1.0 : -1.0;
-  for (size_t r = 2; r <= static_cast<size_t>(n); ++r) {
-    const auto &a = rows[r - 2], &b = rows[r - 1];
-    if (b.empty() || b[0] == 0.0) return false;
-    for (size_t j = 0; j + 1 < a.size(); ++j)
-      rows[r].push_back((b[0] * a[j + 1] - a[0] * (j + 1 < b.size() ? b[j + 1] : 0.0)) / b[0]);
-  }
-  for (size_t r = 0; r <= static_cast<size_t>(n); ++r)
-    if (rows[r].empty() || sign * rows[r][0] <= 0) return false;
-  return true;
+  return testing::RouthHurwitzStable(p.Coefficients());
 }
 
 TEST(ClosedLoop, StabilityAgreesWithRouthHurwitzOverAFilterSweep) {
