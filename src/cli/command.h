@@ -6,7 +6,9 @@
 // reports problems by throwing:
 //   gyrophase::InputError (or a CLI11 parse error)  -> message on stderr, exit status 2
 //   any other std::exception                         -> "internal error: ..." , exit status 1
-//   ExitStatus (the command has printed its result)  -> nothing more, its status
+//   ExitStatus (the command has printed its result)  -> nothing more, its status (1: a mismatch
+//                                                      of check or hash; 3: --strict and a
+//                                                      validity warning, cli/validity_guard.h)
 // Output files are written with io/atomic_output.h, so that a failure leaves no partial file.
 
 #include <CLI/CLI.hpp>
@@ -14,7 +16,7 @@
 namespace gyrophase::cli {
 
 // Thrown by a command that has finished and printed everything, to end with a status other
-// than 0 (e.g. 1: `check` found a mismatch, `hash --compare` different pixels). main() returns
+// than 0 (e.g. 1: `check` found a mismatch, `hash --compare` different pixels; 3: --strict). main() returns
 // the status and prints nothing; unlike std::exit, the stack is unwound.
 class ExitStatus {
  public:

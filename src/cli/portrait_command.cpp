@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "cli/command.h"
-#include "cli/validity_guard.h"
 #include "cli/figure_options.h"
+#include "cli/validity_guard.h"
 #include "io/atomic_output.h"
 #include "io/portrait_json.h"
 #include "io/scene_file.h"

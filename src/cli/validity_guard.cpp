@@ -70,10 +70,10 @@ void ValidityGuard::Check(const Validity& validity) const {
   for (const std::string& warning : ValidityWarnings(validity))
     std::cerr << "gyrophase: warning: " << warning << "\n";
   if (policy_ != Policy::kRefuseInvalid || allow_invalid_ || validity.SuspensionHolds()) return;
-  throw InputError("the suspension does not hold the rotor: " +
-                   AxesOf(validity, StabilityVerdict::kUnstable) +
-                   "), so the averaged equations do not apply; --allow-invalid integrates them "
-                   "anyway");
+  throw InputError(
+      "the suspension does not hold the rotor: " + AxesOf(validity, StabilityVerdict::kUnstable) +
+      "), so the averaged equations do not apply; --allow-invalid integrates them "
+      "anyway");
 }
 
 void ValidityGuard::Finish(const Validity& validity) const {
@@ -131,7 +131,8 @@ std::string ValidityReport(const Validity& v) {
   }
   out << "  averaging checks at Ω = " << *v.omega << " rad/s (value, bound):\n";
   for (const AveragingCheck& c : v.checks) {
-    out << "    " << Padded(Formula(c.quantity), 62) << " " << std::setw(12) << c.value << "  " << c.bound << (c.ok ? "  ok" : "  EXCEEDED");
+    out << "    " << Padded(Formula(c.quantity), 62) << " " << std::setw(12) << c.value << "  "
+        << c.bound << (c.ok ? "  ok" : "  EXCEEDED");
     if (c.quantity == AveragingQuantity::kSuspensionBandwidth && v.modulation_rate)
       out << "  (ν = " << *v.modulation_rate << " rad/s)";
     out << "\n";

@@ -51,9 +51,9 @@
 
 namespace gyrophase {
 
-inline constexpr double kMaxInertiaSplitting = 0.1;    // (max − min of A, B, C) / I0
-inline constexpr double kMaxSlowToSpinRatio = 0.1;     // nutation, precession, spin-up over Ω
-inline constexpr double kMaxResponseChange = 0.1;      // the suspension bandwidth check
+inline constexpr double kMaxInertiaSplitting = 0.1;  // (max − min of A, B, C) / I0
+inline constexpr double kMaxSlowToSpinRatio = 0.1;   // nutation, precession, spin-up over Ω
+inline constexpr double kMaxResponseChange = 0.1;    // the suspension bandwidth check
 
 enum class AveragingQuantity {
   kInertiaSplitting,

@@ -65,8 +65,9 @@ TEST_F(ValidityCli, SpinupReportStartsWithTheWarningAndJsonSaysInvalid) {
       << r.output;
   Run("spinup unstable.toml 2> stderr.txt | cat > report.txt");  // stdout alone
   const std::string report = Read("report.txt");
-  EXPECT_EQ(report.rfind("WARNING: axis x of the suspension is unstable (closed-loop margin 7.775", 0),
-            0u)
+  EXPECT_EQ(
+      report.rfind("WARNING: axis x of the suspension is unstable (closed-loop margin 7.775", 0),
+      0u)
       << report;
   EXPECT_NE(report.find("does not hold the rotor"), std::string::npos);
   EXPECT_NE(report.find("invalid (the suspension does not hold the rotor)"), std::string::npos);
@@ -88,8 +89,8 @@ TEST_F(ValidityCli, SpinupReportStartsWithTheWarningAndJsonSaysInvalid) {
     EXPECT_FALSE(speed.contains("stable"));
     EXPECT_FALSE(speed.contains("stability"));
   }
-  for (const char* check : {"inertia_splitting", "nutation_rate", "precession_rate",
-                            "spin_up_rate", "suspension_bandwidth"}) {
+  for (const char* check : {"inertia_splitting", "nutation_rate", "precession_rate", "spin_up_rate",
+                            "suspension_bandwidth"}) {
     ASSERT_TRUE(v["averaging"].contains(check)) << check;
     EXPECT_EQ(v["averaging"][check]["bound"].get<double>(), 0.1) << check;
     EXPECT_EQ(v["averaging"][check]["ok"].get<bool>(),
@@ -161,8 +162,8 @@ TEST_F(ValidityCli, ShippedScenesHoldTheRotor) {
       EXPECT_TRUE(v["suspension_stable"][axis].get<bool>()) << name << " " << axis;
     for (const auto& [check, result] : v["averaging"].items()) {
       const bool expected_ok = check != "suspension_bandwidth" || !bandwidth_warns.contains(name);
-      EXPECT_EQ(result["ok"].get<bool>(), expected_ok) << name << " " << check << " = "
-                                                       << result["value"];
+      EXPECT_EQ(result["ok"].get<bool>(), expected_ok)
+          << name << " " << check << " = " << result["value"];
     }
     if (auto found = bandwidth_warns.find(name); found != bandwidth_warns.end()) {
       EXPECT_NEAR(v["averaging"]["suspension_bandwidth"]["value"].get<double>(), found->second,
