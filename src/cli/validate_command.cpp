@@ -1,6 +1,6 @@
 // gyrophase validate [SCENE] --t-end T [--window K] [--dt DT] [--settle S] [--spin-phase PHI]
 //                    [--from x,y,z] [--rtol R] [--method auto|adams|bdf] [--max-steps N] [--json FILE|-]
-//                    [--csv FILE|-]
+//                    [--csv FILE|-] [--allow-invalid] [--strict]
 // The averaged equations against the un-averaged rotor (dynamics/validation.h): both from the
 // scene's slow state, side by side, and how far apart they are (docs/model.md §7).
 
@@ -15,12 +15,15 @@
 #include <vector>
 
 #include "cli/command.h"
+#include "cli/validity_guard.h"
 #include "dynamics/validation.h"
 #include "io/atomic_output.h"
 #include "io/scene_file.h"
 #include "io/validation_output.h"
+#include "io/validity_json.h"
 #include "model/error.h"
 #include "pipeline/scene_problem.h"
+#include "pipeline/scene_validity.h"
 
 namespace gyrophase::cli {
 namespace {
@@ -32,12 +35,13 @@ struct ValidateArguments {
   std::optional<std::string> csv;
   std::optional<std::string> json;
   std::vector<double> from;
+  std::unique_ptr<ValidityGuard> validity;
 };
 
-std::string Report(const Scene& scene, const ValidationRun& run) {
+std::string Report(const Scene& scene, const ValidationRun& run, const Validity& validity) {
   const ValidationResult& r = run.result;
   std::ostringstream out;
-  out << std::setprecision(6);
+  out << ValidityHeader(validity) << std::setprecision(6);
   out << "Validation of scene '" << scene.name
       << "': the averaged equations against the un-averaged rotor (CVODE, "
       << (r.method == MultistepMethod::kAdams ? "Adams" : "BDF") << ")\n"
@@ -56,7 +60,8 @@ std::string Report(const Scene& scene, const ValidationRun& run) {
       << std::setw(16) << r.averaged.delta_sigma << "\n"
       << std::setprecision(3) << "\n  largest difference over the rows: L " << r.max_rel_error_L
       << " (relative), rho " << r.max_error_rho << " rad, sigma " << r.max_error_sigma << " rad, n "
-      << r.max_error_n << " rad\n";
+      << r.max_error_n << " rad\n\n"
+      << ValidityReport(validity);
   return out.str();
 }
 
@@ -98,6 +103,9 @@ void RegisterValidateCommand(CLI::App& app) {
       ->expected(3);
   cmd->add_option("--csv", args->csv, "Write the rows as CSV to FILE ('-': stdout)");
   cmd->add_option("--json", args->json, "Write the run as JSON to FILE ('-': stdout)");
+  // An unstable axis lets the un-averaged rotor run away (e^(margin·t)) until the step budget
+  // is spent: refused before the work, as for simulate.
+  args->validity = std::make_unique<ValidityGuard>(*cmd, ValidityGuard::Policy::kRefuseInvalid);
   cmd->callback([args] {
     if (args->csv && args->json && *args->csv == "-" && *args->json == "-")
       throw InputError(
@@ -116,6 +124,8 @@ void RegisterValidateCommand(CLI::App& app) {
                          ": allowed: x,y,z, three finite numbers, not all zero (body axes)");
       scene.spin.n = n;
     }
+    const Validity validity = ValidityOfScene(scene, ValidityScope::kRotor);
+    args->validity->Check(validity);
     const SceneProblem problem = MakeSceneProblem(scene);
     const auto start = std::chrono::steady_clock::now();
     const FullRotorEquations full(scene.rotor, scene.suspension);
@@ -127,8 +137,13 @@ void RegisterValidateCommand(CLI::App& app) {
     run.wall_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (args->csv) WriteTextOutput(*args->csv, ValidationCsv(run));
-    if (args->json) WriteTextOutput(*args->json, ValidationJson(run).dump() + "\n");
-    if (args->csv != "-" && args->json != "-") std::cout << Report(scene, run);
+    if (args->json) {
+      nlohmann::json json = ValidationJson(run);
+      json["validity"] = ToJson(validity);
+      WriteTextOutput(*args->json, json.dump() + "\n");
+    }
+    if (args->csv != "-" && args->json != "-") std::cout << Report(scene, run, validity);
+    args->validity->Finish(validity);
   });
 }
 

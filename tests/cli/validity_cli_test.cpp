@@ -1,6 +1,6 @@
 // The validity guards end to end (docs/model.md §6, README "Exit status"): an unstable axis is
 // named with its margin at the start of the report and in the JSON, its stationary speeds are
-// "invalid", simulate and animate refuse it (exit 2) unless --allow-invalid, --strict turns every
+// "invalid", simulate, animate and validate refuse it (exit 2) unless --allow-invalid, --strict turns every
 // warning into exit status 3 after the outputs; the shipped scenes' suspensions all hold.
 
 #include <gtest/gtest.h>
@@ -111,6 +111,10 @@ TEST_F(ValidityCli, SimulateAndAnimateRefuseUnlessAllowInvalid) {
   r = Run("animate unstable.toml --view spinup -o out.gif");
   EXPECT_EQ(r.status, 2) << r.output;
   EXPECT_FALSE(fs::exists(dir_ / "out.gif"));
+  // validate too: its un-averaged rotor would run away until the step budget is spent.
+  r = Run("validate unstable.toml --t-end 1");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("--allow-invalid"), std::string::npos) << r.output;
   r = Run("simulate unstable.toml --t-end 1 --csv out.csv --json out.json --allow-invalid");
   EXPECT_EQ(r.status, 0) << r.output;
   EXPECT_TRUE(fs::exists(dir_ / "out.csv"));
