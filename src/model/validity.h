@@ -22,9 +22,9 @@
 //      spin-up rate          (e² |Im N1(jΩ)| / L) / Ω           |L'| / L of (1.12), 1 − h² ≤ 1
 //      suspension bandwidth  relative change of W over Ω ± ν    see below
 //
-//    with the bound 0.1 for each: an error of order 10 % of the slow change over the slow time
-//    scale, beyond which the averaged answers are qualitative at best (and since the constant of
-//    the O(μ) is about 1, 0.1 is where the first neglected term stops being small).
+//    with the bound 0.1 for each: there the neglected first-order terms are a tenth of the
+//    retained ones, and the averaged answers stop being quantitative (docs/model.md §7 measures
+//    the error of ΔL as about 0.4 μ: 4.1 % at a splitting of 0.095, halving with μ).
 //
 //    Suspension bandwidth. In the suspension axes the unbalance e(t) spins at Ω, and the slow
 //    motion modulates it: its spectrum is spread over Ω ± ν, with ν the rate of the slow motion,
@@ -38,7 +38,7 @@
 //    from jΩ compared with ν) and large near a lightly damped closed-loop pole or a narrow
 //    selective filter tuned to Ω (2.12), whose width 1/(Q T4) may be below ν.
 //
-// Units: SI; Ω, rates, poles and d in rad/s (1/s).
+// Units: SI; Ω, ν and the slow rates in rad/s, margins in 1/s.
 
 #include <Eigen/Core>
 #include <array>
