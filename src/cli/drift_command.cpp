@@ -10,11 +10,14 @@
 #include <vector>
 
 #include "cli/command.h"
+#include "cli/validity_guard.h"
 #include "io/atomic_output.h"
 #include "io/drift_json.h"
 #include "io/scene_file.h"
+#include "io/validity_json.h"
 #include "model/error.h"
 #include "pipeline/scene_drift.h"
+#include "pipeline/scene_validity.h"
 
 namespace gyrophase::cli {
 namespace {
@@ -24,6 +27,7 @@ struct DriftArguments {
   std::optional<std::string> json;
   std::vector<double> from;
   std::optional<double> t_end;
+  std::unique_ptr<ValidityGuard> validity;
 };
 
 std::string Vector(const Eigen::Vector3d& v) {
@@ -32,12 +36,13 @@ std::string Vector(const Eigen::Vector3d& v) {
   return out.str();
 }
 
-std::string Report(const SceneDrift& problem, const std::optional<DriftPrediction>& prediction) {
+std::string Report(const SceneDrift& problem, const std::optional<DriftPrediction>& prediction,
+                   const Validity& validity) {
   const EnergyCoefficients& c = problem.coefficients;
   const OrbitDrift& drift = problem.drift;
   const EquilibriumSet& equilibria = problem.portrait.equilibria;
   std::ostringstream out;
-  out << std::setprecision(12);
+  out << ValidityHeader(validity) << std::setprecision(12);
   out << "Stationary regime (isotropic suspension";
   if (problem.omega) out << ", stationary speed Omega = " << *problem.omega << " rad/s";
   out << "):\n  L = " << c.kinetic_moment << " N m s, Mge = " << c.gravity_moment
@@ -98,6 +103,7 @@ std::string Report(const SceneDrift& problem, const std::optional<DriftPredictio
           << prediction->phase << " s; periodic part " << prediction->periodic << " rad)";
     out << "\nn(t_end) = " << Vector(prediction->n) << "\n";
   }
+  out << "\n" << ValidityReport(validity);
   return out.str();
 }
 
@@ -116,6 +122,7 @@ void RegisterDriftCommand(CLI::App& app) {
       ->expected(3);
   cmd->add_option("--t-end", args->t_end, "Predict sigma and n at this time T >= 0 (s)");
   cmd->add_option("--json", args->json, "Write the drift as JSON to FILE ('-': stdout)");
+  args->validity = std::make_unique<ValidityGuard>(*cmd, ValidityGuard::Policy::kWarn);
   cmd->callback([args] {
     if (args->t_end && !(std::isfinite(*args->t_end) && *args->t_end >= 0.0)) {
       std::ostringstream message;
@@ -125,6 +132,8 @@ void RegisterDriftCommand(CLI::App& app) {
       throw InputError(message.str());
     }
     const Scene scene = LoadScene(args->scene);
+    const Validity validity = ValidityOfScene(scene, ValidityScope::kPortrait);
+    args->validity->Check(validity);
     std::optional<Eigen::Vector3d> from;
     if (!args->from.empty()) from = Eigen::Vector3d(args->from[0], args->from[1], args->from[2]);
     const SceneDrift problem = DriftOfScene(scene, from);
@@ -132,11 +141,13 @@ void RegisterDriftCommand(CLI::App& app) {
     const std::optional<DriftPrediction> prediction =
         args->t_end ? drift.Predict(problem.sigma0, *args->t_end) : std::nullopt;
     if (args->json) {
-      const auto json = ToJson(drift, problem.sigma0, prediction, problem.coefficients,
-                               problem.omega, problem.overrides);
+      auto json = ToJson(drift, problem.sigma0, prediction, problem.coefficients, problem.omega,
+                         problem.overrides);
+      json["validity"] = ToJson(validity);
       WriteTextOutput(*args->json, json.dump(2) + "\n");
     }
-    if (args->json != "-") std::cout << Report(problem, prediction);
+    if (args->json != "-") std::cout << Report(problem, prediction, validity);
+    args->validity->Finish(validity);
   });
 }
 
