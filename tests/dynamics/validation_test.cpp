@@ -11,6 +11,7 @@
 #include <iostream>
 #include <string>
 
+#include "pipeline/scene_validity.h"
 #include "test_scenes.h"
 
 namespace gyrophase {
@@ -90,14 +91,16 @@ TEST(Validation, AGainMultipliesWAndNotTheWeight) { ExpectClosedForm(1.5); }
 // (b) The shipped scenes away from a stationary speed (where L changes at the rate of the
 // averaged L' = −e²(1 − h²) Im N1, not at the rate of its error): the changes of L and σ agree
 // to within the rotor's splitting (C − A)/I0 = 0.095, the first-order error of averaging on
-// this triaxial rotor. Measured: ΔL 4.1 % and 2.9 %, Δσ 0.4 % and 5.2 % (Δσ is a small net of
-// σ's swing over the nutation, so the nutation's phase error weighs on it). The 1e-2 of the
+// this triaxial rotor. Measured on the shipped scenes that pass every averaging check
+// (docs/model.md §6): ΔL within 4.1 %, Δσ within a few % (Δσ is a small net of σ's swing over
+// the nutation, so the nutation's phase error weighs on it). The 1e-2 of the
 // issue is reached as the splitting shrinks: 1.1 % at a quarter of it (test (c)), 1e-5 on a
 // spherical rotor.
 TEST(Validation, ShippedScenesAgreeWithinTheirSmallParameter) {
-  for (const char* name : {"static_regulator.toml", "anisotropic.toml"}) {
+  for (const char* name : {"static_regulator.toml", "major_axis.toml", "middle_axis.toml"}) {
     SCOPED_TRACE(name);
     const Scene s = Shipped(name);
+    ASSERT_TRUE(ValidityOfScene(s, ValidityScope::kRotor).AllOk());  // the averaging checks pass
     const ValidationResult r = ValidateScene(s, 30.0);
     const double splitting =
         (s.rotor.inertia.maxCoeff() - s.rotor.inertia.minCoeff()) / s.rotor.mean_inertia;
@@ -128,6 +131,29 @@ TEST(Validation, TheErrorFallsLikeTheSmallParameter) {
     }
     previous_L = error_L;
     previous_n = r.max_error_n;
+  }
+}
+
+// The averaging checks' bound means what it says: past it (the small parameters scaled up by 2
+// and 3, the splitting at 0.19 and 0.29 against the bound 0.1) the checks fail and the error of
+// the averaged ΔL keeps growing: 4.1 % → 6.8 % → 7.1 % (the second-order terms already bend it
+// at these sizes, so it is not in proportion any more).
+TEST(Validation, TheErrorGrowsPastTheAveragingBound) {
+  const Scene base = Shipped("static_regulator.toml");
+  double previous = [&] {
+    const ValidationResult r = ValidateScene(base, 30.0);
+    return Relative(r.full.delta_L, r.averaged.delta_L);
+  }();
+  for (double f : {0.5, 1.0 / 3.0}) {
+    const Scene s = Scaled(base, f);
+    const Validity validity = ValidityOfScene(s, ValidityScope::kRotor);
+    EXPECT_FALSE(validity.AllOk());
+    const ValidationResult r = ValidateScene(s, 30.0 * f);
+    const double error = Relative(r.full.delta_L, r.averaged.delta_L);
+    std::cout << "small parameters x" << 1.0 / f << ": ΔL relative error " << error
+              << " (before: " << previous << ")\n";
+    EXPECT_GE(error, f == 0.5 ? 1.5 * previous : previous);
+    previous = error;
   }
 }
 
