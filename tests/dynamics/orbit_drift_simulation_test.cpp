@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <iomanip>
 #include <iostream>
 
@@ -97,8 +98,15 @@ Comparison Compare(const Scene& scene, bool seam, double periods, double rtol) {
 // difference is the phase error times the periodic part's slope (Mge/L)|h − ⟨h⟩|.
 constexpr double kRelativeTolerance = 1e-6;
 
+// GYROPHASE_DRIFT_PERIODS (the asan preset: 1000) shortens the run for the sanitizers' time; the
+// README's test command runs the 10⁴ periods.
+double CentrePeriods() {
+  const char* periods = std::getenv("GYROPHASE_DRIFT_PERIODS");
+  return (periods != nullptr ? std::atof(periods) : 1e4) + 0.37;
+}
+
 TEST(OrbitDriftSimulation, CentreOrbitOverTenThousandPeriods) {
-  const Comparison c = Compare(StationaryScene(), false, 1e4 + 0.37, 1e-12);
+  const Comparison c = Compare(StationaryScene(), false, CentrePeriods(), 1e-12);
   EXPECT_EQ(c.orbit_class, OrbitClass::kCenter);
   EXPECT_LT(testing::RelativeError(c.predicted, c.integrated), kRelativeTolerance);  // 2.8e-7
   EXPECT_LT(c.n_error, 2e-3);  // CVODE's phase error at rtol 1e-12 (8.6e-4 measured)
