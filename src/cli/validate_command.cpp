@@ -78,7 +78,7 @@ void RegisterValidateCommand(CLI::App& app) {
   cmd->add_option("--t-end", args->options.t_end, "End time T, s (after the settle time)")
       ->required();
   cmd->add_option("--window", args->options.window,
-                  "Spin periods per window of the slow-state estimate (1..64)")
+                  "Spin periods per window of the slow-state estimate (3..64)")
       ->capture_default_str();
   cmd->add_option("--dt", args->options.dt, "Row interval, s (> 0); default (T - settle)/200");
   cmd->add_option("--settle", args->options.settle,

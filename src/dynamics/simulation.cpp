@@ -34,29 +34,6 @@ void ValidateInitialState(const AveragedState& s) {
            "a finite non-zero vector ([spin] n = [x, y, z], not all zero)");
 }
 
-// The output times t_k = min(k dt, t_end), k = 0..count, then t_end (unless t_count is within
-// 1e-12 of it, which becomes t_end), generated one at a time (no array of 10^7 times).
-class OutputTimes {
- public:
-  explicit OutputTimes(const SimulationOptions& o)
-      : dt_(o.dt.value_or(o.t_end / 1000.0)),
-        t_end_(o.t_end),
-        count_(static_cast<long>(std::floor(o.t_end / dt_ * (1.0 + 1e-12)))) {
-    last_ = std::min(static_cast<double>(count_) * dt_, t_end_) < t_end_ * (1.0 - 1e-12)
-                ? count_ + 1
-                : count_;
-  }
-  std::size_t Size() const { return static_cast<std::size_t>(last_) + 1; }
-  double operator[](std::size_t index) const {
-    const auto k = static_cast<long>(index);
-    return k >= last_ ? t_end_ : std::min(static_cast<double>(k) * dt_, t_end_);
-  }
-
- private:
-  double dt_, t_end_;
-  long count_, last_ = 0;
-};
-
 [[noreturn]] void RejectStepBudget(const SimulationOptions& o, long steps, double t,
                                    bool projected) {
   std::ostringstream msg;
@@ -173,6 +150,19 @@ std::string_view ToString(Termination termination) {
       return "stationary_speed";
   }
   return "?";
+}
+
+OutputTimes::OutputTimes(const SimulationOptions& o)
+    : dt_(o.dt.value_or(o.t_end / 1000.0)),
+      t_end_(o.t_end),
+      count_(static_cast<long>(std::floor(o.t_end / dt_ * (1.0 + 1e-12)))) {
+  last_ = std::min(static_cast<double>(count_) * dt_, t_end_) < t_end_ * (1.0 - 1e-12) ? count_ + 1
+                                                                                       : count_;
+}
+
+double OutputTimes::operator[](std::size_t index) const {
+  const auto k = static_cast<long>(index);
+  return k >= last_ ? t_end_ : std::min(static_cast<double>(k) * dt_, t_end_);
 }
 
 void ValidateSimulationOptions(const SimulationOptions& o) {

@@ -68,6 +68,19 @@ struct SimulationOptions {
 // Throws InputError for an option out of range.
 void ValidateSimulationOptions(const SimulationOptions& options);
 
+// The output times of a run: t_k = min(k dt, t_end), k = 0..count, then t_end (unless t_count
+// is within 1e-12 of it, which becomes t_end), one at a time (no array of 10^7 times).
+class OutputTimes {
+ public:
+  explicit OutputTimes(const SimulationOptions& options);
+  std::size_t Size() const { return static_cast<std::size_t>(last_) + 1; }
+  double operator[](std::size_t index) const;
+
+ private:
+  double dt_, t_end_;
+  long count_, last_ = 0;
+};
+
 struct TrajectorySample {
   double t = 0.0;  // s
   AveragedState state;

@@ -21,16 +21,24 @@ template <typename Value>
   throw InputError(msg.str());
 }
 
-// The row times settle + k dt (k = 0, 1, …) up to t_end, then t_end itself: the times
-// Simulate (dynamics/simulation.h) writes rows at, shifted by settle.
+// The row times: settle plus the output times of Simulate over the span (dynamics/simulation.h),
+// so that the averaged run's rows fall on them exactly.
 std::vector<double> RowTimes(double settle, double t_end, double dt) {
-  const double span = t_end - settle;
-  const long count = static_cast<long>(std::floor(span / dt * (1.0 + 1e-12)));
-  std::vector<double> times;
-  for (long k = 0; k <= count; ++k) times.push_back(settle + std::min(k * dt, span));
-  if (times.back() < settle + span * (1.0 - 1e-12)) times.push_back(t_end);
-  times.back() = t_end;
-  return times;
+  SimulationOptions span;
+  span.t_end = t_end - settle;
+  span.dt = dt;
+  const OutputTimes times(span);
+  std::vector<double> out;
+  out.reserve(times.Size());
+  for (std::size_t k = 0; k < times.Size(); ++k) out.push_back(settle + times[k]);
+  return out;
+}
+
+std::string Seconds(double t) {
+  std::ostringstream out;
+  out.precision(10);
+  out << t << " s";
+  return out.str();
 }
 
 struct Sample {
@@ -59,7 +67,10 @@ void ValidateValidationOptions(const ValidationOptions& o) {
     Reject("t_end", o.t_end, "a time in (0, 1e9] s after the settle time");
   if (o.settle && (!std::isfinite(*o.settle) || *o.settle < 0.0))
     Reject("settle", *o.settle, "a time >= 0 s (at least half a window)");
-  if (o.window < 1 || o.window > 64) Reject("window", o.window, "1..64 spin periods");
+  if (o.window < kMinWindow || o.window > 64)
+    Reject("window", o.window,
+           "3..64 spin periods (below 3 the degree-8 fit of the slow part cannot tell it from the "
+           "spin's harmonics: its condition number passes 300)");
   if (o.dt && (!std::isfinite(*o.dt) || !(*o.dt > 0.0))) Reject("dt", *o.dt, "a time > 0 s");
   if (!std::isfinite(o.spin_phase)) Reject("spin_phase", o.spin_phase, "a finite angle, rad");
   if (!(o.rtol >= 1e-13 && o.rtol <= 1e-4)) Reject("rtol", o.rtol, "1e-13 .. 1e-4");
@@ -69,8 +80,9 @@ void ValidateValidationOptions(const ValidationOptions& o) {
   const int columns = o.estimator.degree + 1 + 2 * o.estimator.harmonics;
   if (o.estimator.degree < 0 || o.estimator.harmonics < 0 ||
       columns > o.window * o.samples_per_period / 2)
-    Reject("estimator degree", o.estimator.degree,
-           "a degree and harmonics whose coefficients are at most half the window's samples");
+    Reject("samples_per_period", o.samples_per_period,
+           "enough samples per window (window × samples_per_period) for twice the fit's " +
+               std::to_string(columns) + " coefficients");
 }
 
 ValidationResult Validate(const FullRotorEquations& full, const AveragedEquations& averaged,
@@ -85,12 +97,20 @@ ValidationResult Validate(const FullRotorEquations& full, const AveragedEquation
   const double half = 0.5 * o.window * r.spin_period;
   if (o.settle && *o.settle < half)
     Reject("settle", *o.settle,
-           "at least half a window, " + std::to_string(half) + " s (--window spin periods)");
-  r.settle = o.settle.value_or(
-      std::max(half, full.SlowestDecay() > 0.0 ? kSettleDecays / full.SlowestDecay() : 0.0));
+           "at least half a window, " + Seconds(half) + " (window spin periods)");
+  if (!o.settle && !(full.SlowestDecay() > 0.0))
+    Reject("settle", "the default",
+           "a settle time given explicitly: the suspension's slowest pole does not decay "
+           "(decay rate " +
+               std::to_string(full.SlowestDecay()) + " 1/s), so its transient never dies");
+  r.settle = o.settle.value_or(std::max(half, kSettleDecays / full.SlowestDecay()));
   if (!(o.t_end > r.settle))
-    Reject("t_end", o.t_end, "a time after the settle time " + std::to_string(r.settle) + " s");
+    Reject("t_end", o.t_end, "a time after the settle time " + Seconds(r.settle));
   const double dt = o.dt.value_or((o.t_end - r.settle) / 200.0);
+  if ((o.t_end - r.settle) / dt > static_cast<double>(kMaxValidationRows))
+    Reject("dt", dt,
+           "at most " + std::to_string(kMaxValidationRows) + " rows over [settle, t_end], dt >= " +
+               Seconds((o.t_end - r.settle) / static_cast<double>(kMaxValidationRows)));
   const std::vector<double> times = RowTimes(r.settle, o.t_end, dt);
 
   r.method =
@@ -113,7 +133,9 @@ ValidationResult Validate(const FullRotorEquations& full, const AveragedEquation
   std::deque<Sample> samples;
   long next_sample = 0;
   std::size_t row = 0;
-  double previous_sigma = 0.0;
+  // σ of K, continued at every CVODE step (a step turns K by far less than π), so that a row's
+  // σ is continued against the motion itself, however far apart the rows are.
+  double step_sigma = std::atan2(initial.K.y(), initial.K.x());
   const Eigen::Vector3d inverse_inertia = rotor.inertia.cwiseInverse();
   while (row < times.size()) {
     CvodeIntegrator::StepResult step;
@@ -126,6 +148,10 @@ ValidationResult Validate(const FullRotorEquations& full, const AveragedEquation
           << " s; allowed: a shorter --t-end or a larger step "
           << "budget (the spin's period is " << r.spin_period << " s)";
       throw InputError(msg.str());
+    }
+    {
+      const std::vector<double>& y = cvode.State();
+      step_sigma = Continued(std::atan2(y[1], y[0]), step_sigma);
     }
     for (;;) {
       const double ts = first_sample + static_cast<double>(next_sample) * sample_dt;
@@ -156,12 +182,16 @@ ValidationResult Validate(const FullRotorEquations& full, const AveragedEquation
       ValidationRow out;
       out.t = tc;
       out.full = Observe(slow.head<3>(), slow.tail<3>());
-      if (row > 0) out.full.sigma = Continued(out.full.sigma, previous_sigma);
-      previous_sigma = out.full.sigma;
+      out.full.sigma = Continued(out.full.sigma, step_sigma);
       r.rows.push_back(out);
       ++row;
-      const double keep_from = row < times.size() ? times[row] - half - 1e-9 * sample_dt : 0.0;
-      while (!samples.empty() && samples.front().t < keep_from) samples.pop_front();
+      if (row < times.size()) {
+        // Only the samples of the next window are kept or made.
+        const double keep_from = times[row] - half - 1e-9 * sample_dt;
+        while (!samples.empty() && samples.front().t < keep_from) samples.pop_front();
+        next_sample = std::max(
+            next_sample, static_cast<long>(std::ceil((keep_from - first_sample) / sample_dt)));
+      }
     }
   }
   r.full_statistics = cvode.Statistics();

@@ -35,6 +35,8 @@
 namespace gyrophase {
 
 inline constexpr double kAdamsPoleRatio = 10.0;
+inline constexpr int kMinWindow = 3;  // spin periods: see ValidationOptions
+inline constexpr long kMaxValidationRows = 1'000'000;
 inline constexpr double kSettleDecays = 10.0;  // default settle: this many decay times
 
 struct ValidationOptions {

@@ -8,7 +8,9 @@
 
 #include <cmath>
 #include <numbers>
+#include <optional>
 
+#include "dynamics/cvode_integrator.h"
 #include "dynamics/slow_estimate.h"
 #include "model/channel.h"
 #include "test_scenes.h"
@@ -57,6 +59,45 @@ TEST(FullRotor, EachAxisReproducesTheClosedLoopW) {
   }
 }
 
+// The free body (e = 0): no torque, so K stays, and n(t) in body axes is the Euler–Poinsot
+// motion with the classical period (Landau–Lifshitz §37; docs/model.md §4): for A, B, C = 1,
+// 1.05, 1.1, L = 10 and n0 = (sin 0.5, 0, cos 0.5), T = 12.57550716502 s. After one period the
+// un-averaged rotor's n is back at n0 to 1e-7 (CVODE at rtol 1e-11 over 19 spin turns), and
+// halfway it is not (so the check can fail: a wrong quaternion order or a missing Rotᵀ turns n
+// the other way or not at all). The axes' states stay at their equilibrium at t = 0.
+TEST(FullRotor, TheFreeBodyNutatesWithTheEulerPoinsotPeriod) {
+  Scene scene = DefaultScene();
+  scene.rotor.unbalance = 0.0;
+  const FullRotorEquations full(scene.rotor, scene.suspension);
+  const Eigen::Vector3d n0(std::sin(0.5), 0.0, std::cos(0.5));
+  SlowState slow;
+  slow.K = 10.0 * Eigen::Vector3d(0.3, -0.4, std::sqrt(1.0 - 0.25)).normalized();
+  slow.n = n0;
+  const std::vector<double> y0 = full.InitialState(slow, 0.7);
+  std::vector<double> ydot(y0.size());
+  full.Rates(y0.data(), ydot.data());
+  for (std::size_t k = 7; k < y0.size(); ++k) EXPECT_NEAR(ydot[k], 0.0, 1e-12) << k;
+  CvodeOptions options;
+  options.rtol = 1e-11;
+  options.atol.assign(y0.size(), 1e-12);
+  CvodeIntegrator cvode([&](double, const double* y, double* d) { full.Rates(y, d); }, 0.0, y0,
+                        options);
+  constexpr double kPeriod = 12.57550716502;
+  cvode.SetStopTime(kPeriod);
+  std::optional<SlowState> halfway;
+  for (;;) {
+    const CvodeIntegrator::StepResult step = cvode.Step();
+    if (!halfway && step.t >= 0.5 * kPeriod)
+      halfway = full.Slow(cvode.Interpolate(0.5 * kPeriod).data());
+    if (step.kind == CvodeIntegrator::StepKind::kStopTime || step.t >= kPeriod) break;
+  }
+  const SlowState end = full.Slow(cvode.Interpolate(kPeriod).data());
+  EXPECT_LE((end.K - slow.K).norm(), 1e-9 * slow.K.norm());
+  EXPECT_LE((end.n - n0).norm(), 1e-7) << end.n.transpose();
+  ASSERT_TRUE(halfway);
+  EXPECT_GE((halfway->n - n0).norm(), 0.1);
+}
+
 // A slow part that turns 2.5 rad over the window (a 5 % triaxial nutation over 4 spin periods),
 // plus the spin's first two harmonics: the estimate recovers the slow part at the centre to
 // the degree-8 polynomial's 2e-5 of the swing (dynamics/slow_estimate.h), where a plain mean
@@ -75,7 +116,7 @@ TEST(SlowEstimate, RecoversTheSlowPartThroughTheNutationsCurvature) {
   }
   const double truth = std::cos(nu * tc);
   const double estimate = SlowEstimate(t, values, tc, omega)(0);
-  EXPECT_LE(std::abs(estimate - truth), 2e-5);
+  EXPECT_LE(std::abs(estimate - truth), 1e-7);  // 2.4e-9 measured, well inside the 2e-5 bound
   const double mean = values.mean();
   EXPECT_GT(std::abs(mean - truth), 0.1 * std::abs(truth));  // the plain mean's bias
 }

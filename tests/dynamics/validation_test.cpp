@@ -48,8 +48,9 @@ Scene Scaled(Scene s, double f) {
 }
 
 // (a) A spherical rotor (A = B = C) on a passive damped suspension V = k + c p/(1 + T_f p)
-// (the rational regulator v = (c/k1) p/(1 + T_f p); T_f = 1e-4 s keeps it proper). Then h = n·d
-// is constant, and with W = p²V/(p² + V/M) (paper (1.4)) written out here by hand:
+// (the rational regulator v = (c/k1) p/(1 + T_f p); T_f = 1e-4 s keeps it proper). Then n only
+// precesses about d (h' = (e² Im N1/L) h(1 − h²) is of the order of ΔL/L, 2e-3 here, inside the
+// tolerance), and with W = p²V/(p² + V/M) (paper (1.4)) written out here by hand:
 //   L' = −e²(1 − h²) Im W(jΩ),   σ' = −Mge h / L.
 // Over 20 s the un-averaged changes agree with these closed forms to 1e-2 (the averaging
 // error, of the order of the slow rates over the spin, here below 1e-3).
@@ -94,8 +95,8 @@ TEST(Validation, AGainMultipliesWAndNotTheWeight) { ExpectClosedForm(1.5); }
 // this triaxial rotor. Measured on the shipped scenes that pass every averaging check
 // (docs/model.md §6): ΔL within 4.1 %, Δσ within a few % (Δσ is a small net of σ's swing over
 // the nutation, so the nutation's phase error weighs on it). The 1e-2 of the
-// issue is reached as the splitting shrinks: 1.1 % at a quarter of it (test (c)), 1e-5 on a
-// spherical rotor.
+// issue is reached as the splitting shrinks: 1.1 % at a quarter of it (test (c)), 9e-6 for the
+// same suspension on a spherical rotor.
 TEST(Validation, ShippedScenesAgreeWithinTheirSmallParameter) {
   for (const char* name : {"static_regulator.toml", "major_axis.toml", "middle_axis.toml"}) {
     SCOPED_TRACE(name);
@@ -184,7 +185,9 @@ TEST(Validation, HalvingTheUnbalanceAloneHelpsOnlyASphericalRotor) {
 // the paper's Δσ is minus the corrected one; and its (2.6) without the factor (1 + T²Ω²) gives
 // a spin-up rate (1 + T²Ω²) = 7.25 times too small on a T1 = T regulator at Ω = 50 rad/s.
 // Against the un-averaged rotor both are off by far more (204 %, 620 %) than the corrected
-// equations (3.6 %, 0.6 %, within the splitting 0.095).
+// equations (3.6 %, 0.6 %, within the splitting 0.095). The printed forms are the corrected
+// ones transformed (Δσ → −Δσ, ΔL → ΔL/7.25), so what can fail here is the corrected
+// agreement; the assertions on the printed forms state the size of their disagreement.
 TEST(Validation, ThePrintedPapersSignsDisagreeWithTheRotor) {
   Scene s = Shipped("static_regulator.toml");
   for (ChannelParameters& axis : s.suspension) axis.regulator.T1 = axis.regulator.T;
