@@ -153,8 +153,13 @@ TEST_F(CliTest, CheckFailsWhenAFigureOptionChanges) {
 }
 
 // Hostile input (issue 11 §2): a 65-byte PNG declaring 20000 × 20000 px (1.6 GB of RGBA8) is
-// refused from its header with exit status 2, in a child that stays small.
+// refused from its header with exit status 2, in a child that stays small: at most 256 MB above
+// what the binary takes to start (`--version`; about 40 MB in release, 290 MB under ASan, whose
+// shadow of the instrumented globals is touched at start-up).
 TEST_F(CliTest, HashRefusesAHugeDeclaredSizeBeforeDecoding) {
+  ASSERT_EQ(RunGyrophase("--version").status, 0);
+  rusage baseline{};
+  getrusage(RUSAGE_CHILDREN, &baseline);  // the largest child so far: the start-up alone
   const std::string huge = Write("huge.png", gyrophase::testing::PngDeclaring(20000, 20000));
   const auto r = RunGyrophase("hash '" + huge + "'");
   EXPECT_EQ(r.status, 2) << r.output;
@@ -163,7 +168,8 @@ TEST_F(CliTest, HashRefusesAHugeDeclaredSizeBeforeDecoding) {
   EXPECT_NE(r.output.find("at most 268435456 pixels"), std::string::npos) << r.output;
   rusage children{};
   getrusage(RUSAGE_CHILDREN, &children);
-  EXPECT_LT(children.ru_maxrss, 256 * 1024) << "KiB";  // far below the 1.6 GB it declares
+  // KiB; far below the 1.6 GB it declares.
+  EXPECT_LT(children.ru_maxrss, baseline.ru_maxrss + 256 * 1024) << "KiB";
   const auto lowered = RunGyrophase("hash --max-pixels 1000 '" +
                                     Write("a.png", io::EncodePng(TestFigure(), {})) + "'");
   EXPECT_EQ(lowered.status, 2) << lowered.output;
