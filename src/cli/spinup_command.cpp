@@ -104,9 +104,11 @@ void RegisterSpinupCommand(CLI::App& app) {
     const Validity validity = ValidityOfScene(scene, ValidityScope::kRotor);
     args->validity->Check(validity);
     const SpinUpAnalysis analysis = SpinUpOfScene(scene);
-    if (png)
-      png->Write(plot::SpinUpFigure(analysis, SpinUpFigureOptionsOf(request)),
-                 FigureProvenance(scene, request));
+    if (png) {
+      plot::SpinUpFigureOptions options = SpinUpFigureOptionsOf(request);
+      options.invalid_regime = !validity.SuspensionHolds();
+      png->Write(plot::SpinUpFigure(analysis, options), FigureProvenance(scene, request));
+    }
     if (args->json) WriteTextOutput(*args->json, ToJson(analysis, validity).dump(2) + "\n");
     if (args->json != "-") {
       std::cout << Report(scene, analysis, validity);

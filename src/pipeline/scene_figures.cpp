@@ -3,6 +3,7 @@
 #include "figure/demo_figure.h"
 #include "pipeline/scene_energy.h"
 #include "pipeline/scene_suspension.h"
+#include "pipeline/scene_validity.h"
 
 namespace gyrophase {
 
@@ -85,8 +86,11 @@ figure::Figure SceneFigure(const Scene& scene, const FigureRequest& request,
     case FigureCommand::kPortrait:
       return plot::PortraitFigure(PortraitOfScene(scene, PortraitOptionsOf(request)),
                                   PortraitFigureOptionsOf(request));
-    case FigureCommand::kSpinUp:
-      return plot::SpinUpFigure(SpinUpOfScene(scene), SpinUpFigureOptionsOf(request));
+    case FigureCommand::kSpinUp: {
+      plot::SpinUpFigureOptions options = SpinUpFigureOptionsOf(request);
+      options.invalid_regime = !ValidityOfScene(scene, ValidityScope::kRotor).SuspensionHolds();
+      return plot::SpinUpFigure(SpinUpOfScene(scene), options);
+    }
     case FigureCommand::kAnimate: {
       const Animation animation = MakeAnimation(scene, AnimationOptionsOf(request));
       CheckStill(request, animation.FrameCount(), source);

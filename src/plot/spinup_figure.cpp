@@ -151,8 +151,21 @@ CrowdedSpeed FindCrowdedSpeed(const SpinUpAnalysis& analysis, const PlotAxes& ax
 void DrawSpeedInset(figure::Figure& figure, const figure::Rect& box, const figure::Rect& inner,
                     const Axis& x, const Axis& y, const OmegaRange& range,
                     const std::vector<double>& omegas, const std::vector<double>& values,
-                    const StationarySpeed& speed, const figure::FigureStyle& style,
-                    const figure::FontSet& fonts);
+                    const StationarySpeed& speed, const figure::MarkerStyle& speed_marker,
+                    const figure::FigureStyle& style, const figure::FontSet& fonts);
+
+// How a zero of Im N1 is marked: stable or unstable speed, or, when the suspension does not
+// hold the rotor, invalid (SpinUpFigureOptions::invalid_regime).
+figure::MarkerStyle SpeedMarker(const StationarySpeed& speed, const SpinUpFigureOptions& options) {
+  const figure::FigureStyle& style = options.style;
+  if (!options.invalid_regime)
+    return speed.stable ? style.plot.stable_speed : style.plot.unstable_speed;
+  figure::MarkerStyle invalid = style.plot.unstable_speed;
+  invalid.shape = figure::MarkerShape::kDiamond;
+  invalid.fill = style.background;
+  invalid.edge = style.muted_ink;
+  return invalid;
+}
 
 // A zoom on a crowded stationary speed (FindCrowdedSpeed): Im N1 over Ω ∈ [Ωs − Δ, Ωs + Δ] on
 // the figure's torque scale, with its zero line and the speed's marker, in the first corner of
@@ -226,8 +239,8 @@ void AddCrowdedSpeedInset(figure::Figure& figure, const SpinUpAnalysis& analysis
          {std::pair{x_left, y_low}, {x_right, y_low}, {x_right, y_high}, {x_left, y_high}}) {
       const figure::Rect box{bx, by, bw, bh};
       if (clear(box)) {
-        DrawSpeedInset(figure, box, inner, x, y, range, omegas, values, *crowded.speed, style,
-                       fonts);
+        DrawSpeedInset(figure, box, inner, x, y, range, omegas, values, *crowded.speed,
+                       SpeedMarker(*crowded.speed, options), style, fonts);
         return;
       }
     }
@@ -237,8 +250,8 @@ void AddCrowdedSpeedInset(figure::Figure& figure, const SpinUpAnalysis& analysis
 void DrawSpeedInset(figure::Figure& figure, const figure::Rect& box, const figure::Rect& inner,
                     const Axis& x, const Axis& y, const OmegaRange& range,
                     const std::vector<double>& omegas, const std::vector<double>& values,
-                    const StationarySpeed& speed, const figure::FigureStyle& style,
-                    const figure::FontSet& fonts) {
+                    const StationarySpeed& speed, const figure::MarkerStyle& speed_marker,
+                    const figure::FigureStyle& style, const figure::FontSet& fonts) {
   const double bx = box.x, by = box.y, w0 = speed.omega;
   AddFilledRect(figure, box, style.background);
   const PlotAxes zoom({bx + inner.x, by + inner.y, inner.width, inner.height}, x, y, style, fonts);
@@ -258,7 +271,7 @@ void DrawSpeedInset(figure::Figure& figure, const figure::Rect& box, const figur
   zoom.Draw(figure, style, fonts);
   figure::MarkerSet marker;
   marker.positions = {zoom.ToPage(w0, 0.0)};
-  marker.style = speed.stable ? style.plot.stable_speed : style.plot.unstable_speed;
+  marker.style = speed_marker;
   marker.style.size_pt *= 0.8;
   marker.id = "zoom";
   figure.items.emplace_back(std::move(marker));
@@ -332,9 +345,12 @@ figure::Figure SpinUpFigure(const SpinUpAnalysis& analysis, const SpinUpFigureOp
   // The y range: the curve with kHeadRoom below, and above it room for the rows of band names
   // (in the scale's transformed coordinate T, so that the curve's top stays below the names).
   const double band_pt = style.text.tick_label_pt - 0.5;
-  const std::vector<LegendEntry> legend = {
-      {"stable speed", std::nullopt, style.plot.stable_speed},
-      {"unstable speed", std::nullopt, style.plot.unstable_speed}};
+  const std::vector<LegendEntry> legend =
+      options.invalid_regime
+          ? std::vector<LegendEntry>{{"Im N₁ = 0: invalid (suspension unstable)", std::nullopt,
+                                      SpeedMarker({}, options)}}
+          : std::vector<LegendEntry>{{"stable speed", std::nullopt, style.plot.stable_speed},
+                                     {"unstable speed", std::nullopt, style.plot.unstable_speed}};
   // The legend's row, 3 pt above the frame, its 1.5 pt background and the 3 pt page margin.
   const double top_pt = LegendSize(legend, style, fonts, LegendLayout::kRow).height + 7.5;
   const double row_pt = 1.25 * band_pt;
@@ -412,15 +428,21 @@ figure::Figure SpinUpFigure(const SpinUpAnalysis& analysis, const SpinUpFigureOp
   // side where the curve is below the line (upper left of a stable speed, upper right of an
   // unstable one), else the first of the other corners that overlaps neither the curve nor an
   // earlier label and stays inside the plot.
-  figure::MarkerSet stable, unstable;
+  figure::MarkerSet stable, unstable, invalid;
   stable.style = style.plot.stable_speed;
   unstable.style = style.plot.unstable_speed;
+  invalid.style = SpeedMarker({}, options);
   stable.id = "stable speeds";
   unstable.id = "unstable speeds";
+  invalid.id = "invalid speeds";
+  if (options.invalid_regime)
+    figure.notes.push_back(
+        "the suspension does not hold the rotor (an unstable closed loop): the zeros of Im N1 are "
+        "drawn as invalid, not as stationary speeds");
   for (const StationarySpeed& s : analysis.speeds) {
     if (s.omega < range.min || s.omega > range.max) continue;
     const figure::Point at = axes.ToPage(s.omega, 0.0);
-    (s.stable ? stable : unstable).positions.push_back(at);
+    (options.invalid_regime ? invalid : s.stable ? stable : unstable).positions.push_back(at);
     const std::string text = SpeedLabel(s.omega);
     const double size_pt = style.text.tick_label_pt;
     // The box of the label as the layout audit measures it: descender to ascender.
@@ -485,8 +507,7 @@ figure::Figure SpinUpFigure(const SpinUpAnalysis& analysis, const SpinUpFigureOp
     const figure::Rect box = chosen->box;
     if (chosen->leader) {
       const bool above = box.y > at.y();
-      const double r =
-          0.5 * (s.stable ? style.plot.stable_speed : style.plot.unstable_speed).size_pt;
+      const double r = 0.5 * SpeedMarker(s, options).size_pt;
       figure::Polyline leader;
       leader.points = {figure::Point(at.x(), at.y() + (above ? r + 0.5 : -r - 0.5), 0.0),
                        figure::Point(at.x(), above ? box.y - 1.5 : box.y + box.height + 1.5, 0.0)};
@@ -498,7 +519,7 @@ figure::Figure SpinUpFigure(const SpinUpAnalysis& analysis, const SpinUpFigureOp
                                        figure::HAlign::kLeft, figure::VAlign::kBaseline));
   }
   AddCrowdedSpeedInset(figure, analysis, axes, names_bottom, curve_page, taken, options, fonts);
-  for (figure::MarkerSet* set : {&stable, &unstable})
+  for (figure::MarkerSet* set : {&stable, &unstable, &invalid})
     if (!set->positions.empty()) figure.items.emplace_back(std::move(*set));
 
   // The marker legend in a row above the plot, right-aligned with it, 3 pt above the frame.

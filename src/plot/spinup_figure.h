@@ -56,6 +56,11 @@ struct SpinUpFigureOptions {
   std::optional<bool> symlog_torque;    // the torque scale; default: the rule above
   int samples = 1200;                   // points of the curve
   std::optional<double> current_omega;  // rad/s: a marker on the curve (animation frames)
+  // The suspension does not hold the rotor (an unstable axis, model/validity.h): the zeros of
+  // Im N1 are no stationary speeds of anything, so they are drawn as hollow grey diamonds
+  // named "invalid (suspension unstable)" instead of as stable and unstable speeds, and the
+  // figure's notes say why.
+  bool invalid_regime = false;
   std::filesystem::path font_directory = figure::kDejaVuDirectory;
 };
 

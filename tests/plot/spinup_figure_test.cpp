@@ -156,6 +156,32 @@ TEST(SpinUpFigure, SpeedsAreLabelledWithTheirValuesAndTheAxesSayWhatIsPlotted) {
   EXPECT_NE(std::find(texts.begin(), texts.end(), "braking"), texts.end());
 }
 
+// When the suspension does not hold the rotor (issue 14 §1) the zeros of Im N1 are drawn as
+// invalid: no stable or unstable speed markers, one "invalid speeds" set with every zero on the
+// page, the legend saying so, and a note.
+TEST(SpinUpFigure, AnInvalidRegimeDrawsNoStabilityVerdict) {
+  const SpinUpAnalysis& analysis = DefaultAnalysis();
+  SpinUpFigureOptions options;
+  options.invalid_regime = true;
+  const figure::Figure figure = SpinUpFigure(analysis, options);
+  std::size_t invalid = 0;
+  bool legend = false;
+  for (const figure::Item& item : figure.items) {
+    if (const auto* set = std::get_if<figure::MarkerSet>(&item)) {
+      EXPECT_NE(set->id, "stable speeds");
+      EXPECT_NE(set->id, "unstable speeds");
+      if (set->id == "invalid speeds") invalid += set->positions.size();
+    }
+    if (const auto* text = std::get_if<figure::Text>(&item)) {
+      legend = legend || text->utf8 == "Im N₁ = 0: invalid (suspension unstable)";
+      EXPECT_EQ(text->utf8.find("stable speed"), std::string::npos) << text->utf8;
+    }
+  }
+  EXPECT_EQ(invalid, analysis.speeds.size());  // the default range shows every speed
+  EXPECT_TRUE(legend);
+  EXPECT_FALSE(figure.notes.empty());
+}
+
 TEST(SpinUpFigure, BadRangesAreClearErrors) {
   SpinUpFigureOptions options;
   options.omega_min = 50.0;
