@@ -18,10 +18,10 @@
 
 #include "cli/command.h"
 #include "cli/figure_options.h"
+#include "cli/scene_options.h"
 #include "cli/validity_guard.h"
 #include "io/frame_output.h"
 #include "io/png.h"
-#include "io/scene_file.h"
 #include "model/error.h"
 #include "pipeline/animation.h"
 #include "pipeline/scene_figures.h"
@@ -39,7 +39,7 @@ double Since(Clock::time_point start) {
 }
 
 struct AnimateArguments {
-  std::optional<std::string> scene;
+  std::unique_ptr<SceneCliOptions> scene;
   std::optional<std::string> output;
   std::unique_ptr<FigureCliOptions> figure;
   std::unique_ptr<ValidityGuard> validity;
@@ -88,7 +88,7 @@ void Run(const AnimateArguments& args) {
   }
 
   const auto t0 = Clock::now();
-  const Scene scene = LoadScene(args.scene);
+  const Scene scene = args.scene->Load();
   // The spinup view integrates the rotor's averaged equations; the others follow the portrait.
   const Validity validity = ValidityOfScene(
       scene, o.view == AnimationView::kSpinUp ? ValidityScope::kRotor : ValidityScope::kPortrait);
@@ -148,7 +148,7 @@ void RegisterAnimateCommand(CLI::App& app) {
       "animate",
       "Animations of the nutation (body frame), the sigma drift (suspension frame), the drift of "
       "a centre orbit against a seam orbit, and the spin-up, as MP4, GIF or PNG frames.");
-  cmd->add_option("scene", args->scene, "Scene file (TOML); default: the built-in scene");
+  args->scene = std::make_unique<SceneCliOptions>(*cmd);
   cmd->add_option(
       "-o,--output", args->output,
       "OUT.mp4 (H.264), OUT.gif, or OUT/ (PNG frames + frames.txt); with --still: FILE.png, "

@@ -10,10 +10,10 @@
 #include <vector>
 
 #include "cli/command.h"
+#include "cli/scene_options.h"
 #include "cli/validity_guard.h"
 #include "io/atomic_output.h"
 #include "io/drift_json.h"
-#include "io/scene_file.h"
 #include "io/validity_json.h"
 #include "model/error.h"
 #include "pipeline/scene_drift.h"
@@ -23,7 +23,7 @@ namespace gyrophase::cli {
 namespace {
 
 struct DriftArguments {
-  std::optional<std::string> scene;
+  std::unique_ptr<SceneCliOptions> scene;
   std::optional<std::string> json;
   std::vector<double> from;
   std::optional<double> t_end;
@@ -115,7 +115,7 @@ void RegisterDriftCommand(CLI::App& app) {
       "drift",
       "The long-run sigma drift at the stationary regime from the orbit of n: its class, "
       "period, mean sigma rate, periodic part and sigma(t_end) (docs/model.md §4).");
-  cmd->add_option("scene", args->scene, "Scene file (TOML); default: the built-in scene");
+  args->scene = std::make_unique<SceneCliOptions>(*cmd);
   cmd->add_option("--from", args->from,
                   "Start point x,y,z in body axes (normalised); default: [spin] n")
       ->delimiter(',')
@@ -131,7 +131,7 @@ void RegisterDriftCommand(CLI::App& app) {
               << " is not allowed; allowed: a finite time >= 0 s";
       throw InputError(message.str());
     }
-    const Scene scene = LoadScene(args->scene);
+    const Scene scene = args->scene->Load();
     const Validity validity = ValidityOfScene(scene, ValidityScope::kPortrait);
     args->validity->Check(validity);
     std::optional<Eigen::Vector3d> from;

@@ -60,13 +60,20 @@ FigureRequest FigureCliOptions::Request() const {
 }
 
 std::vector<io::PngText> FigureProvenance(const Scene& scene, const FigureRequest& request) {
-  return {{"Software", std::string("gyrophase ") + GYROPHASE_VERSION},
-          {"gyrophase command", ToString(request.command)},
-          {"gyrophase scene", scene.name},
-          {"gyrophase scene sha256", scene.sha256},
-          {"gyrophase figure", request.Describe()},
-          {"gyrophase render", std::string("backend=") + render::BackendName(request.backend) +
-                                   " " + RenderOptionsOf(request).Describe()}};
+  std::vector<io::PngText> text = {{"Software", std::string("gyrophase ") + GYROPHASE_VERSION},
+                                   {"gyrophase command", ToString(request.command)},
+                                   {"gyrophase scene", scene.name},
+                                   {"gyrophase scene sha256", scene.sha256}};
+  if (!scene.overrides.empty()) {
+    std::string overrides;
+    for (const std::string& o : scene.overrides) overrides += (overrides.empty() ? "" : "\n") + o;
+    text.push_back({"gyrophase scene overrides", overrides});
+  }
+  text.push_back({"gyrophase figure", request.Describe()});
+  text.push_back({"gyrophase render", std::string("backend=") +
+                                          render::BackendName(request.backend) + " " +
+                                          RenderOptionsOf(request).Describe()});
+  return text;
 }
 
 void RequireFigureTarget(const std::string& option, const std::string& target) {

@@ -55,8 +55,9 @@ class FigureCliOptions {
 };
 
 // PNG text chunks: Software (gyrophase version), the command, the scene's name and the SHA-256
-// of its text (Scene::sha256), the request (FigureRequest::Describe) and the render options.
-// Never a timestamp or a host name.
+// of its text (Scene::sha256), its overrides (--set KEY=VALUE, one per line in the order
+// applied; only when there are any), the request (FigureRequest::Describe) and the render
+// options. Never a timestamp or a host name.
 std::vector<io::PngText> FigureProvenance(const Scene& scene, const FigureRequest& request);
 
 // The target of a figure, claimed before the work: the constructor checks that the output can

@@ -9,10 +9,10 @@
 #include <vector>
 
 #include "cli/command.h"
+#include "cli/scene_options.h"
 #include "cli/validity_guard.h"
 #include "io/atomic_output.h"
 #include "io/portrait_json.h"
-#include "io/scene_file.h"
 #include "io/validity_json.h"
 #include "model/error.h"
 #include "pipeline/scene_energy.h"
@@ -23,7 +23,7 @@ namespace gyrophase::cli {
 namespace {
 
 struct OrbitArguments {
-  std::optional<std::string> scene;
+  std::unique_ptr<SceneCliOptions> scene;
   std::optional<std::string> json;
   std::vector<double> from;
   std::optional<double> level;
@@ -77,7 +77,7 @@ void RegisterOrbitCommand(CLI::App& app) {
       "orbit",
       "One closed orbit of the portrait, through a point or at a level: its class, "
       "family, period, <h> and mean sigma drift rate (docs/model.md §4).");
-  cmd->add_option("scene", args->scene, "Scene file (TOML); default: the built-in scene");
+  args->scene = std::make_unique<SceneCliOptions>(*cmd);
   auto* from = cmd->add_option("--from", args->from, "Start point x,y,z in body axes (normalised)")
                    ->delimiter(',')
                    ->expected(3);
@@ -92,7 +92,7 @@ void RegisterOrbitCommand(CLI::App& app) {
     if (args->from.empty() && !args->level) {
       throw InputError("orbit: give the orbit by --from x,y,z or by --level U");
     }
-    const Scene scene = LoadScene(args->scene);
+    const Scene scene = args->scene->Load();
     const Validity validity = ValidityOfScene(scene, ValidityScope::kPortrait);
     args->validity->Check(validity);
     const Energy energy = EnergyFromScene(scene);

@@ -11,10 +11,10 @@
 
 #include "cli/command.h"
 #include "cli/figure_options.h"
+#include "cli/scene_options.h"
 #include "cli/validity_guard.h"
 #include "io/atomic_output.h"
 #include "io/portrait_json.h"
-#include "io/scene_file.h"
 #include "io/validity_json.h"
 #include "pipeline/scene_figures.h"
 #include "pipeline/scene_validity.h"
@@ -24,7 +24,7 @@ namespace gyrophase::cli {
 namespace {
 
 struct PortraitArguments {
-  std::optional<std::string> scene;
+  std::unique_ptr<SceneCliOptions> scene;
   std::optional<std::string> json;
   std::optional<std::string> output;
   std::unique_ptr<FigureCliOptions> figure;
@@ -78,7 +78,7 @@ void RegisterPortraitCommand(CLI::App& app) {
       "Phase portrait on the kinetic-moment sphere: equilibria, separatrices, orbit "
       "families (Reeb graph) and representative orbits with periods and sigma drift "
       "(docs/model.md §4).");
-  cmd->add_option("scene", args->scene, "Scene file (TOML); default: the built-in scene");
+  args->scene = std::make_unique<SceneCliOptions>(*cmd);
   cmd->add_option("--json", args->json, "Write the portrait as JSON to FILE ('-': stdout)");
   cmd->add_option(
       "-o,--output", args->output,
@@ -99,7 +99,7 @@ void RegisterPortraitCommand(CLI::App& app) {
     if (target)
       png.emplace(*target, request,
                   args->figure->LayoutReport());  // a bad path fails before the solve
-    const Scene scene = LoadScene(args->scene);
+    const Scene scene = args->scene->Load();
     const Validity validity = ValidityOfScene(scene, ValidityScope::kPortrait);
     args->validity->Check(validity);
     // With a figure, the orbits it draws (chosen by page spacing) are the ones reported.

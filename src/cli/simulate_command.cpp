@@ -12,10 +12,10 @@
 #include <vector>
 
 #include "cli/command.h"
+#include "cli/scene_options.h"
 #include "cli/validity_guard.h"
 #include "dynamics/simulation.h"
 #include "io/atomic_output.h"
-#include "io/scene_file.h"
 #include "io/trajectory_output.h"
 #include "io/validity_json.h"
 #include "model/error.h"
@@ -29,7 +29,7 @@ namespace {
 constexpr long kMaxJsonRows = 1'000'000;
 
 struct SimulateArguments {
-  std::optional<std::string> scene;
+  std::unique_ptr<SceneCliOptions> scene;
   double t_end = 0.0;
   std::optional<double> dt;
   std::optional<std::string> csv;
@@ -70,7 +70,7 @@ void RegisterSimulateCommand(CLI::App& app) {
       "axes, direction n "
       "of L in body axes) with SUNDIALS CVODE. Rows: t, L, omega, rho, sigma, nx, ny, nz, h, "
       "U2; angles in radians.");
-  cmd->add_option("scene", args->scene, "Scene file (TOML); default: the built-in scene");
+  args->scene = std::make_unique<SceneCliOptions>(*cmd);
   cmd->add_option("--t-end", args->t_end, "End time T, s (> 0, at most 1e9)")->required();
   cmd->add_option("--dt", args->dt,
                   "Output interval, s (> 0); default T/1000; at most 1e7 rows (T/DT)");
@@ -97,7 +97,7 @@ void RegisterSimulateCommand(CLI::App& app) {
           "--csv - and --json - both write to stdout; allowed: at most one of "
           "them is '-'");
     RequireDistinctOutputs({{"--csv", args->csv}, {"--json", args->json}});
-    const Scene scene = LoadScene(args->scene);
+    const Scene scene = args->scene->Load();
     const Validity validity = ValidityOfScene(scene, ValidityScope::kRotor);
     args->validity->Check(validity);
     const SceneProblem problem = MakeSceneProblem(scene);

@@ -10,9 +10,9 @@
 
 #include "cli/command.h"
 #include "cli/figure_options.h"
+#include "cli/scene_options.h"
 #include "cli/validity_guard.h"
 #include "io/atomic_output.h"
-#include "io/scene_file.h"
 #include "io/spinup_json.h"
 #include "pipeline/scene_figures.h"
 #include "pipeline/scene_suspension.h"
@@ -22,7 +22,7 @@ namespace gyrophase::cli {
 namespace {
 
 struct SpinupArguments {
-  std::optional<std::string> scene;
+  std::unique_ptr<SceneCliOptions> scene;
   std::optional<std::string> json;
   std::optional<std::string> output;
   std::unique_ptr<FigureCliOptions> figure;
@@ -83,7 +83,7 @@ void RegisterSpinupCommand(CLI::App& app) {
       "spinup",
       "Spin-up analysis: closed-loop stability per axis, stationary speeds and their "
       "stability, spin-up and braking bands (docs/model.md §2).");
-  cmd->add_option("scene", args->scene, "Scene file (TOML); default: the built-in scene");
+  args->scene = std::make_unique<SceneCliOptions>(*cmd);
   cmd->add_option("--json", args->json, "Write the analysis as JSON to FILE ('-': stdout)");
   cmd->add_option("-o,--output", args->output,
                   "Write the spin-up figure (Im N1 against Omega) as PNG to FILE.png");
@@ -100,7 +100,7 @@ void RegisterSpinupCommand(CLI::App& app) {
     if (args->output)
       png.emplace(*args->output, request,
                   args->figure->LayoutReport());  // a bad path fails before the analysis
-    const Scene scene = LoadScene(args->scene);
+    const Scene scene = args->scene->Load();
     const Validity validity = ValidityOfScene(scene, ValidityScope::kRotor);
     args->validity->Check(validity);
     const SpinUpAnalysis analysis = SpinUpOfScene(scene);

@@ -15,10 +15,10 @@
 #include <vector>
 
 #include "cli/command.h"
+#include "cli/scene_options.h"
 #include "cli/validity_guard.h"
 #include "dynamics/validation.h"
 #include "io/atomic_output.h"
-#include "io/scene_file.h"
 #include "io/validation_output.h"
 #include "io/validity_json.h"
 #include "model/error.h"
@@ -29,7 +29,7 @@ namespace gyrophase::cli {
 namespace {
 
 struct ValidateArguments {
-  std::optional<std::string> scene;
+  std::unique_ptr<SceneCliOptions> scene;
   ValidationOptions options;
   std::string method = "auto";
   std::optional<std::string> csv;
@@ -74,7 +74,7 @@ void RegisterValidateCommand(CLI::App& app) {
       "The averaged equations against the un-averaged rotor (translation, per-axis regulators, "
       "rigid-body attitude with the spin resolved; docs/model.md §7), from the scene's slow "
       "state: the changes of L, rho, sigma under both and their largest differences.");
-  cmd->add_option("scene", args->scene, "Scene file (TOML); default: the built-in scene");
+  args->scene = std::make_unique<SceneCliOptions>(*cmd);
   cmd->add_option("--t-end", args->options.t_end, "End time T, s (after the settle time)")
       ->required();
   cmd->add_option("--window", args->options.window,
@@ -115,7 +115,7 @@ void RegisterValidateCommand(CLI::App& app) {
     if (args->method != "auto")
       options.method = args->method == "bdf" ? MultistepMethod::kBdf : MultistepMethod::kAdams;
     ValidateValidationOptions(options);
-    Scene scene = LoadScene(args->scene);
+    Scene scene = args->scene->Load();
     if (!args->from.empty()) {
       const Eigen::Vector3d n(args->from[0], args->from[1], args->from[2]);
       if (!std::isfinite(n.norm()) || !(n.norm() > 0.0))

@@ -35,6 +35,21 @@ class Descriptor {
   int fd_;
 };
 
+// Appends what `fd` has left to `text`; `fail` (which throws) beyond `max_bytes` in all.
+template <typename Fail>
+void AppendToEnd(int fd, std::string& text, std::uintmax_t max_bytes, const Fail& fail,
+                 const std::string& over_limit) {
+  char chunk[4096];
+  for (;;) {
+    const ssize_t n = ::read(fd, chunk, sizeof chunk);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) fail(std::strerror(errno));
+    if (n == 0) break;
+    if (text.size() + static_cast<std::size_t>(n) > max_bytes) fail(over_limit);
+    text.append(chunk, static_cast<std::size_t>(n));
+  }
+}
+
 }  // namespace
 
 std::string ReadInputFile(const std::filesystem::path& path, std::string_view what,
@@ -64,15 +79,19 @@ std::string ReadInputFile(const std::filesystem::path& path, std::string_view wh
   }
   text.resize(done);
   // A file that grew while being read: the bytes beyond its stat size, up to the limit.
-  char extra[4096];
-  for (;;) {
-    const ssize_t n = ::read(fd.get(), extra, sizeof extra);
-    if (n < 0 && errno == EINTR) continue;
-    if (n < 0) fail(std::strerror(errno));
-    if (n == 0) break;
-    if (text.size() + static_cast<std::size_t>(n) > max_bytes) fail("it grew over the limit");
-    text.append(extra, static_cast<std::size_t>(n));
-  }
+  AppendToEnd(fd.get(), text, max_bytes, fail, "it grew over the limit");
+  return text;
+}
+
+std::string ReadStandardInput(std::string_view name, std::string_view what,
+                              std::uintmax_t max_bytes) {
+  auto fail = [&](const std::string& reason) -> void {
+    throw InputError(std::string(name) + ": cannot read " + std::string(what) + ": " + reason +
+                     "; allowed: at most " + std::to_string(max_bytes) + " bytes");
+  };
+  std::string text;
+  AppendToEnd(STDIN_FILENO, text, max_bytes, fail,
+              "it has more than " + std::to_string(max_bytes) + " bytes, over the limit");
   return text;
 }
 

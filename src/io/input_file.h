@@ -22,4 +22,9 @@ inline constexpr std::uintmax_t kMaxPngFileBytes = std::uintmax_t{256} << 20;   
 std::string ReadInputFile(const std::filesystem::path& path, std::string_view what,
                           std::uintmax_t max_bytes);
 
+// The whole of standard input, read until its end, at most `max_bytes` (more is an InputError
+// as for a file, naming it `name`, e.g. "<stdin>: cannot read the scene (TOML): ...").
+std::string ReadStandardInput(std::string_view name, std::string_view what,
+                              std::uintmax_t max_bytes);
+
 }  // namespace gyrophase

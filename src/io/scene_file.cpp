@@ -276,15 +276,22 @@ void RecordPositions(const Table& t, Scene& scene) {
 
 std::string_view DefaultSceneText() { return gyrophase_scenes::default_toml(); }
 
-Scene ParseScene(std::string_view text, const std::string& source_name) {
+Scene ParseScene(std::string_view text, const std::string& source_name,
+                 std::span<const std::string> overrides) {
   const io::TomlDocument document(
-      text, {.file = source_name,
-             .naming = io::KeyNaming::kTableAndKey,
-             .document = "a TOML document (toml.io)",
-             .raise = [](const std::string& message) { throw SceneError(message); }});
+      text,
+      {.file = source_name,
+       .naming = io::KeyNaming::kTableAndKey,
+       .document = "a TOML document (toml.io)",
+       .raise = [](const std::string& message) { throw SceneError(message); },
+       .overrides_option = "--set"},
+      overrides);
   Scene scene;
   scene.source = source_name;
   scene.name = std::filesystem::path(source_name).filename().string();
+  for (std::size_t i = 0; i < overrides.size(); ++i)
+    scene.name += (i == 0 ? " with --set " : " --set ") + overrides[i];
+  scene.overrides.assign(overrides.begin(), overrides.end());
   scene.sha256 =
       io::Sha256Hex(std::span(reinterpret_cast<const std::uint8_t*>(text.data()), text.size()));
   const Table top = document.Root();
@@ -305,15 +312,19 @@ Scene ParseScene(std::string_view text, const std::string& source_name) {
   return scene;
 }
 
-Scene LoadScene(const std::optional<std::string>& path) {
-  if (!path) return ParseScene(DefaultSceneText(), "default");
+Scene LoadScene(const std::optional<std::string>& path, std::span<const std::string> overrides) {
+  if (!path) return ParseScene(DefaultSceneText(), "default", overrides);
+  const bool standard_input = *path == "-";
+  const std::string source = standard_input ? std::string(kStandardInputName) : *path;
   std::string text;
   try {
-    text = ReadInputFile(*path, "the scene file (TOML)", kMaxSceneFileBytes);
+    text = standard_input
+               ? ReadStandardInput(kStandardInputName, "the scene (TOML)", kMaxSceneFileBytes)
+               : ReadInputFile(*path, "the scene file (TOML)", kMaxSceneFileBytes);
   } catch (const InputError& e) {
     throw SceneError(e.what());
   }
-  return ParseScene(text, *path);
+  return ParseScene(text, source, overrides);
 }
 
 }  // namespace gyrophase

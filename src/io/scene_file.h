@@ -4,8 +4,12 @@
 // message names the file, line and column, the key, the value and what is allowed, e.g.
 //   scene.toml:3:11: [rotor] inertia = [1.0, 1.0, 3.0]: the moments violate the triangle
 //   inequality (A + B >= C); allowed: A, B, C > 0 with each at most the sum of the other two
+// Overrides ("KEY=VALUE", the command line's --set: io/toml_reader.h) are applied to the TOML
+// document before it is read, so every check applies to them; their values are at
+// "(from --set)" in messages. Scene::overrides records them and Scene::name names them.
 
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 
@@ -22,11 +26,18 @@ class SceneError : public InputError {
 // The built-in default scene (assets/scenes/default.toml, embedded at build time).
 std::string_view DefaultSceneText();
 
-// Parses scene text; `source_name` is the path used in messages (Scene::source; its file name
-// is Scene::name).
-Scene ParseScene(std::string_view text, const std::string& source_name);
+// The name of standard input in messages (Scene::source and Scene::name).
+inline constexpr std::string_view kStandardInputName = "<stdin>";
 
-// Reads and parses a scene file; no path means the built-in default scene.
-Scene LoadScene(const std::optional<std::string>& path);
+// Parses scene text with `overrides` applied; `source_name` is the path used in messages
+// (Scene::source; its file name is Scene::name, followed by " with --set KEY=VALUE" per
+// override, in their order).
+Scene ParseScene(std::string_view text, const std::string& source_name,
+                 std::span<const std::string> overrides = {});
+
+// Reads and parses a scene file with `overrides` applied; no path means the built-in default
+// scene, "-" standard input (at most kMaxSceneFileBytes, named kStandardInputName).
+Scene LoadScene(const std::optional<std::string>& path,
+                std::span<const std::string> overrides = {});
 
 }  // namespace gyrophase

@@ -20,7 +20,10 @@ struct TomlDocumentData {
     if (reading.raise) reading.raise(message);
     throw InputError(message);  // a Raise that returned
   }
+  // Nodes that an override wrote have no source (toml++ does not copy it; parsed nodes start
+  // at line 1).
   std::string At(const toml::source_region& where) const {
+    if (where.begin.line == 0) return "(from " + reading.overrides_option + ")";
     return FormatPosition(reading.file, where.begin.line, where.begin.column);
   }
 };
@@ -82,6 +85,69 @@ std::string List(std::span<const std::string_view> allowed) {
   std::string list;
   for (auto a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
   return list;
+}
+
+// ---- Overrides (KEY=VALUE) ------------------------------------------------------------------
+
+const std::string kOverrideAllowed =
+    "KEY=VALUE with KEY a dotted TOML key through tables (suspension.x.kappa) and VALUE one TOML "
+    "value: a number, a string in double quotes (quote the argument for the shell: "
+    "'spin.omega=\"stationary\"'), an array [0, 1, 0.1], true or false";
+
+// `text` parsed as a TOML document; nullopt on a syntax error.
+std::optional<toml::table> ParseOrNothing(const std::string& text) {
+  try {
+    return toml::parse(text);
+  } catch (const toml::parse_error&) {
+    return std::nullopt;
+  }
+}
+
+// The parts of the dotted key `key` ("a.\"b.c\"" -> a, b.c), parsed as "KEY = 0" on one line:
+// a chain of single-key tables ending in 0. Empty when `key` is not a key.
+std::vector<std::string> KeyPath(const std::string& key) {
+  if (key.find_first_of("\r\n") != std::string::npos) return {};
+  const auto parsed = ParseOrNothing(key + " = 0");
+  if (!parsed) return {};
+  std::vector<std::string> path;
+  const toml::table* level = &*parsed;
+  while (level != nullptr) {
+    if (level->size() != 1) return {};
+    for (auto&& [name, node] : *level) {
+      path.push_back(std::string(name.str()));
+      level = node.as_table();
+      if (level == nullptr && !node.is_integer()) return {};
+    }
+  }
+  return path;
+}
+
+// Applies one override to `root`; fails through `document` naming the argument.
+void ApplyOverride(const TomlDocumentData& document, toml::table& root,
+                   const std::string& argument) {
+  const auto fail = [&](const std::string& problem) {
+    document.Throw(document.reading.overrides_option + " " + argument + ": " + problem +
+                   "; allowed: " + kOverrideAllowed);
+  };
+  const std::size_t equals = argument.find('=');
+  if (equals == std::string::npos) fail("no '=' between the key and the value");
+  const std::string key = argument.substr(0, equals);
+  const std::vector<std::string> path = KeyPath(key);
+  if (path.empty()) fail("'" + key + "' is not a TOML key");
+  const auto value = ParseOrNothing("value = " + argument.substr(equals + 1));
+  if (!value || value->size() != 1 || !value->contains("value"))
+    fail("'" + argument.substr(equals + 1) + "' is not one TOML value");
+  toml::table* table = &root;
+  std::string walked;
+  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+    walked += (i ? "." : "") + TomlKey(path[i]);
+    toml::node* next = table->get(path[i]);
+    if (next == nullptr) next = &table->insert(path[i], toml::table{}).first->second;
+    if (!next->is_table()) fail(walked + " is " + Shown(*next) + ", not a table");
+    table = next->as_table();
+  }
+  table->erase(path.back());  // the key too: it is where an override put it
+  table->insert(path.back(), *value->get("value"));  // a copy: no source
 }
 
 }  // namespace
@@ -287,7 +353,8 @@ void TomlTable::FailKey(std::string_view key, const std::string& problem,
 
 // ---- TomlDocument ---------------------------------------------------------------------------
 
-TomlDocument::TomlDocument(std::string_view text, TomlReading reading)
+TomlDocument::TomlDocument(std::string_view text, TomlReading reading,
+                           std::span<const std::string> overrides)
     : data_(std::make_unique<TomlDocumentData>()) {
   data_->reading = std::move(reading);
   try {
@@ -296,6 +363,7 @@ TomlDocument::TomlDocument(std::string_view text, TomlReading reading)
     data_->Throw(data_->At(e.source()) + ": TOML syntax error: " + std::string(e.description()) +
                  "; allowed: " + data_->reading.document);
   }
+  for (const std::string& argument : overrides) ApplyOverride(*data_, data_->root, argument);
 }
 
 TomlDocument::TomlDocument(TomlDocument&&) noexcept = default;

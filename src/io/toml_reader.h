@@ -15,6 +15,15 @@
 //   FILE:LINE:COLUMN: TOML syntax error: description; allowed: <the reader's document>
 // Failures throw through the reader's Raise function (its own error type), else InputError.
 //
+// Overrides (TomlReading::overrides_option, e.g. "--set") set values over the parsed document
+// before any table is read: each is KEY=VALUE, KEY a dotted TOML key (suspension.x.kappa,
+// "quoted.part".key), VALUE one TOML value (a number, a "string", an array, a boolean, an
+// inline table), applied in order (a later one wins). VALUE replaces whatever the document
+// has at KEY; the tables on the way are made when the document lacks them. A value, key or
+// table that an override wrote is at "(from --set)" in messages instead of FILE:LINE:COLUMN.
+// A malformed override (no '=', not a key, not one value, a path through a non-table) reads
+//   --set KEY=VALUE: problem; allowed: KEY=VALUE with ...
+//
 // Tables and values refer into their document and must not outlive it. toml++ is used in
 // toml_reader.cpp only; this header does not expose it.
 
@@ -56,6 +65,7 @@ struct TomlReading {
   KeyNaming naming = KeyNaming::kDotted;
   std::string document = {};  // what a syntax error says is allowed, e.g. "a TOML document"
   Raise raise = nullptr;      // nullptr: InputError
+  std::string overrides_option = "--set";  // how messages name the overrides
 };
 
 struct TomlDocumentData;  // the parsed document (toml_reader.cpp)
@@ -158,10 +168,12 @@ class TomlTable {
   std::string name_;
 };
 
-// A parsed document. Throws (TomlReading::raise) on a syntax error.
+// A parsed document with `overrides` ("KEY=VALUE", see above) applied. Throws
+// (TomlReading::raise) on a syntax error or a malformed override.
 class TomlDocument {
  public:
-  TomlDocument(std::string_view text, TomlReading reading);
+  TomlDocument(std::string_view text, TomlReading reading,
+               std::span<const std::string> overrides = {});
   TomlDocument(TomlDocument&&) noexcept;
   TomlDocument& operator=(TomlDocument&&) noexcept;
   ~TomlDocument();

@@ -11,6 +11,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "model/channel.h"
 
@@ -43,12 +44,15 @@ struct PortraitOverrides {
 };
 
 struct Scene {
-  // Where the scene came from (io/scene_file.h sets all three): its name is the file name
-  // ("free_body.toml"; "default" for the built-in scene), `source` the path as given (for
-  // messages), `sha256` the SHA-256 of its source text (the file's bytes), for provenance.
+  // Where the scene came from (io/scene_file.h sets all four): its name is the file name
+  // ("free_body.toml"; "default" for the built-in scene; "<stdin>"), followed by
+  // " with --set KEY=VALUE" per override, `source` the path as given (for messages), `sha256`
+  // the SHA-256 of its source text (the file's bytes, before the overrides), for provenance;
+  // `overrides` the command line's KEY=VALUE set over the file, in the order applied.
   std::string name = "default";
   std::string source = "default";
   std::string sha256;
+  std::vector<std::string> overrides;
   RotorParameters rotor;
   SpinParameters spin;
   std::array<ChannelParameters, 3> suspension;  // axes ξ1, ξ2, ξ3
