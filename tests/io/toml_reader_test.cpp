@@ -1,11 +1,14 @@
 // The shared TOML reading layer: positions, key names in both namings, values as written,
-// nearest-key suggestions, and the one message format of every failure.
+// nearest-key suggestions, the one message format of every failure, and overrides (--set).
 
 #include "io/toml_reader.h"
 
 #include <gtest/gtest.h>
 
 #include <array>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "model/error.h"
 
@@ -142,6 +145,54 @@ TEST(TomlReader, SyntaxErrorsAndTheReadersErrorType) {
   }
   const TomlDocument doc("x = 1\n", reading);
   EXPECT_THROW(doc.Root().Fail("x", "p", "a"), CustomError);
+}
+
+// Overrides set values over the document as KEY=VALUE; what they wrote is at "(from --set)".
+TEST(TomlReader, OverridesSetValuesOverTheDocument) {
+  const std::vector<std::string> overrides = {
+      "rotor.mass=2.5", "rotor.mass=3", "rotor.inertia = [1, 2, 2]", "spin.omega=\"stationary\"",
+      "env.\"a.b\".width=64", "new.deep.flag=true"};
+  const TomlDocument doc(kText, {.file = "f.toml"}, overrides);
+  const TomlTable rotor = *doc.Root().Subtable("rotor");
+  EXPECT_EQ(rotor.Find("mass")->Number(), 3.0);  // in order: the later one wins
+  EXPECT_EQ(rotor.Find("inertia")->Shown(), "[1, 2, 2]");
+  EXPECT_EQ(rotor.Find("mass")->Position(), "(from --set)");
+  EXPECT_EQ(rotor.Position(), "f.toml:2:1");  // the file's table, with the value set in it
+  EXPECT_EQ(doc.Root().Subtable("spin")->Find("omega")->String(), "stationary");
+  EXPECT_EQ(doc.Root().Subtable("spin")->Position(), "(from --set)");  // made by the override
+  EXPECT_EQ(doc.Root().Subtable("env")->Subtable("a.b")->Find("width")->Integer(), 64);
+  EXPECT_EQ(doc.Root().Subtable("new")->Subtable("deep")->Find("flag")->Boolean(), true);
+  EXPECT_EQ(doc.Root().Find("top")->Position(), "f.toml:1:7");  // untouched
+  EXPECT_EQ(ErrorOf([&] { rotor.CheckKeys({"inertia"}); }),
+            "(from --set): rotor.mass = 3: unknown key; allowed: inertia");
+  // A value replaces what the document has at KEY, a table included.
+  const TomlDocument replaced(kText, {.file = "f.toml"},
+                              std::vector<std::string>{"rotor={ mass = 1 }"});
+  EXPECT_EQ(replaced.Root().Subtable("rotor")->Entries().size(), 1u);
+}
+
+TEST(TomlReader, MalformedOverridesNameTheArgumentAndWhatIsAllowed) {
+  const std::pair<const char*, const char*> cases[] = {
+      {"rotor.mass", "--set rotor.mass: no '=' between the key and the value"},
+      {"=1", "--set =1: '' is not a TOML key"},
+      {"a b=1", "--set a b=1: 'a b' is not a TOML key"},
+      {"[rotor]=1", "--set [rotor]=1: '[rotor]' is not a TOML key"},
+      {"# x=1", "--set # x=1: '# x' is not a TOML key"},
+      {"rotor.mass=", "--set rotor.mass=: '' is not one TOML value"},
+      {"rotor.mass=heavy", "--set rotor.mass=heavy: 'heavy' is not one TOML value"},
+      {"rotor.mass=1\nx = 2", "'1\nx = 2' is not one TOML value"},
+      {"top.x=1", "--set top.x=1: top is 1, not a table"},
+      {"rotor.inertia.x=1", "--set rotor.inertia.x=1: rotor.inertia is [1.0, 1.0, 3.0], not a table"},
+      {"case.name=1", "--set case.name=1: case is [(a table), (a table)], not a table"},
+  };
+  for (const auto& [argument, expected] : cases) {
+    const std::string message = ErrorOf([&] {
+      TomlDocument(kText, {.file = "f.toml"}, std::vector<std::string>{argument});
+    });
+    EXPECT_NE(message.find(expected), std::string::npos) << argument << ": " << message;
+    EXPECT_NE(message.find("; allowed: KEY=VALUE with KEY a dotted TOML key"), std::string::npos)
+        << message;
+  }
 }
 
 }  // namespace
