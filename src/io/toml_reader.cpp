@@ -146,7 +146,7 @@ void ApplyOverride(const TomlDocumentData& document, toml::table& root,
     if (!next->is_table()) fail(walked + " is " + Shown(*next) + ", not a table");
     table = next->as_table();
   }
-  table->erase(path.back());  // the key too: it is where an override put it
+  table->erase(path.back());                         // the key too: it is where an override put it
   table->insert(path.back(), *value->get("value"));  // a copy: no source
 }
 

@@ -64,11 +64,10 @@ std::string EditedDefault(const std::vector<std::pair<std::string, std::string>>
 
 TEST_F(SceneSetCli, OverridesChangeTheResultExactlyAsEditingTheFile) {
   // A number in a table the file has, a table it lacks ([suspension.x]), an array, a string.
-  std::ofstream(dir_ / "edited.toml")
-      << EditedDefault({{"T4 = 0.02 ", "T4 = 0.021"},
-                        {"[0.08, 1.0, 0.05]", "[0, 1, 0.1]"},
-                        {"omega = 50.0", "omega = \"stationary\""}})
-      << "\n[suspension.x]\nkappa = 80\n";
+  std::ofstream(dir_ / "edited.toml") << EditedDefault({{"T4 = 0.02 ", "T4 = 0.021"},
+                                                        {"[0.08, 1.0, 0.05]", "[0, 1, 0.1]"},
+                                                        {"omega = 50.0", "omega = \"stationary\""}})
+                                      << "\n[suspension.x]\nkappa = 80\n";
   Run("spinup edited.toml --json edited.json");
   Run("spinup --set suspension.filter.T4=0.021 " + kScenes +
       "default.toml --set suspension.x.kappa=80 --set 'rotor.unbalance_direction=[0,1,0.1]' "
@@ -139,8 +138,7 @@ TEST_F(SceneSetCli, ProvenanceRecordsTheOverridesInOrder) {
   };
   EXPECT_EQ(text("gyrophase scene"),
             "default with --set suspension.x.kappa=80 --set spin.omega=\"stationary\"");
-  EXPECT_EQ(text("gyrophase scene overrides"),
-            "suspension.x.kappa=80\nspin.omega=\"stationary\"");
+  EXPECT_EQ(text("gyrophase scene overrides"), "suspension.x.kappa=80\nspin.omega=\"stationary\"");
   EXPECT_EQ(text("gyrophase scene sha256").size(), 64u);  // of the file, before the overrides
   Run("spinup -o plain.png");
   for (const io::PngText& t : io::ReadPng((dir_ / "plain.png").string()).text)

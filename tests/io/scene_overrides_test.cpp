@@ -31,11 +31,10 @@ std::string ErrorOf(const std::vector<std::string>& overrides) {
 }
 
 TEST(SceneOverrides, ChangeTheSceneAsEditingTheFileWould) {
-  const Scene set = ParseScene(kScene, "s.toml",
-                               std::vector<std::string>{"suspension.filter.T4=0.021",
-                                                        "suspension.x.kappa=80",
-                                                        "rotor.unbalance_direction=[0,1,0.1]",
-                                                        "spin.omega=\"stationary\""});
+  const Scene set = ParseScene(
+      kScene, "s.toml",
+      std::vector<std::string>{"suspension.filter.T4=0.021", "suspension.x.kappa=80",
+                               "rotor.unbalance_direction=[0,1,0.1]", "spin.omega=\"stationary\""});
   const Scene edited = ParseScene(R"([rotor]
 mass = 1.0
 unbalance_direction = [0, 1, 0.1]
@@ -80,14 +79,15 @@ TEST(SceneOverrides, EveryCheckAppliesWithFromSetInPlaceOfThePosition) {
             "(from --set): [rotor] mas = 2: unknown key (did you mean 'mass'?); allowed: "
             "inertia, mean_inertia, mass, unbalance, unbalance_direction, unbalance_angles_deg, "
             "gravity");
-  EXPECT_EQ(ErrorOf({"suspension.x.kapa=80"}).rfind(
-                "(from --set): [suspension.x] kapa = 80: unknown key (did you mean 'kappa'?)", 0),
+  EXPECT_EQ(
+      ErrorOf({"suspension.x.kapa=80"})
+          .rfind("(from --set): [suspension.x] kapa = 80: unknown key (did you mean 'kappa'?)", 0),
+      0u);
+  EXPECT_EQ(ErrorOf({"rotr.mass=2"})
+                .rfind("(from --set): rotr = (a table): unknown key (did you mean 'rotor'?)", 0),
             0u);
-  EXPECT_EQ(ErrorOf({"rotr.mass=2"}).rfind(
-                "(from --set): rotr = (a table): unknown key (did you mean 'rotor'?)", 0),
-            0u);
-  EXPECT_EQ(ErrorOf({"spin.omega=\"fast\""}).rfind(
-                "(from --set): [spin] omega = \"fast\": unknown word", 0),
+  EXPECT_EQ(ErrorOf({"spin.omega=\"fast\""})
+                .rfind("(from --set): [spin] omega = \"fast\": unknown word", 0),
             0u);
   EXPECT_EQ(ErrorOf({"rotor.unbalance_direction=[0,0,0]"})
                 .rfind("(from --set): [rotor] unbalance_direction = [0, 0, 0]: a zero vector", 0),
@@ -111,9 +111,9 @@ TEST(SceneOverrides, EveryCheckAppliesWithFromSetInPlaceOfThePosition) {
 
 TEST(SceneOverrides, MalformedOnesAreSceneErrorsNamingTheArgument) {
   EXPECT_EQ(ErrorOf({"suspension.kappa"}).rfind("--set suspension.kappa: no '='", 0), 0u);
-  EXPECT_EQ(ErrorOf({"rotor.mass=2kg"}).rfind("--set rotor.mass=2kg: '2kg' is not one TOML value",
-                                              0),
-            0u);
+  EXPECT_EQ(
+      ErrorOf({"rotor.mass=2kg"}).rfind("--set rotor.mass=2kg: '2kg' is not one TOML value", 0),
+      0u);
   EXPECT_EQ(ErrorOf({"rotor.mass.value=2"})
                 .rfind("--set rotor.mass.value=2: rotor.mass is 1.0, not a table", 0),
             0u);

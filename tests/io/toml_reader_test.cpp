@@ -149,9 +149,12 @@ TEST(TomlReader, SyntaxErrorsAndTheReadersErrorType) {
 
 // Overrides set values over the document as KEY=VALUE; what they wrote is at "(from --set)".
 TEST(TomlReader, OverridesSetValuesOverTheDocument) {
-  const std::vector<std::string> overrides = {
-      "rotor.mass=2.5", "rotor.mass=3", "rotor.inertia = [1, 2, 2]", "spin.omega=\"stationary\"",
-      "env.\"a.b\".width=64", "new.deep.flag=true"};
+  const std::vector<std::string> overrides = {"rotor.mass=2.5",
+                                              "rotor.mass=3",
+                                              "rotor.inertia = [1, 2, 2]",
+                                              "spin.omega=\"stationary\"",
+                                              "env.\"a.b\".width=64",
+                                              "new.deep.flag=true"};
   const TomlDocument doc(kText, {.file = "f.toml"}, overrides);
   const TomlTable rotor = *doc.Root().Subtable("rotor");
   EXPECT_EQ(rotor.Find("mass")->Number(), 3.0);  // in order: the later one wins
@@ -182,13 +185,13 @@ TEST(TomlReader, MalformedOverridesNameTheArgumentAndWhatIsAllowed) {
       {"rotor.mass=heavy", "--set rotor.mass=heavy: 'heavy' is not one TOML value"},
       {"rotor.mass=1\nx = 2", "'1\nx = 2' is not one TOML value"},
       {"top.x=1", "--set top.x=1: top is 1, not a table"},
-      {"rotor.inertia.x=1", "--set rotor.inertia.x=1: rotor.inertia is [1.0, 1.0, 3.0], not a table"},
+      {"rotor.inertia.x=1",
+       "--set rotor.inertia.x=1: rotor.inertia is [1.0, 1.0, 3.0], not a table"},
       {"case.name=1", "--set case.name=1: case is [(a table), (a table)], not a table"},
   };
   for (const auto& [argument, expected] : cases) {
-    const std::string message = ErrorOf([&] {
-      TomlDocument(kText, {.file = "f.toml"}, std::vector<std::string>{argument});
-    });
+    const std::string message = ErrorOf(
+        [&] { TomlDocument(kText, {.file = "f.toml"}, std::vector<std::string>{argument}); });
     EXPECT_NE(message.find(expected), std::string::npos) << argument << ": " << message;
     EXPECT_NE(message.find("; allowed: KEY=VALUE with KEY a dotted TOML key"), std::string::npos)
         << message;
