@@ -189,10 +189,11 @@ TEST(TomlReader, MalformedOverridesNameTheArgumentAndWhatIsAllowed) {
        "--set rotor.inertia.x=1: rotor.inertia is [1.0, 1.0, 3.0], not a table"},
       {"case.name=1", "--set case.name=1: case is [(a table), (a table)], not a table"},
   };
-  for (const auto& [argument, expected] : cases) {
-    const std::string message = ErrorOf(
-        [&] { TomlDocument(kText, {.file = "f.toml"}, std::vector<std::string>{argument}); });
-    EXPECT_NE(message.find(expected), std::string::npos) << argument << ": " << message;
+  for (const auto& c : cases) {
+    const std::vector<std::string> overrides = {c.first};
+    const std::string message =
+        ErrorOf([&] { TomlDocument(kText, {.file = "f.toml"}, overrides); });
+    EXPECT_NE(message.find(c.second), std::string::npos) << c.first << ": " << message;
     EXPECT_NE(message.find("; allowed: KEY=VALUE with KEY a dotted TOML key"), std::string::npos)
         << message;
   }
