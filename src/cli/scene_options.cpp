@@ -13,7 +13,9 @@ SceneCliOptions::SceneCliOptions(CLI::App& command) {
                   "value (suspension.x.kappa=80, 'spin.omega=\"stationary\"'); repeatable, "
                   "applied in order")
       ->type_name("KEY=VALUE")
-      ->allow_extra_args(false);
+      ->expected(1)
+      ->allow_extra_args(false)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
 }
 
 Scene SceneCliOptions::Load() const { return LoadScene(path_, overrides_); }
