@@ -32,30 +32,24 @@ AxisLoop MakeAxis(const ChannelParameters& channel, double mass, int offset) {
   AxisLoop a;
   a.gain = channel.gain;
   a.offset = offset;
-  a.A = Eigen::MatrixXd::Zero(2 + m, 2 + m);
-  a.B = Eigen::VectorXd::Zero(2 + m);
-  a.C = Eigen::RowVectorXd::Zero(2 + m);
-  a.A(0, 1) = 1.0;                // R' = velocity
-  a.A(1, 0) = -stiffness / mass;  // R'' = g + F/M
-  a.A.block(1, 2, 1, m) = -k1 / mass * v.C;
-  a.A.block(2, 0, m, 1) = v.B;  // z' = A z + B x, x = R + e
-  a.A.block(2, 2, m, m) = v.A;
-  a.B(1) = -stiffness / mass;
-  a.B.segment(2, m) = v.B;
-  a.C(0) = -stiffness;  // F = −k0 x − k1 (C z + D x)
-  a.C.segment(2, m) = -k1 * v.C;
-  a.D = -stiffness;
+  StateSpace& w = a.system;
+  w.A = Eigen::MatrixXd::Zero(2 + m, 2 + m);
+  w.B = Eigen::VectorXd::Zero(2 + m);
+  w.C = Eigen::RowVectorXd::Zero(2 + m);
+  w.A(0, 1) = 1.0;                // R' = velocity
+  w.A(1, 0) = -stiffness / mass;  // R'' = g + F/M
+  w.A.block(1, 2, 1, m) = -k1 / mass * v.C;
+  w.A.block(2, 0, m, 1) = v.B;  // z' = A z + B x, x = R + e
+  w.A.block(2, 2, m, m) = v.A;
+  w.B(1) = -stiffness / mass;
+  w.B.segment(2, m) = v.B;
+  w.C(0) = -stiffness;  // F = −k0 x − k1 (C z + D x)
+  w.C.segment(2, m) = -k1 * v.C;
+  w.D = -stiffness;
   return a;
 }
 
 }  // namespace
-
-std::complex<double> AxisLoop::W(std::complex<double> p) const {
-  const int n = Size();
-  const Eigen::MatrixXcd M = p * Eigen::MatrixXcd::Identity(n, n) - A.cast<std::complex<double>>();
-  const Eigen::VectorXcd x = M.partialPivLu().solve(B.cast<std::complex<double>>());
-  return -((C.cast<std::complex<double>>() * x)(0) + D);
-}
 
 FullRotorEquations::FullRotorEquations(const RotorParameters& rotor,
                                        const std::array<ChannelParameters, 3>& suspension)
@@ -72,7 +66,7 @@ FullRotorEquations::FullRotorEquations(const RotorParameters& rotor,
     AxisLoop& a = axes_[static_cast<std::size_t>(i)];
     a = MakeAxis(suspension[static_cast<std::size_t>(i)], rotor.mass, offset);
     offset += a.Size();
-    const Eigen::VectorXcd poles = a.A.eigenvalues();
+    const Eigen::VectorXcd poles = a.system.A.eigenvalues();
     for (Eigen::Index k = 0; k < poles.size(); ++k) {
       fastest_pole_ = std::max(fastest_pole_, std::abs(poles(k)));
       largest_re = std::max(largest_re, poles(k).real());
@@ -98,11 +92,11 @@ std::vector<double> FullRotorEquations::InitialState(const SlowState& slow, doub
   const Eigen::Vector3d g(0.0, 0.0, -rotor_.gravity);
   for (int i = 0; i < 3; ++i) {
     const AxisLoop& a = axes_[static_cast<std::size_t>(i)];
-    const Eigen::FullPivLU<Eigen::MatrixXd> lu(a.A);
+    const Eigen::FullPivLU<Eigen::MatrixXd> lu(a.system.A);
     if (!lu.isInvertible())
       throw InputError("un-averaged rotor: axis ξ" + std::to_string(i + 1) +
                        " has no static equilibrium (its closed loop has a pole at the origin)");
-    const Eigen::VectorXd w = lu.solve(-(a.B * e(i) + GravityInput(a, g(i))));
+    const Eigen::VectorXd w = lu.solve(-(a.system.B * e(i) + GravityInput(a, g(i))));
     for (int k = 0; k < a.Size(); ++k) y[static_cast<std::size_t>(a.offset + k)] = w(k);
   }
   return y;
@@ -122,9 +116,9 @@ void FullRotorEquations::Rates(const double* y, double* ydot) const {
     const AxisLoop& a = axes_[static_cast<std::size_t>(i)];
     const Eigen::Map<const Eigen::VectorXd> w(y + a.offset, a.Size());
     Eigen::Map<Eigen::VectorXd> w_dot(ydot + a.offset, a.Size());
-    w_dot = a.A * w + a.B * e(i);
+    w_dot = a.system.A * w + a.system.B * e(i);
     w_dot(1) += g(i);
-    const double F = a.C.dot(w) + a.D * e(i);
+    const double F = a.system.C.dot(w) + a.system.D * e(i);
     F_eff(i) = a.gain * F + (a.gain - 1.0) * rotor_.mass * g(i);
   }
   Eigen::Map<Eigen::Vector3d>(ydot + kKinetic) = e.cross(F_eff);

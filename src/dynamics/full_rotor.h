@@ -36,18 +36,15 @@
 
 namespace gyrophase {
 
-// One suspension axis: translation along it and its regulator.
+// One suspension axis: translation along it and its regulator, the system from e_i to F_i.
 struct AxisLoop {
-  Eigen::MatrixXd A;     // (2 + m) × (2 + m)
-  Eigen::VectorXd B;     // input e_i
-  Eigen::RowVectorXd C;  // output F_i
-  double D = 0.0;
+  StateSpace system;  // state (R_i, R_i', z_i), input e_i, output F_i (gravity aside)
   double gain = 1.0;  // g_i
-  int offset = 0;     // where w starts in the state vector
+  int offset = 0;     // where the state starts in the state vector
 
-  int Size() const { return static_cast<int>(A.rows()); }
-  // −F_i(p)/e_i(p) = C (pI − A)⁻¹ B + D, negated: W_i/g_i of model/channel.h.
-  std::complex<double> W(std::complex<double> p) const;
+  int Size() const { return system.Order(); }
+  // −F_i(p)/e_i(p): W_i/g_i of model/channel.h.
+  std::complex<double> W(std::complex<double> p) const { return -FrequencyResponse(system, p); }
 };
 
 // The slow state both models share: what the averaged equations integrate.

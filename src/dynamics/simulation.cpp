@@ -135,8 +135,7 @@ TrajectorySample MakeSample(const AveragedEquations& eq, double t, const double*
   sample.t = t;
   sample.state = Unpack(y);
   sample.observed = eq.Observe(sample.state);
-  sample.observed.sigma = sigma_reference + std::remainder(sample.observed.sigma - sigma_reference,
-                                                           2.0 * std::numbers::pi);
+  sample.observed.sigma = ContinuedAngle(sample.observed.sigma, sigma_reference);
   return sample;
 }
 
@@ -261,7 +260,7 @@ Trajectory Simulate(const AveragedEquations& eq, const AveragedState& initial,
       emit(MakeSample(eq, times[next], y.data(), sigma));
     }
     const double* y = integrator.State().data();
-    sigma += std::remainder(std::atan2(y[1], y[0]) - sigma, 2.0 * std::numbers::pi);
+    sigma = ContinuedAngle(std::atan2(y[1], y[0]), sigma);
     if (step.kind == CvodeIntegrator::StepKind::kRoot) {
       if (options.section_normal && step.roots[stationary_roots] != 0)
         trajectory.section_crossings.push_back({step.t, Unpack(y).n});

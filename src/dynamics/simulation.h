@@ -39,8 +39,10 @@
 // failure throws CvodeError (an internal error).
 
 #include <Eigen/Core>
+#include <cmath>
 #include <cstddef>
 #include <functional>
+#include <numbers>
 #include <optional>
 #include <vector>
 
@@ -64,6 +66,12 @@ struct SimulationOptions {
   std::optional<Eigen::Vector3d> section_normal;  // body axes; non-zero
   long max_steps = kDefaultMaxSteps;  // CVODE steps of the run (cvode_integrator.h), > 0
 };
+
+// `angle` (rad) plus the multiple of 2π that puts it within π of `reference`: an azimuth such
+// as σ continued along a motion sampled finely enough.
+inline double ContinuedAngle(double angle, double reference) {
+  return reference + std::remainder(angle - reference, 2.0 * std::numbers::pi);
+}
 
 // Throws InputError for an option out of range.
 void ValidateSimulationOptions(const SimulationOptions& options);

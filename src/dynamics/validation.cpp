@@ -9,17 +9,10 @@
 
 #include "dynamics/simulation.h"
 #include "model/error.h"
+#include "model/option_check.h"
 
 namespace gyrophase {
 namespace {
-
-template <typename Value>
-[[noreturn]] void Reject(const char* option, const Value& value, const std::string& allowed) {
-  std::ostringstream msg;
-  msg.precision(17);
-  msg << "validation option " << option << " = " << value << "; allowed: " << allowed;
-  throw InputError(msg.str());
-}
 
 // The row times: settle plus the output times of Simulate over the span (dynamics/simulation.h),
 // so that the averaged run's rows fall on them exactly.
@@ -46,11 +39,6 @@ struct Sample {
   SlowState slow;
 };
 
-// σ continued from `previous` (no jump of more than π between rows).
-double Continued(double sigma, double previous) {
-  return sigma + 2.0 * std::numbers::pi * std::round((previous - sigma) / (2.0 * std::numbers::pi));
-}
-
 SlowObservation Observe(const Eigen::Vector3d& K, const Eigen::Vector3d& n) {
   SlowObservation o;
   o.L = K.norm();
@@ -63,26 +51,29 @@ SlowObservation Observe(const Eigen::Vector3d& K, const Eigen::Vector3d& n) {
 }  // namespace
 
 void ValidateValidationOptions(const ValidationOptions& o) {
-  if (!std::isfinite(o.t_end) || !(o.t_end > 0.0) || o.t_end > kMaxSimulationTime)
-    Reject("t_end", o.t_end, "a time in (0, 1e9] s after the settle time");
-  if (o.settle && (!std::isfinite(*o.settle) || *o.settle < 0.0))
-    Reject("settle", *o.settle, "a time >= 0 s (at least half a window)");
-  if (o.window < kMinWindow || o.window > 64)
-    Reject("window", o.window,
-           "3..64 spin periods (below 3 the degree-8 fit of the slow part cannot tell it from the "
-           "spin's harmonics: its condition number passes 300)");
-  if (o.dt && (!std::isfinite(*o.dt) || !(*o.dt > 0.0))) Reject("dt", *o.dt, "a time > 0 s");
-  if (!std::isfinite(o.spin_phase)) Reject("spin_phase", o.spin_phase, "a finite angle, rad");
-  if (!(o.rtol >= 1e-13 && o.rtol <= 1e-4)) Reject("rtol", o.rtol, "1e-13 .. 1e-4");
-  if (o.max_steps <= 0) Reject("max_steps", o.max_steps, "a positive step count");
-  if (o.samples_per_period < 8 || o.samples_per_period > 1024)
-    Reject("samples_per_period", o.samples_per_period, "8..1024");
+  constexpr const char* kOptions = "ValidationOptions";
+  RequireOption(std::isfinite(o.t_end) && o.t_end > 0.0 && o.t_end <= kMaxSimulationTime, kOptions,
+                "t_end", o.t_end, "a time in (0, 1e9] s after the settle time");
+  if (o.settle)
+    RequireOption(std::isfinite(*o.settle) && *o.settle >= 0.0, kOptions, "settle", *o.settle,
+                  "a time >= 0 s (at least half a window)");
+  RequireOption(o.window >= kMinWindow && o.window <= 64, kOptions, "window", o.window,
+                "3..64 spin periods (below 3 the degree-8 fit of the slow part cannot tell it "
+                "from the spin's harmonics: its condition number passes 300)");
+  if (o.dt)
+    RequireOption(std::isfinite(*o.dt) && *o.dt > 0.0, kOptions, "dt", *o.dt, "a time > 0 s");
+  RequireOption(std::isfinite(o.spin_phase), kOptions, "spin_phase", o.spin_phase,
+                "a finite angle, rad");
+  RequireOption(o.rtol >= 1e-13 && o.rtol <= 1e-4, kOptions, "rtol", o.rtol, "1e-13 .. 1e-4");
+  RequireOption(o.max_steps > 0, kOptions, "max_steps", o.max_steps, "a positive step count");
+  RequireOption(o.samples_per_period >= 8 && o.samples_per_period <= 1024, kOptions,
+                "samples_per_period", o.samples_per_period, "8..1024");
   const int columns = o.estimator.degree + 1 + 2 * o.estimator.harmonics;
-  if (o.estimator.degree < 0 || o.estimator.harmonics < 0 ||
-      columns > o.window * o.samples_per_period / 2)
-    Reject("samples_per_period", o.samples_per_period,
-           "enough samples per window (window × samples_per_period) for twice the fit's " +
-               std::to_string(columns) + " coefficients");
+  RequireOption(o.estimator.degree >= 0 && o.estimator.harmonics >= 0 &&
+                    columns <= o.window * o.samples_per_period / 2,
+                kOptions, "samples_per_period", o.samples_per_period,
+                "enough samples per window (window × samples_per_period) for twice the fit's " +
+                    std::to_string(columns) + " coefficients");
 }
 
 ValidationResult Validate(const FullRotorEquations& full, const AveragedEquations& averaged,
@@ -90,27 +81,30 @@ ValidationResult Validate(const FullRotorEquations& full, const AveragedEquation
   ValidateValidationOptions(o);
   ValidationResult r;
   const double L0 = initial.K.norm();
-  if (!(L0 > 0.0)) Reject("initial L", L0, "a kinetic moment > 0");
+  constexpr const char* kOptions = "ValidationOptions";
+  if (!(L0 > 0.0))
+    throw InputError("validation: the initial kinetic moment L = " + std::to_string(L0) +
+                     "; allowed: L > 0");
   const RotorParameters& rotor = full.Rotor();
   const double omega0 = L0 / rotor.mean_inertia;
   r.spin_period = 2.0 * std::numbers::pi / omega0;
   const double half = 0.5 * o.window * r.spin_period;
-  if (o.settle && *o.settle < half)
-    Reject("settle", *o.settle,
-           "at least half a window, " + Seconds(half) + " (window spin periods)");
-  if (!o.settle && !(full.SlowestDecay() > 0.0))
-    Reject("settle", "the default",
-           "a settle time given explicitly: the suspension's slowest pole does not decay "
-           "(decay rate " +
-               std::to_string(full.SlowestDecay()) + " 1/s), so its transient never dies");
+  if (o.settle)
+    RequireOption(*o.settle >= half, kOptions, "settle", *o.settle,
+                  "at least half a window, " + Seconds(half) + " (window spin periods)");
+  else
+    RequireOption(full.SlowestDecay() > 0.0, kOptions, "settle", "the default",
+                  "a settle time given explicitly: the suspension's slowest pole does not decay "
+                  "(decay rate " +
+                      std::to_string(full.SlowestDecay()) + " 1/s), so its transient never dies");
   r.settle = o.settle.value_or(std::max(half, kSettleDecays / full.SlowestDecay()));
-  if (!(o.t_end > r.settle))
-    Reject("t_end", o.t_end, "a time after the settle time " + Seconds(r.settle));
+  RequireOption(o.t_end > r.settle, kOptions, "t_end", o.t_end,
+                "a time after the settle time " + Seconds(r.settle));
   const double dt = o.dt.value_or((o.t_end - r.settle) / 200.0);
-  if ((o.t_end - r.settle) / dt > static_cast<double>(kMaxValidationRows))
-    Reject("dt", dt,
-           "at most " + std::to_string(kMaxValidationRows) + " rows over [settle, t_end], dt >= " +
-               Seconds((o.t_end - r.settle) / static_cast<double>(kMaxValidationRows)));
+  RequireOption(
+      (o.t_end - r.settle) / dt <= static_cast<double>(kMaxValidationRows), kOptions, "dt", dt,
+      "at most " + std::to_string(kMaxValidationRows) + " rows over [settle, t_end], dt >= " +
+          Seconds((o.t_end - r.settle) / static_cast<double>(kMaxValidationRows)));
   const std::vector<double> times = RowTimes(r.settle, o.t_end, dt);
 
   r.method =
@@ -151,7 +145,7 @@ ValidationResult Validate(const FullRotorEquations& full, const AveragedEquation
     }
     {
       const std::vector<double>& y = cvode.State();
-      step_sigma = Continued(std::atan2(y[1], y[0]), step_sigma);
+      step_sigma = ContinuedAngle(std::atan2(y[1], y[0]), step_sigma);
     }
     for (;;) {
       const double ts = first_sample + static_cast<double>(next_sample) * sample_dt;
@@ -182,7 +176,7 @@ ValidationResult Validate(const FullRotorEquations& full, const AveragedEquation
       ValidationRow out;
       out.t = tc;
       out.full = Observe(slow.head<3>(), slow.tail<3>());
-      out.full.sigma = Continued(out.full.sigma, step_sigma);
+      out.full.sigma = ContinuedAngle(out.full.sigma, step_sigma);
       r.rows.push_back(out);
       ++row;
       if (row < times.size()) {
