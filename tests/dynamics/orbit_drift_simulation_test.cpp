@@ -18,24 +18,8 @@
 namespace gyrophase {
 namespace {
 
-// The default scene at its stable stationary speed (50.138 rad/s), without the [portrait]
-// overrides: the drift and the simulation then both use the rotor's own L, Mge and e² Re N1.
-Scene StationaryScene() {
-  Scene scene = testing::DefaultScene();
-  scene.spin.omega.reset();  // "stationary"
-  scene.portrait = {};
-  return scene;
-}
-
-// A nearly spherical rotor whose gravity term competes with its inertia splitting; from a start
-// between the two saddle levels the orbit is a seam orbit (h changes sign, ⟨h⟩ is small).
-Scene SeamScene() {
-  Scene scene = StationaryScene();
-  scene.rotor.inertia = {1.0, 1.0002, 1.0004};  // kg·m²
-  scene.rotor.mean_inertia = scene.rotor.inertia.sum() / 3.0;
-  scene.rotor.unbalance = 0.024;  // m
-  return scene;
-}
+using testing::SeamScene;
+using testing::StationaryScene;
 
 struct Comparison {
   double predicted = 0.0, integrated = 0.0;  // σ(t_end), rad

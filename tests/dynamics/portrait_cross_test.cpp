@@ -15,24 +15,8 @@
 namespace gyrophase {
 namespace {
 
-// The default scene at its stable stationary speed, without the [portrait] overrides (the
-// simulation's coefficients are the physical ones).
-Scene StationaryScene() {
-  Scene scene = testing::DefaultScene();
-  scene.spin.omega.reset();  // "stationary"
-  scene.portrait = {};
-  return scene;
-}
-
-// A nearly spherical rotor whose gravity term is comparable to its inertia splitting, the
-// unbalance close to the middle axis: the portrait has seam orbits (docs/model.md §4, Fig. 2).
-Scene SeamScene() {
-  Scene scene = StationaryScene();
-  scene.rotor.inertia = {1.0, 1.0002, 1.0004};  // kg·m²
-  scene.rotor.mean_inertia = scene.rotor.inertia.sum() / 3.0;
-  scene.rotor.unbalance = 0.024;  // m
-  return scene;
-}
+using testing::SeamScene;
+using testing::StationaryScene;
 
 // seam iff nx, ny, nz and h all change sign along the run (docs/model.md §4).
 OrbitClass ClassOfTheRun(const Trajectory& trajectory) {

@@ -59,4 +59,24 @@ inline double RelativeError(double value, double reference) {
   return std::abs(value - reference) / std::abs(reference);
 }
 
+// The default scene at its stable stationary speed (50.138 rad/s), without the [portrait]
+// overrides: portraits, drifts and simulations then all use the rotor's own L, Mge and e² Re N1.
+inline Scene StationaryScene() {
+  Scene scene = DefaultScene();
+  scene.spin.omega.reset();  // "stationary"
+  scene.portrait = {};
+  return scene;
+}
+
+// A nearly spherical rotor whose gravity term competes with its inertia splitting, the
+// unbalance close to the middle axis: the portrait has seam orbits (docs/model.md §4, Fig. 2);
+// from a start between the two saddle levels h changes sign and ⟨h⟩ is small.
+inline Scene SeamScene() {
+  Scene scene = StationaryScene();
+  scene.rotor.inertia = {1.0, 1.0002, 1.0004};  // kg·m²
+  scene.rotor.mean_inertia = scene.rotor.inertia.sum() / 3.0;
+  scene.rotor.unbalance = 0.024;  // m
+  return scene;
+}
+
 }  // namespace gyrophase::testing

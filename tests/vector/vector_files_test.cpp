@@ -20,10 +20,10 @@
 #include <vector>
 
 #include "figure/image.h"
-#include "io/png.h"
 #include "io/scene_file.h"
 #include "pipeline/figure_request.h"
 #include "pipeline/scene_figures.h"
+#include "regress/pdf_raster.h"
 #include "regress/perceptual_hash.h"
 #include "render/context.h"
 #include "render/renderer.h"
@@ -209,12 +209,8 @@ figure::Image Blurred(const figure::Image& in) {
 TEST_P(ShippedFigure, RasterisedPdfLooksLikeThePng) {
   const figure::Figure f = FigureOf(GetParam(), 200.0);
   const auto rasterised = [&](const figure::Figure& figure, const std::string& name) {
-    const fs::path pdf = Dir() / (name + ".pdf");
-    Save(pdf, WriteVector(figure, VectorFormat::kPdf, kMetadata, Fonts()));
-    EXPECT_EQ(
-        Shell("pdftoppm -r 200 -png -singlefile " + pdf.string() + " " + (Dir() / name).string()),
-        "");
-    return io::ReadPng((Dir() / (name + ".png")).string()).image;
+    return regress::RasterisePdf(WriteVector(figure, VectorFormat::kPdf, kMetadata, Fonts()), 200.0,
+                                 name);
   };
   const auto context = render::MakeContext(render::Backend::kOsmesa);
   render::Renderer renderer(*context);
