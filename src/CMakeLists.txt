@@ -5,9 +5,10 @@
 #   plot                       figure builders: results of the numerics -> figures
 #   render, vector, io         GL renderer and Cairo vector writer (figure core only); files
 #   pipeline                   scene -> inputs of each computation, scene -> figures, requests
+#   sweep                      parameter studies: requests, points, tidy tables, shards
 #   regress                    image-hash regression testing
 #   cli                        the gyrophase executable
-foreach(module model spinup portrait dynamics figure plot render vector io pipeline regress cli)
+foreach(module model spinup portrait dynamics figure plot render vector io pipeline sweep regress cli)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt" AND NOT module IN_LIST GYROPHASE_SKIP_MODULES)
     add_subdirectory(${module})
   endif()

@@ -4,7 +4,7 @@ file(GLOB cli_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
 add_executable(gyrophase ${cli_sources})
 target_link_libraries(gyrophase PRIVATE CLI11::CLI11 gyrophase_io gyrophase_warnings)
 foreach(lib gyrophase_spinup gyrophase_portrait gyrophase_dynamics gyrophase_figure gyrophase_plot
-            gyrophase_render gyrophase_vector gyrophase_pipeline gyrophase_regress)
+            gyrophase_render gyrophase_vector gyrophase_pipeline gyrophase_sweep gyrophase_regress)
   if(TARGET ${lib})
     target_link_libraries(gyrophase PRIVATE ${lib})
   endif()

@@ -36,5 +36,7 @@ void RegisterHashCommand(CLI::App& app);
 void RegisterCheckCommand(CLI::App& app);
 void RegisterAnimateCommand(CLI::App& app);
 void RegisterValidateCommand(CLI::App& app);
+void RegisterSweepCommand(CLI::App& app);
+void RegisterSweepMergeCommand(CLI::App& app);
 
 }  // namespace gyrophase::cli

@@ -28,6 +28,8 @@ int main(int argc, char** argv) {
   gyrophase::cli::RegisterAnimateCommand(app);
   gyrophase::cli::RegisterSimulateCommand(app);
   gyrophase::cli::RegisterValidateCommand(app);
+  gyrophase::cli::RegisterSweepCommand(app);
+  gyrophase::cli::RegisterSweepMergeCommand(app);
   gyrophase::cli::RegisterHashCommand(app);
   gyrophase::cli::RegisterCheckCommand(app);
   try {

@@ -24,6 +24,9 @@ class SceneCliOptions {
 
   // After CLI11 has parsed: the scene with the overrides applied.
   Scene Load() const;
+  // The positional SCENE (none: the built-in scene) and the --set overrides, as given.
+  const std::optional<std::string>& Path() const { return path_; }
+  const std::vector<std::string>& Overrides() const { return overrides_; }
 
  private:
   std::optional<std::string> path_;

@@ -277,14 +277,14 @@ void RecordPositions(const Table& t, Scene& scene) {
 std::string_view DefaultSceneText() { return gyrophase_scenes::default_toml(); }
 
 Scene ParseScene(std::string_view text, const std::string& source_name,
-                 std::span<const std::string> overrides) {
+                 std::span<const std::string> overrides, std::string_view overrides_option) {
   const io::TomlDocument document(
       text,
       {.file = source_name,
        .naming = io::KeyNaming::kTableAndKey,
        .document = "a TOML document (toml.io)",
        .raise = [](const std::string& message) { throw SceneError(message); },
-       .overrides_option = "--set"},
+       .overrides_option = std::string(overrides_option)},
       overrides);
   Scene scene;
   scene.source = source_name;
@@ -298,8 +298,8 @@ Scene ParseScene(std::string_view text, const std::string& source_name,
   for (const io::TomlEntry& entry : top.Entries())
     if (!entry.value.IsTable())
       top.FailKey(entry.key, "a top-level key outside any table",
-                  "the tables [rotor], [spin], [suspension], [portrait]");
-  top.CheckKeys({"rotor", "spin", "suspension", "portrait"});
+                  "the tables [rotor], [spin], [suspension], [portrait], [sweep]");
+  top.CheckKeys({"rotor", "spin", "suspension", "portrait", "sweep"});
   if (auto t = top.Subtable("rotor"))
     ReadRotor(*t, scene.rotor);
   else
@@ -312,19 +312,24 @@ Scene ParseScene(std::string_view text, const std::string& source_name,
   return scene;
 }
 
-Scene LoadScene(const std::optional<std::string>& path, std::span<const std::string> overrides) {
-  if (!path) return ParseScene(DefaultSceneText(), "default", overrides);
+SceneText ReadSceneText(const std::optional<std::string>& path) {
+  if (!path) return {std::string(DefaultSceneText()), "default"};
   const bool standard_input = *path == "-";
-  const std::string source = standard_input ? std::string(kStandardInputName) : *path;
-  std::string text;
+  SceneText scene{{}, standard_input ? std::string(kStandardInputName) : *path};
   try {
-    text = standard_input
-               ? ReadStandardInput(kStandardInputName, "the scene (TOML)", kMaxSceneFileBytes)
-               : ReadInputFile(*path, "the scene file (TOML)", kMaxSceneFileBytes);
+    scene.text =
+        standard_input
+            ? ReadStandardInput(kStandardInputName, "the scene (TOML)", kMaxSceneFileBytes)
+            : ReadInputFile(*path, "the scene file (TOML)", kMaxSceneFileBytes);
   } catch (const InputError& e) {
     throw SceneError(e.what());
   }
-  return ParseScene(text, source, overrides);
+  return scene;
+}
+
+Scene LoadScene(const std::optional<std::string>& path, std::span<const std::string> overrides) {
+  const SceneText scene = ReadSceneText(path);
+  return ParseScene(scene.text, scene.source, overrides);
 }
 
 }  // namespace gyrophase

@@ -31,9 +31,21 @@ inline constexpr std::string_view kStandardInputName = "<stdin>";
 
 // Parses scene text with `overrides` applied; `source_name` is the path used in messages
 // (Scene::source; its file name is Scene::name, followed by " with --set KEY=VALUE" per
-// override, in their order).
+// override, in their order). `overrides_option` names the option they came from in messages
+// ("(from --set)"; a sweep's points: "--vary"). A top-level [sweep] table is the study of
+// `gyrophase sweep` (sweep/sweep_table.h) and is not read here.
 Scene ParseScene(std::string_view text, const std::string& source_name,
-                 std::span<const std::string> overrides = {});
+                 std::span<const std::string> overrides = {},
+                 std::string_view overrides_option = "--set");
+
+// The text of a scene and its name in messages: the built-in scene ("default") when no path,
+// standard input for "-" (kStandardInputName), else the file (at most kMaxSceneFileBytes).
+// Throws SceneError when it cannot be read.
+struct SceneText {
+  std::string text;
+  std::string source;
+};
+SceneText ReadSceneText(const std::optional<std::string>& path);
 
 // Reads and parses a scene file with `overrides` applied; no path means the built-in default
 // scene, "-" standard input (at most kMaxSceneFileBytes, named kStandardInputName).

@@ -14,10 +14,8 @@ std::optional<double> SpinIfAny(const Scene& scene, const Suspension& suspension
   return ResolveSpinSpeed(scene, analysis);
 }
 
-}  // namespace
-
-Validity ValidityOfScene(const Scene& scene, ValidityScope scope) {
-  const Suspension suspension = MakeSuspension(scene);
+// The options of the scene's rotor and spin direction (no Ω).
+ValidityOptions RotorOptions(const Scene& scene) {
   const RotorParameters& rotor = scene.rotor;
   ValidityOptions o;
   o.inertia = rotor.inertia;
@@ -26,6 +24,21 @@ Validity ValidityOfScene(const Scene& scene, ValidityScope scope) {
   o.unbalance = rotor.unbalance;
   o.rho = scene.spin.rho;
   o.sigma = scene.spin.sigma;
+  return o;
+}
+
+}  // namespace
+
+Validity ValidityAtSpeed(const Scene& scene, const Suspension& suspension, double omega) {
+  ValidityOptions o = RotorOptions(scene);
+  o.omega = omega;
+  return AssessValidity(&suspension, o);
+}
+
+Validity ValidityOfScene(const Scene& scene, ValidityScope scope) {
+  const Suspension suspension = MakeSuspension(scene);
+  const RotorParameters& rotor = scene.rotor;
+  ValidityOptions o = RotorOptions(scene);
   if (scope == ValidityScope::kRotor) {
     o.omega = SpinIfAny(scene, suspension);
     return AssessValidity(&suspension, o);

@@ -12,6 +12,7 @@
 //              (omega = "stationary" without a stable speed, when L needs it).
 
 #include "model/scene.h"
+#include "model/suspension.h"
 #include "model/validity.h"
 
 namespace gyrophase {
@@ -19,5 +20,10 @@ namespace gyrophase {
 enum class ValidityScope { kRotor, kPortrait };
 
 Validity ValidityOfScene(const Scene& scene, ValidityScope scope);
+
+// The kRotor assessment at the spin Ω = `omega` instead of the scene's (a stationary speed of
+// the spin-up analysis: the regime validity of each speed a sweep reports), with the scene's
+// suspension already made (MakeSuspension).
+Validity ValidityAtSpeed(const Scene& scene, const Suspension& suspension, double omega);
 
 }  // namespace gyrophase
