@@ -59,8 +59,7 @@ ShardSpec ParseShard(const std::string& text) {
     const auto r = std::from_chars(part.data(), part.data() + part.size(), out);
     return r.ec == std::errc() && r.ptr == part.data() + part.size() && !part.empty();
   };
-  if (slash == std::string::npos ||
-      !number(std::string_view(text).substr(0, slash), s.index) ||
+  if (slash == std::string::npos || !number(std::string_view(text).substr(0, slash), s.index) ||
       !number(std::string_view(text).substr(slash + 1), s.count) || s.count < 1 ||
       s.count > kMaxShards || s.index >= s.count)
     throw InputError("--shard " + text + ": allowed: " + allowed);
@@ -96,8 +95,7 @@ SweepRequest BuildRequest(const SweepArguments& args) {
   } else if (table) {
     request.axes = table->vary;
     if (table->points) {
-      const std::filesystem::path folder =
-          std::filesystem::absolute(text.source).parent_path();
+      const std::filesystem::path folder = std::filesystem::absolute(text.source).parent_path();
       const auto contained = ContainedPath(RepositoryRoot(folder), folder, *table->points);
       if (!contained)
         throw InputError(table->points_origin + ": [sweep] points = \"" + *table->points +
@@ -114,16 +112,16 @@ SweepRequest BuildRequest(const SweepArguments& args) {
     const std::string csv = ReadInputFile(points_path, "the point list (CSV)", kMaxPointsFileBytes);
     request.axes = ParsePoints(csv, *points);
     request.list = true;
-    request.points_sha256 = io::Sha256Hex(
-        std::span(reinterpret_cast<const std::uint8_t*>(csv.data()), csv.size()));
+    request.points_sha256 =
+        io::Sha256Hex(std::span(reinterpret_cast<const std::uint8_t*>(csv.data()), csv.size()));
   }
 
   if (!args.compute.empty()) {
     for (const std::string& c : args.compute) {
       const auto q = ParseQuantity(c);
       if (!q)
-        throw InputError("--compute " + c + ": unknown quantity; allowed: " +
-                         std::string(kQuantityNames));
+        throw InputError("--compute " + c +
+                         ": unknown quantity; allowed: " + std::string(kQuantityNames));
       request.compute.push_back(*q);
     }
   } else if (table) {
@@ -159,10 +157,12 @@ SweepRequest BuildRequest(const SweepArguments& args) {
   }
   request.validate = args.validate;
   if (args.method != "auto")
-    request.validate.method = args.method == "bdf" ? MultistepMethod::kBdf : MultistepMethod::kAdams;
+    request.validate.method =
+        args.method == "bdf" ? MultistepMethod::kBdf : MultistepMethod::kAdams;
   if (request.Computes(SweepQuantity::kValidate) && !(request.validate.t_end > 0.0))
-    throw InputError("--compute validate: no --t-end; allowed: --t-end T (s, after the settle "
-                     "time)");
+    throw InputError(
+        "--compute validate: no --t-end; allowed: --t-end T (s, after the settle "
+        "time)");
   CheckRequest(request);
   return request;
 }
@@ -218,8 +218,7 @@ bool PartComplete(const std::string& path, const SweepProvenance& provenance, Sh
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) return false;
   try {
-    const ParsedPart part =
-        ParsePart(ReadInputFile(path, "a sweep part", kMaxPartFileBytes), path);
+    const ParsedPart part = ParsePart(ReadInputFile(path, "a sweep part", kMaxPartFileBytes), path);
     return part.provenance.request_hash == provenance.request_hash &&
            part.part.shard.index == shard.index && part.part.shard.count == shard.count;
   } catch (const InputError&) {
@@ -231,14 +230,16 @@ void Run(const SweepArguments& args) {
   if (args.jobs < 0) throw InputError("--jobs " + std::to_string(args.jobs) + ": allowed: N >= 1");
   const int jobs = args.jobs > 0 ? args.jobs : static_cast<int>(DefaultJobs());
   if (args.emit && args.shard)
-    throw InputError("--emit with --shard: allowed: one of them (--emit prints the script that "
-                     "runs every shard)");
+    throw InputError(
+        "--emit with --shard: allowed: one of them (--emit prints the script that "
+        "runs every shard)");
   if (!args.emit && (args.shards || args.parts))
     throw InputError(std::string(args.shards ? "--shards" : "--parts") +
                      ": allowed: only with --emit parallel|slurm");
   if (args.emit && args.scene->Path() == "-")
-    throw InputError("--emit with SCENE '-': the shards cannot read standard input again; "
-                     "allowed: a scene file or the built-in scene");
+    throw InputError(
+        "--emit with SCENE '-': the shards cannot read standard input again; "
+        "allowed: a scene file or the built-in scene");
   const std::optional<ShardSpec> shard =
       args.shard ? std::optional(ParseShard(*args.shard)) : std::nullopt;
   if (shard && !args.output)
@@ -277,10 +278,10 @@ void Run(const SweepArguments& args) {
     const SweepPart part = RunShard(evaluator, *shard, jobs);
     target.Write(PartJson(evaluator.Columns().All(), part, provenance));
     target.Commit();
-    std::cout << "Shard " << shard->index << "/" << shard->count << ": points "
-              << part.first_point << ".." << part.end_point << " of " << request.PointCount()
-              << ", " << part.point_rows.size() + part.boundary_rows.size() << " rows -> "
-              << *args.output << "\n";
+    std::cout << "Shard " << shard->index << "/" << shard->count << ": points " << part.first_point
+              << ".." << part.end_point << " of " << request.PointCount() << ", "
+              << part.point_rows.size() + part.boundary_rows.size() << " rows -> " << *args.output
+              << "\n";
     return;
   }
 
@@ -290,8 +291,8 @@ void Run(const SweepArguments& args) {
   const std::vector<SweepRow> rows = Assemble({part});
   const auto& columns = evaluator.Columns().All();
   const TableFormat format = args.output ? FormatOf("-o", *args.output) : TableFormat::kCsv;
-  const std::string text = format == TableFormat::kCsv ? SweepCsv(columns, rows)
-                                                        : SweepJson(columns, rows, provenance);
+  const std::string text =
+      format == TableFormat::kCsv ? SweepCsv(columns, rows) : SweepJson(columns, rows, provenance);
   if (!target) {
     std::cout << text;
     return;

@@ -46,8 +46,8 @@ void Merge(const MergeArguments& args) {
                        first_file + "); allowed: the parts of one sweep request");
     } else if (part.part.shard.count != first->part.shard.count) {
       throw InputError(file + ": shard " + std::to_string(part.part.shard.index) + " of " +
-                       std::to_string(part.part.shard.count) + ", while " + first_file +
-                       " is of " + std::to_string(first->part.shard.count) +
+                       std::to_string(part.part.shard.count) + ", while " + first_file + " is of " +
+                       std::to_string(first->part.shard.count) +
                        "; allowed: the parts of one sharding");
     }
     const std::size_t k = part.part.shard.index;
@@ -79,9 +79,9 @@ void Merge(const MergeArguments& args) {
   }
   target->Write(text);
   target->Commit();
-  std::cout << "Merged " << n << " parts of request " << first->provenance.request_hash.substr(0, 12)
-            << ": " << parts.back().end_point << " points, " << rows.size() << " rows -> "
-            << args.output << "\n";
+  std::cout << "Merged " << n << " parts of request "
+            << first->provenance.request_hash.substr(0, 12) << ": " << parts.back().end_point
+            << " points, " << rows.size() << " rows -> " << args.output << "\n";
 }
 
 }  // namespace

@@ -317,10 +317,9 @@ SceneText ReadSceneText(const std::optional<std::string>& path) {
   const bool standard_input = *path == "-";
   SceneText scene{{}, standard_input ? std::string(kStandardInputName) : *path};
   try {
-    scene.text =
-        standard_input
-            ? ReadStandardInput(kStandardInputName, "the scene (TOML)", kMaxSceneFileBytes)
-            : ReadInputFile(*path, "the scene file (TOML)", kMaxSceneFileBytes);
+    scene.text = standard_input
+                     ? ReadStandardInput(kStandardInputName, "the scene (TOML)", kMaxSceneFileBytes)
+                     : ReadInputFile(*path, "the scene file (TOML)", kMaxSceneFileBytes);
   } catch (const InputError& e) {
     throw SceneError(e.what());
   }

@@ -12,9 +12,12 @@
 namespace gyrophase {
 
 struct RealRoot {
-  double value = 0.0;  // the root, refined to full double precision (round-to-nearest of an
-                       // isolating interval of relative width 2^-64)
-  double lower = 0.0;  // an isolating interval [lower, upper] (rounded outward)
+  double value = 0.0;  // the root to full double precision: for a root where p changes sign,
+                       // the one toward zero of the two adjacent doubles around it (exact sign
+                       // tests); else the midpoint of an isolating interval of relative width
+                       // 2^-64, truncated to a double
+  double lower = 0.0;  // an isolating interval [lower, upper] (rounded outward; for a sign
+                       // change, the two adjacent doubles around the root)
   double upper = 0.0;
   int multiplicity = 1;
 };

@@ -2,6 +2,8 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <limits>
 
 #include "io/toml_reader.h"
@@ -106,7 +108,8 @@ SweepAxis ParseVary(std::string_view text, std::string_view origin) {
   if (!stop || !std::isfinite(*stop)) Fail(origin, text, "stop is not a finite number");
   const std::string_view count_text = Trim(parts[2]);
   std::size_t count = 0;
-  const auto parsed = std::from_chars(count_text.data(), count_text.data() + count_text.size(), count);
+  const auto parsed =
+      std::from_chars(count_text.data(), count_text.data() + count_text.size(), count);
   if (parsed.ec != std::errc() || parsed.ptr != count_text.data() + count_text.size() ||
       count < 1 || count > kMaxAxisValues)
     Fail(origin, text, "count is not an integer in 1..1000000");
@@ -129,6 +132,11 @@ SweepAxis ParseVary(std::string_view text, std::string_view origin) {
               ? std::exp(std::log(*start) + (std::log(*stop) - std::log(*start)) * f)
               : *start + (*stop - *start) * f;
     }
+    // The 15-digit decimal nearest the value (within 5e-16 of it): 0.01:0.03:5 gives 0.02 as
+    // the user would write it, not 0.019999999999999997.
+    char digits[32];
+    std::snprintf(digits, sizeof digits, "%.15g", x);
+    x = std::strtod(digits, nullptr);
     axis.values.push_back({ShortestDecimal(x), x});
   }
   return axis;

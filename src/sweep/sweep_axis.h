@@ -7,7 +7,8 @@
 //                           strings, arrays: any TOML value the key takes)
 // count is 1..kMaxAxisValues (1: start alone, which must then equal stop). The endpoints are
 // exactly start and stop; the values in between are start + (stop − start)·i/(count − 1)
-// (in log space for :log). KEY is a dotted scene key (suspension.filter.T4), checked by the
+// (in log space for :log), rounded to 15 significant digits (0.01:0.03:5 gives 0.02, as a user
+// writes it, rather than 0.019999999999999997). KEY is a dotted scene key (suspension.filter.T4), checked by the
 // scene reader when the points are read; a key of the [sweep] table itself is refused here.
 // Malformed SPECs are InputErrors naming the origin ("--vary" or FILE:LINE), KEY, SPEC and
 // what is allowed.

@@ -34,8 +34,8 @@ std::string EmitScript(const EmitRequest& r) {
   const std::string exe = ShellQuote(r.executable);
   const std::string sweep = exe + " sweep" + Joined(r.arguments);
   const std::string parts = ShellQuote(r.parts);
-  const std::string merge = exe + " sweep-merge " + parts + "/part-*-of-" + n + ".json -o " +
-                            ShellQuote(r.output);
+  const std::string merge =
+      exe + " sweep-merge " + parts + "/part-*-of-" + n + ".json -o " + ShellQuote(r.output);
   std::ostringstream s;
   s << "#!/usr/bin/env bash\n"
     << "# gyrophase sweep, request " << r.request_hash << "\n";
@@ -64,14 +64,16 @@ std::string EmitScript(const EmitRequest& r) {
     << n << "\" -o " << parts << "/part-\"${SLURM_ARRAY_TASK_ID}\"-of-" << n << ".json\n"
     << "GYROPHASE_SHARD\n"
     << ")\n"
-    << "merge=$(sbatch --parsable --job-name=" << name << "-merge --dependency=afterok:\"${array%%;*}\""
+    << "merge=$(sbatch --parsable --job-name=" << name
+    << "-merge --dependency=afterok:\"${array%%;*}\""
     << " --output=" << parts << "/slurm-merge-%j.out <<'GYROPHASE_MERGE'\n"
     << "#!/usr/bin/env bash\n"
     << "set -euo pipefail\n"
     << "exec " << merge << "\n"
     << "GYROPHASE_MERGE\n"
     << ")\n"
-    << "echo \"submitted the array ${array%%;*} (" << n << " shards) and the merge ${merge%%;*}\"\n";
+    << "echo \"submitted the array ${array%%;*} (" << n
+    << " shards) and the merge ${merge%%;*}\"\n";
   return s.str();
 }
 

@@ -27,8 +27,7 @@ SweepRow PointRow(const SweepColumns& columns, const SweepRequest& request, std:
   const std::vector<std::size_t> c = request.Coordinates(point);
   for (std::size_t i = 0; i < request.axes.size(); ++i) {
     const SweepValue& v = request.axes[i].values[c[i]];
-    columns.Set(row, request.axes[i].key,
-                v.number ? SweepCell(*v.number) : SweepCell(v.toml));
+    columns.Set(row, request.axes[i].key, v.number ? SweepCell(*v.number) : SweepCell(v.toml));
   }
   columns.Set(row, "result", std::string(ToString(quantity)));
   columns.Set(row, "status", std::string("ok"));
@@ -50,11 +49,10 @@ char VerdictLetter(StabilityVerdict v) {
 std::string ClosedLoop(const Scene& scene, const SweepColumns& columns, const SweepRow& base,
                        std::vector<SweepRow>* rows) {
   const Suspension suspension = MakeSuspension(scene);
-  const SpinUpAnalysis a = AnalyzeSpinUp(suspension, {scene.spin.rho, scene.spin.sigma});
   std::string signature;
   const char* axes[] = {"x", "y", "z"};
   for (std::size_t i = 0; i < 3; ++i) {
-    const ClosedLoopStability& s = a.closed_loop[i];
+    const ClosedLoopStability s = AnalyzeClosedLoop(suspension.Axis(static_cast<int>(i)));
     signature += VerdictLetter(s.verdict);
     if (!rows) continue;
     SweepRow row = base;
@@ -101,7 +99,8 @@ std::string Speeds(const Scene& scene, const SweepColumns& columns, const SweepR
     SweepRow row = head;
     columns.Set(row, "speed", static_cast<std::int64_t>(i));
     columns.Set(row, "omega", s.omega);
-    columns.Set(row, "stability", holds ? std::string(ToString(s.stability)) : std::string("invalid"));
+    columns.Set(row, "stability",
+                holds ? std::string(ToString(s.stability)) : std::string("invalid"));
     columns.Set(row, "multiplicity", static_cast<std::int64_t>(s.multiplicity));
     columns.Set(row, "slope", s.slope);
     columns.Set(row, "regime_valid", ValidityAtSpeed(scene, suspension, s.omega).AllOk());

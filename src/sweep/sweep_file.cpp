@@ -96,7 +96,8 @@ std::optional<SweepTableSpec> ReadSweepTable(std::string_view text, const std::s
       Eigen::Vector3d n;
       for (int i = 0; i < 3; ++i) {
         const auto x = xyz[i].Number();
-        if (!x || !std::isfinite(*x)) table->Fail("drift_from", "a coordinate is not a finite number", allowed);
+        if (!x || !std::isfinite(*x))
+          table->Fail("drift_from", "a coordinate is not a finite number", allowed);
         n[i] = *x;
       }
       if (!(n.norm() > 0.0)) table->Fail("drift_from", "a start point is zero", allowed);
@@ -163,7 +164,8 @@ std::vector<SweepAxis> ParsePoints(std::string_view csv, const std::string& file
       axes[i].values.push_back(std::move(v));
     }
   }
-  if (axes.empty()) throw InputError(file + ": no header; allowed: a header of scene keys, then points");
+  if (axes.empty())
+    throw InputError(file + ": no header; allowed: a header of scene keys, then points");
   if (axes.front().values.empty())
     throw InputError(file + ": no points; allowed: one point per line after the header");
   return axes;

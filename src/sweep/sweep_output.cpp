@@ -36,12 +36,9 @@ nlohmann::json RowsJson(const std::vector<SweepRow>& rows) {
 }
 
 nlohmann::json ProvenanceJson(const SweepProvenance& p) {
-  return {{"gyrophase", p.version},
-          {"scene", p.scene},
-          {"scene_sha256", p.scene_sha256},
-          {"set", p.overrides},
-          {"request_hash", p.request_hash},
-          {"request", nlohmann::json::parse(p.request)}};
+  return {{"gyrophase", p.version},         {"scene", p.scene},
+          {"scene_sha256", p.scene_sha256}, {"set", p.overrides},
+          {"request_hash", p.request_hash}, {"request", nlohmann::json::parse(p.request)}};
 }
 
 nlohmann::json ColumnsJson(const std::vector<SweepColumn>& columns) {
@@ -74,7 +71,8 @@ std::vector<SweepRow> RowsOf(const nlohmann::json& j, std::size_t width, const s
   std::vector<SweepRow> rows;
   rows.reserve(j.size());
   for (const nlohmann::json& r : j) {
-    if (!r.is_array() || r.size() != width) Damaged(file, "a row does not have one cell per column");
+    if (!r.is_array() || r.size() != width)
+      Damaged(file, "a row does not have one cell per column");
     SweepRow row;
     row.reserve(width);
     for (const nlohmann::json& c : r) row.push_back(CellOf(c, file));
@@ -87,8 +85,7 @@ std::vector<SweepRow> RowsOf(const nlohmann::json& j, std::size_t width, const s
 
 std::string SweepCsv(const std::vector<SweepColumn>& columns, const std::vector<SweepRow>& rows) {
   std::string out;
-  for (std::size_t i = 0; i < columns.size(); ++i)
-    out += (i ? "," : "") + CsvCell(columns[i].name);
+  for (std::size_t i = 0; i < columns.size(); ++i) out += (i ? "," : "") + CsvCell(columns[i].name);
   out += '\n';
   for (const SweepRow& row : rows) {
     for (std::size_t i = 0; i < row.size(); ++i) {
@@ -159,7 +156,8 @@ ParsedPart ParsePart(std::string_view text, const std::string& file) {
       Damaged(file, "its shard is out of range");
     const nlohmann::json& point_rows = j.at("point_rows");
     const nlohmann::json& boundary_rows = j.at("boundary_rows");
-    if (Sha256Of(point_rows.dump() + boundary_rows.dump()) != j.at("rows_sha256").get<std::string>())
+    if (Sha256Of(point_rows.dump() + boundary_rows.dump()) !=
+        j.at("rows_sha256").get<std::string>())
       Damaged(file, "its rows do not match rows_sha256");
     out.part.point_rows = RowsOf(point_rows, out.columns.size(), file);
     out.part.boundary_rows = RowsOf(boundary_rows, out.columns.size(), file);

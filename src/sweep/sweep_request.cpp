@@ -11,7 +11,7 @@ namespace gyrophase::sweep {
 namespace {
 
 constexpr std::array<std::string_view, 5> kNames = {"closed_loop", "speeds", "topology", "drift",
-                                                      "validate"};
+                                                    "validate"};
 
 std::string_view SpacingName(AxisSpacing s) {
   switch (s) {
@@ -74,8 +74,9 @@ void CheckRequest(const SweepRequest& request) {
         "sweep: nothing varies; allowed: at least one --vary KEY=SPEC, a --points FILE.csv or a "
         "[sweep] vary list");
   if (request.compute.empty())
-    throw InputError("sweep: nothing to compute; allowed: --compute WHAT[,WHAT...] with WHAT one of " +
-                     std::string(kQuantityNames));
+    throw InputError(
+        "sweep: nothing to compute; allowed: --compute WHAT[,WHAT...] with WHAT one of " +
+        std::string(kQuantityNames));
   std::set<std::string> keys;
   for (const SweepAxis& a : request.axes)
     if (!keys.insert(a.key).second)
@@ -90,8 +91,9 @@ void CheckRequest(const SweepRequest& request) {
     for (const SweepAxis& a : request.axes) {
       if (a.values.empty()) throw InputError("sweep: --vary " + a.key + " has no values");
       if (n > kMaxSweepPoints / a.values.size())
-        throw InputError("sweep: the grid of the --vary axes has more than 10000000 points; "
-                         "allowed: at most 10000000 (split it with --shard or coarsen it)");
+        throw InputError(
+            "sweep: the grid of the --vary axes has more than 10000000 points; "
+            "allowed: at most 10000000 (split it with --shard or coarsen it)");
       n *= a.values.size();
     }
   }
@@ -119,8 +121,9 @@ void CheckRequest(const SweepRequest& request) {
       numeric = numeric || all;
     }
     if (!numeric)
-      throw InputError("--refine: no --vary axis has two or more numbers; allowed: a numeric axis "
-                       "to bisect along");
+      throw InputError(
+          "--refine: no --vary axis has two or more numbers; allowed: a numeric axis "
+          "to bisect along");
   }
   if (request.Computes(SweepQuantity::kValidate)) ValidateValidationOptions(request.validate);
 }
@@ -170,8 +173,7 @@ std::string CanonicalRequest(const SweepRequest& request, std::string_view versi
 
 std::string RequestHash(const SweepRequest& request, std::string_view version) {
   const std::string text = CanonicalRequest(request, version);
-  return io::Sha256Hex(
-      std::span(reinterpret_cast<const std::uint8_t*>(text.data()), text.size()));
+  return io::Sha256Hex(std::span(reinterpret_cast<const std::uint8_t*>(text.data()), text.size()));
 }
 
 }  // namespace gyrophase::sweep

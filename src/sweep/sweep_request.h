@@ -41,8 +41,8 @@ struct SweepRequest {
   std::string scene_source;  // its path in messages ("default", "<stdin>", a file)
   std::vector<std::string> overrides;  // --set KEY=VALUE over the base scene, in order
   std::vector<SweepAxis> axes;
-  bool list = false;  // axes are the columns of a point list (all of one length)
-  std::string points_sha256;  // of the --points file (list), for the request hash
+  bool list = false;                   // axes are the columns of a point list (all of one length)
+  std::string points_sha256;           // of the --points file (list), for the request hash
   std::vector<SweepQuantity> compute;  // distinct, in the order of SweepQuantity
   // drift: start points in body axes (not normalised); empty: the scene's [spin] n.
   std::vector<Eigen::Vector3d> drift_from;

@@ -88,7 +88,8 @@ SweepPart RunShard(const SweepEvaluator& evaluator, ShardSpec shard, int jobs) {
   SliceOf(shard, request.PointCount(), part.first_point, part.end_point);
   const std::size_t n = part.end_point - part.first_point;
   std::vector<PointResult> results(n);
-  ParallelFor(n, jobs, [&](std::size_t i) { results[i] = evaluator.Evaluate(part.first_point + i); });
+  ParallelFor(n, jobs,
+              [&](std::size_t i) { results[i] = evaluator.Evaluate(part.first_point + i); });
   for (PointResult& r : results)
     for (SweepRow& row : r.rows) part.point_rows.push_back(std::move(row));
   if (!request.refine) return part;
@@ -103,9 +104,8 @@ SweepPart RunShard(const SweepEvaluator& evaluator, ShardSpec shard, int jobs) {
           p + strides[a] >= part.end_point)
         outside.push_back(p + strides[a]);
   std::vector<std::string> outside_signatures(outside.size());
-  ParallelFor(outside.size(), jobs, [&](std::size_t i) {
-    outside_signatures[i] = evaluator.SignatureAt(outside[i]);
-  });
+  ParallelFor(outside.size(), jobs,
+              [&](std::size_t i) { outside_signatures[i] = evaluator.SignatureAt(outside[i]); });
   std::map<std::size_t, std::string> beyond;
   for (std::size_t i = 0; i < outside.size(); ++i) beyond[outside[i]] = outside_signatures[i];
   const auto signature = [&](std::size_t p) -> const std::string& {
@@ -129,7 +129,8 @@ SweepPart RunShard(const SweepEvaluator& evaluator, ShardSpec shard, int jobs) {
 
 std::vector<SweepRow> Assemble(const std::vector<SweepPart>& parts) {
   std::vector<SweepRow> rows;
-  for (const SweepPart& p : parts) rows.insert(rows.end(), p.point_rows.begin(), p.point_rows.end());
+  for (const SweepPart& p : parts)
+    rows.insert(rows.end(), p.point_rows.begin(), p.point_rows.end());
   for (const SweepPart& p : parts)
     rows.insert(rows.end(), p.boundary_rows.begin(), p.boundary_rows.end());
   return rows;

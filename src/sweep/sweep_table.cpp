@@ -17,11 +17,13 @@ std::size_t SweepColumns::Index(std::string_view name) const {
 }
 
 SweepColumns::SweepColumns(const SweepRequest& request) {
-  Add("point", "", "index of the point: row-major over the grid (first key slowest) or the row "
-                   "of the point list, from 0; empty on a boundary row");
+  Add("point", "",
+      "index of the point: row-major over the grid (first key slowest) or the row "
+      "of the point list, from 0; empty on a boundary row");
   for (const SweepAxis& a : request.axes)
     Add(a.key, "as the scene key", "the value of scene key " + a.key);
-  Add("result", "", "what the row reports: closed_loop, speeds, topology, drift, validate, boundary");
+  Add("result", "",
+      "what the row reports: closed_loop, speeds, topology, drift, validate, boundary");
   Add("status", "", "ok, or error where the quantity is not defined at the point (see message)");
   Add("message", "", "why the quantity is not defined (status error); empty when ok");
   if (request.refine) {
