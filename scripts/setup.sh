@@ -11,7 +11,7 @@ packages=(
   libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev libavfilter-dev
-  libssl-dev chromium libxml2-utils clang-format clang
+  libssl-dev chromium libxml2-utils clang-format clang parallel
   libcairo2-dev poppler-utils librsvg2-bin ghostscript texlive-latex-base
 )
 

@@ -50,7 +50,24 @@ std::string_view Trim(std::string_view s) {
   return s;
 }
 
+std::string ValueText(const io::TomlValue& value) {
+  if (value.IsNumber()) return ShortestDecimal(*value.Number());
+  if (!value.IsArray()) return value.Shown();
+  std::string text = "[";
+  const std::vector<io::TomlValue> elements = value.Elements();
+  for (std::size_t i = 0; i < elements.size(); ++i)
+    text += (i ? ", " : "") + ValueText(elements[i]);
+  return text + "]";
+}
+
 }  // namespace
+
+SweepValue SweepValueOf(const io::TomlValue& value) {
+  SweepValue v;
+  if (value.IsNumber()) v.number = value.Number();
+  v.toml = ValueText(value);
+  return v;
+}
 
 std::string ShortestDecimal(double value) {
   if (std::isnan(value)) return "nan";
@@ -85,15 +102,9 @@ SweepAxis ParseVary(std::string_view text, std::string_view origin) {
     if (elements.empty()) Fail(origin, text, "an empty list");
     if (elements.size() > kMaxAxisValues) Fail(origin, text, "more than 1000000 values");
     for (const io::TomlValue& e : elements) {
-      SweepValue v;
-      if (e.IsNumber()) {
-        v.number = e.Number();
-        v.toml = ShortestDecimal(*v.number);
-      } else {
-        v.toml = e.Shown();
-        if (v.toml.find("…") != std::string::npos)
-          Fail(origin, text, "an element longer than 80 characters");
-      }
+      SweepValue v = SweepValueOf(e);
+      if (v.toml.find("…") != std::string::npos)
+        Fail(origin, text, "an element longer than 80 characters");
       axis.values.push_back(std::move(v));
     }
     return axis;

@@ -19,6 +19,10 @@
 #include <string_view>
 #include <vector>
 
+namespace gyrophase::io {
+class TomlValue;
+}
+
 namespace gyrophase::sweep {
 
 inline constexpr std::size_t kMaxAxisValues = 1'000'000;
@@ -29,6 +33,10 @@ struct SweepValue {
   std::string toml;
   std::optional<double> number;
 };
+
+// A TOML value as a sweep value: a number as ShortestDecimal, an array of numbers (to any
+// depth) as [a, b, c] with ShortestDecimal elements, anything else as TomlValue::Shown.
+SweepValue SweepValueOf(const io::TomlValue& value);
 
 enum class AxisSpacing { kLinear, kLog, kList };
 

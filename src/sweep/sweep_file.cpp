@@ -154,14 +154,7 @@ std::vector<SweepAxis> ParsePoints(std::string_view csv, const std::string& file
         throw InputError(where + ": " + axes[i].key + " = " + cell +
                          ": not one TOML value; allowed: a number, a \"string\" or an [array] "
                          "(quote a cell that holds commas)");
-      SweepValue v;
-      if (value->IsNumber()) {
-        v.number = value->Number();
-        v.toml = ShortestDecimal(*v.number);
-      } else {
-        v.toml = value->Shown();
-      }
-      axes[i].values.push_back(std::move(v));
+      axes[i].values.push_back(SweepValueOf(*value));
     }
   }
   if (axes.empty())

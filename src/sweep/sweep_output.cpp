@@ -57,7 +57,7 @@ std::string Sha256Of(const std::string& text) {
                    "; allowed: a part written by gyrophase sweep --shard K/N");
 }
 
-SweepCell CellOf(const nlohmann::json& j, const std::string& file) {
+SweepCell CellOf(const nlohmann::ordered_json& j, const std::string& file) {
   if (j.is_null()) return std::monostate{};
   if (j.is_boolean()) return j.get<bool>();
   if (j.is_number_integer()) return j.get<std::int64_t>();
@@ -66,16 +66,16 @@ SweepCell CellOf(const nlohmann::json& j, const std::string& file) {
   Damaged(file, "a cell is neither null, a boolean, a number nor a string");
 }
 
-std::vector<SweepRow> RowsOf(const nlohmann::json& j, std::size_t width, const std::string& file) {
+std::vector<SweepRow> RowsOf(const nlohmann::ordered_json& j, std::size_t width, const std::string& file) {
   if (!j.is_array()) Damaged(file, "rows are not an array");
   std::vector<SweepRow> rows;
   rows.reserve(j.size());
-  for (const nlohmann::json& r : j) {
+  for (const nlohmann::ordered_json& r : j) {
     if (!r.is_array() || r.size() != width)
       Damaged(file, "a row does not have one cell per column");
     SweepRow row;
     row.reserve(width);
-    for (const nlohmann::json& c : r) row.push_back(CellOf(c, file));
+    for (const nlohmann::ordered_json& c : r) row.push_back(CellOf(c, file));
     rows.push_back(std::move(row));
   }
   return rows;
@@ -108,8 +108,6 @@ std::string SweepJson(const std::vector<SweepColumn>& columns, const std::vector
 
 std::string PartJson(const std::vector<SweepColumn>& columns, const SweepPart& part,
                      const SweepProvenance& provenance) {
-  const nlohmann::json point_rows = RowsJson(part.point_rows);
-  const nlohmann::json boundary_rows = RowsJson(part.boundary_rows);
   nlohmann::ordered_json j;
   j["format"] = kPartFormat;
   j["provenance"] = ProvenanceJson(provenance);
@@ -118,35 +116,39 @@ std::string PartJson(const std::vector<SweepColumn>& columns, const SweepPart& p
                 {"count", part.shard.count},
                 {"first_point", part.first_point},
                 {"end_point", part.end_point}};
-  j["point_rows"] = point_rows;
-  j["boundary_rows"] = boundary_rows;
-  j["rows_sha256"] = Sha256Of(point_rows.dump() + boundary_rows.dump());
+  j["point_rows"] = RowsJson(part.point_rows);
+  j["boundary_rows"] = RowsJson(part.boundary_rows);
+  j["content_sha256"] = Sha256Of(j.dump());
   return j.dump() + "\n";
 }
 
 ParsedPart ParsePart(std::string_view text, const std::string& file) {
-  nlohmann::json j;
+  nlohmann::ordered_json j;
   try {
-    j = nlohmann::json::parse(text);
+    j = nlohmann::ordered_json::parse(text);
   } catch (const nlohmann::json::exception&) {
     Damaged(file, "not JSON");
   }
   try {
     if (!j.is_object() || j.value("format", "") != kPartFormat) Damaged(file, "no part format");
+    nlohmann::ordered_json content = j;
+    content.erase("content_sha256");
+    if (Sha256Of(content.dump()) != j.at("content_sha256").get<std::string>())
+      Damaged(file, "its content does not match content_sha256");
     ParsedPart out;
-    const nlohmann::json& p = j.at("provenance");
+    const nlohmann::ordered_json& p = j.at("provenance");
     out.provenance.version = p.at("gyrophase").get<std::string>();
     out.provenance.scene = p.at("scene").get<std::string>();
     out.provenance.scene_sha256 = p.at("scene_sha256").get<std::string>();
     out.provenance.overrides = p.at("set").get<std::vector<std::string>>();
     out.provenance.request_hash = p.at("request_hash").get<std::string>();
-    out.provenance.request = p.at("request").dump();
+    out.provenance.request = nlohmann::json(p.at("request")).dump();
     if (Sha256Of(out.provenance.request) != out.provenance.request_hash)
       Damaged(file, "its request does not match its request_hash");
-    for (const nlohmann::json& c : j.at("columns"))
+    for (const nlohmann::ordered_json& c : j.at("columns"))
       out.columns.push_back({c.at("name").get<std::string>(), c.at("unit").get<std::string>(),
                              c.at("description").get<std::string>()});
-    const nlohmann::json& s = j.at("shard");
+    const nlohmann::ordered_json& s = j.at("shard");
     out.part.shard.index = s.at("index").get<std::size_t>();
     out.part.shard.count = s.at("count").get<std::size_t>();
     out.part.first_point = s.at("first_point").get<std::size_t>();
@@ -154,15 +156,10 @@ ParsedPart ParsePart(std::string_view text, const std::string& file) {
     if (out.part.shard.count < 1 || out.part.shard.count > kMaxShards ||
         out.part.shard.index >= out.part.shard.count || out.part.first_point > out.part.end_point)
       Damaged(file, "its shard is out of range");
-    const nlohmann::json& point_rows = j.at("point_rows");
-    const nlohmann::json& boundary_rows = j.at("boundary_rows");
-    if (Sha256Of(point_rows.dump() + boundary_rows.dump()) !=
-        j.at("rows_sha256").get<std::string>())
-      Damaged(file, "its rows do not match rows_sha256");
-    out.part.point_rows = RowsOf(point_rows, out.columns.size(), file);
-    out.part.boundary_rows = RowsOf(boundary_rows, out.columns.size(), file);
+    out.part.point_rows = RowsOf(j.at("point_rows"), out.columns.size(), file);
+    out.part.boundary_rows = RowsOf(j.at("boundary_rows"), out.columns.size(), file);
     return out;
-  } catch (const nlohmann::json::exception& e) {
+  } catch (const nlohmann::ordered_json::exception& e) {
     Damaged(file, std::string("a field is missing or of the wrong type (") + e.what() + ")");
   }
 }

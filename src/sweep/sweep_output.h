@@ -11,8 +11,8 @@
 // string "inf", "-inf" or "nan" (JSON has no such numbers), as in the CSV. "request" is the
 // canonical request (sweep_request.h), whose SHA-256 is "request_hash".
 // A part: {"format": "gyrophase sweep part", "provenance", "columns", "shard": {"index",
-// "count", "first_point", "end_point"}, "point_rows", "boundary_rows", "rows_sha256"}, the last
-// the SHA-256 of the rows' JSON text: a part that does not match it is damaged.
+// "count", "first_point", "end_point"}, "point_rows", "boundary_rows", "content_sha256"}, the
+// last the SHA-256 of the part's JSON text without it: a part that does not match is damaged.
 
 #include <cstdint>
 #include <string>
