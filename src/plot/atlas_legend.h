@@ -1,0 +1,49 @@
+#pragma once
+// The legend of the atlas figures (atlas_figure.h): plot_axes.h legend rows stacked above the
+// plot, entries wrapped to the next row where a row would exceed the width given, each row
+// right-aligned. An entry may be a swatch of a category fill (category_fills.h): a square of
+// side kSwatchSidePt with the fill, its hatching and a muted rim, in the sample's place.
+//
+// Rows are kAtlasLegendRowGapPt apart (more than the 1.5 pt background each row draws about
+// itself, so that no row's background covers the row above).
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "figure/figure.h"
+#include "figure/figure_style.h"
+#include "figure/text_layout.h"
+#include "plot/category_fills.h"
+#include "plot/plot_axes.h"
+
+namespace gyrophase::plot {
+
+inline constexpr double kSwatchSidePt = 6.5;
+inline constexpr double kAtlasLegendRowGapPt = 3.0;
+
+struct AtlasLegendEntry {
+  std::string text;
+  std::optional<figure::Stroke> line;         // a line sample
+  std::optional<figure::MarkerStyle> marker;  // a marker sample (over the line sample)
+  std::optional<CategoryFill> swatch;         // instead of line and marker
+};
+
+struct AtlasLegendLayout {
+  std::vector<std::vector<AtlasLegendEntry>> rows;  // top row first
+  double height = 0.0;                              // points, from the top row's top
+  bool too_wide = false;  // an entry alone is wider than the width allowed
+};
+
+// The entries in rows of at most `max_width_pt` (an entry wider than that gets a row of its
+// own, and too_wide is set).
+AtlasLegendLayout WrapAtlasLegend(const std::vector<AtlasLegendEntry>& entries, double max_width_pt,
+                                  const figure::FigureStyle& style, const figure::FontSet& fonts);
+
+// Draws the rows with the top row's box top at `top` and each row's box ending at `right`
+// (page points), its left edge clamped to `left` at the least.
+void DrawAtlasLegend(figure::Figure& figure, const AtlasLegendLayout& layout, double left,
+                     double right, double top, const figure::FigureStyle& style,
+                     const figure::FontSet& fonts);
+
+}  // namespace gyrophase::plot
