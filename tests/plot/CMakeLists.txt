@@ -5,5 +5,5 @@ gyrophase_add_test(test_plot
   LIBS gyrophase_plot)
 # Figure builders rendered and checked pixel by pixel (both backends).
 gyrophase_add_test(test_plot_render SOURCES portrait_figure_test.cpp spinup_figure_test.cpp
-  layout_matrix_test.cpp portrait_inset_test.cpp spinup_layout_test.cpp
+  layout_matrix_test.cpp portrait_inset_test.cpp spinup_layout_test.cpp atlas_figure_test.cpp
   LIBS gyrophase_plot gyrophase_pipeline gyrophase_render gyrophase_io)
