@@ -36,8 +36,9 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kFoldX = 0.04, kFoldY = 100.0;
 
 // y = kFoldY ± scale·√(kFoldX − x) on x ∈ [0, kFoldX] (stable +, unstable −), meeting at the
-// fold; a second stable branch y = 20 + 2000 x over the same range. `y_scale` multiplies every y.
-AtlasCurveData FoldCurves(double y_scale = 1.0) {
+// fold; a second stable branch y = 20 + 2000 x over the same range. `y_scale` multiplies every y;
+// `x_log` moves every x by +0.001 and draws x on a log axis.
+AtlasCurveData FoldCurves(double y_scale = 1.0, bool x_log = false) {
   AtlasCurveData data;
   data.x_label = "ρ (m)";
   data.y_label = "Ω (rad/s)";
@@ -45,14 +46,15 @@ AtlasCurveData FoldCurves(double y_scale = 1.0) {
   AtlasCurveData::Series unstable{"unstable speed", false, {{}}};
   constexpr int kPoints = 21;
   for (int i = 0; i < kPoints; ++i) {
-    const double x = kFoldX * i / (kPoints - 1.0);
+    const double x = kFoldX * i / (kPoints - 1.0), shown = x_log ? x + 0.001 : x;
     const double r = 1000.0 * std::sqrt(kFoldX - x);
-    stable.branches[0].emplace_back(x, y_scale * (kFoldY + r));
-    unstable.branches[0].emplace_back(x, y_scale * (kFoldY - r));
-    stable.branches[1].emplace_back(x, y_scale * (20.0 + 2000.0 * x));
+    stable.branches[0].emplace_back(shown, y_scale * (kFoldY + r));
+    unstable.branches[0].emplace_back(shown, y_scale * (kFoldY - r));
+    stable.branches[1].emplace_back(shown, y_scale * (20.0 + 2000.0 * x));
   }
   data.series = {stable, unstable};
-  data.marks = {{kFoldX, y_scale * kFoldY}};
+  data.x_log = x_log;
+  data.marks = {{x_log ? kFoldX + 0.001 : kFoldX, y_scale * kFoldY}};
   data.mark_label = "fold";
   return data;
 }
@@ -151,19 +153,25 @@ void MaybeWritePng(const figure::Figure& f, const std::string& name) {
 }
 
 TEST(AtlasFigure, CurveLayoutIsCleanOnEveryPageAndStyle) {
-  for (const double y_scale : {1.0, 1e5}) {  // 1e5: a "×10ᵏ" factor above the y axis
+  struct Variant {
+    const char* name;
+    double y_scale;
+    bool x_log;
+  };
+  // ×1e5: a "×10ᵏ" factor above the y axis, beside the legend.
+  constexpr Variant kVariants[] = {{"", 1.0, false}, {"_scaled", 1e5, false}, {"_log", 1.0, true}};
+  for (const Variant& v : kVariants) {
     for (const PageSize& page : kPages) {
       for (const figure::StyleName style : {figure::StyleName::kPaper, figure::StyleName::kColor}) {
         const figure::Figure f =
-            AtlasCurveFigure(FoldCurves(y_scale), OptionsFor(page, style, 100));
-        const std::string where = std::string(page.name) + " " + figure::ToString(style) + " y×" +
-                                  std::to_string(y_scale);
-        ExpectCleanLayout(f, where);
-        MaybeWritePng(f, "curve_" + std::string(page.name) + "_" + figure::ToString(style) +
-                             (y_scale == 1.0 ? "" : "_scaled") + ".png");
+            AtlasCurveFigure(FoldCurves(v.y_scale, v.x_log), OptionsFor(page, style, 100));
+        const std::string name =
+            "curve_" + std::string(page.name) + "_" + figure::ToString(style) + v.name;
+        ExpectCleanLayout(f, name);
+        MaybeWritePng(f, name + ".png");
         const std::vector<std::string> texts = Texts(f);
         for (const char* t : {"stable speed", "unstable speed", "fold", "ρ (m)", "Ω (rad/s)"})
-          EXPECT_TRUE(Has(texts, t)) << where << " " << t;
+          EXPECT_TRUE(Has(texts, t)) << name << " " << t;
       }
     }
   }
