@@ -26,6 +26,7 @@ constexpr double kAboveLegendPt = 1.5 + kPageMarginPt;
 constexpr double kNoLegendTopPt = 12.0;
 constexpr double kFactorGapPt = 4.0;  // between a "×10ᵏ" factor and the legend
 constexpr double kCellOverlapPt = 0.5;
+constexpr int kLayoutPasses = 4;  // area ↔ legend grid refinements
 
 constexpr double kEmphasisedWidthPt = 1.0;
 constexpr double kPlainWidthPt = 0.9;
@@ -100,7 +101,10 @@ AtlasLayout LayOut(const figure::Page& page, const Axis& x, const Axis& y,
                    const figure::FontSet& fonts, const char* name) {
   AtlasLayout layout;
   double right = page.WidthPt() - kPageMarginPt;
-  for (int pass = 0; pass < 3; ++pass) {
+  const auto same_grid = [](const AtlasLegendLayout& a, const AtlasLegendLayout& b) {
+    return a.rows.size() == b.rows.size() && a.column_widths.size() == b.column_widths.size();
+  };
+  for (int pass = 0; pass < kLayoutPasses; ++pass) {
     layout.legend = WrapAtlasLegend(entries, right - layout.legend_left, style, fonts);
     const double top_pt = layout.legend.rows.empty()
                               ? kNoLegendTopPt
@@ -115,15 +119,22 @@ AtlasLayout LayOut(const figure::Page& page, const Axis& x, const Axis& y,
     // lowest row: the legend starts right of it.
     figure::Figure scratch;
     PlotAxes(layout.area, x, y, style, fonts).Draw(scratch, style, fonts);
-    layout.legend_left = kPageMarginPt;
+    double left = kPageMarginPt;
     for (const figure::Item& item : scratch.items) {
       const auto* text = std::get_if<figure::Text>(&item);
       if (text && text->anchor.y() > layout.area.y + layout.area.height &&
           text->utf8.rfind("×10", 0) == 0)
-        layout.legend_left =
-            std::max(layout.legend_left,
-                     text->anchor.x() + TextWidthPt(fonts, text->font, text->utf8, text->size_pt) +
-                         kFactorGapPt);
+        left = std::max(left, text->anchor.x() +
+                                  TextWidthPt(fonts, text->font, text->utf8, text->size_pt) +
+                                  kFactorGapPt);
+    }
+    layout.legend_left = left;
+    // Done when the grid for the area's width has the rows and columns the area was made for
+    // (then its height, and so the area, stay the same).
+    const AtlasLegendLayout refit = WrapAtlasLegend(entries, right - left, style, fonts);
+    if (same_grid(refit, layout.legend)) {
+      layout.legend = refit;
+      break;
     }
   }
   return layout;

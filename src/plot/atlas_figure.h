@@ -24,12 +24,13 @@
 // are small ink discs with a background rim, over the cells.
 //
 // Both: axes, ticks and labels as the spin-up figure (plot_axes.h). The legend sits above the
-// plot, right-aligned with it, in rows (the spin-up figure's one-row legend, wrapped at the
-// width from the page margin to the plot's right edge): series (line and marker sample), then
+// plot in a grid right-aligned with it (atlas_legend.h: the spin-up figure's one-row legend
+// while it fits, else aligned columns, as many as fit from the page margin, or from a "×10ᵏ"
+// factor above the y axis, to the plot's right edge): series (line and marker sample), then
 // the marks (mark_label); or each category with a swatch of its fill, then "no data" where a
 // cell has none, then "boundary" where there are boundary points. Series or marks with an
 // empty label have no entry. Figure::notes say when categories share fills (more categories
-// than the style has fills).
+// than the style has fills) and when a legend entry is wider than the page.
 //
 // Failure: InputError (model/error.h) for data that cannot be drawn: no point at all, a
 // non-finite coordinate, x <= 0 (y <= 0) on a log axis; for a map also a grid of fewer than

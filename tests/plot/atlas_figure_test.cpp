@@ -197,6 +197,19 @@ TEST(AtlasFigure, MapLayoutIsCleanOnEveryPageAndStyle) {
       EXPECT_EQ(testing::InkedBorderPixels(image, figure::kWhite), 0) << where;
     }
   }
+  // Long category names and a log y axis: the legend in one column where two do not fit.
+  AtlasMapData data = ThreeCategoryMap();
+  data.categories = {"4 centres, 2 saddles, homoclinic", "2 centres, 1 saddle",
+                     "2 stable speeds, 1 unstable"};
+  data.y_log = true;
+  for (double& v : data.y) v += 10.0;
+  for (Eigen::Vector2d& p : data.boundary) p.y() = std::sqrt((p.y() - 15.0) * (p.y() + 35.0));
+  for (const PageSize& page : kPages) {
+    const figure::Figure f = AtlasMapFigure(data, OptionsFor(page, figure::StyleName::kPaper, 100));
+    ExpectCleanLayout(f, std::string("long names ") + page.name);
+    MaybeWritePng(f, "map_long_" + std::string(page.name) + ".png");
+    EXPECT_TRUE(Has(Texts(f), data.categories[0])) << page.name;
+  }
   MaybeWritePng(AtlasMapFigure(ThreeCategoryMap()), "atlas_map.png");
   MaybeWritePng(AtlasMapFigure(ThreeCategoryMap(), OptionsFor(kPages[0], figure::StyleName::kColor,
                                                               figure::kDefaultDpi)),
@@ -263,7 +276,43 @@ TEST(AtlasFigure, EachCellCentreShowsItsCategoryFill) {
       }
     }
     EXPECT_EQ(checked, kNx * kNy - 4);
+    // Across each edge between horizontal neighbours of different categories (halfway between
+    // their x in log10), 2 px either side: the left and the right cell's fill.
+    int edges = 0;
+    for (int ix = 0; ix + 1 < kNx; ++ix) {
+      for (int iy = 0; iy < kNy; ++iy) {
+        const int a = CategoryAt(ix, iy), b = CategoryAt(ix + 1, iy);
+        if (a < 0 || b < 0 || a == b) continue;
+        const double edge = 0.5 * (std::log10(data.x[ix]) + std::log10(data.x[ix + 1]));
+        const double px = frame.x + frame.width * (edge - lx0) / (lx1 - lx0);
+        const double py = frame.y + frame.height * (data.y[iy] - y0) / (y1 - y0);
+        const testing::PixelPoint at = testing::ToPixel(px, py, o.dpi, image.height);
+        const auto& fills = style == figure::StyleName::kPaper ? paper : color;
+        const int row = int(std::lround(at.y));
+        EXPECT_TRUE(testing::Near(image.Pixel(int(std::floor(at.x)) - 2, row), fills[a], 2))
+            << ix << "," << iy;
+        EXPECT_TRUE(testing::Near(image.Pixel(int(std::ceil(at.x)) + 2, row), fills[b], 2))
+            << ix << "," << iy;
+        ++edges;
+      }
+    }
+    EXPECT_GT(edges, 5);
   }
+}
+
+TEST(AtlasFigure, CellEdgesLieHalfwayBetweenGridValues) {
+  const std::vector<double> linear = CellEdges({0.0, 1.0, 3.0}, false);
+  const std::vector<double> expected_linear = {-0.5, 0.5, 2.0, 4.0};
+  ASSERT_EQ(linear.size(), expected_linear.size());
+  for (std::size_t i = 0; i < linear.size(); ++i) EXPECT_NEAR(linear[i], expected_linear[i], 1e-12);
+  // On a log axis halfway in log10: 10^-0.5, 10^0.5, 10^1.5 (between 10 and 100), 10^2.5.
+  const std::vector<double> log = CellEdges({1.0, 10.0, 100.0}, true);
+  const std::vector<double> expected_log = {std::sqrt(0.1), std::sqrt(10.0), std::sqrt(1000.0),
+                                            std::sqrt(1e5)};
+  ASSERT_EQ(log.size(), expected_log.size());
+  for (std::size_t i = 0; i < log.size(); ++i) EXPECT_NEAR(log[i], expected_log[i], 1e-12 * log[i]);
+  EXPECT_THROW(CellEdges({1.0}, false), InputError);
+  EXPECT_THROW(CellEdges({0.0, 1.0}, true), InputError);
 }
 
 // Categories beyond the style's distinct fills: hatched fills, then a note that fills repeat.
