@@ -55,14 +55,16 @@ std::string Inches(double value) {
   return buffer;
 }
 
+// Throws InputError naming the point (`what()`, built only then) when it cannot be drawn.
+template <class What>
 void RequireDrawable(const Eigen::Vector2d& p, bool x_log, bool y_log, const char* figure,
-                     const std::string& what) {
+                     const What& what) {
   if (!std::isfinite(p.x()) || !std::isfinite(p.y()))
-    throw InputError(Where(figure, what + " has a non-finite coordinate"));
+    throw InputError(Where(figure, what() + " has a non-finite coordinate"));
   if (x_log && !(p.x() > 0.0))
-    throw InputError(Where(figure, what + " has x <= 0 on a log x axis"));
+    throw InputError(Where(figure, what() + " has x <= 0 on a log x axis"));
   if (y_log && !(p.y() > 0.0))
-    throw InputError(Where(figure, what + " has y <= 0 on a log y axis"));
+    throw InputError(Where(figure, what() + " has y <= 0 on a log y axis"));
 }
 
 // [lo, hi] with `room` of its span either side (in log10 on a log axis); a single value gets
@@ -223,7 +225,7 @@ std::vector<double> CellEdges(const std::vector<double>& values, bool log) {
 figure::Figure AtlasCurveFigure(const AtlasCurveData& data, const AtlasFigureOptions& options) {
   constexpr const char* kName = "atlas curve figure";
   double x_lo = std::numeric_limits<double>::infinity(), x_hi = -x_lo, y_lo = x_lo, y_hi = -x_lo;
-  const auto cover = [&](const Eigen::Vector2d& p, const std::string& what) {
+  const auto cover = [&](const Eigen::Vector2d& p, const auto& what) {
     RequireDrawable(p, data.x_log, data.y_log, kName, what);
     x_lo = std::min(x_lo, p.x());
     x_hi = std::max(x_hi, p.x());
@@ -233,11 +235,12 @@ figure::Figure AtlasCurveFigure(const AtlasCurveData& data, const AtlasFigureOpt
   for (std::size_t s = 0; s < data.series.size(); ++s)
     for (std::size_t b = 0; b < data.series[s].branches.size(); ++b)
       for (std::size_t i = 0; i < data.series[s].branches[b].size(); ++i)
-        cover(data.series[s].branches[b][i], "series " + std::to_string(s) + " (\"" +
-                                                 data.series[s].label + "\") branch " +
-                                                 std::to_string(b) + " point " + std::to_string(i));
+        cover(data.series[s].branches[b][i], [&] {
+          return "series " + std::to_string(s) + " (\"" + data.series[s].label + "\") branch " +
+                 std::to_string(b) + " point " + std::to_string(i);
+        });
   for (std::size_t i = 0; i < data.marks.size(); ++i)
-    cover(data.marks[i], "mark " + std::to_string(i));
+    cover(data.marks[i], [&] { return "mark " + std::to_string(i); });
   if (!(x_hi >= x_lo))
     throw InputError(Where(kName, "no data: no series branch or mark has a point"));
 
@@ -317,7 +320,7 @@ figure::Figure AtlasMapFigure(const AtlasMapData& data, const AtlasFigureOptions
   }
   for (std::size_t i = 0; i < data.boundary.size(); ++i)
     RequireDrawable(data.boundary[i], data.x_log, data.y_log, kName,
-                    "boundary point " + std::to_string(i));
+                    [&] { return "boundary point " + std::to_string(i); });
 
   const figure::FigureStyle& style = options.style;
   const figure::FontSet fonts(options.font_directory);

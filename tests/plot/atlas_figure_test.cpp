@@ -341,7 +341,14 @@ TEST(AtlasFigure, BadDataAreInputErrors) {
   EXPECT_THROW(AtlasCurveFigure({}), InputError);  // nothing to plot
   AtlasCurveData curves = FoldCurves();
   curves.series[0].branches[0][3].y() = kNaN;
-  EXPECT_THROW(AtlasCurveFigure(curves), InputError);
+  try {
+    AtlasCurveFigure(curves);
+    ADD_FAILURE() << "a NaN point was drawn";
+  } catch (const InputError& e) {  // the message names the point
+    EXPECT_NE(std::string(e.what()).find("series 0 (\"stable speed\") branch 0 point 3"),
+              std::string::npos)
+        << e.what();
+  }
   curves = FoldCurves();
   curves.x_log = true;  // the branches start at x = 0
   EXPECT_THROW(AtlasCurveFigure(curves), InputError);
