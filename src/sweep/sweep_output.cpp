@@ -66,7 +66,8 @@ SweepCell CellOf(const nlohmann::ordered_json& j, const std::string& file) {
   Damaged(file, "a cell is neither null, a boolean, a number nor a string");
 }
 
-std::vector<SweepRow> RowsOf(const nlohmann::ordered_json& j, std::size_t width, const std::string& file) {
+std::vector<SweepRow> RowsOf(const nlohmann::ordered_json& j, std::size_t width,
+                             const std::string& file) {
   if (!j.is_array()) Damaged(file, "rows are not an array");
   std::vector<SweepRow> rows;
   rows.reserve(j.size());

@@ -38,7 +38,8 @@ class SweepCli : public ::testing::Test {
 
 // A request with a grid, two quantities and refinement (boundary rows too).
 const std::string kRequest =
-    "'" GYROPHASE_SOURCE_DIR "/assets/scenes/static_regulator.toml' --vary suspension.tau=0.04:0.2:9 "
+    "'" GYROPHASE_SOURCE_DIR
+    "/assets/scenes/static_regulator.toml' --vary suspension.tau=0.04:0.2:9 "
     "--vary 'suspension.kappa=[40, 80]' --compute speeds,closed_loop --refine speeds";
 
 TEST_F(SweepCli, FourShardsThroughGnuParallelMergeToTheSingleRunByteForByte) {
@@ -70,10 +71,10 @@ TEST_F(SweepCli, FourShardsThroughGnuParallelMergeToTheSingleRunByteForByte) {
 
 TEST_F(SweepCli, TheMergeRefusesMissingDuplicatedAndForeignParts) {
   const auto part = [&](int k, int n, const std::string& extra = "") {
-    const std::string p = (dir_ / ("p" + std::to_string(k) + "of" + std::to_string(n) + extra +
-                                   ".json")).string();
-    const RunResult r = RunGyrophase("sweep " + kRequest + extra + " --shard " +
-                                     std::to_string(k) + "/" + std::to_string(n) + " -o '" + p + "'");
+    const std::string p =
+        (dir_ / ("p" + std::to_string(k) + "of" + std::to_string(n) + extra + ".json")).string();
+    const RunResult r = RunGyrophase("sweep " + kRequest + extra + " --shard " + std::to_string(k) +
+                                     "/" + std::to_string(n) + " -o '" + p + "'");
     EXPECT_EQ(r.status, 0) << r.output;
     return "'" + p + "'";
   };

@@ -1,9 +1,10 @@
 // --vary specs and the grid's point order (sweep/sweep_axis.h, sweep/sweep_request.h).
 
+#include "sweep/sweep_axis.h"
+
 #include <gtest/gtest.h>
 
 #include "model/error.h"
-#include "sweep/sweep_axis.h"
 #include "sweep/sweep_file.h"
 #include "sweep/sweep_request.h"
 #include "sweep/sweep_run.h"
@@ -33,8 +34,7 @@ TEST(SweepAxis, LogRangeIsGeometric) {
 }
 
 TEST(SweepAxis, ListKeepsTomlValuesInOrder) {
-  const SweepAxis a =
-      ParseVary("spin.omega=[\"stationary\", 50, 2.5]", "--vary");
+  const SweepAxis a = ParseVary("spin.omega=[\"stationary\", 50, 2.5]", "--vary");
   ASSERT_EQ(a.values.size(), 3u);
   EXPECT_EQ(a.values[0].toml, "\"stationary\"");
   EXPECT_FALSE(a.values[0].number);

@@ -2,6 +2,8 @@
 // against the paper's closed forms, refinement against a closed-form boundary, the same table
 // for any thread count and sharding, parts that read back intact.
 
+#include "sweep/sweep_run.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,7 +13,6 @@
 #include "io/scene_file.h"
 #include "model/error.h"
 #include "sweep/sweep_output.h"
-#include "sweep/sweep_run.h"
 
 namespace gyrophase::sweep {
 namespace {
