@@ -15,6 +15,7 @@
 
 #include "cli/command.h"
 #include "cli/scene_options.h"
+#include "cli/sweep_plot.h"
 #include "io/atomic_output.h"
 #include "io/contained_path.h"
 #include "io/input_file.h"
@@ -47,6 +48,7 @@ struct SweepArguments {
   std::optional<std::string> parts;
   ValidationOptions validate;
   std::string method = "auto";
+  std::unique_ptr<SweepPlotOptions> plot;
 };
 
 std::size_t DefaultJobs() { return std::max(1u, std::thread::hardware_concurrency()); }
@@ -247,6 +249,10 @@ void Run(const SweepArguments& args) {
   if (args.emit && !args.output)
     throw InputError("--emit: no -o; allowed: -o FILE.csv|FILE.json (the merged table)");
   if (args.output && !shard) FormatOf("-o", *args.output);
+  if (args.plot->Given() && (shard || args.emit))
+    throw InputError(std::string("--plot with ") + (shard ? "--shard" : "--emit") +
+                     ": a part is not the whole table; allowed: gyrophase sweep-merge PARTS... "
+                     "-o FILE --plot FIGURE");
 
   const SweepRequest request = BuildRequest(args);
   const SweepEvaluator evaluator(request);  // parses the base scene: --set errors here
@@ -287,21 +293,29 @@ void Run(const SweepArguments& args) {
 
   std::optional<AtomicFile> target;
   if (args.output && *args.output != "-") target.emplace(*args.output);
+  args.plot->Prepare();
+  const std::vector<AtlasAxis> atlas_axes =
+      args.plot->Given() ? AtlasAxesOf(request) : std::vector<AtlasAxis>{};
   const SweepPart part = RunShard(evaluator, {0, 1}, jobs);
   const std::vector<SweepRow> rows = Assemble({part});
   const auto& columns = evaluator.Columns().All();
   const TableFormat format = args.output ? FormatOf("-o", *args.output) : TableFormat::kCsv;
   const std::string text =
       format == TableFormat::kCsv ? SweepCsv(columns, rows) : SweepJson(columns, rows, provenance);
+  std::string figure;
+  if (args.plot->Given())
+    figure = args.plot->Write(columns, rows, atlas_axes, evaluator.BaseScene());
   if (!target) {
     std::cout << text;
+    if (!figure.empty()) std::cerr << figure;
     return;
   }
   target->Write(text);
   target->Commit();
   std::cout << "Sweep of scene '" << provenance.scene << "': " << request.PointCount()
             << " points, " << rows.size() << " rows (" << part.boundary_rows.size()
-            << " boundaries) -> " << *args.output << "\n";
+            << " boundaries) -> " << *args.output << "\n"
+            << figure;
 }
 
 }  // namespace
@@ -372,6 +386,7 @@ void RegisterSweepCommand(CLI::App& app) {
       ->check(CLI::IsMember({"parallel", "slurm"}));
   cmd->add_option("--shards", args->shards, "--emit: the number of shards (default: the cores)");
   cmd->add_option("--parts", args->parts, "--emit: the folder of the parts (default: FILE.parts)");
+  args->plot = std::make_unique<SweepPlotOptions>(*cmd);
   cmd->callback([args] { Run(*args); });
 }
 

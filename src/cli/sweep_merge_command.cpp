@@ -9,9 +9,11 @@
 #include <memory>
 
 #include "cli/command.h"
+#include "cli/sweep_plot.h"
 #include "io/atomic_output.h"
 #include "io/input_file.h"
 #include "model/error.h"
+#include "sweep/sweep_atlas.h"
 #include "sweep/sweep_output.h"
 
 namespace gyrophase::cli {
@@ -22,6 +24,7 @@ using namespace gyrophase::sweep;
 struct MergeArguments {
   std::vector<std::string> parts;
   std::string output;
+  std::unique_ptr<SweepPlotOptions> plot;
 };
 
 void Merge(const MergeArguments& args) {
@@ -31,6 +34,7 @@ void Merge(const MergeArguments& args) {
                      "'; allowed: FILE.csv, FILE.json or '-' (CSV on stdout)");
   std::optional<AtomicFile> target;
   if (args.output != "-") target.emplace(args.output);
+  args.plot->Prepare();
   std::map<std::size_t, ParsedPart> by_shard;
   std::map<std::size_t, std::string> files;
   std::optional<ParsedPart> first;
@@ -73,8 +77,18 @@ void Merge(const MergeArguments& args) {
   const std::vector<SweepRow> rows = Assemble(parts);
   const std::string text = ext == ".json" ? SweepJson(first->columns, rows, first->provenance)
                                           : SweepCsv(first->columns, rows);
+  std::string figure;
+  if (args.plot->Given()) {
+    Scene scene;  // the base scene as the parts name it, for the figure's provenance
+    scene.name = first->provenance.scene;
+    scene.sha256 = first->provenance.scene_sha256;
+    scene.overrides = first->provenance.overrides;
+    figure = args.plot->Write(first->columns, rows, AtlasAxesOfCanonical(first->provenance.request),
+                              scene);
+  }
   if (!target) {
     std::cout << text;
+    if (!figure.empty()) std::cerr << figure;
     return;
   }
   target->Write(text);
@@ -96,6 +110,7 @@ void RegisterSweepMergeCommand(CLI::App& app) {
   cmd->add_option("-o,--output", args->output,
                   "The table: FILE.csv or FILE.json ('-': CSV on stdout)")
       ->required();
+  args->plot = std::make_unique<SweepPlotOptions>(*cmd);
   cmd->callback([args] { Merge(*args); });
 }
 

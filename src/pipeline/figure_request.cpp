@@ -9,6 +9,7 @@
 
 #include "figure/view.h"
 #include "model/error.h"
+#include "plot/atlas_figure.h"
 #include "plot/portrait_figure.h"
 #include "plot/spinup_figure.h"
 
@@ -19,47 +20,48 @@ namespace {
 constexpr long long kMaxPageSidePx = 16384;
 constexpr double kMiB = 1024.0 * 1024.0;
 
-//                                                                 portrait spinup animate demo
+//                                                            portrait spinup animate demo sweep
 constexpr FigureOptionSpec kSpecs[] = {
     {"size", "SIZE", "Page size: 3.5in (single column), 7in (double), 7x5in, 89mm, 10cm, 252pt",
-     true, true, true, true},
-    {"width", "W", "Page width in pixels (instead of --size)", true, true, true, false},
-    {"height", "H", "Page height in pixels (instead of --size)", true, true, true, false},
-    {"dpi", "D", "Resolution, dots per inch (300-600 for print)", true, true, true, true},
+     true, true, true, true, true},
+    {"width", "W", "Page width in pixels (instead of --size)", true, true, true, false, true},
+    {"height", "H", "Page height in pixels (instead of --size)", true, true, true, false, true},
+    {"dpi", "D", "Resolution, dots per inch (300-600 for print)", true, true, true, true, true},
     {"style", "STYLE", "paper (monochrome, print-ready) or color (Okabe-Ito)", true, true, true,
-     false},
+     false, true},
     {"camera", "AZ,EL", "Camera azimuth,elevation in degrees (-90 <= EL <= 90)", true, false, true,
-     false},
+     false, false},
     {"text", "KIND",
      "embedded, or latex: -o FILE.pdf without its labels plus FILE.pdf_tex, a LaTeX overlay", true,
-     true, true, false},
+     true, true, false, true},
     {"backend", "NAME", "Off-screen OpenGL: auto (OSMesa, else EGL), osmesa or egl", true, true,
-     true, false},
+     true, false, true},
     {"max-framebuffer-mib", "N", "Limit on the renderer's framebuffer memory, MiB", true, true,
-     true, false},
-    {"orbits", "N", "Representative orbits per family", true, false, false, false},
+     true, false, true},
+    {"orbits", "N", "Representative orbits per family", true, false, false, false, false},
     {"levels", "U,...", "Orbits at these levels U in every family holding them (not with --orbits)",
-     true, false, false, false},
+     true, false, false, false, false},
     {"projection", "KIND", "orthographic, two-hemispheres (near and far discs) or equal-area", true,
-     false, false, false},
-    {"no-legend", nullptr, "Leave out the legend", true, false, false, false},
+     false, false, false, false},
+    {"no-legend", nullptr, "Leave out the legend", true, false, false, false, false},
     {"no-labels", nullptr, "Leave out the class labels 1, 2, 3 (figure-eight, centre, seam orbit)",
-     true, false, false, false},
-    {"log-omega", nullptr, "Plot against a logarithmic Omega axis", false, true, false, false},
-    {"omega-min", "W", "Left end of the Omega axis, rad/s", false, true, false, false},
-    {"omega-max", "W", "Right end of the Omega axis, rad/s", false, true, false, false},
-    {"torque-scale", "KIND", "Im N1 axis: auto (symlog when lobes differ > 30x), linear or symlog",
-     false, true, false, false},
-    {"view", "KIND", "nutation | drift | spinup | compare", false, false, true, false},
-    {"fps", "F", "Frames per second", false, false, true, false},
-    {"duration", "S", "Length of the video, s", false, false, true, false},
-    {"periods", "N", "Physical span in nutation periods (not with --t-end)", false, false, true,
+     true, false, false, false, false},
+    {"log-omega", nullptr, "Plot against a logarithmic Omega axis", false, true, false, false,
      false},
+    {"omega-min", "W", "Left end of the Omega axis, rad/s", false, true, false, false, false},
+    {"omega-max", "W", "Right end of the Omega axis, rad/s", false, true, false, false, false},
+    {"torque-scale", "KIND", "Im N1 axis: auto (symlog when lobes differ > 30x), linear or symlog",
+     false, true, false, false, false},
+    {"view", "KIND", "nutation | drift | spinup | compare", false, false, true, false, false},
+    {"fps", "F", "Frames per second", false, false, true, false, false},
+    {"duration", "S", "Length of the video, s", false, false, true, false, false},
+    {"periods", "N", "Physical span in nutation periods (not with --t-end)", false, false, true,
+     false, false},
     {"t-end", "T", "spinup view: physical span, s (default: 5 spin-up time constants)", false,
-     false, true, false},
-    {"from", "x,y,z", "Start point of n (body axes)", false, false, true, false},
-    {"from2", "x,y,z", "compare view: the second start point", false, false, true, false},
-    {"still", "K", "Write frame K alone as a PNG to -o", false, false, true, false},
+     false, true, false, false},
+    {"from", "x,y,z", "Start point of n (body axes)", false, false, true, false, false},
+    {"from2", "x,y,z", "compare view: the second start point", false, false, true, false, false},
+    {"still", "K", "Write frame K alone as a PNG to -o", false, false, true, false, false},
 };
 
 std::string Number(double value) {
@@ -180,6 +182,8 @@ const char* ToString(FigureCommand command) {
       return "animate";
     case FigureCommand::kDemo:
       return "demo";
+    case FigureCommand::kSweep:
+      return "sweep";
   }
   return "?";
 }
@@ -201,6 +205,8 @@ bool FigureOptionSpec::TakenBy(FigureCommand command) const {
       return animate;
     case FigureCommand::kDemo:
       return demo;
+    case FigureCommand::kSweep:
+      return sweep;
   }
   return false;
 }
@@ -231,6 +237,9 @@ FigureRequest DefaultFigureRequest(FigureCommand command) {
     }
     case FigureCommand::kDemo:
       r.dpi = 100.0;
+      break;
+    case FigureCommand::kSweep:
+      r.height_in = plot::kAtlasHeightIn;
       break;
   }
   return r;

@@ -42,8 +42,9 @@
 
 namespace gyrophase {
 
-enum class FigureCommand { kPortrait, kSpinUp, kAnimate, kDemo };
-// "portrait", "spinup", "animate", "demo": the command's name and the manifest case kind.
+enum class FigureCommand { kPortrait, kSpinUp, kAnimate, kDemo, kSweep };
+// "portrait", "spinup", "animate", "demo": the command's name and the manifest case kind;
+// "sweep": the atlas of `gyrophase sweep --plot` (page options only; not a manifest case kind).
 const char* ToString(FigureCommand command);
 std::optional<FigureCommand> ParseFigureCommand(std::string_view name);
 
@@ -52,7 +53,7 @@ struct FigureOptionSpec {
   const char* name;        // without dashes: "dpi", "no-legend"
   const char* value_name;  // "D", "AZ,EL"; nullptr for a flag
   const char* help;        // one line; the default is appended from DefaultFigureRequest
-  bool portrait, spinup, animate, demo;  // the commands that take it
+  bool portrait, spinup, animate, demo, sweep;  // the commands that take it
 
   bool TakenBy(FigureCommand command) const;
 };
@@ -102,7 +103,8 @@ struct FigureRequest {
 
 // The defaults of a command's figure: portrait 3.5 in square, 300 dpi, paper, camera 50,20,
 // 4 orbits per family; spinup 3.5 × 2.6 in, 300 dpi, paper; animate 1280 × 720 px (6.4 × 3.6 in
-// at 200 dpi), color, camera 35,22; demo 3.5 in square at 100 dpi.
+// at 200 dpi), color, camera 35,22; demo 3.5 in square at 100 dpi; sweep 3.5 × 2.8 in, 300 dpi,
+// paper.
 FigureRequest DefaultFigureRequest(FigureCommand command);
 
 // One option as written: its name without dashes and its value as text ("true" for a flag given

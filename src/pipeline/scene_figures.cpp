@@ -1,6 +1,7 @@
 #include "pipeline/scene_figures.h"
 
 #include "figure/demo_figure.h"
+#include "model/error.h"
 #include "pipeline/scene_energy.h"
 #include "pipeline/scene_suspension.h"
 #include "pipeline/scene_validity.h"
@@ -56,6 +57,10 @@ Portrait DrawnPortrait(const Portrait& portrait, const plot::PortraitFigureOptio
   return drawn;
 }
 
+plot::AtlasFigureOptions AtlasFigureOptionsOf(const FigureRequest& request) {
+  return WithPage(request, plot::AtlasFigureOptions{});
+}
+
 plot::SpinUpFigureOptions SpinUpFigureOptionsOf(const FigureRequest& request) {
   plot::SpinUpFigureOptions options = WithPage(request, plot::SpinUpFigureOptions{});
   options.log_omega = request.log_omega;
@@ -98,6 +103,10 @@ figure::Figure SceneFigure(const Scene& scene, const FigureRequest& request,
     }
     case FigureCommand::kDemo:
       return figure::DemoFigure(request.width_in, request.height_in, request.dpi);
+    case FigureCommand::kSweep:
+      throw InputError(
+          "the atlas of a sweep is not a figure of one scene; allowed: gyrophase "
+          "sweep --plot FILE");
   }
   return {};
 }

@@ -9,6 +9,7 @@
 #include "model/scene.h"
 #include "pipeline/animation.h"
 #include "pipeline/figure_request.h"
+#include "plot/atlas_figure.h"
 #include "plot/portrait_figure.h"
 #include "plot/spinup_figure.h"
 #include "portrait/portrait.h"
@@ -28,6 +29,7 @@ SpinUpAnalysis SpinUpOfScene(const Scene& scene);
 PortraitOptions PortraitOptionsOf(const FigureRequest& request, bool figure = true);
 plot::PortraitFigureOptions PortraitFigureOptionsOf(const FigureRequest& request);
 plot::SpinUpFigureOptions SpinUpFigureOptionsOf(const FigureRequest& request);
+plot::AtlasFigureOptions AtlasFigureOptionsOf(const FigureRequest& request);
 AnimationOptions AnimationOptionsOf(const FigureRequest& request);
 
 // `portrait` with only the orbits its figure draws (plot::PortraitFamiliesOnPage): what the

@@ -321,6 +321,11 @@ figure::Figure AtlasMapFigure(const AtlasMapData& data, const AtlasFigureOptions
   for (std::size_t i = 0; i < data.boundary.size(); ++i)
     RequireDrawable(data.boundary[i], data.x_log, data.y_log, kName,
                     [&] { return "boundary point " + std::to_string(i); });
+  for (std::size_t i = 0; i < data.boundary_lines.size(); ++i)
+    for (std::size_t j = 0; j < data.boundary_lines[i].size(); ++j)
+      RequireDrawable(data.boundary_lines[i][j], data.x_log, data.y_log, kName, [&] {
+        return "boundary line " + std::to_string(i) + " point " + std::to_string(j);
+      });
 
   const figure::FigureStyle& style = options.style;
   const figure::FontSet fonts(options.font_directory);
@@ -363,6 +368,15 @@ figure::Figure AtlasMapFigure(const AtlasMapData& data, const AtlasFigureOptions
     }
   }
   axes.Draw(figure, style, fonts);
+  for (const std::vector<Eigen::Vector2d>& l : data.boundary_lines) {
+    if (l.size() < 2) continue;
+    figure::Polyline line;
+    for (const Eigen::Vector2d& p : l) line.points.push_back(axes.ToPage(p.x(), p.y()));
+    line.stroke = figure::Stroke{style.ink, kEmphasisedWidthPt, {}, 0.0};
+    line.clip = layout.area;
+    line.id = "boundary line";
+    figure.items.emplace_back(std::move(line));
+  }
   if (!data.boundary.empty()) {
     figure::MarkerSet boundary;
     boundary.style = BoundaryStyle(style);

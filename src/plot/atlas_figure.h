@@ -94,6 +94,9 @@ struct AtlasMapData {
   std::vector<int> category;
   std::vector<std::string> categories;    // legend texts, e.g. "4c2s-hom", "2 stable speeds"
   std::vector<Eigen::Vector2d> boundary;  // located boundary points (data units)
+  // The boundary points joined where they trace a line (data units): drawn as solid ink lines
+  // under the points.
+  std::vector<std::vector<Eigen::Vector2d>> boundary_lines;
 };
 
 figure::Figure AtlasMapFigure(const AtlasMapData& data, const AtlasFigureOptions& options = {});

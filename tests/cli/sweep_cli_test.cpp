@@ -138,3 +138,45 @@ TEST_F(SweepCli, ASweepTableInTheSceneFileWithAPointList) {
 
 }  // namespace
 }  // namespace gyrophase::testing
+
+namespace gyrophase::testing {
+namespace {
+
+TEST_F(SweepCli, PlotDrawsTheAtlasAndTheMergeDrawsTheSamePixels) {
+  const std::string request =
+      "'" GYROPHASE_SOURCE_DIR
+      "/assets/scenes/filter_stationary.toml' --vary "
+      "suspension.filter.T4=0.01:0.04:7 --vary suspension.filter.n0=0.05:0.5:4 --compute speeds "
+      "--refine speeds";
+  const std::string single = (dir_ / "single.png").string();
+  RunResult r = RunGyrophase("sweep " + request + " -o '" + (dir_ / "s.csv").string() +
+                             "' --plot '" + single + "' --dpi 100");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("Figure: "), std::string::npos) << r.output;
+  std::string parts;
+  for (int k = 0; k < 2; ++k) {
+    const std::string p = (dir_ / ("p" + std::to_string(k) + ".json")).string();
+    r = RunGyrophase("sweep " + request + " --shard " + std::to_string(k) + "/2 -o '" + p + "'");
+    ASSERT_EQ(r.status, 0) << r.output;
+    parts += " '" + p + "'";
+  }
+  const std::string merged = (dir_ / "merged.png").string();
+  r = RunGyrophase("sweep-merge" + parts + " -o '" + (dir_ / "m.csv").string() + "' --plot '" +
+                   merged + "' --dpi 100");
+  ASSERT_EQ(r.status, 0) << r.output;
+  r = RunGyrophase("hash '" + single + "' '" + merged + "' --compare");
+  EXPECT_EQ(r.status, 0) << r.output;
+  // --plot needs the whole table; figure options need --plot; three keys draw nothing.
+  r = RunGyrophase("sweep " + request + " --shard 0/2 -o p.json --plot x.png", dir_.string());
+  EXPECT_EQ(r.status, 2) << r.output;
+  r = RunGyrophase("sweep " + request + " --dpi 100", dir_.string());
+  EXPECT_EQ(r.status, 2) << r.output;
+  r = RunGyrophase("sweep " + request + " --vary 'suspension.kappa=[40, 60]' --plot x.png",
+                   dir_.string());
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("--plot: 3 varied keys"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir_ / "x.png"));
+}
+
+}  // namespace
+}  // namespace gyrophase::testing
