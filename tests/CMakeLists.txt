@@ -7,7 +7,7 @@ function(gyrophase_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${name})
 endfunction()
 
-set(test_modules model spinup portrait dynamics figure plot render vector io pipeline sweep regress cli
+set(test_modules model spinup portrait dynamics figure plot render vector io pipeline sweep regress cli slurm
   fuzz)
 if(NOT GYROPHASE_BUILD_TESTS)
   set(test_modules fuzz)  # the fuzz preset: the libFuzzer targets only
