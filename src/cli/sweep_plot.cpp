@@ -30,14 +30,12 @@ void SweepPlotOptions::Prepare() {
 
 std::string SweepPlotOptions::Write(const std::vector<sweep::SweepColumn>& columns,
                                     const std::vector<sweep::SweepRow>& rows,
-                                    const std::vector<sweep::AtlasAxis>& axes,
-                                    const Scene& scene) {
-  const std::optional<sweep::SweepQuantity> by =
-      by_ ? sweep::ParseQuantity(*by_) : std::nullopt;
+                                    const std::vector<sweep::AtlasAxis>& axes, const Scene& scene) {
+  const std::optional<sweep::SweepQuantity> by = by_ ? sweep::ParseQuantity(*by_) : std::nullopt;
   const sweep::SweepAtlas atlas = sweep::AtlasOfTable(columns, rows, axes, by);
   const plot::AtlasFigureOptions options = AtlasFigureOptionsOf(*request_);
-  const figure::Figure figure =
-      atlas.map ? plot::AtlasMapFigure(*atlas.map, options) : plot::AtlasCurveFigure(*atlas.curve, options);
+  const figure::Figure figure = atlas.map ? plot::AtlasMapFigure(*atlas.map, options)
+                                          : plot::AtlasCurveFigure(*atlas.curve, options);
   output_->Write(figure, FigureProvenance(scene, *request_));
   return output_->Written();
 }

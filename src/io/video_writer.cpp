@@ -1,20 +1,11 @@
 #include "io/video_writer.h"
 
-extern "C" {
-#include <libavcodec/avcodec.h>
-#include <libavfilter/avfilter.h>
-#include <libavfilter/buffersink.h>
-#include <libavfilter/buffersrc.h>
-#include <libavformat/avformat.h>
-#include <libavutil/opt.h>
-#include <libswscale/swscale.h>
-}
-
 #include <cerrno>
 #include <cstring>
 #include <stdexcept>
 
 #include "io/atomic_output.h"
+#include "io/ffmpeg_library.h"
 #include "io/frame_queue.h"
 #include "model/error.h"
 
@@ -28,7 +19,7 @@ bool IsOutputError(int code);
 void Check(int code, const char* what, const std::string& target = "") {
   if (code >= 0) return;
   char text[AV_ERROR_MAX_STRING_SIZE] = {};
-  av_strerror(code, text, sizeof text);
+  io::Ffmpeg().av_strerror(code, text, sizeof text);
   if (!target.empty() && IsOutputError(code))
     throw InputError("cannot write '" + target + "': " + text + " (FFmpeg: " + what + ")");
   throw std::runtime_error(std::string("FFmpeg: ") + what + ": " + text);
@@ -55,14 +46,15 @@ class Encoder {
   Encoder(const std::string& path, const std::string& target, const VideoOptions& o)
       : options_(o), target_(target) {
     const bool gif = o.format == VideoFormat::kGif;
-    Check(avformat_alloc_output_context2(&format_, nullptr, gif ? "gif" : "mp4", path.c_str()),
+    Check(io::Ffmpeg().avformat_alloc_output_context2(&format_, nullptr, gif ? "gif" : "mp4",
+                                                      path.c_str()),
           "allocating the output context");
-    const AVCodec* codec =
-        gif ? avcodec_find_encoder(AV_CODEC_ID_GIF) : avcodec_find_encoder_by_name("libx264");
+    const AVCodec* codec = gif ? io::Ffmpeg().avcodec_find_encoder(AV_CODEC_ID_GIF)
+                               : io::Ffmpeg().avcodec_find_encoder_by_name("libx264");
     if (!codec)
       throw std::runtime_error(std::string("FFmpeg has no ") + (gif ? "GIF" : "libx264") +
                                " encoder (Debian package libavcodec59 provides both)");
-    codec_ = CheckNotNull(avcodec_alloc_context3(codec), "avcodec_alloc_context3");
+    codec_ = CheckNotNull(io::Ffmpeg().avcodec_alloc_context3(codec), "avcodec_alloc_context3");
     codec_->width = o.width;
     codec_->height = o.height;
     codec_->time_base = {1, o.fps};
@@ -75,145 +67,153 @@ class Encoder {
       codec_->colorspace = AVCOL_SPC_BT709;
       codec_->color_primaries = AVCOL_PRI_BT709;
       codec_->color_trc = AVCOL_TRC_BT709;
-      av_opt_set(codec_->priv_data, "preset", "veryfast", 0);
-      av_opt_set(codec_->priv_data, "crf", std::to_string(o.crf).c_str(), 0);
+      io::Ffmpeg().av_opt_set(codec_->priv_data, "preset", "veryfast", 0);
+      io::Ffmpeg().av_opt_set(codec_->priv_data, "crf", std::to_string(o.crf).c_str(), 0);
     }
     if (format_->oformat->flags & AVFMT_GLOBALHEADER) codec_->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
-    Check(avcodec_open2(codec_, codec, nullptr), "opening the encoder");
-    stream_ = CheckNotNull(avformat_new_stream(format_, nullptr), "avformat_new_stream");
+    Check(io::Ffmpeg().avcodec_open2(codec_, codec, nullptr), "opening the encoder");
+    stream_ =
+        CheckNotNull(io::Ffmpeg().avformat_new_stream(format_, nullptr), "avformat_new_stream");
     stream_->time_base = codec_->time_base;
-    Check(avcodec_parameters_from_context(stream_->codecpar, codec_), "stream parameters");
+    Check(io::Ffmpeg().avcodec_parameters_from_context(stream_->codecpar, codec_),
+          "stream parameters");
     format_->flags |= AVFMT_FLAG_BITEXACT;
-    Check(avio_open(&format_->pb, path.c_str(), AVIO_FLAG_WRITE), "opening the output", target_);
+    Check(io::Ffmpeg().avio_open(&format_->pb, path.c_str(), AVIO_FLAG_WRITE), "opening the output",
+          target_);
     AVDictionary* muxer_options = nullptr;
-    if (!gif) av_dict_set(&muxer_options, "movflags", "+faststart", 0);
-    const int header = avformat_write_header(format_, &muxer_options);
-    av_dict_free(&muxer_options);
+    if (!gif) io::Ffmpeg().av_dict_set(&muxer_options, "movflags", "+faststart", 0);
+    const int header = io::Ffmpeg().avformat_write_header(format_, &muxer_options);
+    io::Ffmpeg().av_dict_free(&muxer_options);
     Check(header, "writing the header", target_);
-    packet_ = CheckNotNull(av_packet_alloc(), "av_packet_alloc");
+    packet_ = CheckNotNull(io::Ffmpeg().av_packet_alloc(), "av_packet_alloc");
     input_ = AllocateFrame(AV_PIX_FMT_RGBA);
     if (gif) {
       BuildPaletteGraph();
     } else {
       yuv_ = AllocateFrame(AV_PIX_FMT_YUV420P);
       scaler_ = CheckNotNull(
-          sws_getContext(o.width, o.height, AV_PIX_FMT_RGBA, o.width, o.height, AV_PIX_FMT_YUV420P,
-                         SWS_BICUBIC | SWS_ACCURATE_RND | SWS_BITEXACT, nullptr, nullptr, nullptr),
+          io::Ffmpeg().sws_getContext(
+              o.width, o.height, AV_PIX_FMT_RGBA, o.width, o.height, AV_PIX_FMT_YUV420P,
+              SWS_BICUBIC | SWS_ACCURATE_RND | SWS_BITEXACT, nullptr, nullptr, nullptr),
           "sws_getContext");
-      const int* bt709 = sws_getCoefficients(SWS_CS_ITU709);
-      sws_setColorspaceDetails(scaler_, bt709, 1, bt709, 0, 0, 1 << 16, 1 << 16);
+      const int* bt709 = io::Ffmpeg().sws_getCoefficients(SWS_CS_ITU709);
+      io::Ffmpeg().sws_setColorspaceDetails(scaler_, bt709, 1, bt709, 0, 0, 1 << 16, 1 << 16);
     }
   }
 
   ~Encoder() {
-    if (format_ && format_->pb) avio_closep(&format_->pb);
-    avfilter_graph_free(&graph_);
-    sws_freeContext(scaler_);
-    av_frame_free(&input_);
-    av_frame_free(&yuv_);
-    av_packet_free(&packet_);
-    avcodec_free_context(&codec_);
-    avformat_free_context(format_);
+    if (format_ && format_->pb) io::Ffmpeg().avio_closep(&format_->pb);
+    io::Ffmpeg().avfilter_graph_free(&graph_);
+    io::Ffmpeg().sws_freeContext(scaler_);
+    io::Ffmpeg().av_frame_free(&input_);
+    io::Ffmpeg().av_frame_free(&yuv_);
+    io::Ffmpeg().av_packet_free(&packet_);
+    io::Ffmpeg().avcodec_free_context(&codec_);
+    io::Ffmpeg().avformat_free_context(format_);
   }
 
   void Encode(const figure::Image& image) {
-    Check(av_frame_make_writable(input_), "av_frame_make_writable");
+    Check(io::Ffmpeg().av_frame_make_writable(input_), "av_frame_make_writable");
     for (int y = 0; y < options_.height; ++y)
       std::memcpy(input_->data[0] + static_cast<ptrdiff_t>(y) * input_->linesize[0],
                   image.Pixel(0, y), static_cast<size_t>(4 * options_.width));
     input_->pts = next_pts_++;
     if (graph_) {
       // palettegen emits its palette only at the end of the stream: frames wait in the graph.
-      Check(av_buffersrc_add_frame_flags(source_, input_, AV_BUFFERSRC_FLAG_KEEP_REF),
+      Check(io::Ffmpeg().av_buffersrc_add_frame_flags(source_, input_, AV_BUFFERSRC_FLAG_KEEP_REF),
             "feeding the palette filter");
       DrainGraph();
       return;
     }
-    Check(av_frame_make_writable(yuv_), "av_frame_make_writable");
-    sws_scale(scaler_, input_->data, input_->linesize, 0, options_.height, yuv_->data,
-              yuv_->linesize);
+    Check(io::Ffmpeg().av_frame_make_writable(yuv_), "av_frame_make_writable");
+    io::Ffmpeg().sws_scale(scaler_, input_->data, input_->linesize, 0, options_.height, yuv_->data,
+                           yuv_->linesize);
     yuv_->pts = input_->pts;
-    Check(avcodec_send_frame(codec_, yuv_), "encoding a frame");
+    Check(io::Ffmpeg().avcodec_send_frame(codec_, yuv_), "encoding a frame");
     DrainEncoder();
   }
 
   void Finish() {
     if (graph_) {
-      Check(av_buffersrc_add_frame_flags(source_, nullptr, 0), "closing the palette filter");
+      Check(io::Ffmpeg().av_buffersrc_add_frame_flags(source_, nullptr, 0),
+            "closing the palette filter");
       DrainGraph();
     }
-    Check(avcodec_send_frame(codec_, nullptr), "flushing the encoder");
+    Check(io::Ffmpeg().avcodec_send_frame(codec_, nullptr), "flushing the encoder");
     DrainEncoder();
-    Check(av_write_trailer(format_), "writing the trailer", target_);
-    avio_flush(format_->pb);
+    Check(io::Ffmpeg().av_write_trailer(format_), "writing the trailer", target_);
+    io::Ffmpeg().avio_flush(format_->pb);
     // A failed write (a full disk, a file-size limit) is sticky in the I/O context.
     if (format_->pb->error < 0) Check(format_->pb->error, "writing the output", target_);
-    Check(avio_closep(&format_->pb), "closing the output", target_);
+    Check(io::Ffmpeg().avio_closep(&format_->pb), "closing the output", target_);
   }
 
  private:
   AVFrame* AllocateFrame(AVPixelFormat pixel_format) {
-    AVFrame* f = CheckNotNull(av_frame_alloc(), "av_frame_alloc");
+    AVFrame* f = CheckNotNull(io::Ffmpeg().av_frame_alloc(), "av_frame_alloc");
     f->format = pixel_format;
     f->width = options_.width;
     f->height = options_.height;
-    Check(av_frame_get_buffer(f, 0), "av_frame_get_buffer");
+    Check(io::Ffmpeg().av_frame_get_buffer(f, 0), "av_frame_get_buffer");
     return f;
   }
 
   void BuildPaletteGraph() {
-    graph_ = CheckNotNull(avfilter_graph_alloc(), "avfilter_graph_alloc");
+    graph_ = CheckNotNull(io::Ffmpeg().avfilter_graph_alloc(), "avfilter_graph_alloc");
     const std::string args = "video_size=" + std::to_string(options_.width) + "x" +
                              std::to_string(options_.height) +
                              ":pix_fmt=" + std::to_string(AV_PIX_FMT_RGBA) + ":time_base=1/" +
                              std::to_string(options_.fps) + ":pixel_aspect=1/1";
-    Check(avfilter_graph_create_filter(&source_, avfilter_get_by_name("buffer"), "in", args.c_str(),
-                                       nullptr, graph_),
+    Check(io::Ffmpeg().avfilter_graph_create_filter(&source_,
+                                                    io::Ffmpeg().avfilter_get_by_name("buffer"),
+                                                    "in", args.c_str(), nullptr, graph_),
           "creating the filter source");
-    Check(avfilter_graph_create_filter(&sink_, avfilter_get_by_name("buffersink"), "out", nullptr,
-                                       nullptr, graph_),
+    Check(io::Ffmpeg().avfilter_graph_create_filter(&sink_,
+                                                    io::Ffmpeg().avfilter_get_by_name("buffersink"),
+                                                    "out", nullptr, nullptr, graph_),
           "creating the filter sink");
-    AVFilterInOut* outputs = avfilter_inout_alloc();
-    AVFilterInOut* inputs = avfilter_inout_alloc();
-    outputs->name = av_strdup("in");
+    AVFilterInOut* outputs = io::Ffmpeg().avfilter_inout_alloc();
+    AVFilterInOut* inputs = io::Ffmpeg().avfilter_inout_alloc();
+    outputs->name = io::Ffmpeg().av_strdup("in");
     outputs->filter_ctx = source_;
-    inputs->name = av_strdup("out");
+    inputs->name = io::Ffmpeg().av_strdup("out");
     inputs->filter_ctx = sink_;
-    const int parsed = avfilter_graph_parse_ptr(
+    const int parsed = io::Ffmpeg().avfilter_graph_parse_ptr(
         graph_,
         "[in]split[a][b];[a]palettegen=stats_mode=full[p];[b][p]paletteuse=dither=sierra2_4a[out]",
         &inputs, &outputs, nullptr);
-    avfilter_inout_free(&inputs);
-    avfilter_inout_free(&outputs);
+    io::Ffmpeg().avfilter_inout_free(&inputs);
+    io::Ffmpeg().avfilter_inout_free(&outputs);
     Check(parsed, "parsing the palette filter graph");
-    Check(avfilter_graph_config(graph_, nullptr), "configuring the palette filter graph");
+    Check(io::Ffmpeg().avfilter_graph_config(graph_, nullptr),
+          "configuring the palette filter graph");
   }
 
   void DrainGraph() {
-    AVFrame* paletted = av_frame_alloc();
+    AVFrame* paletted = io::Ffmpeg().av_frame_alloc();
     int r = 0;
-    while ((r = av_buffersink_get_frame(sink_, paletted)) >= 0) {
-      const int sent = avcodec_send_frame(codec_, paletted);
-      av_frame_unref(paletted);
+    while ((r = io::Ffmpeg().av_buffersink_get_frame(sink_, paletted)) >= 0) {
+      const int sent = io::Ffmpeg().avcodec_send_frame(codec_, paletted);
+      io::Ffmpeg().av_frame_unref(paletted);
       if (sent < 0) {
-        av_frame_free(&paletted);
+        io::Ffmpeg().av_frame_free(&paletted);
         Check(sent, "encoding a GIF frame");
       }
       DrainEncoder();
     }
-    av_frame_free(&paletted);
+    io::Ffmpeg().av_frame_free(&paletted);
     if (r != AVERROR(EAGAIN) && r != AVERROR_EOF) Check(r, "reading the palette filter");
   }
 
   void DrainEncoder() {
     int r = 0;
-    while ((r = avcodec_receive_packet(codec_, packet_)) >= 0) {
+    while ((r = io::Ffmpeg().avcodec_receive_packet(codec_, packet_)) >= 0) {
       // Every frame lasts 1/fps; without a duration the MP4 edit list would end at the last
       // frame's start and players would drop that frame.
       if (packet_->duration == 0) packet_->duration = 1;
-      av_packet_rescale_ts(packet_, codec_->time_base, stream_->time_base);
+      io::Ffmpeg().av_packet_rescale_ts(packet_, codec_->time_base, stream_->time_base);
       packet_->stream_index = stream_->index;
-      Check(av_interleaved_write_frame(format_, packet_), "writing a packet", target_);
+      Check(io::Ffmpeg().av_interleaved_write_frame(format_, packet_), "writing a packet", target_);
     }
     if (r != AVERROR(EAGAIN) && r != AVERROR_EOF) Check(r, "receiving a packet");
   }
@@ -261,7 +261,8 @@ VideoWriter::VideoWriter(const std::string& target, const VideoOptions& o) {
     throw InputError("video: MP4 (yuv420p) needs even dimensions, got " + std::to_string(o.width) +
                      "x" + std::to_string(o.height));
   if (o.crf < 0 || o.crf > 51) throw InputError("video: crf must lie in [0, 51]");
-  av_log_set_level(AV_LOG_ERROR);  // FFmpeg's chatter (x264's banner) is not our output
+  io::Ffmpeg().av_log_set_level(
+      AV_LOG_ERROR);  // FFmpeg's chatter (x264's banner) is not our output
   impl_ = std::make_unique<Impl>(target, o);
 }
 

@@ -18,8 +18,7 @@ namespace {
 // Cells of the table by column name.
 class Table {
  public:
-  Table(const std::vector<SweepColumn>& columns, const std::vector<SweepRow>& rows)
-      : rows_(rows) {
+  Table(const std::vector<SweepColumn>& columns, const std::vector<SweepRow>& rows) : rows_(rows) {
     for (std::size_t i = 0; i < columns.size(); ++i) index_[columns[i].name] = i;
   }
   bool Has(const std::string& name) const { return index_.count(name) > 0; }
@@ -103,8 +102,8 @@ plot::AtlasCurveData SpeedCurves(const Table& t, const AtlasAxis& axis) {
   std::map<std::string, std::size_t> series;
   for (const std::string& k : kinds) {
     series[k] = d.series.size();
-    d.series.push_back({k == "invalid" ? "invalid (suspension unstable)" : k + " speed",
-                        k == "stable", {}});
+    d.series.push_back(
+        {k == "invalid" ? "invalid (suspension unstable)" : k + " speed", k == "stable", {}});
   }
   series["semi-stable"] = series["unstable"];
   // Branches: the i-th speed of consecutive points with the same signature.
@@ -189,11 +188,10 @@ plot::AtlasCurveData GroupCurves(const Table& t, const AtlasAxis& axis, const st
     if (t.Text(row, "result") != result) continue;
     const auto point = t.Number(row, "point");
     const SweepCell& g = t.At(row, group);
-    const std::string name = std::holds_alternative<std::string>(g)
-                                 ? std::get<std::string>(g)
-                                 : std::holds_alternative<std::int64_t>(g)
-                                       ? std::to_string(std::get<std::int64_t>(g))
-                                       : std::string();
+    const std::string name = std::holds_alternative<std::string>(g) ? std::get<std::string>(g)
+                             : std::holds_alternative<std::int64_t>(g)
+                                 ? std::to_string(std::get<std::int64_t>(g))
+                                 : std::string();
     if (std::find(groups.begin(), groups.end(), name) == groups.end()) groups.push_back(name);
     const auto value = t.Number(row, y);
     if (!point || t.Text(row, "status") != "ok" || !value || !std::isfinite(*value)) {
@@ -366,8 +364,7 @@ std::vector<AtlasAxis> AtlasAxesOf(const SweepRequest& request) {
     AtlasAxis axis{a.key, {}, a.spacing == AxisSpacing::kLog};
     for (const SweepValue& v : a.values) {
       if (!v.number)
-        Refuse("--vary " + a.key + " has the value " + v.toml + ", not a number",
-               "numeric keys");
+        Refuse("--vary " + a.key + " has the value " + v.toml + ", not a number", "numeric keys");
       axis.values.push_back(*v.number);
     }
     axes.push_back(std::move(axis));
@@ -395,9 +392,8 @@ std::vector<AtlasAxis> AtlasAxesOfCanonical(const std::string& canonical_request
   return axes;
 }
 
-SweepAtlas AtlasOfTable(const std::vector<SweepColumn>& columns,
-                        const std::vector<SweepRow>& rows, const std::vector<AtlasAxis>& axes,
-                        std::optional<SweepQuantity> by) {
+SweepAtlas AtlasOfTable(const std::vector<SweepColumn>& columns, const std::vector<SweepRow>& rows,
+                        const std::vector<AtlasAxis>& axes, std::optional<SweepQuantity> by) {
   const Table t(columns, rows);
   SweepAtlas atlas;
   if (axes.size() == 1) {
@@ -426,11 +422,11 @@ SweepAtlas AtlasOfTable(const std::vector<SweepColumn>& columns,
     for (const AtlasAxis& a : axes)
       if (a.values.size() < 2)
         Refuse("--vary " + a.key + " has one value", "two keys with two or more values each");
-    atlas.map = Map(t, axes,
-                    Choose(t, by,
-                           {SweepQuantity::kTopology, SweepQuantity::kSpeeds,
-                            SweepQuantity::kClosedLoop},
-                           allowed));
+    atlas.map =
+        Map(t, axes,
+            Choose(t, by,
+                   {SweepQuantity::kTopology, SweepQuantity::kSpeeds, SweepQuantity::kClosedLoop},
+                   allowed));
     return atlas;
   }
   Refuse(std::to_string(axes.size()) + " varied keys", "one key (curves) or two (a map)");

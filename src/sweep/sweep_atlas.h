@@ -50,8 +50,7 @@ std::vector<AtlasAxis> AtlasAxesOf(const SweepRequest& request);
 // The same from a canonical request (CanonicalRequest's JSON text, as a part carries it).
 std::vector<AtlasAxis> AtlasAxesOfCanonical(const std::string& canonical_request);
 
-SweepAtlas AtlasOfTable(const std::vector<SweepColumn>& columns,
-                        const std::vector<SweepRow>& rows, const std::vector<AtlasAxis>& axes,
-                        std::optional<SweepQuantity> by);
+SweepAtlas AtlasOfTable(const std::vector<SweepColumn>& columns, const std::vector<SweepRow>& rows,
+                        const std::vector<AtlasAxis>& axes, std::optional<SweepQuantity> by);
 
 }  // namespace gyrophase::sweep

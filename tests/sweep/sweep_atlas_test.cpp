@@ -1,10 +1,11 @@
 // The atlas data of a sweep table (sweep/sweep_atlas.h): curves, folds, map categories and
 // boundary lines, from tables built here (the expected values are the table's own cells).
 
+#include "sweep/sweep_atlas.h"
+
 #include <gtest/gtest.h>
 
 #include "model/error.h"
-#include "sweep/sweep_atlas.h"
 
 namespace gyrophase::sweep {
 namespace {
@@ -67,8 +68,7 @@ TEST(SweepAtlas, SpeedBranchesFollowTheSignatureAndAFoldIsMarked) {
   EXPECT_FALSE(c.series[1].emphasised);
   // Stable: points 0-1 (one speed), then the lowest and highest of points 2-3.
   ASSERT_EQ(c.series[0].branches.size(), 3u);
-  EXPECT_EQ(c.series[0].branches[0],
-            (std::vector<Eigen::Vector2d>{{1, 10}, {2, 11}}));
+  EXPECT_EQ(c.series[0].branches[0], (std::vector<Eigen::Vector2d>{{1, 10}, {2, 11}}));
   EXPECT_EQ(c.series[1].branches[0], (std::vector<Eigen::Vector2d>{{3, 30}, {4, 28}}));
   // The fold: the count changes by two across x = 2.5; the closest pair on the richer side
   // (point 2: 30 and 34) meet there.
