@@ -30,6 +30,12 @@ bool Opaque(const figure::Image& image) {
   return true;
 }
 
+bool Grey(const figure::Image& image) {
+  for (std::size_t i = 0; i < image.rgba.size(); i += 4)
+    if (image.rgba[i] != image.rgba[i + 1] || image.rgba[i] != image.rgba[i + 2]) return false;
+  return true;
+}
+
 void CheckKey(const std::string& key) {
   if (key.empty() || key.size() > 79) {
     throw InputError("PNG text key '" + key + "' must have 1 to 79 characters");
@@ -54,8 +60,10 @@ void ReadBytes(png_structp png, png_bytep data, png_size_t length) {
 }
 
 // Returns "" on success, libpng's message on failure.
+// `rows`: the RGBA rows of `image`, or for `grey` rows of grey (and, unless opaque, alpha)
+// bytes.
 std::string Encode(const figure::Image& image, const std::vector<png_text>& text, bool opaque,
-                   png_uint_32 pixels_per_metre, const std::vector<png_bytep>& rows,
+                   bool grey, png_uint_32 pixels_per_metre, const std::vector<png_bytep>& rows,
                    std::vector<std::uint8_t>& out) {
   std::string error;
   png_structp png =
@@ -69,15 +77,17 @@ std::string Encode(const figure::Image& image, const std::vector<png_text>& text
     png_set_write_fn(png, &out, AppendBytes, nullptr);
     png_set_IHDR(png, info, static_cast<png_uint_32>(image.width),
                  static_cast<png_uint_32>(image.height), 8,
-                 opaque ? PNG_COLOR_TYPE_RGB : PNG_COLOR_TYPE_RGB_ALPHA, PNG_INTERLACE_NONE,
-                 PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+                 grey ? (opaque ? PNG_COLOR_TYPE_GRAY : PNG_COLOR_TYPE_GRAY_ALPHA)
+                      : (opaque ? PNG_COLOR_TYPE_RGB : PNG_COLOR_TYPE_RGB_ALPHA),
+                 PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+    png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_NONE);
     if (!text.empty()) {
       png_set_text(png, info, const_cast<png_textp>(text.data()), static_cast<int>(text.size()));
     }
     if (pixels_per_metre > 0)
       png_set_pHYs(png, info, pixels_per_metre, pixels_per_metre, PNG_RESOLUTION_METER);
     png_write_info(png, info);
-    if (opaque) png_set_filler(png, 0, PNG_FILLER_AFTER);  // drop the alpha byte on output
+    if (opaque && !grey) png_set_filler(png, 0, PNG_FILLER_AFTER);  // drop the alpha byte
     png_write_image(png, const_cast<png_bytepp>(rows.data()));
     png_write_end(png, nullptr);
   }
@@ -165,9 +175,23 @@ std::vector<std::uint8_t> EncodePng(const figure::Image& image, const std::vecto
     chunk.text_length = t.value.size();
     chunks.push_back(chunk);
   }
+  const bool opaque = Opaque(image), grey = Grey(image);
+  // Grey: one byte per pixel (two with alpha), converted here (libpng converts only on reading).
+  std::vector<std::uint8_t> grey_pixels;
+  const std::size_t channels = opaque ? 1 : 2;
+  if (grey) {
+    const std::size_t n = static_cast<std::size_t>(image.width) * image.height;
+    grey_pixels.resize(n * channels);
+    for (std::size_t p = 0; p < n; ++p) {
+      grey_pixels[p * channels] = image.rgba[4 * p];
+      if (!opaque) grey_pixels[p * channels + 1] = image.rgba[4 * p + 3];
+    }
+  }
   std::vector<png_bytep> rows(static_cast<std::size_t>(image.height));
   for (int y = 0; y < image.height; ++y)
-    rows[static_cast<std::size_t>(y)] = const_cast<png_bytep>(image.Pixel(0, y));
+    rows[static_cast<std::size_t>(y)] =
+        grey ? grey_pixels.data() + static_cast<std::size_t>(y) * image.width * channels
+             : const_cast<png_bytep>(image.Pixel(0, y));
   std::vector<std::uint8_t> out;
   out.reserve(image.rgba.size() / 8);
   // Inches to metres: 1 in = 0.0254 m exactly; the chunk holds whole pixels per metre.
@@ -175,7 +199,7 @@ std::vector<std::uint8_t> EncodePng(const figure::Image& image, const std::vecto
   if (per_metre > 2147483647.0)
     throw InputError("PNG: " + std::to_string(dpi) + " dpi does not fit a pHYs chunk");
   const std::string error =
-      Encode(image, chunks, Opaque(image), static_cast<png_uint_32>(per_metre), rows, out);
+      Encode(image, chunks, opaque, grey, static_cast<png_uint_32>(per_metre), rows, out);
   if (!error.empty()) throw std::runtime_error("PNG encoding failed: " + error);
   return out;
 }

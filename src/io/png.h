@@ -1,8 +1,12 @@
 #pragma once
 // PNG files of rendered figures (libpng).
 //
-// Pixels are RGBA8, top row first (figure::Image). An image whose alpha is 255 everywhere is
-// stored as 8-bit RGB, otherwise as RGBA; ReadPng always returns RGBA. Text chunks (tEXt)
+// Pixels are RGBA8, top row first (figure::Image). The file holds the fewest channels that
+// keep every pixel: 8-bit greyscale where R = G = B everywhere (the paper style), else RGB;
+// with alpha only where some pixel is not opaque. Rows are unfiltered (PNG filter None): on
+// figures (line art on flat backgrounds) deflate compresses them smaller and faster than
+// libpng's adaptive filtering — the default 2048² portrait: 288 KB instead of 636 KB, and in
+// the color style 676 KB instead of 868 KB (bench_portrait_png). ReadPng always returns RGBA. Text chunks (tEXt)
 // carry provenance: the gyrophase version, the scene (or its hash) and the render options;
 // never a timestamp or a host name (no tIME chunk), so equal pixels give equal files.
 
