@@ -68,3 +68,38 @@ BENCHMARK_CAPTURE(FullPortrait, generic, kGeneric)->Unit(benchmark::kMillisecond
 
 }  // namespace
 }  // namespace gyrophase
+
+namespace gyrophase {
+namespace {
+
+// Scaling law: the portrait's cost against its orbit count (orbits_per_family × 5 families of
+// the middle-axis scene) and against the points per orbit (max_point_spacing halved); the
+// fitted exponents (bench/run_all.sh) should be 1.
+void PortraitScalingOrbits(benchmark::State& state) {
+  const Energy energy = IssueScene(kMiddleAxis);
+  PortraitOptions options;
+  options.orbits_per_family = static_cast<int>(state.range(0));
+  std::size_t orbits = 0;
+  for (auto _ : state) orbits = TracePortrait(energy, options).orbits.size();
+  state.counters["orbits"] = static_cast<double>(orbits);
+}
+BENCHMARK(PortraitScalingOrbits)->Arg(8)->Arg(16)->Arg(32)->Arg(64)->Unit(benchmark::kMillisecond);
+
+void PortraitScalingPoints(benchmark::State& state) {
+  const Energy energy = IssueScene(kMiddleAxis);
+  PortraitOptions options;
+  options.orbits_per_family = 8;
+  options.orbits.max_point_spacing = 0.03 / static_cast<double>(state.range(0));
+  options.orbits.max_point_turn = 0.05 / static_cast<double>(state.range(0));
+  std::size_t points = 0;
+  for (auto _ : state) {
+    const Portrait p = TracePortrait(energy, options);
+    points = 0;
+    for (const Orbit& o : p.orbits) points += o.points.size();
+  }
+  state.counters["points"] = static_cast<double>(points);
+}
+BENCHMARK(PortraitScalingPoints)->Arg(1)->Arg(2)->Arg(4)->Arg(8)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace gyrophase
