@@ -18,6 +18,7 @@ set(GYROPHASE_SKIP_MODULES "" CACHE STRING "Modules (src/ folder names) to leave
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(GyrophaseDependencies)
 include(GyrophaseEmbed)
+include(GNUInstallDirs)
 
 # Warnings are an INTERFACE target, never global flags.
 add_library(gyrophase_warnings INTERFACE)

@@ -10,3 +10,23 @@ foreach(lib gyrophase_spinup gyrophase_portrait gyrophase_dynamics gyrophase_fig
   endif()
 endforeach()
 target_compile_definitions(gyrophase PRIVATE GYROPHASE_VERSION="${PROJECT_VERSION}")
+
+# The command line's reference, generated from its definition (cli_reference.h), and what
+# `cmake --install` puts into the prefix: the binary, gyrophase(1), the bash completion, the
+# scenes.
+add_custom_command(
+  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/gyrophase.1 ${CMAKE_CURRENT_BINARY_DIR}/gyrophase.bash
+  COMMAND sh -c "'$<TARGET_FILE:gyrophase>' --man-page > gyrophase.1"
+  COMMAND sh -c "'$<TARGET_FILE:gyrophase>' --bash-completion > gyrophase.bash"
+  DEPENDS gyrophase
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+  COMMENT "gyrophase(1) and the bash completion"
+  VERBATIM)
+add_custom_target(gyrophase_reference ALL
+  DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/gyrophase.1 ${CMAKE_CURRENT_BINARY_DIR}/gyrophase.bash)
+install(TARGETS gyrophase RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/gyrophase.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/gyrophase.bash
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions RENAME gyrophase)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/assets/scenes/
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/gyrophase/scenes FILES_MATCHING PATTERN "*.toml")

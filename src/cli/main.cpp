@@ -4,6 +4,7 @@
 #include <csignal>
 #include <iostream>
 
+#include "cli/cli_reference.h"
 #include "cli/command.h"
 #include "model/error.h"
 
@@ -19,7 +20,6 @@ int main(int argc, char** argv) {
   // Over a file-size limit (ulimit -f), a write fails with EFBIG and the command reports it
   // (exit 2, no partial file) instead of being killed by SIGXFSZ mid-write.
   std::signal(SIGXFSZ, SIG_IGN);
-  app.require_subcommand(1);
   app.fallthrough(false);
   gyrophase::cli::RegisterSpinupCommand(app);
   gyrophase::cli::RegisterPortraitCommand(app);
@@ -32,6 +32,18 @@ int main(int argc, char** argv) {
   gyrophase::cli::RegisterSweepMergeCommand(app);
   gyrophase::cli::RegisterHashCommand(app);
   gyrophase::cli::RegisterCheckCommand(app);
+  gyrophase::cli::RegisterHelpCommand(app);
+  // Hidden (no group): the build writes the man page and the bash completion with them.
+  bool man_page = false, bash_completion = false;
+  app.add_flag("--man-page", man_page, "Print gyrophase(1) in roff")->group("");
+  app.add_flag("--bash-completion", bash_completion, "Print the bash completion")->group("");
+  app.require_subcommand(0, 1);
+  app.final_callback([&] {
+    if (man_page) std::cout << gyrophase::cli::ManPage(app, GYROPHASE_VERSION);
+    if (bash_completion) std::cout << gyrophase::cli::BashCompletion(app);
+    if (!man_page && !bash_completion && app.get_subcommands().empty())
+      throw CLI::RequiredError("A subcommand");
+  });
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -5,3 +5,8 @@ gyrophase_add_test(test_cli SOURCES cli_test.cpp figure_cli_test.cpp readme_opti
                    LIBS nlohmann_json::nlohmann_json gyrophase_io)
 target_compile_definitions(test_cli PRIVATE GYROPHASE_BINARY="$<TARGET_FILE:gyrophase>")
 add_dependencies(test_cli gyrophase)
+# cmake --install into a temporary prefix and the installed files used from there.
+add_test(NAME Install.PrefixHoldsAWorkingGyrophase
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_COMMAND}
+                 ${PROJECT_BINARY_DIR})
+set_tests_properties(Install.PrefixHoldsAWorkingGyrophase PROPERTIES LABELS test_cli TIMEOUT 120)
