@@ -48,8 +48,7 @@ std::vector<OptionText> Options(const CLI::App& command) {
       t.names = o->get_name();
     } else {
       for (const std::string& s : o->get_snames()) t.names += (t.names.empty() ? "-" : ", -") + s;
-      for (const std::string& l : o->get_lnames())
-        t.names += (t.names.empty() ? "--" : ", --") + l;
+      for (const std::string& l : o->get_lnames()) t.names += (t.names.empty() ? "--" : ", --") + l;
     }
     if (o->get_type_size() != 0) t.value = o->get_type_name();
     t.description = o->get_description();
@@ -109,7 +108,8 @@ std::string BashCompletion(const CLI::App& app) {
     for (const OptionText& o : Options(*c)) {
       if (o.positional || o.names == "-h, --help") continue;
       std::string names = o.names;
-      for (std::size_t at = 0; (at = names.find(", ", at)) != std::string::npos;) names.replace(at, 2, " ");
+      for (std::size_t at = 0; (at = names.find(", ", at)) != std::string::npos;)
+        names.replace(at, 2, " ");
       words += (words.empty() ? "" : " ") + names;
     }
     b << "    " << c->get_name() << ") options='" << words << " --help' ;;\n";
