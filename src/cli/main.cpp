@@ -6,6 +6,7 @@
 
 #include "cli/cli_reference.h"
 #include "cli/command.h"
+#include "cli/parse_errors.h"
 #include "model/error.h"
 
 int main(int argc, char** argv) {
@@ -55,7 +56,7 @@ int main(int argc, char** argv) {
   } catch (const gyrophase::cli::ExitStatus& e) {
     return e.status();
   } catch (const CLI::ParseError& e) {
-    app.exit(e);
+    std::cerr << gyrophase::cli::ParseErrorMessage(app, e);
     return 2;
   } catch (const gyrophase::InputError& e) {
     std::cerr << "gyrophase: error: " << e.what() << "\n";

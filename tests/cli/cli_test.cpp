@@ -43,6 +43,29 @@ TEST_F(Cli, HelpAndVersionFollowConventions) {
   EXPECT_EQ(RunGyrophase("spinup --jsn x").status, 2);  // unknown option
 }
 
+// CLI11's own parse errors read as gyrophase's (prefix, exit 2), with the nearest command or
+// option named where one is near, and the help to run.
+TEST_F(Cli, ParseErrorsHaveThePrefixAndSuggestTheNearestName) {
+  auto r = RunGyrophase("portrait --dpii 3");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.output.rfind("gyrophase: error: ", 0), 0u) << r.output;
+  EXPECT_NE(r.output.find("(did you mean '--dpi'?)"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("Run 'gyrophase portrait --help'"), std::string::npos) << r.output;
+  r = RunGyrophase("portarit");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("(did you mean 'portrait'?)"), std::string::npos) << r.output;
+  r = RunGyrophase("spinup --zzzzzzzzzz");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.output.find("did you mean"), std::string::npos) << r.output;  // nothing near
+  r = RunGyrophase("portrait --dpi");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.output.rfind("gyrophase: error: ", 0), 0u) << r.output;
+  r = RunGyrophase("help drift");
+  EXPECT_EQ(r.status, 0);
+  EXPECT_EQ(r.output, RunGyrophase("drift --help").output);
+  EXPECT_EQ(RunGyrophase("help nothing").status, 2);
+}
+
 TEST_F(Cli, SpinupJsonOfTheDefaultScene) {
   const auto r = RunGyrophase("spinup --json out.json", dir_.string());
   ASSERT_EQ(r.status, 0) << r.output;
