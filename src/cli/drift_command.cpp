@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "cli/command.h"
+#include "cli/provenance.h"
 #include "cli/scene_options.h"
 #include "cli/validity_guard.h"
 #include "io/atomic_output.h"
@@ -144,6 +145,15 @@ void RegisterDriftCommand(CLI::App& app) {
       auto json = ToJson(drift, problem.sigma0, prediction, problem.coefficients, problem.omega,
                          problem.overrides);
       json["validity"] = ToJson(validity);
+      json["provenance"] = Provenance(scene, {{"t", "s"},
+                                              {"period", "s"},
+                                              {"sigma", "rad"},
+                                              {"sigma0", "rad"},
+                                              {"mean_sigma_rate", "rad/s"},
+                                              {"periodic", "rad"},
+                                              {"omega", "rad/s"},
+                                              {"U", "J"},
+                                              {"h", "1"}});
       WriteTextOutput(*args->json, json.dump(2) + "\n");
     }
     if (args->json != "-") std::cout << Report(problem, prediction, validity);

@@ -7,6 +7,7 @@
 #include "cli/cli_reference.h"
 #include "cli/command.h"
 #include "cli/parse_errors.h"
+#include "cli/provenance.h"
 #include "model/error.h"
 
 int main(int argc, char** argv) {
@@ -45,6 +46,7 @@ int main(int argc, char** argv) {
     if (!man_page && !bash_completion && app.get_subcommands().empty())
       throw CLI::RequiredError("A subcommand");
   });
+  gyrophase::cli::SetCommandLine(argc, argv);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

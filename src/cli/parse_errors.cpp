@@ -50,7 +50,8 @@ std::string ParseErrorMessage(const CLI::App& app, const CLI::ParseError& error)
       message += Suggestion(first, *command, top);
     }
   }
-  const std::string help = top ? "gyrophase --help" : "gyrophase " + command->get_name() + " --help";
+  const std::string help =
+      top ? "gyrophase --help" : "gyrophase " + command->get_name() + " --help";
   return "gyrophase: error: " + message + "\nRun '" + help + "' for the options.\n";
 }
 

@@ -11,6 +11,7 @@
 
 #include "cli/command.h"
 #include "cli/figure_options.h"
+#include "cli/provenance.h"
 #include "cli/scene_options.h"
 #include "cli/validity_guard.h"
 #include "io/atomic_output.h"
@@ -112,6 +113,19 @@ void RegisterPortraitCommand(CLI::App& app) {
     if (args->json) {
       nlohmann::json json = ToJson(portrait);
       json["validity"] = ToJson(validity);
+      json["provenance"] =
+          Provenance(scene, nlohmann::json::object({{"U", "J"},
+                                                    {"U_min", "J"},
+                                                    {"U_max", "J"},
+                                                    {"lambda", "J"},
+                                                    {"period", "s"},
+                                                    {"mean_sigma_rate", "rad/s"},
+                                                    {"mean_h", "1"},
+                                                    {"h", "1"},
+                                                    {"n", "1 (unit vector, body axes)"},
+                                                    {"kinetic_moment", "N m s"},
+                                                    {"gravity_moment", "N m"},
+                                                    {"suspension_term", "N m"}}));
       WriteTextOutput(*args->json, json.dump(2) + "\n");
     }
     if (args->json != "-") {

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "cli/command.h"
+#include "cli/provenance.h"
 #include "cli/scene_options.h"
 #include "cli/validity_guard.h"
 #include "dynamics/simulation.h"
@@ -133,6 +134,7 @@ void RegisterSimulateCommand(CLI::App& app) {
       std::swap(trajectory.samples, kept);
       nlohmann::json json = TrajectoryJson(trajectory, options, scene.name);
       json["validity"] = ToJson(validity);
+      json["provenance"] = Provenance(scene, json.value("units", nlohmann::json::object()));
       WriteTextOutput(*args->json, json.dump() + "\n");
       std::swap(trajectory.samples, kept);
       trajectory.row_count = row_count;

@@ -10,6 +10,7 @@
 
 #include "cli/command.h"
 #include "cli/figure_options.h"
+#include "cli/provenance.h"
 #include "cli/scene_options.h"
 #include "cli/validity_guard.h"
 #include "io/atomic_output.h"
@@ -109,7 +110,20 @@ void RegisterSpinupCommand(CLI::App& app) {
       options.invalid_regime = !validity.SuspensionHolds();
       png->Write(plot::SpinUpFigure(analysis, options), FigureProvenance(scene, request));
     }
-    if (args->json) WriteTextOutput(*args->json, ToJson(analysis, validity).dump(2) + "\n");
+    if (args->json) {
+      nlohmann::json json = ToJson(analysis, validity);
+      json["provenance"] = Provenance(scene, {{"omega", "rad/s"},
+                                              {"lower", "rad/s"},
+                                              {"upper", "rad/s"},
+                                              {"from", "rad/s"},
+                                              {"to", "rad/s"},
+                                              {"slope", "N/m per rad/s"},
+                                              {"margin", "1/s"},
+                                              {"poles", "1/s"},
+                                              {"rho", "rad"},
+                                              {"sigma", "rad"}});
+      WriteTextOutput(*args->json, json.dump(2) + "\n");
+    }
     if (args->json != "-") {
       std::cout << Report(scene, analysis, validity);
       if (png) std::cout << "\n" << png->Written();

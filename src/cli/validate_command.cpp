@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "cli/command.h"
+#include "cli/provenance.h"
 #include "cli/scene_options.h"
 #include "cli/validity_guard.h"
 #include "dynamics/validation.h"
@@ -140,6 +141,20 @@ void RegisterValidateCommand(CLI::App& app) {
     if (args->json) {
       nlohmann::json json = ValidationJson(run);
       json["validity"] = ToJson(validity);
+      json["provenance"] = Provenance(scene, {{"t", "s"},
+                                              {"L", "N m s"},
+                                              {"rho", "rad"},
+                                              {"sigma", "rad"},
+                                              {"n", "1"},
+                                              {"delta_L", "N m s"},
+                                              {"delta_rho", "rad"},
+                                              {"delta_sigma", "rad"},
+                                              {"max_rel_error_L", "1"},
+                                              {"max_error_rho", "rad"},
+                                              {"max_error_sigma", "rad"},
+                                              {"max_error_n", "rad"},
+                                              {"settle", "s"},
+                                              {"spin_period", "s"}});
       WriteTextOutput(*args->json, json.dump() + "\n");
     }
     if (args->csv != "-" && args->json != "-") std::cout << Report(scene, run, validity);

@@ -6,6 +6,8 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "io/sha256.h"
+
 namespace gyrophase {
 namespace {
 namespace fs = std::filesystem;
@@ -222,3 +224,46 @@ TEST_F(Cli, SimulateOutOfTheModelsReachExitsTwo) {
 }
 
 }  // namespace gyrophase
+
+namespace gyrophase::testing {
+namespace {
+
+// Every scene command's JSON says what made it: version, command line, scene name and SHA-256
+// of its file, the --set overrides and the units of its quantities; no time, no host.
+TEST(Provenance, EveryJsonOutputCarriesItsProvenance) {
+  const std::string scene = GYROPHASE_SOURCE_DIR "/assets/scenes/static_regulator.toml";
+  const std::string sha = io::Sha256OfFile(scene);
+  for (const std::string command :
+       {"spinup",
+        "portrait --set portrait.kinetic_moment=10 --set portrait.gravity_moment=2 "
+        "--set portrait.suspension_term=0.4",
+        "orbit --from 0.6,0.3,0.74 --set portrait.kinetic_moment=10 --set "
+        "portrait.gravity_moment=2 --set portrait.suspension_term=0.4",
+        "simulate --t-end 1 --set 'spin.n=[0.6,0.3,0.74]'",
+        "validate --t-end 30 --from 0.6,0.3,0.74"}) {
+    const std::string args =
+        command.substr(0, command.find(' ')) + " " + scene +
+        (command.find(' ') == std::string::npos ? std::string()
+                                                : command.substr(command.find(' '))) +
+        " --json -";
+    const RunResult r = RunGyrophase(args + " 2>/dev/null");
+    ASSERT_EQ(r.status, 0) << args << "\n" << r.output;
+    const nlohmann::json j = nlohmann::json::parse(r.output);
+    ASSERT_TRUE(j.contains("provenance")) << args;
+    const nlohmann::json& p = j["provenance"];
+    EXPECT_EQ(p["gyrophase"].get<std::string>().empty(), false);
+    EXPECT_EQ(p["command_line"], "gyrophase " + args) << args;
+    EXPECT_EQ(p["scene_sha256"], sha) << args;
+    EXPECT_EQ(p["set"].size(), command.find("--set portrait") != std::string::npos ? 3u
+                               : command.find("--set") != std::string::npos        ? 1u
+                                                                                   : 0u)
+        << args;
+    EXPECT_GT(p["units"].size(), 3u) << args;
+    for (const char* forbidden : {"time", "date", "host"})
+      for (auto it = p.begin(); it != p.end(); ++it)
+        EXPECT_EQ(it.key().find(forbidden), std::string::npos) << it.key();
+  }
+}
+
+}  // namespace
+}  // namespace gyrophase::testing
