@@ -9,6 +9,12 @@
 
 namespace gyrophase::render {
 
+// A rectangle of target pixels: [x0, x1) × [y0, y1), origin bottom left.
+struct PixelRect {
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  bool Empty() const { return x1 <= x0 || y1 <= y0; }
+};
+
 // A framebuffer with multisampled RGBA8 colour and depth-stencil renderbuffers.
 struct MultisampledTarget {
   GlName framebuffer, color, depth_stencil;

@@ -12,10 +12,16 @@ SampleResolver::SampleResolver(const GlApi& gl)
       vertex_array_(MakeVertexArray(gl)) {}
 
 void SampleResolver::Resolve(const Framebuffers& buffers) const {
-  const int width = buffers.target_width(), height = buffers.target_height();
+  Resolve(buffers, {0, 0, buffers.target_width(), buffers.target_height()});
+}
+
+void SampleResolver::Resolve(const Framebuffers& buffers, const PixelRect& r) const {
+  gl_.Disable(GL_SCISSOR_TEST);
   gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, buffers.msaa.framebuffer.get());
   gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, buffers.resolved.get());
-  gl_.BlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  if (!r.Empty())
+    gl_.BlitFramebuffer(r.x0, r.y0, r.x1, r.y1, r.x0, r.y0, r.x1, r.y1, GL_COLOR_BUFFER_BIT,
+                        GL_NEAREST);
   if (buffers.factor > 1) {
     gl_.BindFramebuffer(GL_FRAMEBUFFER, buffers.reduced.get());
     gl_.Viewport(0, 0, buffers.page.width, buffers.page.height);

@@ -20,6 +20,8 @@ class SampleResolver {
   // leaving the viewport at the page size and the resolved colour bound to the active texture
   // unit.
   void Resolve(const Framebuffers& buffers) const;
+  // The same for the pixels inside `region` alone (the rest of buffers.resolved is kept).
+  void Resolve(const Framebuffers& buffers, const PixelRect& region) const;
 
  private:
   const GlApi& gl_;

@@ -1,7 +1,10 @@
 #include "render/renderer.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 
+#include "figure/layout_audit.h"
 #include "render/framebuffers.h"
 #include "render/item_painter.h"
 #include "render/readback.h"
@@ -15,6 +18,66 @@ using Clock = std::chrono::steady_clock;
 
 double Seconds(Clock::time_point from, Clock::time_point to) {
   return std::chrono::duration<double>(to - from).count();
+}
+
+// Where the items after the static layer draw, in target pixels: per item, the union of its
+// layout audit's boxes (figure/layout_audit.h: page points, as the renderer places them, every
+// part counted as visible since the layer's spheres are left out), grown by twice the widest
+// stroke (a mitre reaches at most one stroke width past a joint: the line shader bevels turns
+// beyond 120°) and 2 pt, then by 2 px for the anti-aliased fringe, clamped to the target.
+std::vector<PixelRect> MovingItemRects(const figure::Figure& figure, const figure::FontSet& fonts,
+                                       double px_per_pt, int width, int height) {
+  figure::Figure moving;
+  moving.page = figure.page;
+  moving.views = figure.views;
+  const auto first = static_cast<int>(figure.static_layer.items);
+  moving.items.assign(figure.items.begin() + first, figure.items.end());
+  double widest_pt = 0.0;
+  for (const figure::Item& item : moving.items)
+    if (const auto* line = std::get_if<figure::Polyline>(&item)) {
+      widest_pt = std::max(widest_pt, line->stroke.width_pt);
+      if (line->behind) widest_pt = std::max(widest_pt, line->behind->width_pt);
+    }
+  const double pad_pt = 2.0 * widest_pt + 2.0;
+  std::vector<PixelRect> rects(moving.items.size());
+  for (const figure::AuditEntry& e : figure::AuditLayout(moving, fonts).entries) {
+    if (e.item < 0 || e.item >= static_cast<int>(rects.size())) continue;
+    const PixelRect box{
+        std::clamp(static_cast<int>(std::floor((e.box.x - pad_pt) * px_per_pt)) - 2, 0, width),
+        std::clamp(static_cast<int>(std::floor((e.box.y - pad_pt) * px_per_pt)) - 2, 0, height),
+        std::clamp(static_cast<int>(std::ceil((e.box.x + e.box.width + pad_pt) * px_per_pt)) + 2, 0,
+                   width),
+        std::clamp(static_cast<int>(std::ceil((e.box.y + e.box.height + pad_pt) * px_per_pt)) + 2,
+                   0, height)};
+    PixelRect& r = rects[static_cast<std::size_t>(e.item)];
+    r = r.Empty() ? box
+                  : PixelRect{std::min(r.x0, box.x0), std::min(r.y0, box.y0),
+                              std::max(r.x1, box.x1), std::max(r.y1, box.y1)};
+  }
+  return rects;
+}
+
+// Rectangles covering `rects` with no two overlapping: overlapping ones are merged into their
+// bounding box until none overlap (so no sample is copied twice), empty ones dropped.
+std::vector<PixelRect> Disjoint(std::vector<PixelRect> rects) {
+  rects.erase(
+      std::remove_if(rects.begin(), rects.end(), [](const PixelRect& r) { return r.Empty(); }),
+      rects.end());
+  const auto overlap = [](const PixelRect& a, const PixelRect& b) {
+    return a.x0 < b.x1 && b.x0 < a.x1 && a.y0 < b.y1 && b.y0 < a.y1;
+  };
+  for (bool merged = true; merged;) {
+    merged = false;
+    for (std::size_t i = 0; i < rects.size() && !merged; ++i)
+      for (std::size_t j = i + 1; j < rects.size() && !merged; ++j)
+        if (overlap(rects[i], rects[j])) {
+          rects[i] = {std::min(rects[i].x0, rects[j].x0), std::min(rects[i].y0, rects[j].y0),
+                      std::max(rects[i].x1, rects[j].x1), std::max(rects[i].y1, rects[j].y1)};
+          rects.erase(rects.begin() + static_cast<std::ptrdiff_t>(j));
+          merged = true;
+        }
+  }
+  return rects;
 }
 
 }  // namespace
@@ -40,6 +103,8 @@ struct Renderer::Impl {
   SampleResolver resolver;
   Framebuffers buffers;
   StaticLayerCache layer_cache;
+  // Where the last layered figure's moving items drew (target pixels).
+  std::vector<PixelRect> moving;
 };
 
 Renderer::Renderer(RenderContext& context, const std::filesystem::path& font_directory)
@@ -80,9 +145,23 @@ figure::Image Renderer::Render(const figure::Figure& figure, const RenderOptions
     gl.Check("drawing the occluders");
   }
 
+  // A reused layer: only the samples under this figure's and the last one's moving items
+  // differ from it (static_layer_cache.h), in the multisampled target and the resolved colour.
+  std::vector<PixelRect> dirty;
+  if (layered) {
+    std::vector<PixelRect> moving = MovingItemRects(
+        figure, r.fonts, frame.px_per_pt(), r.buffers.target_width(), r.buffers.target_height());
+    dirty = moving;
+    dirty.insert(dirty.end(), r.moving.begin(), r.moving.end());
+    dirty = Disjoint(std::move(dirty));
+    r.moving = std::move(moving);
+  }
   gl.BindFramebuffer(GL_FRAMEBUFFER, r.buffers.msaa.framebuffer.get());
   if (reuse_layer) {
-    r.painter.set_stencil_ref(r.layer_cache.Restore(gl, r.buffers));
+    int stencil_ref = 0;
+    for (const PixelRect& rect : dirty) stencil_ref = r.layer_cache.Restore(gl, r.buffers, rect);
+    if (dirty.empty()) stencil_ref = r.layer_cache.Restore(gl, r.buffers, PixelRect{});
+    r.painter.set_stencil_ref(stencil_ref);
   } else {
     const figure::Rgba& bg = figure.page.background;
     gl.ClearColor(static_cast<float>(bg.r * bg.a), static_cast<float>(bg.g * bg.a),
@@ -105,7 +184,10 @@ figure::Image Renderer::Render(const figure::Figure& figure, const RenderOptions
   }
   gl.Check("drawing the figure");
 
-  r.resolver.Resolve(r.buffers);
+  if (reuse_layer)
+    for (const PixelRect& rect : dirty) r.resolver.Resolve(r.buffers, rect);
+  else
+    r.resolver.Resolve(r.buffers);
   gl.Finish();
   gl.Check("resolving the samples");
   const Clock::time_point drawn = Clock::now();

@@ -15,8 +15,10 @@
 // A figure with a static layer (figure.h StaticLayer) is drawn in two layers, each with its own
 // glyph atlas: the layer's items, whose samples (colour, depth, stencil) are kept, then the
 // rest. When the next figure has the same layer key and the same framebuffers, its layer's
-// samples are copied back instead of drawn (an animation draws its background once); the
-// pixels are the same either way, since the copy is exact. The kept samples take a second
+// samples are copied back instead of drawn (an animation draws its background once), and only
+// under the moving items of this figure and the last (their layout-audit boxes, padded): the
+// copy and the resolve then cost the moving items' area, not the target's; the pixels are the
+// same either way, since the copy is exact. The kept samples take a second
 // multisampled colour and depth-stencil pair; where that would exceed max_framebuffer_mib the
 // figure is drawn in one layer, as without a key (the same choice for every figure of a size).
 //

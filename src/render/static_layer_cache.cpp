@@ -5,16 +5,16 @@
 namespace gyrophase::render {
 namespace {
 
-// Every sample (colour, depth, stencil) of one multisampled framebuffer into another of the
-// target's size and format: an exact copy. Leaves `to` bound as GL_FRAMEBUFFER.
-void CopySamples(const GlApi& gl, const Framebuffers& buffers, const GlName& from,
-                 const GlName& to) {
-  const int width = buffers.target_width(), height = buffers.target_height();
+// Every sample (colour, depth, stencil) inside `r` of one multisampled framebuffer into another
+// of the target's size and format: an exact copy. Leaves `to` bound as GL_FRAMEBUFFER.
+void CopySamples(const GlApi& gl, const GlName& from, const GlName& to, const PixelRect& r) {
   gl.Disable(GL_SCISSOR_TEST);
   gl.BindFramebuffer(GL_READ_FRAMEBUFFER, from.get());
   gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, to.get());
-  gl.BlitFramebuffer(0, 0, width, height, 0, 0, width, height,
-                     GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT, GL_NEAREST);
+  if (!r.Empty())
+    gl.BlitFramebuffer(r.x0, r.y0, r.x1, r.y1, r.x0, r.y0, r.x1, r.y1,
+                       GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT,
+                       GL_NEAREST);
   gl.BindFramebuffer(GL_FRAMEBUFFER, to.get());
 }
 
@@ -29,7 +29,8 @@ void StaticLayerCache::Keep(const GlApi& gl, const Framebuffers& buffers,
     RequireComplete(gl, made.framebuffer, "static-layer");
     samples_ = std::move(made);
   }
-  CopySamples(gl, buffers, buffers.msaa.framebuffer, samples_.framebuffer);
+  CopySamples(gl, buffers.msaa.framebuffer, samples_.framebuffer,
+              {0, 0, buffers.target_width(), buffers.target_height()});
   gl.BindFramebuffer(GL_FRAMEBUFFER, buffers.msaa.framebuffer.get());
   gl.Check("keeping the static layer");
   key_ = layer.key;
@@ -37,8 +38,9 @@ void StaticLayerCache::Keep(const GlApi& gl, const Framebuffers& buffers,
   stencil_ref_ = stencil_ref;
 }
 
-int StaticLayerCache::Restore(const GlApi& gl, const Framebuffers& buffers) const {
-  CopySamples(gl, buffers, samples_.framebuffer, buffers.msaa.framebuffer);
+int StaticLayerCache::Restore(const GlApi& gl, const Framebuffers& buffers,
+                              const PixelRect& dirty) const {
+  CopySamples(gl, samples_.framebuffer, buffers.msaa.framebuffer, dirty);
   gl.Check("restoring the static layer");
   return stencil_ref_;
 }

@@ -5,6 +5,12 @@
 // drawn (an animation draws its background once). A copy is a nearest-sample blit between
 // framebuffers of one size and format: exact, so the pixels are the same either way.
 //
+// Only the samples under the moving items are copied back (a dirty rectangle, renderer.cpp):
+// the union of where the items after the layer are drawn in this figure and in the previous
+// one, which is all that differs from the layer in the multisampled target and in the
+// resolved colour; the rest of both still holds the layer (a frame of an animation then costs
+// its moving items' area, not the whole target's samples).
+//
 // The kept pair has the size and samples of the Framebuffers it was kept from: Release the
 // cache whenever those are made anew.
 
@@ -28,9 +34,10 @@ class StaticLayerCache {
   // incomplete or GL reports an error.
   void Keep(const GlApi& gl, const Framebuffers& buffers, const figure::StaticLayer& layer,
             int stencil_ref);
-  // Copies the kept samples into buffers.msaa (left bound as GL_FRAMEBUFFER) and returns the
-  // stencil reference kept with them. Only where Holds(the layer).
-  int Restore(const GlApi& gl, const Framebuffers& buffers) const;
+  // Copies the kept samples inside `dirty` (target pixels) into buffers.msaa (left bound as
+  // GL_FRAMEBUFFER) and returns the stencil reference kept with them. Only where Holds(the
+  // layer).
+  int Restore(const GlApi& gl, const Framebuffers& buffers, const PixelRect& dirty) const;
   // Holds no layer from now on; keeps the pair's memory for the next Keep.
   void Forget() {
     key_ = 0;

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "cli_test.h"
+#include "figure/demo_figure.h"
 #include "figure/layout_audit.h"
 #include "io/png.h"
 #include "io/scene_file.h"
@@ -194,9 +195,11 @@ TEST(Animation, FramesSampleUniformPhysicalTimes) {
 }
 
 // Every view puts what does not move first and the animation keys it (figure.h StaticLayer):
-// the renderer reuses that layer from the second frame on, and a reused frame has exactly the
-// pixels a second renderer draws for it from scratch (each view's frames have their own key,
-// so `fresh` never holds the layer it is asked for).
+// the renderer reuses that layer from the second frame on, and every reused frame has exactly
+// the pixels a second renderer draws for it from scratch (each view's frames have their own
+// key, so `fresh` never holds the layer it is asked for). The reuse restores only the samples
+// under the moving items of a frame and of the one before (static_layer_cache.h): a sequence of
+// 20 frames checks that nothing a moving item drew is left behind.
 TEST(Animation, EveryViewsFramesShareAStaticLayerTheRendererReuses) {
   const auto context = render::MakeContext(render::Backend::kOsmesa);
   render::Renderer animator(*context), fresh(*context);
@@ -206,12 +209,12 @@ TEST(Animation, EveryViewsFramesShareAStaticLayerTheRendererReuses) {
     AnimationOptions o;
     o.view = view;
     o.fps = 10;
-    o.duration_s = 0.3;
+    o.duration_s = 2.0;
     o.figure.width_in = 320.0 / 50.0;
     o.figure.height_in = 180.0 / 50.0;
     o.figure.dpi = 50.0;
     const Animation a = MakeAnimation(LoadScene(std::nullopt), o);
-    ASSERT_EQ(a.FrameCount(), 3);
+    ASSERT_EQ(a.FrameCount(), 20);
     const figure::Figure first = a.Frame(0, fonts), last = a.Frame(2, fonts);
     const std::string name = ToString(view);
     EXPECT_NE(first.static_layer.key, 0u) << name;
@@ -222,10 +225,16 @@ TEST(Animation, EveryViewsFramesShareAStaticLayerTheRendererReuses) {
     render::RenderTimings timings;
     animator.Render(first, {}, &timings);
     EXPECT_FALSE(timings.static_layer_reused) << name;
-    const figure::Image reused = animator.Render(last, {}, &timings);
-    EXPECT_TRUE(timings.static_layer_reused) << name;
-    EXPECT_TRUE(fresh.Render(last, {}, &timings) == reused) << name;
-    EXPECT_FALSE(timings.static_layer_reused) << name;
+    for (int k = 1; k < a.FrameCount(); ++k) {
+      const figure::Figure frame = a.Frame(k, fonts);
+      const figure::Image reused = animator.Render(frame, {}, &timings);
+      EXPECT_TRUE(timings.static_layer_reused) << name << " frame " << k;
+      // A figure without a layer in between: `fresh` drops its kept layer (same page size, so
+      // its framebuffers stay).
+      fresh.Render(figure::DemoFigure(o.figure.width_in, o.figure.height_in, o.figure.dpi), {});
+      EXPECT_TRUE(fresh.Render(frame, {}, &timings) == reused) << name << " frame " << k;
+      EXPECT_FALSE(timings.static_layer_reused) << name;
+    }
   }
 }
 
@@ -256,7 +265,7 @@ TEST(Animation, EveryViewsLayoutFitsTheFrameAtThreeSizes) {
     AnimationOptions o;
     o.view = view;
     o.fps = 10;
-    o.duration_s = 0.3;
+    o.duration_s = 2.0;
     const Animation a = MakeAnimation(scene, o);
     for (const auto& [w, h] : kFrames) {
       AnimationOptions sized = o;
