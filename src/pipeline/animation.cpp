@@ -373,7 +373,8 @@ figure::Figure Animation::FrameFigure(size_t i, const figure::FontSet& fonts) co
           std::lower_bound(times_.begin(), times_.begin() + static_cast<long>(i), trail_start);
       for (auto j = static_cast<size_t>(first - times_.begin()); j <= i; ++j)
         s.trail.push_back(run.samples[j].n.normalized());
-      return plot::NutationFigure(s, fo);
+      return plot::NutationFrame(
+          s, fo, nutation_portrait_.Get([&] { return plot::NutationPortrait(portrait_, fo); }));
     }
     case AnimationView::kDrift:
       return plot::DriftFigure(DriftStateAt(runs_.front(), rho_, times_, i), fo, fonts);

@@ -47,6 +47,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -126,6 +127,29 @@ class Animation {
   bool limit_stable_ = true;
   // The key of the frames' static layer (figure.h StaticLayer).
   std::uint64_t static_layer_key_ = figure::NewStaticLayerKey();
+  // nutation: the figure's static layer (plot::NutationPortrait), built on the first frame
+  // (thread-safe); a copy (WithFigureOptions) starts without it.
+  class LazyFigure {
+   public:
+    LazyFigure() = default;
+    LazyFigure(const LazyFigure&) {}
+    LazyFigure& operator=(const LazyFigure&) {
+      const std::lock_guard lock(mutex_);
+      figure_.reset();
+      return *this;
+    }
+    template <typename Make>
+    const figure::Figure& Get(const Make& make) const {
+      const std::lock_guard lock(mutex_);
+      if (!figure_) figure_ = make();
+      return *figure_;
+    }
+
+   private:
+    mutable std::mutex mutex_;
+    mutable std::optional<figure::Figure> figure_;
+  };
+  LazyFigure nutation_portrait_;
 };
 
 Animation MakeAnimation(const Scene& scene, const AnimationOptions& options);

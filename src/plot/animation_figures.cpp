@@ -134,6 +134,10 @@ std::pair<double, double> DriftSigmaRange(const DriftState& s) {
 }
 
 figure::Figure NutationFigure(const NutationState& s, const AnimationFigureOptions& o) {
+  return NutationFrame(s, o, NutationPortrait(*s.portrait, o));
+}
+
+figure::Figure NutationPortrait(const Portrait& portrait, const AnimationFigureOptions& o) {
   PortraitFigureOptions po;
   po.style = ScaledText(o.style, TextScaleOf(o));
   po.width_in = o.width_in;
@@ -143,8 +147,15 @@ figure::Figure NutationFigure(const NutationState& s, const AnimationFigureOptio
   po.elevation_deg = o.elevation_deg;
   po.class_labels = false;
   po.legend = false;
-  figure::Figure f = PortraitFigure(*s.portrait, po);
+  figure::Figure f = PortraitFigure(portrait, po);
   f.static_layer.items = f.items.size();  // the portrait; the trail, marker and clock move
+  return f;
+}
+
+figure::Figure NutationFrame(const NutationState& s, const AnimationFigureOptions& o,
+                             const figure::Figure& portrait) {
+  figure::Figure f = portrait;
+  const double label_pt = ScaledText(o.style, TextScaleOf(o)).text.label_pt;
 
   const figure::Rgba accent = Accent(o.style);
   const size_t n = s.trail.size();
@@ -167,8 +178,8 @@ figure::Figure NutationFigure(const NutationState& s, const AnimationFigureOptio
   std::string clock = "t = " + Number(s.t, 4) + " s";
   if (s.period > 0) clock += "  (t/T = " + Number(s.t / s.period, 3) + ")";
   f.items.push_back(PageText(clock, kMarginPt, f.page.HeightPt() - kMarginPt,
-                             po.style.text.label_pt + TextScaleOf(o), o.style.ink,
-                             figure::HAlign::kLeft, figure::VAlign::kTop));
+                             label_pt + TextScaleOf(o), o.style.ink, figure::HAlign::kLeft,
+                             figure::VAlign::kTop));
   return f;
 }
 

@@ -57,6 +57,13 @@ struct NutationState {
 
 // The portrait builder lays out its own text (portrait_figure.h), so no FontSet is needed.
 figure::Figure NutationFigure(const NutationState& state, const AnimationFigureOptions& options);
+// The same in two steps, so that an animation builds the part that does not move once:
+// NutationPortrait is the figure's static layer (the portrait, state.portrait, alone; its
+// static_layer.items set); NutationFrame appends the trail, marker and clock of `state` to a
+// copy of it. NutationFigure(s, o) == NutationFrame(s, o, NutationPortrait(s.portrait, o)).
+figure::Figure NutationPortrait(const Portrait& portrait, const AnimationFigureOptions& options);
+figure::Figure NutationFrame(const NutationState& state, const AnimationFigureOptions& options,
+                             const figure::Figure& portrait);
 
 struct DriftState {
   double rho = 0.0;            // rad, polar angle of L from ξ3 (constant in the regime)
