@@ -49,6 +49,14 @@ fps=$(awk "BEGIN{printf \"%.0f\", 300/$wall}")
 cpu=$(awk "BEGIN{printf \"%.1f\", 1000*($user+$sys)/300}")
 row "animation 720p, frames per second" "$fps" "frames/s" ">= 90" "$(met "$fps" '>=' 90)"
 row "animation 720p, CPU per frame" "$cpu" ms "<= 15" "$(met "$cpu" '<=' 15)"
+# The same with the other core busy (a spinning process beside it).
+yes >/dev/null &
+busy=$!
+read -r wall _ _ _ <<<"$(measure 3 "$g" animate --view nutation --fps 30 --duration 10 \
+  --width 1280 --height 720 -o "$out/b.mp4")"
+kill "$busy"
+fps=$(awk "BEGIN{printf \"%.0f\", 300/$wall}")
+row "animation 720p, one core busy" "$fps" "frames/s" ">= 60" "$(met "$fps" '>=' 60)"
 
 # 10^4 nutation periods of the averaged equations (CVODE Adams, rtol 1e-10).
 "$build/bench/dynamics/bench_dynamics" --benchmark_filter='BM_LongRun/0/10' \
