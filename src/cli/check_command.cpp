@@ -1,5 +1,5 @@
 // gyrophase check MANIFEST [--report DIR] [--update [--keep-accepted]] [--case NAME]...
-// [--allow-new-env] [--max-pixels N]: renders a golden set and compares it with the pixel hashes accepted for
+// [--allow-new-env] [--max-pixels N] [--junit FILE.xml] [--summary FILE.json]: renders a golden set and compares it with the pixel hashes accepted for
 // the current rendering environment (src/regress/check.h). Exit status 0 when every case
 // matches, 1 when one does not (or the environment has no baseline), 2 for bad input.
 
@@ -11,9 +11,11 @@
 #include <vector>
 
 #include "cli/command.h"
+#include "io/atomic_output.h"
 #include "io/png.h"
 #include "regress/case_renderer.h"
 #include "regress/check.h"
+#include "regress/check_reports.h"
 
 namespace gyrophase::cli {
 namespace {
@@ -26,6 +28,8 @@ struct CheckArguments {
   bool allow_new_environment = false;
   std::vector<std::string> cases;
   std::uint64_t max_pixels = io::kDefaultMaxPngPixels;
+  std::optional<std::string> junit;
+  std::optional<std::string> summary;
 };
 
 void Run(const CheckArguments& args) {
@@ -36,8 +40,21 @@ void Run(const CheckArguments& args) {
   options.allow_new_environment = args.allow_new_environment;
   options.case_names = args.cases;
   options.max_png_pixels = args.max_pixels;
+  RequireDistinctOutputs({{"--junit", args.junit}, {"--summary", args.summary}});
+  // Bad targets fail before the rendering.
+  std::optional<AtomicFile> junit, summary;
+  if (args.junit) junit.emplace(*args.junit);
+  if (args.summary) summary.emplace(*args.summary);
   const std::unique_ptr<regress::CaseRenderer> renderer = regress::MakeFigureCaseRenderer();
   const regress::CheckResult result = regress::RunCheck(args.manifest, *renderer, options);
+  if (junit) {
+    junit->Write(regress::JUnitXml(result));
+    junit->Commit();
+  }
+  if (summary) {
+    summary->Write(regress::SummaryJson(result));
+    summary->Commit();
+  }
   std::cout << regress::Summary(result);
   // A failed check: exit status 1. The report and the summary are complete.
   if (!result.Passed()) throw ExitStatus(result.ExitStatus());
@@ -71,6 +88,12 @@ void RegisterCheckCommand(CLI::App& app) {
                   "before decoding it")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  cmd->add_option("--junit", args->junit,
+                  "Also write the result as JUnit XML to FILE.xml (a testcase per case; failures "
+                  "with their metrics and the report's link), for CI systems");
+  cmd->add_option("--summary", args->summary,
+                  "Also write the result as JSON to FILE.json (status, hashes and metrics per "
+                  "case, the environment)");
   cmd->callback([args] { Run(*args); });
 }
 

@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -35,6 +36,14 @@ class SceneSetCli : public ::testing::Test {
     std::ostringstream s;
     s << in.rdbuf();
     return s.str();
+  }
+  // A JSON output without its "provenance" object, which records how the command was run
+  // (its command line and scene name differ between the runs compared; every number must not).
+  std::string Results(const std::string& name) const {
+    nlohmann::json j = nlohmann::json::parse(Slurp(name));
+    EXPECT_TRUE(j.contains("provenance")) << name;
+    j.erase("provenance");
+    return j.dump(2);
   }
   // Runs `args` in dir_ and returns its output; expects exit status `status`.
   std::string Run(const std::string& args, int status = 0) const {
@@ -73,18 +82,18 @@ TEST_F(SceneSetCli, OverridesChangeTheResultExactlyAsEditingTheFile) {
       "default.toml --set suspension.x.kappa=80 --set 'rotor.unbalance_direction=[0,1,0.1]' "
       "--set 'spin.omega=\"stationary\"' --json set.json");
   Run("spinup " + kScenes + "default.toml --json plain.json");
-  EXPECT_EQ(Slurp("set.json"), Slurp("edited.json"));
-  EXPECT_NE(Slurp("set.json"), Slurp("plain.json"));  // the overrides did change the analysis
+  EXPECT_EQ(Results("set.json"), Results("edited.json"));
+  EXPECT_NE(Results("set.json"), Results("plain.json"));  // the overrides did change the analysis
   // Without SCENE: over the built-in scene, which is default.toml.
   Run("spinup --set suspension.filter.T4=0.021 --set suspension.x.kappa=80 --set "
       "'rotor.unbalance_direction=[0,1,0.1]' --set 'spin.omega=\"stationary\"' --json "
       "builtin.json");
-  EXPECT_EQ(Slurp("builtin.json"), Slurp("edited.json"));
+  EXPECT_EQ(Results("builtin.json"), Results("edited.json"));
   // In order: the later of two for one key wins.
   Run("spinup --set suspension.x.kappa=3 --set suspension.x.kappa=80 --set "
       "suspension.filter.T4=0.021 --set 'rotor.unbalance_direction=[0,1,0.1]' --set "
       "'spin.omega=\"stationary\"' --json twice.json");
-  EXPECT_EQ(Slurp("twice.json"), Slurp("edited.json"));
+  EXPECT_EQ(Results("twice.json"), Results("edited.json"));
 }
 
 TEST_F(SceneSetCli, EveryCommandThatReadsASceneTakesSetWithFromSetInItsErrors) {
@@ -152,13 +161,13 @@ TEST_F(SceneSetCli, ProvenanceRecordsTheOverridesInOrder) {
 TEST_F(SceneSetCli, ADashReadsTheSceneFromStandardInput) {
   Run("spinup " + kScenes + "free_body.toml --json file.json");
   Run("spinup - --json stdin.json < " + kScenes + "free_body.toml");
-  EXPECT_EQ(Slurp("stdin.json"), Slurp("file.json"));
+  EXPECT_EQ(Results("stdin.json"), Results("file.json"));
   EXPECT_NE(Run("spinup - < " + kScenes + "free_body.toml").find("scene '<stdin>'"),
             std::string::npos);
   // With --set over it; messages name it <stdin>.
   Run("spinup - --set suspension.x.kappa=80 --json set.json < " + kScenes + "free_body.toml");
   Run("spinup " + kScenes + "free_body.toml --set suspension.x.kappa=80 --json file_set.json");
-  EXPECT_EQ(Slurp("set.json"), Slurp("file_set.json"));
+  EXPECT_EQ(Results("set.json"), Results("file_set.json"));
   std::ofstream(dir_ / "bad.toml") << "[rotor]\nmas = 1\n";
   EXPECT_NE(Run("spinup - < bad.toml", 2)
                 .find("gyrophase: error: <stdin>:2:1: [rotor] mas = 1: unknown key (did you "

@@ -5,7 +5,9 @@
 #include <gtest/gtest.h>
 #include <sys/resource.h>
 
+#include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -191,6 +193,62 @@ TEST_F(CliTest, CompareOfCrossedSizesReportsDifferentSizes) {
   EXPECT_NE(r.output.find("pixels: not compared"), std::string::npos) << r.output;
   EXPECT_EQ(r.output.find("changed pixels:"), std::string::npos) << r.output;
   EXPECT_FALSE(std::filesystem::exists(dir_ / "diff.png"));
+}
+
+}  // namespace
+}  // namespace gyrophase::regress
+
+namespace gyrophase::regress {
+namespace {
+
+// --junit and --summary: the result as JUnit XML (well-formed, checked by xmllint; a testcase
+// per case) and as JSON, from a real check of the renderer golden set; a case that fails (its
+// accepted hash replaced in a copy of the manifest) is a <failure> with its metrics.
+TEST(CheckReports, JUnitAndSummaryOfARealCheck) {
+  const std::filesystem::path dir = FreshDirectory("check-reports");
+  const std::string manifest = GYROPHASE_SOURCE_DIR "/tests/regress/golden/renderer.toml";
+  const std::string junit = (dir / "check.xml").string(), summary = (dir / "check.json").string();
+  auto r = RunGyrophase("check '" + manifest + "' --allow-new-env --junit '" + junit +
+                        "' --summary '" + summary + "'");
+  ASSERT_EQ(r.status, 0) << r.output;
+  if (std::system("command -v xmllint >/dev/null") == 0) {
+    EXPECT_EQ(std::system(("xmllint --noout '" + junit + "'").c_str()), 0);
+  }
+  std::ifstream x(junit);
+  const std::string xml((std::istreambuf_iterator<char>(x)), {});
+  EXPECT_NE(xml.find("<testsuites name=\"gyrophase check\" tests=\"1\" failures=\"0\""),
+            std::string::npos)
+      << xml;
+  EXPECT_NE(xml.find("<testcase classname=\"gyrophase.check.renderer\" name=\"demo\"/>"),
+            std::string::npos)
+      << xml;
+  std::ifstream j(summary);
+  const nlohmann::json s = nlohmann::json::parse(j);
+  EXPECT_EQ(s["passed"], true);
+  ASSERT_EQ(s["cases"].size(), 1u);
+  EXPECT_EQ(s["cases"][0]["name"], "demo");
+  EXPECT_EQ(s["cases"][0]["pixel_hash"].get<std::string>().size(), 64u);
+
+  // A copy whose accepted hash is wrong: the case fails, and both files say so.
+  std::ifstream in(manifest);
+  std::string text((std::istreambuf_iterator<char>(in)), {});
+  std::string bad = text;
+  const std::string marker = "pixel_hashes = [\n  \"";
+  for (std::size_t at = 0; (at = bad.find(marker, at)) != std::string::npos; ++at)
+    bad.replace(at + marker.size(), 64, std::string(64, '0'));
+  ASSERT_NE(bad, text);
+  std::ofstream((dir / "renderer.toml")) << bad;
+  std::filesystem::copy(std::filesystem::path(manifest).parent_path() / "images", dir / "images",
+                        std::filesystem::copy_options::recursive);
+  r = RunGyrophase("check '" + (dir / "renderer.toml").string() + "' --junit '" + junit +
+                   "' --summary '" + summary + "'");
+  EXPECT_EQ(r.status, 1) << r.output;
+  std::ifstream x2(junit);
+  const std::string failed((std::istreambuf_iterator<char>(x2)), {});
+  EXPECT_NE(failed.find("failures=\"1\""), std::string::npos) << failed;
+  EXPECT_NE(failed.find("<failure type=\"mismatch\""), std::string::npos) << failed;
+  std::ifstream j2(summary);
+  EXPECT_EQ(nlohmann::json::parse(j2)["passed"], false);
 }
 
 }  // namespace
