@@ -26,6 +26,7 @@ struct CheckArguments {
   bool update = false;
   bool keep_accepted = false;
   bool allow_new_environment = false;
+  bool failures_only = false;
   std::vector<std::string> cases;
   std::uint64_t max_pixels = io::kDefaultMaxPngPixels;
   std::optional<std::string> junit;
@@ -38,6 +39,7 @@ void Run(const CheckArguments& args) {
   options.update = args.update;
   options.keep_accepted = args.keep_accepted;
   options.allow_new_environment = args.allow_new_environment;
+  options.report_failures_only = args.failures_only;
   options.case_names = args.cases;
   options.max_png_pixels = args.max_pixels;
   RequireDistinctOutputs({{"--junit", args.junit}, {"--summary", args.summary}});
@@ -80,6 +82,8 @@ void RegisterCheckCommand(CLI::App& app) {
   cmd->add_flag("--keep-accepted", args->keep_accepted,
                 "With --update: add the new hashes to the accepted ones instead of replacing them")
       ->needs(update);
+  cmd->add_flag("--failures-only", args->failures_only,
+                "With --report: list only the failing cases in index.html");
   cmd->add_option("--case", args->cases, "Only this case (repeatable)");
   cmd->add_flag("--allow-new-env", args->allow_new_environment,
                 "Pass cases that have no baseline for this environment (they are still listed)");

@@ -16,6 +16,7 @@ CheckResult RunCheck(const std::filesystem::path& manifest_path, CaseRenderer& r
   r.manifest = manifest_path;
   r.update = options.update;
   r.allow_new_environment = options.allow_new_environment;
+  r.report_failures_only = options.report_failures_only;
   r.environment = DeriveEnvironment(renderer.Environment(m.HasVectorCases()));
   FindNearestEnvironment(m, r);
   std::vector<EvaluatedCase> evaluated;

@@ -52,6 +52,8 @@ struct CheckOptions {
   bool update = false;
   bool keep_accepted = false;  // with update: add the new hash to the accepted ones
   bool allow_new_environment = false;
+  // The HTML report lists only the cases that fail (the summary and --junit still list all).
+  bool report_failures_only = false;
   std::vector<std::string> case_names = {};  // empty: every case
   // Golden PNGs declaring more pixels are refused (InputError) before decoding (io/png.h).
   std::uint64_t max_png_pixels = io::kDefaultMaxPngPixels;

@@ -30,8 +30,7 @@ std::string Xml(const std::string& text) {
         out += "&apos;";
         break;
       default:
-        if (static_cast<unsigned char>(c) >= 0x20 || c == '\t' || c == '\n' || c == '\r')
-          out += c;
+        if (static_cast<unsigned char>(c) >= 0x20 || c == '\t' || c == '\n' || c == '\r') out += c;
     }
   }
   return out;
@@ -56,15 +55,14 @@ std::string JUnitXml(const CheckResult& result) {
       << "\"/>\n";
   x << "    </properties>\n";
   for (const CaseOutcome& c : result.cases) {
-    x << "    <testcase classname=\"gyrophase.check." << Xml(suite) << "\" name=\""
-      << Xml(c.name) << "\"";
+    x << "    <testcase classname=\"gyrophase.check." << Xml(suite) << "\" name=\"" << Xml(c.name)
+      << "\"";
     if (!result.Fails(c)) {
       x << "/>\n";
       continue;
     }
     std::string details = Details(c);
-    if (result.report_index)
-      details += "report: " + result.report_index->string() + "\n";
+    if (result.report_index) details += "report: " + result.report_index->string() + "\n";
     x << ">\n      <failure type=\"" << Xml(ToString(c.status)) << "\" message=\""
       << Xml(c.name + ": " + ToString(c.status)) << "\">" << Xml(details) << "</failure>\n"
       << "    </testcase>\n";

@@ -41,6 +41,7 @@ struct CheckResult {
   std::vector<CaseOutcome> cases;
   bool update = false;
   bool allow_new_environment = false;
+  bool report_failures_only = false;  // the HTML report lists the failing cases only
   std::optional<std::filesystem::path> report_index;
 
   // A case fails on a mismatch, or without a baseline unless new environments are allowed;

@@ -151,7 +151,12 @@ std::string FormatHtmlReport(const CheckResult& result, const std::vector<Report
         << "</code></td></tr>\n";
   out << "</table>\n<h2>Cases</h2>\n<table>\n<tr><th>case</th><th>kind</th><th>status</th>"
          "<th>pixel hash</th></tr>\n";
+  std::size_t hidden = 0;
   for (const CaseOutcome& c : result.cases) {
+    if (result.report_failures_only && !result.Fails(c)) {
+      ++hidden;
+      continue;
+    }
     const bool linked = c.status != CaseStatus::kMatch;
     out << "<tr><td>";
     if (linked) out << "<a href=\"#case-" << EscapeHtml(c.name) << "\">";
@@ -160,6 +165,9 @@ std::string FormatHtmlReport(const CheckResult& result, const std::vector<Report
         << ToString(c.status) << "</td><td><code>" << c.pixel_hash << "</code></td></tr>\n";
   }
   out << "</table>\n";
+  if (hidden > 0)
+    out << "<p>" << hidden << (hidden == 1 ? " passing case is" : " passing cases are")
+        << " not listed (--failures-only).</p>\n";
   for (const ReportCase& rc : failing) FailingCase(out, result, rc);
   out << "<script>" << kScript << "</script>\n</body>\n</html>\n";
   return out.str();

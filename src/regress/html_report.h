@@ -5,7 +5,9 @@
 // It shows the environment (key, components, and how it differs from the nearest recorded
 // one when it has no baseline), a table of every selected case with its status, and for every
 // case that does not match: its metrics, the new image (hovering it shows the golden image in
-// its place), the golden image, the diff image, and zoomed crops of the changed region.
+// its place), the golden image, the diff image, and zoomed crops of the changed region. With
+// CheckResult::report_failures_only the table lists only the failing cases, and says how many
+// passing ones it leaves out.
 // A script marks the page once the images are decoded (body attributes
 // data-images-decoded / data-images-broken), so a headless browser can check that it renders.
 // The page is also well-formed XML (polyglot markup), so XML tools can validate it.

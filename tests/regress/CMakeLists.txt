@@ -7,7 +7,7 @@ set(regress_test_support synthetic_images.cpp png_variants.cpp)
 gyrophase_add_test(test_regress
   SOURCES pixel_hash_test.cpp perceptual_hash_test.cpp image_comparison_test.cpp
           environment_key_test.cpp manifest_test.cpp manifest_paths_test.cpp check_test.cpp
-          cli_test.cpp pdf_raster_test.cpp
+          cli_test.cpp pdf_raster_test.cpp html_report_test.cpp
           ${regress_test_support}
   LIBS gyrophase_regress PNG::PNG Freetype::Freetype)
 target_compile_definitions(test_regress PRIVATE GYROPHASE_BINARY="$<TARGET_FILE:gyrophase>")
