@@ -134,9 +134,12 @@ FrameOutput::FrameOutput(const std::string& target, int width, int height, int f
         },
         kQueueCapacity);
   } else {
+    // The provenance as the MP4's comment: the text chunks' "key: value" lines.
+    std::string comment;
+    for (const io::PngText& t : text) comment += t.key + ": " + t.value + "\n";
     impl_->video.emplace(
         target, VideoOptions{kind == FrameOutputKind::kGif ? VideoFormat::kGif : VideoFormat::kMp4,
-                             width, height, fps, 18});
+                             width, height, fps, 18, comment});
   }
 }
 

@@ -82,6 +82,8 @@ class Encoder {
           target_);
     AVDictionary* muxer_options = nullptr;
     if (!gif) io::Ffmpeg().av_dict_set(&muxer_options, "movflags", "+faststart", 0);
+    if (!gif && !o.comment.empty())
+      io::Ffmpeg().av_dict_set(&format_->metadata, "comment", o.comment.c_str(), 0);
     const int header = io::Ffmpeg().avformat_write_header(format_, &muxer_options);
     io::Ffmpeg().av_dict_free(&muxer_options);
     Check(header, "writing the header", target_);

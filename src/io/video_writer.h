@@ -24,6 +24,9 @@ struct VideoOptions {
   int height = 0;
   int fps = 30;  // frames per second, > 0
   int crf = 18;  // H.264 constant rate factor (0 lossless .. 51); 18 is visually lossless
+  // MP4: the container's "comment" metadata (the provenance, as the PNG frames' text chunks);
+  // empty: none. FFmpeg's GIF muxer writes no comment.
+  std::string comment;
 };
 
 class VideoWriter {

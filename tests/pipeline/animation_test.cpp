@@ -111,6 +111,11 @@ TEST_F(AnimateCli, Mp4DecodesToTheFramesThatWereRendered) {
   const double psnr = testing::Psnr(d.images[7], still);
   EXPECT_GT(psnr, 28.0);
   EXPECT_GT(psnr, testing::Psnr(d.images[2], still));
+  // The container carries the provenance (the PNG frames' text chunks) as its comment.
+  std::ifstream in(dir_ / "clip.mp4", std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), {});
+  EXPECT_NE(bytes.find("Software: gyrophase "), std::string::npos);
+  EXPECT_NE(bytes.find("gyrophase scene sha256: "), std::string::npos);
 }
 
 TEST_F(AnimateCli, GifDecodesWithTheRightCountAndSize) {

@@ -1,8 +1,8 @@
 // The HTML report's case table with and without --failures-only (regress/html_report.h).
 
-#include <gtest/gtest.h>
-
 #include "regress/html_report.h"
+
+#include <gtest/gtest.h>
 
 namespace gyrophase::regress {
 namespace {
