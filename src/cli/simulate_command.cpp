@@ -129,6 +129,10 @@ void RegisterSimulateCommand(CLI::App& app) {
           if (args->json) kept.push_back(row);
         });
     if (csv) csv->Finish();
+    if (args->csv && *args->csv != "-")
+      WriteTextOutput(io::CsvSidecarPath(*args->csv),
+                      io::CsvSidecar(*args->csv, TrajectoryCsvFields(),
+                                     Provenance(scene, nlohmann::json::object())));
     if (args->json) {
       const std::size_t row_count = trajectory.row_count;
       std::swap(trajectory.samples, kept);

@@ -18,6 +18,7 @@
 #include "cli/sweep_plot.h"
 #include "io/atomic_output.h"
 #include "io/contained_path.h"
+#include "io/csv_sidecar.h"
 #include "io/input_file.h"
 #include "io/scene_file.h"
 #include "io/sha256.h"
@@ -312,6 +313,9 @@ void Run(const SweepArguments& args) {
   }
   target->Write(text);
   target->Commit();
+  if (format == TableFormat::kCsv)
+    WriteTextOutput(io::CsvSidecarPath(*args.output),
+                    SweepCsvSidecar(*args.output, columns, rows, provenance));
   std::cout << "Sweep of scene '" << provenance.scene << "': " << request.PointCount()
             << " points, " << rows.size() << " rows (" << part.boundary_rows.size()
             << " boundaries) -> " << *args.output << "\n"

@@ -11,6 +11,7 @@
 #include "cli/command.h"
 #include "cli/sweep_plot.h"
 #include "io/atomic_output.h"
+#include "io/csv_sidecar.h"
 #include "io/input_file.h"
 #include "model/error.h"
 #include "sweep/sweep_atlas.h"
@@ -93,6 +94,9 @@ void Merge(const MergeArguments& args) {
   }
   target->Write(text);
   target->Commit();
+  if (ext != ".json")  // a file here (stdout returned above)
+    WriteTextOutput(io::CsvSidecarPath(args.output),
+                    SweepCsvSidecar(args.output, first->columns, rows, first->provenance));
   std::cout << "Merged " << n << " parts of request "
             << first->provenance.request_hash.substr(0, 12) << ": " << parts.back().end_point
             << " points, " << rows.size() << " rows -> " << args.output << "\n";

@@ -138,6 +138,10 @@ void RegisterValidateCommand(CLI::App& app) {
     run.wall_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (args->csv) WriteTextOutput(*args->csv, ValidationCsv(run));
+    if (args->csv && *args->csv != "-")
+      WriteTextOutput(io::CsvSidecarPath(*args->csv),
+                      io::CsvSidecar(*args->csv, ValidationCsvFields(),
+                                     Provenance(scene, nlohmann::json::object())));
     if (args->json) {
       nlohmann::json json = ValidationJson(run);
       json["validity"] = ToJson(validity);

@@ -43,6 +43,25 @@ void AppendRow(std::string& out, const TrajectorySample& s) {
 
 }  // namespace
 
+std::vector<io::CsvField> TrajectoryCsvFields() {
+  const std::pair<std::string_view, std::string_view> meaning[] = {
+      {"t", "time"},
+      {"L", "|K|, the kinetic moment"},
+      {"omega", "the spin Ω = L / I0"},
+      {"rho", "polar angle of L from ξ3"},
+      {"sigma", "azimuth of L about ξ3, continuous (not wrapped)"},
+      {"nx", "direction n of L in body axes, x"},
+      {"ny", "direction n of L in body axes, y"},
+      {"nz", "direction n of L in body axes, z"},
+      {"h", "n · d, d the unbalance direction"},
+      {"U2", "the energy U2 of the portrait (docs/model.md §4)"}};
+  std::vector<io::CsvField> fields;
+  for (const auto& [name, description] : meaning)
+    fields.push_back(
+        {std::string(name), "number", std::string(Unit(name)), std::string(description)});
+  return fields;
+}
+
 void AppendShortest(std::string& out, double value) {
   char buffer[32];
   const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);

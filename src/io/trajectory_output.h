@@ -22,8 +22,12 @@
 
 #include "dynamics/simulation.h"
 #include "io/atomic_output.h"
+#include "io/csv_sidecar.h"
 
 namespace gyrophase {
+
+// The CSV's columns with their units and meaning (the --csv sidecar, io/csv_sidecar.h).
+std::vector<io::CsvField> TrajectoryCsvFields();
 
 inline constexpr std::array<std::string_view, 10> kTrajectoryColumns = {
     "t", "L", "omega", "rho", "sigma", "nx", "ny", "nz", "h", "U2"};

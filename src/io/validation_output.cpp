@@ -35,6 +35,15 @@ nlohmann::ordered_json Changes(const ModelChanges& c) {
 
 }  // namespace
 
+std::vector<io::CsvField> ValidationCsvFields() {
+  std::vector<io::CsvField> fields;
+  for (std::string_view c : kValidationColumns)
+    fields.push_back({std::string(c), "number", std::string(Unit(c)),
+                      "gyrophase validate --csv (README): _full un-averaged, _averaged averaged, "
+                      "d_ their difference"});
+  return fields;
+}
+
 std::string ValidationCsv(const ValidationRun& run) {
   std::string out;
   for (std::size_t i = 0; i < kValidationColumns.size(); ++i)

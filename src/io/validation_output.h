@@ -15,8 +15,12 @@
 #include <string_view>
 
 #include "dynamics/validation.h"
+#include "io/csv_sidecar.h"
 
 namespace gyrophase {
+
+// The CSV's columns with their units (the --csv sidecar, io/csv_sidecar.h).
+std::vector<io::CsvField> ValidationCsvFields();
 
 inline constexpr std::array<std::string_view, 19> kValidationColumns = {
     "t",         "L_full",      "L_averaged",     "dL_rel",      "rho_full", "rho_averaged",

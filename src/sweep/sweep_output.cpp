@@ -3,6 +3,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "io/csv_sidecar.h"
 #include "io/sha256.h"
 #include "model/error.h"
 
@@ -105,6 +106,25 @@ std::string SweepJson(const std::vector<SweepColumn>& columns, const std::vector
   j["columns"] = ColumnsJson(columns);
   j["rows"] = RowsJson(rows);
   return j.dump() + "\n";
+}
+
+std::string SweepCsvSidecar(const std::string& csv_path, const std::vector<SweepColumn>& columns,
+                            const std::vector<SweepRow>& rows, const SweepProvenance& provenance) {
+  std::vector<io::CsvField> fields;
+  for (std::size_t i = 0; i < columns.size(); ++i) {
+    std::string type = "any";
+    for (const SweepRow& row : rows) {
+      const SweepCell& c = row[i];
+      if (std::holds_alternative<std::monostate>(c)) continue;
+      type = std::holds_alternative<bool>(c)           ? "boolean"
+             : std::holds_alternative<std::int64_t>(c) ? "integer"
+             : std::holds_alternative<double>(c)       ? "number"
+                                                       : "string";
+      break;
+    }
+    fields.push_back({columns[i].name, type, columns[i].unit, columns[i].description});
+  }
+  return io::CsvSidecar(csv_path, fields, ProvenanceJson(provenance));
 }
 
 std::string PartJson(const std::vector<SweepColumn>& columns, const SweepPart& part,

@@ -39,6 +39,12 @@ std::string SweepCsv(const std::vector<SweepColumn>& columns, const std::vector<
 std::string SweepJson(const std::vector<SweepColumn>& columns, const std::vector<SweepRow>& rows,
                       const SweepProvenance& provenance);
 
+// The sidecar FILE.csv.json of a CSV table (io/csv_sidecar.h): each column's type (that of
+// its first non-empty cell: integer, number, boolean, string; "any" when every cell is empty),
+// unit and description, and the provenance as in the JSON.
+std::string SweepCsvSidecar(const std::string& csv_path, const std::vector<SweepColumn>& columns,
+                            const std::vector<SweepRow>& rows, const SweepProvenance& provenance);
+
 std::string PartJson(const std::vector<SweepColumn>& columns, const SweepPart& part,
                      const SweepProvenance& provenance);
 

@@ -267,3 +267,42 @@ TEST(Provenance, EveryJsonOutputCarriesItsProvenance) {
 
 }  // namespace
 }  // namespace gyrophase::testing
+
+namespace gyrophase::testing {
+namespace {
+
+// A CSV output stays a plain table; FILE.csv.json beside it names its columns (in the CSV's
+// order, with units) and carries the provenance.
+TEST(CsvSidecar, SimulateAndSweepDescribeTheirColumns) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("gyrophase_sidecar_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const auto header = [](const fs::path& csv) {
+    std::ifstream in(csv);
+    std::string line;
+    std::getline(in, line);
+    return line;
+  };
+  const auto fields = [](const fs::path& json) {
+    std::ifstream in(json);
+    const nlohmann::json j = nlohmann::json::parse(in);
+    std::string names;
+    for (const auto& f : j["schema"]["fields"])
+      names += (names.empty() ? "" : ",") + f["name"].get<std::string>();
+    EXPECT_EQ(j["profile"], "tabular-data-resource");
+    EXPECT_TRUE(j["provenance"].contains("scene_sha256"));
+    return names;
+  };
+  auto r = RunGyrophase("simulate --t-end 1 --set 'spin.n=[0.6,0.3,0.74]' --csv '" +
+                        (dir / "s.csv").string() + "' 2>/dev/null");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(fields(dir / "s.csv.json"), header(dir / "s.csv"));
+  r = RunGyrophase("sweep --vary suspension.filter.T4=0.01:0.03:3 --compute speeds -o '" +
+                   (dir / "w.csv").string() + "'");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(fields(dir / "w.csv.json"), header(dir / "w.csv"));
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace gyrophase::testing
