@@ -89,7 +89,9 @@ TEST_F(FileCli, OutputsGoThroughSymbolicLinks) {
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_TRUE(fs::is_symlink(dir_ / "rows.csv"));
   EXPECT_EQ(Slurp("real/rows.csv").rfind("t,", 0), 0u);
-  EXPECT_EQ(Entries(), 2u);
+  // real/, the link and the CSV's sidecar rows.csv.json (io/csv_sidecar.h) beside the link.
+  EXPECT_TRUE(fs::is_regular_file(dir_ / "rows.csv.json"));
+  EXPECT_EQ(Entries(), 3u);
 }
 
 }  // namespace
