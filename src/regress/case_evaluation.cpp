@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <sstream>
 
 #include "io/png.h"
 #include "model/error.h"
@@ -72,7 +73,10 @@ EvaluatedCase EvaluateCase(const Manifest& m, const Case& c, CaseRenderer& rende
   const bool accepted = own && std::find(own->pixel_hashes.begin(), own->pixel_hashes.end(),
                                          o.pixel_hash) != own->pixel_hashes.end();
   o.status = accepted ? CaseStatus::kMatch : own ? CaseStatus::kMismatch : CaseStatus::kNoBaseline;
-  if (accepted) return out;
+  if (accepted) {
+    o.rule = "hash";
+    return out;
+  }
 
   for (const Baseline& b : c.baselines)
     if (&b != own && std::find(b.pixel_hashes.begin(), b.pixel_hashes.end(), o.pixel_hash) !=
@@ -99,6 +103,22 @@ EvaluatedCase EvaluateCase(const Manifest& m, const Case& c, CaseRenderer& rende
   }
   out.golden = io::ReadPng(golden_path.string(), {max_png_pixels}).image;
   o.comparison = CompareImages(out.image, *out.golden, {m.threshold});
+  // The tolerance rule (manifest.h), for an environment without a baseline only.
+  const std::optional<Tolerance> tolerance = c.tolerance ? c.tolerance : m.tolerance;
+  if (!own && tolerance) {
+    const ImageComparison& cmp = *o.comparison;
+    const bool within = cmp.pixels_compared && cmp.same_size &&
+                        cmp.fraction_over_threshold <= tolerance->max_fraction_over_threshold &&
+                        cmp.luma_distance <= tolerance->max_perceptual_distance;
+    std::ostringstream note;
+    note << "tolerance rule against environment " << reference->environment << ": "
+         << cmp.fraction_over_threshold << " of the pixels over " << cmp.threshold
+         << "/255 (at most " << tolerance->max_fraction_over_threshold << "), perceptual distance "
+         << cmp.luma_distance << " (at most " << tolerance->max_perceptual_distance
+         << "): " << (within ? "within" : "outside");
+    o.notes.push_back(note.str());
+    if (within) o.status = CaseStatus::kWithinTolerance;
+  }
   const auto& listed = reference->pixel_hashes;
   if (std::find(listed.begin(), listed.end(), o.comparison->golden_pixel_hash) == listed.end())
     o.notes.push_back("the golden image's pixel hash " +

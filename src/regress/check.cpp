@@ -22,7 +22,12 @@ CheckResult RunCheck(const std::filesystem::path& manifest_path, CaseRenderer& r
   std::vector<EvaluatedCase> evaluated;
   for (const Case* c : selected)
     evaluated.push_back(EvaluateCase(m, *c, renderer, r, options.max_png_pixels));
-  for (const EvaluatedCase& ec : evaluated) r.cases.push_back(ec.outcome);
+  for (const EvaluatedCase& ec : evaluated) {
+    r.cases.push_back(ec.outcome);
+    CaseOutcome& o = r.cases.back();
+    if (o.status == CaseStatus::kWithinTolerance) o.rule = "tolerance";
+    if (o.status == CaseStatus::kNoBaseline && r.allow_new_environment) o.rule = "new environment";
+  }
   if (options.report_dir) WriteReport(*options.report_dir, evaluated, r);
   if (options.update) UpdateBaselines(m, evaluated, options.keep_accepted, r);
   return r;

@@ -58,7 +58,12 @@ std::string JUnitXml(const CheckResult& result) {
     x << "    <testcase classname=\"gyrophase.check." << Xml(suite) << "\" name=\"" << Xml(c.name)
       << "\"";
     if (!result.Fails(c)) {
-      x << "/>\n";
+      if (c.rule.empty() || c.rule == "hash") {
+        x << "/>\n";
+        continue;
+      }
+      x << ">\n      <system-out>" << Xml("passed by the " + c.rule + " rule\n" + Details(c))
+        << "</system-out>\n    </testcase>\n";
       continue;
     }
     std::string details = Details(c);
@@ -89,6 +94,7 @@ std::string SummaryJson(const CheckResult& result) {
     e["kind"] = c.kind;
     e["status"] = ToString(c.status);
     e["fails"] = result.Fails(c);
+    e["rule"] = c.rule.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(c.rule);
     e["pixel_hash"] = c.pixel_hash;
     e["perceptual_hash"] = c.perceptual_hash;
     e["accepted"] = c.accepted;

@@ -6,7 +6,8 @@
 //                the environment as properties. No timestamps or host names (reproducible).
 //   SummaryJson  the same as JSON: {"manifest", "environment": {"key", "components"},
 //                "environment_recorded", "nearest_environment", "passed", "failures",
-//                "cases": [{"name", "kind", "status", "fails", "pixel_hash", "perceptual_hash",
+//                "cases": [{"name", "kind", "status", "fails", "rule" (hash, tolerance, new
+//                environment, or null when it fails), "pixel_hash", "perceptual_hash",
 //                "accepted", "comparison": {...} or null, "notes"}], "report"}.
 // Pure functions of the result; the CLI writes them (--junit FILE.xml, --summary FILE.json).
 

@@ -12,6 +12,8 @@ const char* ToString(CaseStatus status) {
       return "mismatch";
     case CaseStatus::kNoBaseline:
       return "no baseline";
+    case CaseStatus::kWithinTolerance:
+      return "within tolerance";
   }
   return "?";
 }

@@ -15,8 +15,9 @@
 
 namespace gyrophase::regress {
 
-enum class CaseStatus { kMatch, kMismatch, kNoBaseline };
-// "match", "mismatch", "no baseline".
+enum class CaseStatus { kMatch, kMismatch, kNoBaseline, kWithinTolerance };
+// "match", "mismatch", "no baseline", "within tolerance" (an environment without a baseline
+// whose image is within the case's tolerance of the nearest environment's golden image).
 const char* ToString(CaseStatus status);
 
 struct CaseOutcome {
@@ -30,6 +31,9 @@ struct CaseOutcome {
   int stored_perceptual_distance = -1;        // to the stored perceptual hash; -1: none stored
   std::vector<std::string> notes;             // e.g. a golden image file that is missing
   bool updated = false;                       // update mode: the baseline changed
+  // The rule the case passed by: "hash" (an accepted pixel hash), "tolerance" (manifest.h
+  // Tolerance), "new environment" (--allow-new-env), or "" when it fails.
+  std::string rule;
 };
 
 struct CheckResult {

@@ -42,10 +42,13 @@ std::string Summary(const CheckResult& r) {
   out << "\n";
   const std::size_t failed = r.Failures();
   for (const CaseOutcome& c : r.cases) {
-    const char* tag = c.status == CaseStatus::kMatch        ? "PASS"
-                      : c.status == CaseStatus::kNoBaseline ? "NEW "
-                                                            : "FAIL";
+    const char* tag = c.status == CaseStatus::kMatch             ? "PASS"
+                      : c.status == CaseStatus::kWithinTolerance ? "TOL "
+                      : c.status == CaseStatus::kNoBaseline      ? "NEW "
+                                                                 : "FAIL";
     out << "  " << tag << "  " << c.name;
+    if (c.status == CaseStatus::kWithinTolerance)
+      out << ": no baseline for this environment; passes by the tolerance rule";
     if (c.status == CaseStatus::kMismatch)
       out << ": pixel hash " << ShortHash(c.pixel_hash) << " is not accepted";
     if (c.status == CaseStatus::kNoBaseline)

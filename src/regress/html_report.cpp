@@ -49,6 +49,8 @@ std::string StatusClass(const CaseOutcome& c, bool allow_new) {
       return "mismatch";
     case CaseStatus::kNoBaseline:
       return allow_new ? "allowed" : "no-baseline";
+    case CaseStatus::kWithinTolerance:
+      return "allowed";
   }
   return "";
 }

@@ -87,8 +87,27 @@ OptionValue ParseOption(const Table& t, const io::TomlEntry& option) {
   t.Fail(option.key, "not a scalar", "a string, an integer, a float or a boolean");
 }
 
+// A tolerance table (manifest.h): both bounds required.
+Tolerance ParseTolerance(const Table& parent, std::string_view key) {
+  const auto t =
+      parent.Subtable(key, "a table { max_fraction_over_threshold, max_perceptual_distance }");
+  t->CheckKeys({"max_fraction_over_threshold", "max_perceptual_distance"});
+  Tolerance tolerance;
+  const auto fraction = t->Number(
+      "max_fraction_over_threshold", [](double x) { return x >= 0.0 && x <= 1.0; },
+      "a fraction of the pixels in [0, 1]");
+  const auto distance = t->Integer("max_perceptual_distance", 0, 256,
+                                   "an integer 0..256 (luminance DCT Hamming distance)");
+  if (!fraction)
+    t->Fail("max_fraction_over_threshold", "missing", "a fraction of the pixels in [0, 1]");
+  if (!distance) t->Fail("max_perceptual_distance", "missing", "an integer 0..256");
+  tolerance.max_fraction_over_threshold = *fraction;
+  tolerance.max_perceptual_distance = static_cast<int>(*distance);
+  return tolerance;
+}
+
 Case ParseCase(const Table& t, const std::filesystem::path& folder) {
-  t.CheckKeys({"name", "kind", "format", "scene", "options", "baseline"});
+  t.CheckKeys({"name", "kind", "format", "scene", "options", "tolerance", "baseline"});
   Case c;
   c.where = t.Position();
   // Also a directory and file name in reports and golden_dir: no '.', '/' or spaces.
@@ -107,6 +126,7 @@ Case ParseCase(const Table& t, const std::filesystem::path& folder) {
   if (auto options = t.Subtable("options", "a table of option = value"))
     for (const io::TomlEntry& option : options->Entries())
       c.options.emplace(option.key, ParseOption(*options, option));
+  if (t.Has("tolerance")) c.tolerance = ParseTolerance(t, "tolerance");
   for (const Table& b : t.ArrayOfTables("baseline", "[[case.baseline]] sections")) {
     Baseline parsed = ParseBaseline(b, folder);
     if (c.FindBaseline(parsed.environment) != nullptr)
@@ -221,7 +241,7 @@ Manifest ParseManifest(std::string_view text, const std::filesystem::path& path)
              .naming = io::KeyNaming::kDotted,
              .document = "a TOML golden-set manifest (see src/regress/manifest.h)"});
   const Table root = document.Root();
-  root.CheckKeys({"version", "golden_dir", "threshold", "environments", "case"});
+  root.CheckKeys({"version", "golden_dir", "threshold", "tolerance", "environments", "case"});
   Manifest m;
   m.path = path;
   const auto version = root.Find("version");
@@ -232,6 +252,7 @@ Manifest ParseManifest(std::string_view text, const std::filesystem::path& path)
   if (m.golden_dir) RequireInside(root, "golden_dir", m.Folder(), *m.golden_dir);
   if (auto threshold = root.Integer("threshold", 0, 254, "an integer 0..254 (levels of 255)"))
     m.threshold = static_cast<int>(*threshold);
+  if (root.Has("tolerance")) m.tolerance = ParseTolerance(root, "tolerance");
   m.environments = ParseEnvironments(root);
   for (const Table& t : root.ArrayOfTables("case", "[[case]] sections")) {
     Case c = ParseCase(t, m.Folder());
@@ -250,6 +271,12 @@ Manifest ReadManifest(const std::filesystem::path& path) {
       path);
 }
 
+std::string FormattedTolerance(const Tolerance& t) {
+  return "{ max_fraction_over_threshold = " +
+         Formatted(OptionValue{t.max_fraction_over_threshold}) +
+         ", max_perceptual_distance = " + std::to_string(t.max_perceptual_distance) + " }";
+}
+
 std::string FormatManifest(const Manifest& m) {
   std::ostringstream out;
   out << "# gyrophase golden set. `gyrophase check FILE` renders every case and compares its\n"
@@ -259,6 +286,7 @@ std::string FormatManifest(const Manifest& m) {
   out << "version = " << kManifestVersion << "\n";
   if (m.golden_dir) out << "golden_dir = " << TomlString(*m.golden_dir) << "\n";
   if (m.threshold != kDefaultDifferenceThreshold) out << "threshold = " << m.threshold << "\n";
+  if (m.tolerance) out << "tolerance = " << FormattedTolerance(*m.tolerance) << "\n";
   std::vector<const Environment*> environments;
   for (const Environment& e : m.environments) environments.push_back(&e);
   std::sort(environments.begin(), environments.end(),
@@ -281,6 +309,7 @@ std::string FormatManifest(const Manifest& m) {
       }
       out << " }\n";
     }
+    if (c.tolerance) out << "tolerance = " << FormattedTolerance(*c.tolerance) << "\n";
     for (const Baseline& b : c.baselines) {
       out << "\n[[case.baseline]]\nenvironment = " << TomlString(b.environment)
           << "\npixel_hashes = [\n";

@@ -9,6 +9,12 @@
 //   version = 1                      # manifest format
 //   golden_dir = "golden"            # optional: golden images at <golden_dir>/<env key>/<case>.png
 //   threshold = 16                   # optional: difference threshold of the metrics (0..254)
+//   tolerance = { max_fraction_over_threshold = 0.002, max_perceptual_distance = 8 }
+//                                    # optional, and per case (which wins): an environment
+//                                    # without a baseline for a case passes it when its image
+//                                    # is within both bounds of the nearest environment's golden
+//                                    # image (same size; fraction of the pixels over the
+//                                    # threshold, 0..1; luminance DCT Hamming distance, 0..256)
 //
 //   [environments."llvmpipe-llvm15.0.6-w128-mesa22.3.6-ft2.12.1-r1-0123456789ab"]
 //   gl_renderer = "llvmpipe (LLVM 15.0.6, 128 bits)"   # every component, as recorded
@@ -21,6 +27,7 @@
 //                                    # file, rasterised by poppler at the case's dpi: pdf_raster.h)
 //   scene = "../assets/scenes/free_body.toml"   # optional: the built-in default scene
 //   options = { style = "paper" }    # optional, kind-specific: strings, integers, floats, booleans
+//   tolerance = { ... }              # optional: this case's tolerance rule (as above)
 //
 //   [[case.baseline]]                # one per environment
 //   environment = "llvmpipe-…"
@@ -55,6 +62,14 @@ inline constexpr std::string_view kCaseFormats[] = {"png", "pdf"};
 
 using OptionValue = std::variant<bool, std::int64_t, double, std::string>;
 
+// How an environment without a baseline may pass a case (see above): both bounds hold against
+// the nearest environment's golden image.
+struct Tolerance {
+  double max_fraction_over_threshold = 0.0;
+  int max_perceptual_distance = 0;
+  friend bool operator==(const Tolerance&, const Tolerance&) = default;
+};
+
 struct Baseline {
   std::string environment;                // key
   std::vector<std::string> pixel_hashes;  // accepted; at least one
@@ -68,6 +83,7 @@ struct Case {
   std::string format = "png";        // one of kCaseFormats
   std::optional<std::string> scene;  // as written (relative to the manifest's directory)
   std::map<std::string, OptionValue> options;
+  std::optional<Tolerance> tolerance;  // the case's own rule; else the manifest's
   std::vector<Baseline> baselines;
   std::string where;  // "FILE:LINE:COLUMN" of the case, for messages
 
@@ -79,6 +95,7 @@ struct Manifest {
   std::filesystem::path path;             // the manifest file
   std::optional<std::string> golden_dir;  // relative to the manifest's directory
   int threshold = kDefaultDifferenceThreshold;
+  std::optional<Tolerance> tolerance;     // the default rule of the cases
   std::vector<Environment> environments;  // recorded, in key order
   std::vector<Case> cases;
 

@@ -253,3 +253,48 @@ TEST(CheckReports, JUnitAndSummaryOfARealCheck) {
 
 }  // namespace
 }  // namespace gyrophase::regress
+
+namespace gyrophase::regress {
+namespace {
+
+// The tolerance rule: an environment without a baseline passes a case whose image is within
+// the manifest's bounds of the nearest environment's golden image, and says so; outside them
+// (here: a golden image of another size) it fails as before.
+TEST(CheckTolerance, ANewEnvironmentPassesWithinTheToleranceOfTheNearestGolden) {
+  const std::filesystem::path dir = FreshDirectory("check-tolerance");
+  const std::filesystem::path source = GYROPHASE_SOURCE_DIR "/tests/regress/golden";
+  std::ifstream in(source / "renderer.toml");
+  std::string text((std::istreambuf_iterator<char>(in)), {});
+  // The recorded environment becomes another one ("-elsewhere" in its key and its renderer):
+  // this machine then has no baseline, and that environment is the nearest.
+  const std::string key_marker = "[environments.\"";
+  const std::size_t key_start = text.find(key_marker) + key_marker.size();
+  const std::string key = text.substr(key_start, text.find('"', key_start) - key_start);
+  for (std::size_t at = 0; (at = text.find(key, at)) != std::string::npos; at += key.size() + 10)
+    text.replace(at, key.size(), key + "-elsewhere");
+  text.replace(text.find("version = 1\n"), 12,
+               "version = 1\ntolerance = { max_fraction_over_threshold = 0.0, "
+               "max_perceptual_distance = 0 }\n");
+  std::filesystem::create_directories(dir / "images");
+  std::filesystem::copy(source / "images" / key, dir / "images" / (key + "-elsewhere"),
+                        std::filesystem::copy_options::recursive);
+  std::ofstream(dir / "set.toml") << text;
+  const std::string summary = (dir / "s.json").string();
+  auto r = RunGyrophase("check '" + (dir / "set.toml").string() + "' --summary '" + summary + "'");
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("TOL   demo"), std::string::npos) << r.output;
+  std::ifstream s(summary);
+  const nlohmann::json j = nlohmann::json::parse(s);
+  EXPECT_EQ(j["cases"][0]["status"], "within tolerance");
+  EXPECT_EQ(j["cases"][0]["rule"], "tolerance");
+
+  // A golden image of another size is outside any tolerance: the case fails again.
+  const std::filesystem::path golden = dir / "images" / (key + "-elsewhere") / "demo.png";
+  io::WritePng(golden.string(), Canvas(10, 10), {});
+  r = RunGyrophase("check '" + (dir / "set.toml").string() + "'");
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find("NEW   demo"), std::string::npos) << r.output;
+}
+
+}  // namespace
+}  // namespace gyrophase::regress

@@ -97,7 +97,7 @@ TEST(Manifest, ErrorsNameThePositionTheValueAndWhatIsAllowed) {
             "set.toml:1:11: version = 2: unsupported manifest version; allowed: 1");
   EXPECT_EQ(ErrorOf("golden = 1\nversion = 1\n"),
             "set.toml:1:1: golden = 1: unknown key; allowed: version, golden_dir, threshold, "
-            "environments, case");
+            "tolerance, environments, case");
   EXPECT_EQ(ErrorOf("version = 1\n[[case]]\nname = \"a\"\nkind = \"movie\"\n"),
             "set.toml:4:8: case[0].kind = \"movie\": unknown case kind; allowed: portrait, "
             "spinup, animate, demo");
@@ -137,10 +137,10 @@ TEST(Manifest, ErrorsNameThePositionTheValueAndWhatIsAllowed) {
 TEST(Manifest, MisspelledKeysGetTheNearestKeySuggested) {
   EXPECT_EQ(ErrorOf("version = 1\ngolden_dri = \"golden\"\n"),
             "set.toml:2:1: golden_dri = \"golden\": unknown key (did you mean 'golden_dir'?); "
-            "allowed: version, golden_dir, threshold, environments, case");
+            "allowed: version, golden_dir, threshold, tolerance, environments, case");
   EXPECT_EQ(ErrorOf("version = 1\n[[case]]\nname = \"a\"\nknd = \"spinup\"\n"),
             "set.toml:4:1: case[0].knd = \"spinup\": unknown key (did you mean 'kind'?); "
-            "allowed: name, kind, format, scene, options, baseline");
+            "allowed: name, kind, format, scene, options, tolerance, baseline");
   EXPECT_NE(ErrorOf("version = 1\n[[case]]\nname = \"a\"\nkind = \"spinup\"\n"
                     "[[case.baseline]]\nenvironment = \"e\"\npixel_hash = [\"" +
                     kHashA + "\"]\n")
@@ -152,6 +152,38 @@ TEST(Manifest, MisspelledKeysGetTheNearestKeySuggested) {
 
 TEST(Manifest, ReadingAMissingFileIsAnInputError) {
   EXPECT_THROW(ReadManifest("/nonexistent/set.toml"), InputError);
+}
+
+}  // namespace
+}  // namespace gyrophase::regress
+
+namespace gyrophase::regress {
+namespace {
+
+TEST(Manifest, ToleranceRulesParseAndRoundTrip) {
+  const std::string text =
+      "version = 1\n"
+      "tolerance = { max_fraction_over_threshold = 0.002, max_perceptual_distance = 8 }\n"
+      "[[case]]\nname = \"a\"\nkind = \"spinup\"\n"
+      "tolerance = { max_fraction_over_threshold = 0.0, max_perceptual_distance = 0 }\n"
+      "[[case]]\nname = \"b\"\nkind = \"demo\"\n";
+  const Manifest m = ParseManifest(text, "s.toml");
+  ASSERT_TRUE(m.tolerance);
+  EXPECT_EQ(m.tolerance->max_fraction_over_threshold, 0.002);
+  EXPECT_EQ(m.tolerance->max_perceptual_distance, 8);
+  ASSERT_TRUE(m.cases[0].tolerance);
+  EXPECT_EQ(m.cases[0].tolerance->max_perceptual_distance, 0);
+  EXPECT_FALSE(m.cases[1].tolerance);
+  const Manifest again = ParseManifest(FormatManifest(m), "s.toml");
+  EXPECT_EQ(again.tolerance, m.tolerance);
+  EXPECT_EQ(again.cases[0].tolerance, m.cases[0].tolerance);
+  for (const char* bad :
+       {"tolerance = { max_fraction_over_threshold = 2, max_perceptual_distance = 8 }",
+        "tolerance = { max_fraction_over_threshold = 0.1, max_perceptual_distance = 300 }",
+        "tolerance = { max_fraction_over_threshold = 0.1 }",
+        "tolerance = { max_fraction = 0.1, max_perceptual_distance = 3 }"})
+    EXPECT_THROW(ParseManifest(std::string("version = 1\n") + bad + "\n", "s.toml"), InputError)
+        << bad;
 }
 
 }  // namespace
