@@ -5,11 +5,13 @@
 #include <cstdint>
 #include <iostream>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "cli/command.h"
+#include "cli/provenance.h"
 #include "io/atomic_output.h"
 #include "io/png.h"
 #include "model/error.h"
@@ -26,7 +28,18 @@ struct HashArguments {
   std::optional<std::string> diff;
   int threshold = regress::kDefaultDifferenceThreshold;
   std::uint64_t max_pixels = io::kDefaultMaxPngPixels;
+  std::optional<std::string> json;
 };
+
+nlohmann::ordered_json HashesJson(const std::string& path, const figure::Image& image) {
+  const regress::PerceptualHash perceptual = regress::ComputePerceptualHash(image);
+  return {{"path", path},
+          {"width", image.width},
+          {"height", image.height},
+          {"pixel_hash", regress::PixelHash(image)},
+          {"perceptual_hash", regress::ToHex(perceptual.luma)},
+          {"colour_hash", regress::ToHex(perceptual.colour)}};
+}
 
 void PrintHashes(const std::string& path, const figure::Image& image) {
   const regress::PerceptualHash perceptual = regress::ComputePerceptualHash(image);
@@ -43,17 +56,47 @@ void Run(const HashArguments& args) {
   if (args.diff && !args.compare) throw InputError("--diff FILE: allowed only with --compare");
   std::optional<AtomicFile> diff_file;  // claimed before the work: a bad path fails fast
   if (args.diff) diff_file.emplace(*args.diff);
+  const bool to_stdout = args.json == "-";
   std::vector<figure::Image> images;
+  nlohmann::ordered_json json;
+  json["images"] = nlohmann::ordered_json::array();
   for (const std::string& path : args.images) {
     images.push_back(io::ReadPng(path, {args.max_pixels}).image);
-    PrintHashes(path, images.back());
+    if (!to_stdout) PrintHashes(path, images.back());
+    json["images"].push_back(HashesJson(path, images.back()));
+  }
+  std::optional<regress::ImageComparison> compared;
+  if (args.compare) {
+    compared = regress::CompareImages(images[0], images[1], {args.threshold});
+    const regress::ImageComparison& m = *compared;
+    json["comparison"] = {{"pixels_equal", m.pixels_equal},
+                          {"same_size", m.same_size},
+                          {"luma_distance", m.luma_distance},
+                          {"colour_distance", m.colour_distance},
+                          {"changed_pixels", m.changed_pixels},
+                          {"pixels_over_threshold", m.pixels_over_threshold},
+                          {"fraction_over_threshold", m.fraction_over_threshold},
+                          {"threshold", m.threshold},
+                          {"max_difference", m.max_difference}};
+  }
+  if (args.json) {
+    json["provenance"] = {{"gyrophase", GYROPHASE_VERSION},
+                          {"command_line", CommandLine()},
+                          {"units",
+                           {{"width", "px"},
+                            {"height", "px"},
+                            {"threshold", "levels of 255"},
+                            {"max_difference", "levels of 255"},
+                            {"luma_distance", "bits of 256"},
+                            {"colour_distance", "bits of 768"}}}};
+    WriteTextOutput(*args.json, json.dump(2) + "\n");
   }
   if (!args.compare) return;
-  const regress::ImageComparison comparison =
-      regress::CompareImages(images[0], images[1], {args.threshold});
-  std::cout << "comparison of " << args.images[0] << " (new) with " << args.images[1]
-            << " (golden):\n"
-            << regress::Describe(comparison);
+  const regress::ImageComparison& comparison = *compared;
+  if (!to_stdout)
+    std::cout << "comparison of " << args.images[0] << " (new) with " << args.images[1]
+              << " (golden):\n"
+              << regress::Describe(comparison);
   if (diff_file && !comparison.pixels_compared) {
     std::cerr << "gyrophase: note: no diff image " << *args.diff
               << ": the images have different sizes and neither contains the other\n";
@@ -86,6 +129,9 @@ void RegisterHashCommand(CLI::App& app) {
                   "With --compare: count pixels whose difference exceeds this many levels of 255")
       ->check(CLI::Range(0, 254))
       ->capture_default_str();
+  cmd->add_option("--json", args->json,
+                  "Also write the hashes (and the comparison) as JSON to FILE ('-': stdout, "
+                  "instead of the text)");
   cmd->add_option("--max-pixels", args->max_pixels,
                   "Refuse (exit 2) a PNG whose declared width x height exceeds N pixels, before "
                   "decoding it")

@@ -298,3 +298,27 @@ TEST(CheckTolerance, ANewEnvironmentPassesWithinTheToleranceOfTheNearestGolden) 
 
 }  // namespace
 }  // namespace gyrophase::regress
+
+namespace gyrophase::regress {
+namespace {
+
+TEST(HashJson, HashesAndTheComparisonAsJson) {
+  const std::filesystem::path dir = FreshDirectory("hash-json");
+  const std::string a = (dir / "a.png").string(), b = (dir / "b.png").string();
+  io::WritePng(a, Canvas(8, 6), {});
+  figure::Image changed = Canvas(8, 6);
+  changed.rgba[0] = static_cast<std::uint8_t>(changed.rgba[0] ^ 0xFF);
+  io::WritePng(b, changed, {});
+  const auto r = RunGyrophase("hash '" + a + "' '" + b + "' --compare --json -");
+  EXPECT_EQ(r.status, 1) << r.output;  // different pixels, as without --json
+  const nlohmann::json j = nlohmann::json::parse(r.output);
+  ASSERT_EQ(j["images"].size(), 2u);
+  EXPECT_EQ(j["images"][0]["pixel_hash"], PixelHash(Canvas(8, 6)));
+  EXPECT_EQ(j["images"][1]["width"], 8);
+  EXPECT_EQ(j["comparison"]["changed_pixels"], 1);
+  EXPECT_EQ(j["comparison"]["pixels_equal"], false);
+  EXPECT_TRUE(j["provenance"].contains("command_line"));
+}
+
+}  // namespace
+}  // namespace gyrophase::regress
