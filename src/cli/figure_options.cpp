@@ -5,6 +5,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "cli/verbosity.h"
 #include "figure/layout_audit.h"
 #include "io/layout_json.h"
 #include "model/error.h"
@@ -147,7 +148,7 @@ void FigureOutput::Write(const figure::Figure& figure, const std::vector<io::Png
   file_.Write(bytes);
   file_.Commit();
   if (overlay_) overlay_->Commit();
-  for (const std::string& note : figure.notes) std::cerr << "gyrophase: note: " << note << "\n";
+  for (const std::string& note : figure.notes) Warnings() << "gyrophase: note: " << note << "\n";
 }
 
 }  // namespace gyrophase::cli

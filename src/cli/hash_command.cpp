@@ -12,6 +12,7 @@
 
 #include "cli/command.h"
 #include "cli/provenance.h"
+#include "cli/verbosity.h"
 #include "io/atomic_output.h"
 #include "io/png.h"
 #include "model/error.h"
@@ -98,8 +99,8 @@ void Run(const HashArguments& args) {
               << " (golden):\n"
               << regress::Describe(comparison);
   if (diff_file && !comparison.pixels_compared) {
-    std::cerr << "gyrophase: note: no diff image " << *args.diff
-              << ": the images have different sizes and neither contains the other\n";
+    Warnings() << "gyrophase: note: no diff image " << *args.diff
+               << ": the images have different sizes and neither contains the other\n";
   } else if (diff_file) {
     const std::vector<std::uint8_t> png =
         io::EncodePng(regress::DiffImage(images[0], images[1], comparison), {});

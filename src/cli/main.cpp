@@ -8,6 +8,7 @@
 #include "cli/command.h"
 #include "cli/parse_errors.h"
 #include "cli/provenance.h"
+#include "cli/verbosity.h"
 #include "model/error.h"
 
 int main(int argc, char** argv) {
@@ -35,6 +36,8 @@ int main(int argc, char** argv) {
   gyrophase::cli::RegisterHashCommand(app);
   gyrophase::cli::RegisterCheckCommand(app);
   gyrophase::cli::RegisterHelpCommand(app);
+  for (CLI::App* command : app.get_subcommands([](const CLI::App*) { return true; }))
+    gyrophase::cli::AddVerbosityFlags(*command);
   // Hidden (no group): the build writes the man page and the bash completion with them.
   bool man_page = false, bash_completion = false;
   app.add_flag("--man-page", man_page, "Print gyrophase(1) in roff")->group("");
@@ -49,6 +52,8 @@ int main(int argc, char** argv) {
   gyrophase::cli::SetCommandLine(argc, argv);
   try {
     app.parse(argc, argv);
+    for (const CLI::App* command : app.get_subcommands())
+      gyrophase::cli::ReportResources(command->get_name());
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {

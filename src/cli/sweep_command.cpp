@@ -16,6 +16,7 @@
 #include "cli/command.h"
 #include "cli/scene_options.h"
 #include "cli/sweep_plot.h"
+#include "cli/verbosity.h"
 #include "io/atomic_output.h"
 #include "io/contained_path.h"
 #include "io/csv_sidecar.h"
@@ -270,7 +271,7 @@ void Run(const SweepArguments& args) {
     e.output = *args.output;
     e.parts = args.parts.value_or(*args.output + ".parts");
     e.request_hash = provenance.request_hash;
-    std::cout << EmitScript(e);
+    WriteTextOutput("-", EmitScript(e));
     return;
   }
 
@@ -307,8 +308,8 @@ void Run(const SweepArguments& args) {
   if (args.plot->Given())
     figure = args.plot->Write(columns, rows, atlas_axes, evaluator.BaseScene());
   if (!target) {
-    std::cout << text;
-    if (!figure.empty()) std::cerr << figure;
+    WriteTextOutput("-", text);
+    if (!figure.empty()) Warnings() << figure;
     return;
   }
   target->Write(text);

@@ -10,6 +10,7 @@
 
 #include "cli/command.h"
 #include "cli/sweep_plot.h"
+#include "cli/verbosity.h"
 #include "io/atomic_output.h"
 #include "io/csv_sidecar.h"
 #include "io/input_file.h"
@@ -88,8 +89,8 @@ void Merge(const MergeArguments& args) {
                               scene);
   }
   if (!target) {
-    std::cout << text;
-    if (!figure.empty()) std::cerr << figure;
+    WriteTextOutput("-", text);
+    if (!figure.empty()) Warnings() << figure;
     return;
   }
   target->Write(text);

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "cli/command.h"
+#include "cli/verbosity.h"
 #include "model/error.h"
 
 namespace gyrophase::cli {
@@ -68,7 +69,7 @@ ValidityGuard::ValidityGuard(CLI::App& command, Policy policy) : policy_(policy)
 
 void ValidityGuard::Check(const Validity& validity) const {
   for (const std::string& warning : ValidityWarnings(validity))
-    std::cerr << "gyrophase: warning: " << warning << "\n";
+    Warnings() << "gyrophase: warning: " << warning << "\n";
   if (policy_ != Policy::kRefuseInvalid || allow_invalid_ || validity.SuspensionHolds()) return;
   throw InputError(
       "the suspension does not hold the rotor: " + AxesOf(validity, StabilityVerdict::kUnstable) +

@@ -122,8 +122,11 @@ void WriteFileAtomically(const std::string& target, std::string_view bytes) {
 
 void WriteTextOutput(const std::string& target, const std::string& text) {
   if (target == "-") {
-    std::cout << text << std::flush;
-    if (!std::cout) throw InputError("cannot write the output to standard output");
+    // Through stdio, not std::cout: an output asked for is written even where the report stream
+    // is silenced (cli/verbosity.h, --quiet).
+    std::cout.flush();
+    if (std::fwrite(text.data(), 1, text.size(), stdout) != text.size() || std::fflush(stdout) != 0)
+      throw InputError("cannot write the output to standard output");
     return;
   }
   WriteFileAtomically(target, text);

@@ -306,3 +306,24 @@ TEST(CsvSidecar, SimulateAndSweepDescribeTheirColumns) {
 
 }  // namespace
 }  // namespace gyrophase::testing
+
+namespace gyrophase::testing {
+namespace {
+
+TEST(Verbosity, QuietSaysNothingButWritesTheOutputsVerboseAddsResources) {
+  auto r = RunGyrophase("spinup -q");  // the default scene warns (bandwidth) without -q
+  EXPECT_EQ(r.status, 0);
+  EXPECT_EQ(r.output, "");
+  r = RunGyrophase("spinup --quiet --json -");
+  EXPECT_EQ(r.status, 0);
+  EXPECT_EQ(nlohmann::json::parse(r.output).contains("stationary_speeds"), true);
+  r = RunGyrophase("spinup --verbose");
+  EXPECT_EQ(r.status, 0);
+  EXPECT_NE(r.output.find("gyrophase: verbose: spinup: wall "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("peak memory"), std::string::npos) << r.output;
+  EXPECT_EQ(RunGyrophase("spinup -q --verbose").status, 2);
+  EXPECT_EQ(RunGyrophase("spinup -q --strict").status, 3);  // the status still tells
+}
+
+}  // namespace
+}  // namespace gyrophase::testing
