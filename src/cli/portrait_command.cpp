@@ -36,7 +36,20 @@ std::string Report(const Scene& scene, const Portrait& p, const Validity& validi
   std::ostringstream out;
   out << std::setprecision(10) << ValidityHeader(validity);
   out << "Phase portrait of scene '" << scene.name << "': L = " << p.energy.L
-      << ", U2 = nᵀQn + bᵀn, |b| = " << p.energy.b.norm() << "\n\nEquilibria (sorted by U):\n";
+      << " N·m·s, U2 = nᵀQn + bᵀn (J), |b| = " << p.energy.b.norm() << " J\n";
+  // Which of U2's coefficients the scene's [portrait] table sets instead of its physics.
+  std::vector<std::string> overridden;
+  if (scene.portrait.kinetic_moment) overridden.push_back("kinetic_moment (L)");
+  if (scene.portrait.gravity_moment) overridden.push_back("gravity_moment (M g e)");
+  if (scene.portrait.suspension_term) overridden.push_back("suspension_term (e² Re N1)");
+  if (!overridden.empty()) {
+    out << "Note: the scene's [portrait] table sets";
+    for (std::size_t i = 0; i < overridden.size(); ++i)
+      out << (i == 0 ? " " : ", ") << overridden[i];
+    out << " instead of the rotor and suspension; simulate, spinup and validate use their "
+           "physics\n";
+  }
+  out << "\nEquilibria (sorted by U, J):\n";
   for (size_t i = 0; i < p.equilibria.equilibria.size(); ++i) {
     const Equilibrium& e = p.equilibria.equilibria[i];
     out << "  " << i << ": " << std::setw(6) << ToString(e.type) << "  U = " << e.U << "  n = ("
@@ -60,10 +73,10 @@ std::string Report(const Scene& scene, const Portrait& p, const Validity& validi
     for (int c : f.around) out << " " << c;
     out << "\n";
   }
-  out << "\nOrbits: " << p.orbits.size() << " (period, <h>, mean sigma rate)\n";
+  out << "\nOrbits: " << p.orbits.size() << " (U in J, period T in s, <h> (1), mean sigma rate)\n";
   for (const Orbit& o : p.orbits) {
-    out << "  family " << o.family << "  U = " << o.U << "  T = " << o.period
-        << "  <h> = " << o.mean_h << "  sigma' = " << o.mean_sigma_rate << " rad/s"
+    out << "  family " << o.family << "  U = " << o.U << " J  T = " << o.period
+        << " s  <h> = " << o.mean_h << "  sigma' = " << o.mean_sigma_rate << " rad/s"
         << (o.h_changes_sign ? "  (h changes sign)" : "") << "\n";
   }
   out << "\n" << ValidityReport(validity);

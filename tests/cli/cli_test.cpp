@@ -327,3 +327,28 @@ TEST(Verbosity, QuietSaysNothingButWritesTheOutputsVerboseAddsResources) {
 
 }  // namespace
 }  // namespace gyrophase::testing
+
+namespace gyrophase::testing {
+namespace {
+
+// The text report names the units and says when [portrait] replaces the scene's physics (the
+// default scene's portrait is of its [portrait] coefficients: U ≈ 45 J, where simulate's U2 of
+// the rotor is about 1300 J).
+TEST(PortraitReport, SaysWhenPortraitOverridesReplaceThePhysicsAndGivesUnits) {
+  auto r = RunGyrophase("portrait 2>/dev/null");
+  ASSERT_EQ(r.status, 0);
+  EXPECT_NE(r.output.find("Note: the scene's [portrait] table sets kinetic_moment (L), "
+                          "gravity_moment (M g e), suspension_term (e² Re N1) instead of the "
+                          "rotor and suspension"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find(" N·m·s"), std::string::npos);
+  EXPECT_NE(r.output.find(" J  T = "), std::string::npos);
+  r = RunGyrophase("portrait " GYROPHASE_SOURCE_DIR
+                   "/assets/scenes/filter_stationary.toml 2>/dev/null");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(r.output.find("Note: the scene's [portrait]"), std::string::npos) << r.output;
+}
+
+}  // namespace
+}  // namespace gyrophase::testing
