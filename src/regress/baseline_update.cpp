@@ -53,7 +53,7 @@ void UpdateBaselines(Manifest& m, const std::vector<EvaluatedCase>& cases, bool 
     *recorded = r.environment;
     changed = true;
   }
-  if (changed) WriteManifest(m);
+  if (changed) WriteUpdatedManifest(m, r.environment.key);
 }
 
 }  // namespace gyrophase::regress

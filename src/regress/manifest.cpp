@@ -266,9 +266,11 @@ Manifest ParseManifest(std::string_view text, const std::filesystem::path& path)
 }
 
 Manifest ReadManifest(const std::filesystem::path& path) {
-  return ParseManifest(
-      ReadInputFile(path, "the manifest (a TOML golden-set manifest file)", kMaxManifestFileBytes),
-      path);
+  std::string text =
+      ReadInputFile(path, "the manifest (a TOML golden-set manifest file)", kMaxManifestFileBytes);
+  Manifest m = ParseManifest(text, path);
+  m.source_text = std::move(text);
+  return m;
 }
 
 std::string FormattedTolerance(const Tolerance& t) {
@@ -277,12 +279,28 @@ std::string FormattedTolerance(const Tolerance& t) {
          ", max_perceptual_distance = " + std::to_string(t.max_perceptual_distance) + " }";
 }
 
+std::string FormatEnvironment(const Environment& e) {
+  std::string out = "[environments." + TomlString(e.key) + "]\n";
+  for (const auto& c : e.components) out += TomlKey(c.name) + " = " + TomlString(c.value) + "\n";
+  return out;
+}
+
+std::string FormatBaseline(const Baseline& b) {
+  std::string out =
+      "[[case.baseline]]\nenvironment = " + TomlString(b.environment) + "\npixel_hashes = [\n";
+  for (const auto& h : b.pixel_hashes) out += "  " + TomlString(h) + ",\n";
+  out += "]\n";
+  if (!b.perceptual_hash.empty())
+    out += "perceptual_hash = " + TomlString(b.perceptual_hash) + "\n";
+  if (b.golden) out += "golden = " + TomlString(*b.golden) + "\n";
+  return out;
+}
+
 std::string FormatManifest(const Manifest& m) {
   std::ostringstream out;
   out << "# gyrophase golden set. `gyrophase check FILE` renders every case and compares its\n"
          "# pixel hash with the ones accepted for the current rendering environment;\n"
-         "# `gyrophase check FILE --update` rewrites them (this file is regenerated: comments\n"
-         "# other than this header are not kept).\n";
+         "# `gyrophase check FILE --update` rewrites them in place (comments are kept).\n";
   out << "version = " << kManifestVersion << "\n";
   if (m.golden_dir) out << "golden_dir = " << TomlString(*m.golden_dir) << "\n";
   if (m.threshold != kDefaultDifferenceThreshold) out << "threshold = " << m.threshold << "\n";
@@ -291,11 +309,7 @@ std::string FormatManifest(const Manifest& m) {
   for (const Environment& e : m.environments) environments.push_back(&e);
   std::sort(environments.begin(), environments.end(),
             [](const auto* a, const auto* b) { return a->key < b->key; });
-  for (const Environment* e : environments) {
-    out << "\n[environments." << TomlString(e->key) << "]\n";
-    for (const auto& c : e->components)
-      out << TomlKey(c.name) << " = " << TomlString(c.value) << "\n";
-  }
+  for (const Environment* e : environments) out << "\n" << FormatEnvironment(*e);
   for (const Case& c : m.cases) {
     out << "\n[[case]]\nname = " << TomlString(c.name) << "\nkind = " << TomlString(c.kind) << "\n";
     if (c.format != "png") out << "format = " << TomlString(c.format) << "\n";
@@ -310,21 +324,37 @@ std::string FormatManifest(const Manifest& m) {
       out << " }\n";
     }
     if (c.tolerance) out << "tolerance = " << FormattedTolerance(*c.tolerance) << "\n";
-    for (const Baseline& b : c.baselines) {
-      out << "\n[[case.baseline]]\nenvironment = " << TomlString(b.environment)
-          << "\npixel_hashes = [\n";
-      for (const auto& h : b.pixel_hashes) out << "  " << TomlString(h) << ",\n";
-      out << "]\n";
-      if (!b.perceptual_hash.empty())
-        out << "perceptual_hash = " << TomlString(b.perceptual_hash) << "\n";
-      if (b.golden) out << "golden = " << TomlString(*b.golden) << "\n";
-    }
+    for (const Baseline& b : c.baselines) out << "\n" << FormatBaseline(b);
   }
   return out.str();
 }
 
 void WriteManifest(const Manifest& manifest) {
   WriteTextOutput(manifest.path.string(), FormatManifest(manifest));
+}
+
+void WriteUpdatedManifest(const Manifest& manifest, const std::string& environment_key) {
+  if (manifest.source_text) {
+    const std::string edited = EditManifest(*manifest.source_text, manifest, environment_key);
+    // The line editor keeps comments and order; it is checked: the edited text must read back
+    // as the updated manifest, else the manifest is written whole (FormatManifest).
+    const Manifest back = ParseManifest(edited, manifest.path);
+    bool same =
+        back.environments == manifest.environments && back.cases.size() == manifest.cases.size();
+    for (std::size_t i = 0; same && i < back.cases.size(); ++i) {
+      const auto& a = back.cases[i].baselines;
+      const auto& b = manifest.cases[i].baselines;
+      same = a.size() == b.size();
+      for (std::size_t k = 0; same && k < a.size(); ++k)
+        same = a[k].environment == b[k].environment && a[k].pixel_hashes == b[k].pixel_hashes &&
+               a[k].perceptual_hash == b[k].perceptual_hash && a[k].golden == b[k].golden;
+    }
+    if (same) {
+      WriteTextOutput(manifest.path.string(), edited);
+      return;
+    }
+  }
+  WriteManifest(manifest);
 }
 
 }  // namespace gyrophase::regress

@@ -40,7 +40,8 @@
 // dotted name such as case[0].kind; an unknown key names the nearest allowed one
 // (io/toml_reader.h).
 // FormatManifest writes the same schema back (keys in the order above, a fixed header
-// comment; other comments are not kept).
+// comment; other comments are not kept). An update (`--update`) edits the manifest's text
+// instead (EditManifest), keeping its comments and order.
 
 #include <cstdint>
 #include <filesystem>
@@ -98,6 +99,8 @@ struct Manifest {
   std::optional<Tolerance> tolerance;     // the default rule of the cases
   std::vector<Environment> environments;  // recorded, in key order
   std::vector<Case> cases;
+  // The text the manifest was read from (ReadManifest), for an update that keeps its comments.
+  std::optional<std::string> source_text;
 
   // The folder of the real manifest file (symbolic links followed): relative paths start here.
   std::filesystem::path Folder() const;
@@ -124,5 +127,21 @@ Manifest ReadManifest(const std::filesystem::path& path);
 std::string FormatManifest(const Manifest& manifest);
 // Atomically replaces manifest.path with FormatManifest(manifest).
 void WriteManifest(const Manifest& manifest);
+
+// The TOML of one environment table and of one baseline, as FormatManifest writes them.
+std::string FormatEnvironment(const Environment& environment);
+std::string FormatBaseline(const Baseline& baseline);
+
+// The manifest's text (`original`, as read) with the table of environment `environment_key`
+// and every case's baseline for it set to those of `updated` (the manifest after the update),
+// everything else — comments, blank lines, order, other environments' baselines — as it was:
+// a baseline block is replaced in place (its own comments go), a new one is appended to its
+// case, a new environment table follows the last one (or precedes the first case).
+std::string EditManifest(const std::string& original, const Manifest& updated,
+                         const std::string& environment_key);
+
+// `gyrophase check --update`'s write: EditManifest of the text read, when that reads back as
+// `manifest` (else, and for a manifest not read from a file, WriteManifest).
+void WriteUpdatedManifest(const Manifest& manifest, const std::string& environment_key);
 
 }  // namespace gyrophase::regress

@@ -188,3 +188,61 @@ TEST(Manifest, ToleranceRulesParseAndRoundTrip) {
 
 }  // namespace
 }  // namespace gyrophase::regress
+
+namespace gyrophase::regress {
+namespace {
+
+// --update edits the manifest's text: its comments, blank lines and order stay; only the
+// environment's table and baselines change, and the result reads back as the update.
+TEST(Manifest, AnUpdateKeepsCommentsAndOrder) {
+  const std::string text =
+      "# my golden set: keep this comment\n"
+      "version = 1\n"
+      "\n"
+      "[environments.\"old\"]\n"
+      "gl_renderer = \"a\"\n"
+      "\n"
+      "# the cases, in the order I want\n"
+      "[[case]]\n"
+      "name = \"zeta\"  # last alphabetically, first here\n"
+      "kind = \"demo\"\n"
+      "\n"
+      "[[case.baseline]]\n"
+      "environment = \"old\"\n"
+      "pixel_hashes = [\n"
+      "  \"" +
+      std::string(64, 'a') +
+      "\",\n"
+      "]\n"
+      "\n"
+      "[[case]]\n"
+      "name = \"alpha\"\n"
+      "kind = \"demo\"\n"
+      "# a comment inside alpha\n"
+      "\n"
+      "[[case.baseline]]\n"
+      "environment = \"new\"\n"
+      "pixel_hashes = [\"" +
+      std::string(64, 'b') + "\"]\n";
+  Manifest m = ParseManifest(text, "s.toml");
+  // The update: environment "new" recorded, zeta gets a baseline for it, alpha's is replaced.
+  m.environments.push_back({"new", {{"gl_renderer", "b"}}});
+  m.cases[0].baselines.push_back({"new", {std::string(64, 'c')}, "", std::nullopt});
+  m.cases[1].baselines[0].pixel_hashes = {std::string(64, 'd')};
+  const std::string edited = EditManifest(text, m, "new");
+  for (const char* kept : {"# my golden set: keep this comment", "# the cases, in the order I want",
+                           "# last alphabetically, first here", "# a comment inside alpha"})
+    EXPECT_NE(edited.find(kept), std::string::npos) << kept << "\n" << edited;
+  EXPECT_LT(edited.find("name = \"zeta\""), edited.find("name = \"alpha\""));
+  EXPECT_EQ(edited.find(std::string(64, 'b')), std::string::npos);  // replaced
+  const Manifest back = ParseManifest(edited, "s.toml");
+  ASSERT_EQ(back.environments.size(), 2u);
+  EXPECT_EQ(back.cases[0].name, "zeta");
+  ASSERT_NE(back.cases[0].FindBaseline("new"), nullptr);
+  EXPECT_EQ(back.cases[0].FindBaseline("new")->pixel_hashes[0], std::string(64, 'c'));
+  EXPECT_EQ(back.cases[0].FindBaseline("old")->pixel_hashes[0], std::string(64, 'a'));
+  EXPECT_EQ(back.cases[1].FindBaseline("new")->pixel_hashes[0], std::string(64, 'd'));
+}
+
+}  // namespace
+}  // namespace gyrophase::regress
