@@ -27,6 +27,7 @@ namespace {
 struct PortraitArguments {
   std::unique_ptr<SceneCliOptions> scene;
   std::optional<std::string> json;
+  bool points = false;
   std::optional<std::string> output;
   std::unique_ptr<FigureCliOptions> figure;
   std::unique_ptr<ValidityGuard> validity;
@@ -94,6 +95,8 @@ void RegisterPortraitCommand(CLI::App& app) {
       "(docs/model.md §4).");
   args->scene = std::make_unique<SceneCliOptions>(*cmd);
   cmd->add_option("--json", args->json, "Write the portrait as JSON to FILE ('-': stdout)");
+  cmd->add_flag("--points", args->points,
+                "With --json: include the orbits' and separatrices' polylines (points, branches)");
   cmd->add_option(
       "-o,--output", args->output,
       "Write the figure as PNG to FILE.png (default: portrait.png, unless only --json)");
@@ -124,7 +127,7 @@ void RegisterPortraitCommand(CLI::App& app) {
       png->Write(plot::PortraitFigure(traced, PortraitFigureOptionsOf(request)),
                  FigureProvenance(scene, request));
     if (args->json) {
-      nlohmann::json json = ToJson(portrait);
+      nlohmann::json json = ToJson(portrait, args->points);
       json["validity"] = ToJson(validity);
       json["provenance"] =
           Provenance(scene, nlohmann::json::object({{"U", "J"},

@@ -33,7 +33,7 @@ json ToJson(const Orbit& o, bool with_points) {
   return out;
 }
 
-json ToJson(const Portrait& p) {
+json ToJson(const Portrait& p, bool with_points) {
   json Q = json::array();
   for (int i = 0; i < 3; ++i) Q.push_back({p.energy.Q(i, 0), p.energy.Q(i, 1), p.energy.Q(i, 2)});
   json energy = {{"Q", Q},
@@ -62,11 +62,12 @@ json ToJson(const Portrait& p) {
   for (const Separatrix& s : p.separatrices) {
     json branches = json::array();
     for (const SeparatrixBranch& b : s.branches) branches.push_back(Polyline(b.points));
-    separatrices.push_back({{"saddle", s.saddle},
-                            {"U", s.U},
-                            {"kind", s.homoclinic ? "homoclinic" : "heteroclinic"},
-                            {"to", Index(s.to)},
-                            {"branches", branches}});
+    json separatrix = {{"saddle", s.saddle},
+                       {"U", s.U},
+                       {"kind", s.homoclinic ? "homoclinic" : "heteroclinic"},
+                       {"to", Index(s.to)}};
+    if (with_points) separatrix["branches"] = branches;
+    separatrices.push_back(std::move(separatrix));
   }
   json families = json::array();
   for (const OrbitFamily& f : p.reeb_graph.families) {
@@ -78,7 +79,7 @@ json ToJson(const Portrait& p) {
                         {"upper", Index(f.upper)}});
   }
   json orbits = json::array();
-  for (const Orbit& o : p.orbits) orbits.push_back(ToJson(o, true));
+  for (const Orbit& o : p.orbits) orbits.push_back(ToJson(o, with_points));
   return {{"energy", energy},     {"equilibria", equilibria},
           {"circles", circles},   {"separatrices", separatrices},
           {"families", families}, {"critical_levels", p.reeb_graph.critical_levels},

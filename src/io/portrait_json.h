@@ -11,7 +11,7 @@
 
 namespace gyrophase {
 
-nlohmann::json ToJson(const Portrait& portrait);
+nlohmann::json ToJson(const Portrait& portrait, bool with_points = true);
 // One orbit; its polyline only when `with_points`.
 nlohmann::json ToJson(const Orbit& orbit, bool with_points);
 

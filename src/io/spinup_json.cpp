@@ -13,7 +13,7 @@ nlohmann::json ToJson(const SpinUpAnalysis& a, const Validity& validity) {
   for (size_t i = 0; i < 3; ++i) {
     const ClosedLoopStability& s = a.closed_loop[i];
     json poles = json::array();
-    for (const auto& p : s.poles) poles.push_back({p.real(), p.imag()});
+    for (const auto& p : s.poles) poles.push_back({{"re", p.real()}, {"im", p.imag()}});
     closed_loop[axes[i]] = {{"stable", s.stable},
                             {"verdict", std::string(ToString(s.verdict))},
                             {"poles", poles},

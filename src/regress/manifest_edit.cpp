@@ -13,13 +13,14 @@ namespace {
 
 std::string_view Trimmed(std::string_view s) {
   while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r'))
+    s.remove_suffix(1);
   return s;
 }
 
 // A section of the text: its header line ([..] or [[..]]) and the lines up to the next one.
 struct Section {
-  std::string header;  // trimmed header line; "" for the lines before the first header
+  std::string header;              // trimmed header line; "" for the lines before the first header
   std::size_t begin = 0, end = 0;  // [begin, end) line indices, the header included
 };
 

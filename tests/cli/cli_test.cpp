@@ -352,3 +352,26 @@ TEST(PortraitReport, SaysWhenPortraitOverridesReplaceThePhysicsAndGivesUnits) {
 
 }  // namespace
 }  // namespace gyrophase::testing
+
+namespace gyrophase::testing {
+namespace {
+
+TEST(PortraitJson, PolylinesOnlyWithPointsAndPolesAsReIm) {
+  auto r = RunGyrophase("portrait --json - 2>/dev/null");
+  ASSERT_EQ(r.status, 0);
+  nlohmann::json j = nlohmann::json::parse(r.output);
+  ASSERT_FALSE(j["orbits"].empty());
+  EXPECT_FALSE(j["orbits"][0].contains("points"));
+  EXPECT_FALSE(j["separatrices"][0].contains("branches"));
+  r = RunGyrophase("portrait --json - --points 2>/dev/null");
+  j = nlohmann::json::parse(r.output);
+  EXPECT_GT(j["orbits"][0]["points"].size(), 10u);
+  EXPECT_EQ(j["separatrices"][0]["branches"].size(), 4u);
+  r = RunGyrophase("spinup --json - -q");  // -q: the default scene warns on stderr
+  j = nlohmann::json::parse(r.output);
+  const nlohmann::json& pole = j["closed_loop"]["x"]["poles"][0];
+  EXPECT_TRUE(pole.contains("re") && pole.contains("im")) << pole;
+}
+
+}  // namespace
+}  // namespace gyrophase::testing
