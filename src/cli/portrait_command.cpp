@@ -15,6 +15,7 @@
 #include "cli/scene_options.h"
 #include "cli/validity_guard.h"
 #include "io/atomic_output.h"
+#include "io/orbit_csv.h"
 #include "io/portrait_json.h"
 #include "io/validity_json.h"
 #include "pipeline/scene_figures.h"
@@ -28,6 +29,7 @@ struct PortraitArguments {
   std::unique_ptr<SceneCliOptions> scene;
   std::optional<std::string> json;
   bool points = false;
+  std::optional<std::string> csv;
   std::optional<std::string> output;
   std::unique_ptr<FigureCliOptions> figure;
   std::unique_ptr<ValidityGuard> validity;
@@ -95,6 +97,9 @@ void RegisterPortraitCommand(CLI::App& app) {
       "(docs/model.md §4).");
   args->scene = std::make_unique<SceneCliOptions>(*cmd);
   cmd->add_option("--json", args->json, "Write the portrait as JSON to FILE ('-': stdout)");
+  cmd->add_option("--csv", args->csv,
+                  "Write the orbits as a long-format CSV to FILE (orbit, family, class, s, t, nx, "
+                  "ny, nz, h; '-': stdout), with FILE.csv.json describing the columns");
   cmd->add_flag("--points", args->points,
                 "With --json: include the orbits' and separatrices' polylines (points, branches)");
   cmd->add_option(
@@ -105,12 +110,16 @@ void RegisterPortraitCommand(CLI::App& app) {
   cmd->callback([args] {
     const FigureRequest request = args->figure->Request();
     std::optional<std::string> target = args->output;
-    if (!target && !args->json) target = "portrait.png";
+    if (!target && !args->json && !args->csv) target = "portrait.png";
     if (!target)  // --json alone: no PNG
       args->figure->RequireNoneGiven(
           "only with -o FILE.png when --json is given (--json alone draws no figure)");
+    if (args->csv && args->json && *args->csv == "-" && *args->json == "-")
+      throw InputError(
+          "--csv - and --json - both write to stdout; allowed: at most one of them is '-'");
     RequireDistinctOutputs({{"-o", target},
                             {"--json", args->json},
+                            {"--csv", args->csv},
                             {"--layout-report", args->figure->LayoutReport()}});
     std::optional<FigureOutput> png;
     if (target)
@@ -126,6 +135,13 @@ void RegisterPortraitCommand(CLI::App& app) {
     if (png)
       png->Write(plot::PortraitFigure(traced, PortraitFigureOptionsOf(request)),
                  FigureProvenance(scene, request));
+    if (args->csv) {
+      WriteTextOutput(*args->csv, io::OrbitsCsv(portrait));
+      if (*args->csv != "-")
+        WriteTextOutput(io::CsvSidecarPath(*args->csv),
+                        io::CsvSidecar(*args->csv, io::OrbitsCsvFields(),
+                                       Provenance(scene, nlohmann::json::object())));
+    }
     if (args->json) {
       nlohmann::json json = ToJson(portrait, args->points);
       json["validity"] = ToJson(validity);
@@ -144,7 +160,7 @@ void RegisterPortraitCommand(CLI::App& app) {
                                                     {"suspension_term", "N m"}}));
       WriteTextOutput(*args->json, json.dump(2) + "\n");
     }
-    if (args->json != "-") {
+    if (args->json != "-" && args->csv != "-") {
       std::cout << Report(scene, portrait, validity);
       if (png) std::cout << "\n" << png->Written();
     }

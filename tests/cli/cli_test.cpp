@@ -4,7 +4,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "io/sha256.h"
 
@@ -371,6 +373,40 @@ TEST(PortraitJson, PolylinesOnlyWithPointsAndPolesAsReIm) {
   j = nlohmann::json::parse(r.output);
   const nlohmann::json& pole = j["closed_loop"]["x"]["poles"][0];
   EXPECT_TRUE(pole.contains("re") && pole.contains("im")) << pole;
+}
+
+}  // namespace
+}  // namespace gyrophase::testing
+
+namespace gyrophase::testing {
+namespace {
+
+// portrait --csv: the orbits long-format; each orbit starts at s = t = 0 and closes at its
+// period (the JSON's), its points on the unit sphere with h = n·d.
+TEST(PortraitCsv, OrbitsLongFormatCloseAtTheirPeriods) {
+  const auto csv = RunGyrophase("portrait --csv - -q");
+  ASSERT_EQ(csv.status, 0);
+  const nlohmann::json j = nlohmann::json::parse(RunGyrophase("portrait --json - -q").output);
+  std::istringstream in(csv.output);
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, "orbit,family,class,s,t,nx,ny,nz,h");
+  std::map<int, double> last_t;
+  std::size_t rows = 0;
+  while (std::getline(in, line)) {
+    std::vector<std::string> c;
+    std::stringstream cells(line);
+    for (std::string cell; std::getline(cells, cell, ',');) c.push_back(cell);
+    ASSERT_EQ(c.size(), 9u) << line;
+    const double nx = std::stod(c[5]), ny = std::stod(c[6]), nz = std::stod(c[7]);
+    EXPECT_NEAR(nx * nx + ny * ny + nz * nz, 1.0, 1e-12);  // on the sphere (the tracer's 1e-15)
+    last_t[std::stoi(c[0])] = std::stod(c[4]);
+    ++rows;
+  }
+  EXPECT_GT(rows, 100u);
+  ASSERT_EQ(last_t.size(), j["orbits"].size());
+  for (const auto& [k, t] : last_t)  // scaled to end at the period, so equal to rounding
+    EXPECT_NEAR(t, j["orbits"][static_cast<std::size_t>(k)]["period"].get<double>(), 1e-9 * t);
 }
 
 }  // namespace
