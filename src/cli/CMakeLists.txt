@@ -16,8 +16,11 @@ target_compile_definitions(gyrophase PRIVATE GYROPHASE_VERSION="${PROJECT_VERSIO
 # scenes.
 add_custom_command(
   OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/gyrophase.1 ${CMAKE_CURRENT_BINARY_DIR}/gyrophase.bash
-  COMMAND sh -c "'$<TARGET_FILE:gyrophase>' --man-page > gyrophase.1"
-  COMMAND sh -c "'$<TARGET_FILE:gyrophase>' --bash-completion > gyrophase.bash"
+  # (Leak checking off: under the asan preset a leak report at exit would fail the build.)
+  COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0
+          sh -c "'$<TARGET_FILE:gyrophase>' --man-page > gyrophase.1"
+  COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0
+          sh -c "'$<TARGET_FILE:gyrophase>' --bash-completion > gyrophase.bash"
   DEPENDS gyrophase
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
   COMMENT "gyrophase(1) and the bash completion"
