@@ -11,8 +11,8 @@ std::string OrbitsCsv(const Portrait& p) {
   const Energy& energy = p.energy;
   for (std::size_t k = 0; k < p.orbits.size(); ++k) {
     const Orbit& o = p.orbits[k];
-    const std::string head = std::to_string(k) + "," + std::to_string(o.family) + "," +
-                             ToString(o.orbit_class) + ",";
+    const std::string head =
+        std::to_string(k) + "," + std::to_string(o.family) + "," + ToString(o.orbit_class) + ",";
     // The times along the polyline, then scaled so that the closing point is at the period.
     std::vector<double> times(o.points.size(), 0.0);
     for (std::size_t i = 1; i < o.points.size(); ++i) {
