@@ -14,11 +14,29 @@ option(GYROPHASE_BUILD_BENCHMARKS "Build the Google Benchmark suites" ON)
 option(GYROPHASE_BUILD_FUZZERS "Build the libFuzzer targets (clang only: the fuzz preset)" OFF)
 option(GYROPHASE_WERROR "Treat compiler warnings as errors (CI builds with it)" OFF)
 set(GYROPHASE_SKIP_MODULES "" CACHE STRING "Modules (src/ folder names) to leave out of a partial build")
+option(GYROPHASE_PYTHON "Build the Python module (Debian's python3-dev, pybind11-dev; off where missing)" ON)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(GyrophaseDependencies)
 include(GyrophaseEmbed)
 include(GNUInstallDirs)
+
+# The Python module (src/python): Debian's Python (/usr/bin/python3, whose numpy and pytest
+# the packages provide) rather than another one first on PATH; its static libraries are then
+# position-independent, since they go into the module.
+if(GYROPHASE_PYTHON)
+  if(EXISTS /usr/bin/python3 AND NOT Python3_EXECUTABLE)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python3 3.9 COMPONENTS Interpreter Development.Module QUIET)
+  find_package(pybind11 2.6 CONFIG QUIET)
+  if(Python3_FOUND AND pybind11_FOUND)
+    set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  else()
+    message(STATUS "gyrophase: no Python module (install python3-dev and pybind11-dev)")
+    set(GYROPHASE_PYTHON OFF)
+  endif()
+endif()
 
 # Warnings are an INTERFACE target, never global flags.
 add_library(gyrophase_warnings INTERFACE)

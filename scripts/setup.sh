@@ -13,6 +13,7 @@ packages=(
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev libavfilter-dev
   libssl-dev chromium libxml2-utils clang-format clang parallel
   libcairo2-dev poppler-utils librsvg2-bin ghostscript texlive-latex-base
+  python3-dev pybind11-dev python3-numpy python3-pytest
 )
 
 missing=()

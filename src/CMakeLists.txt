@@ -8,7 +8,12 @@
 #   sweep                      parameter studies: requests, points, tidy tables, shards
 #   regress                    image-hash regression testing
 #   cli                        the gyrophase executable
-foreach(module model spinup portrait dynamics figure plot render vector io pipeline sweep regress cli)
+set(gyrophase_modules model spinup portrait dynamics figure plot render vector io pipeline sweep
+    regress cli)
+if(GYROPHASE_PYTHON)
+  list(APPEND gyrophase_modules python)
+endif()
+foreach(module ${gyrophase_modules})
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt" AND NOT module IN_LIST GYROPHASE_SKIP_MODULES)
     add_subdirectory(${module})
   endif()

@@ -9,6 +9,9 @@ endfunction()
 
 set(test_modules model spinup portrait dynamics figure plot render vector io pipeline sweep regress cli slurm
   fuzz)
+if(GYROPHASE_PYTHON)
+  list(APPEND test_modules python)
+endif()
 if(NOT GYROPHASE_BUILD_TESTS)
   set(test_modules fuzz)  # the fuzz preset: the libFuzzer targets only
 endif()
