@@ -49,7 +49,7 @@ class VideoTest : public ::testing::Test {
 
 TEST_F(VideoTest, Mp4DecodesToTheRightCountSizeRateAndPixels) {
   const std::string path = (dir_ / "clip.mp4").string();
-  VideoWriter w(path, {VideoFormat::kMp4, 160, 96, 25, 18});
+  VideoWriter w(path, {VideoFormat::kMp4, 160, 96, 25, 18, ""});
   for (int k = 0; k < 30; ++k) w.AddFrame(Pattern(160, 96, k));
   EXPECT_FALSE(fs::exists(path)) << "the file appears only when finished";
   w.Finish();
@@ -69,7 +69,7 @@ TEST_F(VideoTest, Mp4DecodesToTheRightCountSizeRateAndPixels) {
 
 TEST_F(VideoTest, GifDecodesToTheRightCountAndSize) {
   const std::string path = (dir_ / "clip.gif").string();
-  VideoWriter w(path, {VideoFormat::kGif, 121, 75, 10, 18});
+  VideoWriter w(path, {VideoFormat::kGif, 121, 75, 10, 18, ""});
   for (int k = 0; k < 12; ++k) w.AddFrame(Pattern(121, 75, k));
   w.Finish();
   const Decoded d = Decode(path);
@@ -84,7 +84,7 @@ TEST_F(VideoTest, GifDecodesToTheRightCountAndSize) {
 
 TEST_F(VideoTest, UnfinishedWriterLeavesNoFile) {
   {
-    VideoWriter w((dir_ / "partial.mp4").string(), {VideoFormat::kMp4, 64, 64, 30, 18});
+    VideoWriter w((dir_ / "partial.mp4").string(), {VideoFormat::kMp4, 64, 64, 30, 18, ""});
     w.AddFrame(Pattern(64, 64, 0));
   }
   EXPECT_TRUE(fs::is_empty(dir_));
@@ -111,16 +111,16 @@ TEST_F(VideoTest, FramesTxtGivesTheLineThatWorksFromTheDocumentsFolder) {
 
 TEST_F(VideoTest, BadOptionsAreInputErrors) {
   const std::string path = (dir_ / "x.mp4").string();
-  EXPECT_THROW(VideoWriter(path, {VideoFormat::kMp4, 64, 64, 0, 18}), InputError);
-  EXPECT_THROW(VideoWriter(path, {VideoFormat::kMp4, 63, 64, 30, 18}), InputError);
-  EXPECT_THROW(VideoWriter((dir_ / "no" / "x.mp4").string(), {VideoFormat::kMp4, 64, 64, 30, 18}),
+  EXPECT_THROW(VideoWriter(path, {VideoFormat::kMp4, 64, 64, 0, 18, ""}), InputError);
+  EXPECT_THROW(VideoWriter(path, {VideoFormat::kMp4, 63, 64, 30, 18, ""}), InputError);
+  EXPECT_THROW(VideoWriter((dir_ / "no" / "x.mp4").string(), {VideoFormat::kMp4, 64, 64, 30, 18, ""}),
                InputError);
   EXPECT_TRUE(fs::is_empty(dir_));
 }
 
 TEST_F(VideoTest, SameFramesGiveTheSameBytes) {
   auto encode = [&](const std::string& name) {
-    VideoWriter w((dir_ / name).string(), {VideoFormat::kMp4, 96, 64, 30, 18});
+    VideoWriter w((dir_ / name).string(), {VideoFormat::kMp4, 96, 64, 30, 18, ""});
     for (int k = 0; k < 10; ++k) w.AddFrame(Pattern(96, 64, k));
     w.Finish();
     return fs::file_size(dir_ / name);
