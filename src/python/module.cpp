@@ -284,8 +284,9 @@ std::string PixelHashOf(const py::array_t<std::uint8_t, py::array::c_style>& rgb
 
 PYBIND11_MODULE(gyrophase, m) {
   using namespace gyrophase::python;
-  m.doc() = "gyrophase: angular motion of an unbalanced rotor in a non-contact gyroscope "
-            "suspension (Linkov & Urman 1985)";
+  m.doc() =
+      "gyrophase: angular motion of an unbalanced rotor in a non-contact gyroscope "
+      "suspension (Linkov & Urman 1985)";
   m.attr("__version__") = GYROPHASE_VERSION;
   py::register_exception_translator([](std::exception_ptr p) {
     try {

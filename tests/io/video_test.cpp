@@ -113,8 +113,9 @@ TEST_F(VideoTest, BadOptionsAreInputErrors) {
   const std::string path = (dir_ / "x.mp4").string();
   EXPECT_THROW(VideoWriter(path, {VideoFormat::kMp4, 64, 64, 0, 18, ""}), InputError);
   EXPECT_THROW(VideoWriter(path, {VideoFormat::kMp4, 63, 64, 30, 18, ""}), InputError);
-  EXPECT_THROW(VideoWriter((dir_ / "no" / "x.mp4").string(), {VideoFormat::kMp4, 64, 64, 30, 18, ""}),
-               InputError);
+  EXPECT_THROW(
+      VideoWriter((dir_ / "no" / "x.mp4").string(), {VideoFormat::kMp4, 64, 64, 30, 18, ""}),
+      InputError);
   EXPECT_TRUE(fs::is_empty(dir_));
 }
 
