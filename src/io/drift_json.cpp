@@ -7,8 +7,6 @@ namespace {
 
 using nlohmann::json;
 
-json Vector(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); }
-
 template <typename T>
 json OrNull(const std::optional<T>& value) {
   return value ? json(*value) : json(nullptr);
@@ -27,8 +25,12 @@ json ToJson(const OrbitDrift& drift, double sigma0,
                  {"suspension_term", c.suspension_term}};
   json saddles = json::array();
   for (const OrbitDrift::SaddleLimit& s : drift.saddles)
-    saddles.push_back(
-        {{"index", s.index}, {"n", Vector(s.n)}, {"h", s.h}, {"sigma_rate", s.sigma_rate}});
+    saddles.push_back({{"index", s.index},
+                       {"nx", s.n.x()},
+                       {"ny", s.n.y()},
+                       {"nz", s.n.z()},
+                       {"h", s.h},
+                       {"sigma_rate", s.sigma_rate}});
   json out = {{"units",
                {{"time", "s"},
                 {"angle", "rad"},
@@ -39,7 +41,12 @@ json ToJson(const OrbitDrift& drift, double sigma0,
                 {"U", "J"},
                 {"omega", "rad/s"}}},
               {"regime", regime},
-              {"start", {{"n", Vector(drift.n0)}, {"h", drift.h0}, {"sigma", sigma0}}},
+              {"start",
+               {{"nx", drift.n0.x()},
+                {"ny", drift.n0.y()},
+                {"nz", drift.n0.z()},
+                {"h", drift.h0},
+                {"sigma", sigma0}}},
               {"kind", ToString(drift.start)},
               {"orbit", drift.orbit ? ToJson(*drift.orbit, false) : json(nullptr)},
               {"period", OrNull(drift.period)},
@@ -51,11 +58,10 @@ json ToJson(const OrbitDrift& drift, double sigma0,
                 {"peak_to_peak", drift.PeriodicAmplitude()}}},
               {"saddles", saddles}};
   if (prediction) {
-    out["prediction"] = {{"t_end", prediction->t},
-                         {"phase", prediction->phase},
-                         {"sigma", prediction->sigma},
-                         {"periodic", prediction->periodic},
-                         {"n", Vector(prediction->n)}};
+    out["prediction"] = {{"t_end", prediction->t},     {"phase", prediction->phase},
+                         {"sigma", prediction->sigma}, {"periodic", prediction->periodic},
+                         {"nx", prediction->n.x()},    {"ny", prediction->n.y()},
+                         {"nz", prediction->n.z()}};
   } else {
     out["prediction"] = nullptr;
   }

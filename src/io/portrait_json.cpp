@@ -44,7 +44,9 @@ json ToJson(const Portrait& p, bool with_points) {
 
   json equilibria = json::array();
   for (const Equilibrium& e : p.equilibria.equilibria) {
-    equilibria.push_back({{"n", Vector(e.n)},
+    equilibria.push_back({{"nx", e.n.x()},
+                          {"ny", e.n.y()},
+                          {"nz", e.n.z()},
                           {"U", e.U},
                           {"type", ToString(e.type)},
                           {"lambda", e.lambda},
