@@ -28,6 +28,12 @@ completion=$prefix/share/bash-completion/completions/gyrophase
 bash -c "source '$completion'
 COMP_WORDS=(gyrophase sw); COMP_CWORD=1; _gyrophase; [[ \" \${COMPREPLY[*]} \" == *' sweep '* ]]
 COMP_WORDS=(gyrophase sweep --va); COMP_CWORD=2; _gyrophase; [[ \${COMPREPLY[*]} == --vary ]]"
+# The Python module, where it was built: it imports from the prefix and computes.
+module=$(find "$prefix" -name 'gyrophase*.so' -path '*dist-packages*' | head -1)
+if [ -n "$module" ]; then
+  PYTHONPATH=$(dirname "$module") /usr/bin/python3 -c \
+    "import gyrophase; assert gyrophase.spinup(gyrophase.Scene.default())['speeds']"
+fi
 # gyrophase help COMMAND is COMMAND --help.
 [ "$("$g" help drift)" = "$("$g" drift --help)" ]
-echo "installed into $prefix: binary, gyrophase(1), completion and scenes work"
+echo "installed into $prefix: binary, gyrophase(1), completion, scenes${module:+ and the Python module} work"
