@@ -1,7 +1,11 @@
 #include "io/video_writer.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <stdexcept>
 
 #include "io/atomic_output.h"
@@ -277,10 +281,43 @@ void VideoWriter::AddFrame(figure::Image frame) {
   ++impl_->frames;
 }
 
+namespace {
+
+// FFmpeg's GIF muxer writes no comment: the provenance goes into a GIF89a Comment Extension
+// (0x21 0xFE, data sub-blocks of at most 255 bytes, a 0 terminator) inserted before the
+// trailer (0x3B) of the finished file. Only a regular file can be rewritten so (not a FIFO).
+void AddGifComment(const std::string& path, const std::string& comment, const std::string& target) {
+  std::error_code ec;
+  if (comment.empty() || !std::filesystem::is_regular_file(path, ec)) return;
+  std::string bytes;
+  {
+    std::ifstream in(path, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  if (bytes.empty() || bytes.back() != '\x3B') return;  // not a complete GIF: left as it is
+  bytes.pop_back();
+  bytes += "\x21\xFE";
+  for (std::size_t at = 0; at < comment.size(); at += 255) {
+    const std::size_t n = std::min<std::size_t>(255, comment.size() - at);
+    bytes += static_cast<char>(n);
+    bytes.append(comment, at, n);
+  }
+  bytes += '\0';
+  bytes += '\x3B';
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  out.close();
+  if (!out) throw InputError("cannot write '" + target + "': adding the GIF comment failed");
+}
+
+}  // namespace
+
 void VideoWriter::Finish() {
   impl_->queue.Close();
   impl_->encoder->Finish();
   impl_->encoder.reset();  // closes the file before the rename
+  if (impl_->options.format == VideoFormat::kGif)
+    AddGifComment(impl_->file.TemporaryPath(), impl_->options.comment, impl_->file.Target());
   impl_->file.Commit();
 }
 

@@ -24,8 +24,8 @@ struct VideoOptions {
   int height = 0;
   int fps = 30;  // frames per second, > 0
   int crf = 18;  // H.264 constant rate factor (0 lossless .. 51); 18 is visually lossless
-  // MP4: the container's "comment" metadata (the provenance, as the PNG frames' text chunks);
-  // empty: none. FFmpeg's GIF muxer writes no comment.
+  // The provenance (as the PNG frames' text chunks): the MP4 container's "comment" metadata,
+  // a GIF's Comment Extension before its trailer; empty: none.
   std::string comment;
 };
 

@@ -125,6 +125,13 @@ TEST_F(AnimateCli, GifDecodesWithTheRightCountAndSize) {
   EXPECT_EQ(d.frames, 3);
   EXPECT_EQ(d.width, 320);
   EXPECT_EQ(d.height, 180);
+  // The provenance in a Comment Extension (0x21 0xFE) just before the trailer.
+  std::ifstream in(dir_ / "clip.gif", std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), {});
+  const std::size_t comment = bytes.rfind("\x21\xFE");
+  ASSERT_NE(comment, std::string::npos);
+  EXPECT_NE(bytes.find("Software: gyrophase ", comment), std::string::npos);
+  EXPECT_EQ(bytes.back(), '\x3B');
 }
 
 struct BadAnimate {
