@@ -59,10 +59,10 @@ int FamilyOf(const ReebGraph& graph, double U, const std::optional<int>& family)
 std::string Report(const Orbit& o, const Validity& validity) {
   std::ostringstream out;
   out << ValidityHeader(validity) << std::setprecision(12);
-  out << "Orbit at U = " << o.U << ": class " << ToString(o.orbit_class) << ", family " << o.family
-      << ", around";
+  out << "Orbit at U = " << o.U << " J: class " << ToString(o.orbit_class) << ", family "
+      << o.family << ", around";
   for (int c : o.around) out << " " << c;
-  out << "\n  period T = " << o.period << "\n  <h> = " << o.mean_h
+  out << "\n  period T = " << o.period << " s\n  <h> = " << o.mean_h << " (1)"
       << "\n  mean sigma rate = " << o.mean_sigma_rate
       << " rad/s\n  h changes sign: " << (o.h_changes_sign ? "yes" : "no") << " (h in [" << o.h_min
       << ", " << o.h_max << "])\n\n"
