@@ -90,8 +90,8 @@ for b in d['benchmarks']:
   if b['name'].startswith('PortraitScaling${law%%:*}/'): print(b['${law##*:}'], b['real_time'])" | fit)
   row "scaling: portrait time ~ ${law##*:}^p" "$p" "p" "~ 1" "-"
 done
-for seconds in 2 4 8; do
-  line=$("$g" animate --view nutation --fps 30 --duration "$seconds" --width 640 --height 360 \
+for seconds in 4 8 16; do
+  line=$("$g" animate --view nutation --fps 30 --duration "$seconds" --width 320 --height 180 \
     -o "$out/s$seconds.mp4" | head -1)
   frames=$((30 * seconds))
   # The per-frame phases of gyrophase's summary line: build + render + read-back.
@@ -99,7 +99,7 @@ for seconds in 2 4 8; do
 import re,sys; l=sys.stdin.read()
 print(sum(float(re.search(k+r' ([0-9.e-]+) s',l).group(1)) for k in ('build','render','read-back')))")
   rss=$(/usr/bin/time -f %M "$g" animate --view nutation --fps 30 --duration "$seconds" \
-    --width 640 --height 360 -o "$out/r$seconds.mp4" 2>&1 >/dev/null | tail -1)
+    --width 320 --height 180 -o "$out/r$seconds.mp4" 2>&1 >/dev/null | tail -1)
   echo "$frames $t" >>"$out/anim_time"
   echo "$frames $rss" >>"$out/anim_rss"
 done
