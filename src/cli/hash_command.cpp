@@ -16,6 +16,7 @@
 #include "io/atomic_output.h"
 #include "io/png.h"
 #include "model/error.h"
+#include "regress/check_reports.h"
 #include "regress/image_comparison.h"
 #include "regress/perceptual_hash.h"
 #include "regress/pixel_hash.h"
@@ -69,16 +70,7 @@ void Run(const HashArguments& args) {
   std::optional<regress::ImageComparison> compared;
   if (args.compare) {
     compared = regress::CompareImages(images[0], images[1], {args.threshold});
-    const regress::ImageComparison& m = *compared;
-    json["comparison"] = {{"pixels_equal", m.pixels_equal},
-                          {"same_size", m.same_size},
-                          {"luma_distance", m.luma_distance},
-                          {"colour_distance", m.colour_distance},
-                          {"changed_pixels", m.changed_pixels},
-                          {"pixels_over_threshold", m.pixels_over_threshold},
-                          {"fraction_over_threshold", m.fraction_over_threshold},
-                          {"threshold", m.threshold},
-                          {"max_difference", m.max_difference}};
+    json["comparison"] = regress::ComparisonJson(*compared);
   }
   if (args.json) {
     json["provenance"] = {{"gyrophase", GYROPHASE_VERSION},

@@ -145,19 +145,7 @@ void RegisterPortraitCommand(CLI::App& app) {
     if (args->json) {
       nlohmann::json json = ToJson(portrait, args->points);
       json["validity"] = ToJson(validity);
-      json["provenance"] =
-          Provenance(scene, nlohmann::json::object({{"U", "J"},
-                                                    {"U_min", "J"},
-                                                    {"U_max", "J"},
-                                                    {"lambda", "J"},
-                                                    {"period", "s"},
-                                                    {"mean_sigma_rate", "rad/s"},
-                                                    {"mean_h", "1"},
-                                                    {"h", "1"},
-                                                    {"n", "1 (unit vector, body axes)"},
-                                                    {"kinetic_moment", "N m s"},
-                                                    {"gravity_moment", "N m"},
-                                                    {"suspension_term", "N m"}}));
+      json["provenance"] = Provenance(scene, PortraitUnits());
       WriteTextOutput(*args->json, json.dump(2) + "\n");
     }
     if (args->json != "-" && args->csv != "-") {

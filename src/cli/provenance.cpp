@@ -31,4 +31,21 @@ nlohmann::json Provenance(const Scene& scene, nlohmann::json units) {
   return p;
 }
 
+nlohmann::json PortraitUnits() {
+  return {{"U", "J"},
+          {"U_min", "J"},
+          {"U_max", "J"},
+          {"lambda", "J"},
+          {"period", "s"},
+          {"mean_sigma_rate", "rad/s"},
+          {"mean_h", "1"},
+          {"h", "1"},
+          {"nx", "1"},
+          {"ny", "1"},
+          {"nz", "1"},
+          {"kinetic_moment", "N m s"},
+          {"gravity_moment", "N m"},
+          {"suspension_term", "N m"}};
+}
+
 }  // namespace gyrophase::cli

@@ -22,4 +22,7 @@ const std::string& CommandLine();
 
 nlohmann::json Provenance(const Scene& scene, nlohmann::json units);
 
+// The units of the portrait's quantities (portrait --json, orbit --json).
+nlohmann::json PortraitUnits();
+
 }  // namespace gyrophase::cli

@@ -4,39 +4,33 @@
 #include <sstream>
 
 #include "regress/check_summary.h"
+#include "regress/html_report.h"
 
 namespace gyrophase::regress {
 namespace {
 
-// Text for XML attributes and content: & < > " ' escaped, control characters other than tab
-// and line breaks dropped (XML 1.0 does not allow them).
+// Text for XML attributes and content: the HTML report's escaping (its page is well-formed XML
+// too), control characters other than tab and line breaks dropped first (XML 1.0 has none).
 std::string Xml(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&apos;";
-        break;
-      default:
-        if (static_cast<unsigned char>(c) >= 0x20 || c == '\t' || c == '\n' || c == '\r') out += c;
-    }
-  }
-  return out;
+  std::string kept;
+  for (char c : text)
+    if (static_cast<unsigned char>(c) >= 0x20 || c == '\t' || c == '\n' || c == '\r') kept += c;
+  return EscapeHtml(kept);
 }
 
 }  // namespace
+
+nlohmann::ordered_json ComparisonJson(const ImageComparison& m) {
+  return {{"pixels_equal", m.pixels_equal},
+          {"same_size", m.same_size},
+          {"luma_distance", m.luma_distance},
+          {"colour_distance", m.colour_distance},
+          {"changed_pixels", m.changed_pixels},
+          {"pixels_over_threshold", m.pixels_over_threshold},
+          {"fraction_over_threshold", m.fraction_over_threshold},
+          {"threshold", m.threshold},
+          {"max_difference", m.max_difference}};
+}
 
 std::string JUnitXml(const CheckResult& result) {
   const std::string suite = result.manifest.stem().string();
@@ -98,20 +92,7 @@ std::string SummaryJson(const CheckResult& result) {
     e["pixel_hash"] = c.pixel_hash;
     e["perceptual_hash"] = c.perceptual_hash;
     e["accepted"] = c.accepted;
-    if (c.comparison) {
-      const ImageComparison& m = *c.comparison;
-      e["comparison"] = {{"pixels_equal", m.pixels_equal},
-                         {"same_size", m.same_size},
-                         {"luma_distance", m.luma_distance},
-                         {"colour_distance", m.colour_distance},
-                         {"changed_pixels", m.changed_pixels},
-                         {"pixels_over_threshold", m.pixels_over_threshold},
-                         {"fraction_over_threshold", m.fraction_over_threshold},
-                         {"threshold", m.threshold},
-                         {"max_difference", m.max_difference}};
-    } else {
-      e["comparison"] = nullptr;
-    }
+    e["comparison"] = c.comparison ? ComparisonJson(*c.comparison) : nlohmann::ordered_json();
     e["notes"] = c.notes;
     cases.push_back(std::move(e));
   }

@@ -11,6 +11,7 @@
 //                "accepted", "comparison": {...} or null, "notes"}], "report"}.
 // Pure functions of the result; the CLI writes them (--junit FILE.xml, --summary FILE.json).
 
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "regress/check_result.h"
@@ -18,6 +19,8 @@
 namespace gyrophase::regress {
 
 std::string JUnitXml(const CheckResult& result);
+// The metrics of an image comparison: SummaryJson's and `hash --json`'s "comparison".
+nlohmann::ordered_json ComparisonJson(const ImageComparison& comparison);
 std::string SummaryJson(const CheckResult& result);
 
 }  // namespace gyrophase::regress

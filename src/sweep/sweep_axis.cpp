@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "io/toml_reader.h"
+#include "io/trajectory_output.h"
 #include "model/error.h"
 
 namespace gyrophase::sweep {
@@ -70,11 +71,10 @@ SweepValue SweepValueOf(const io::TomlValue& value) {
 }
 
 std::string ShortestDecimal(double value) {
-  if (std::isnan(value)) return "nan";
-  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-  return std::string(buffer, result.ptr);
+  if (std::isnan(value)) return "nan";  // not to_chars' "-nan" for a negative NaN
+  std::string out;
+  AppendShortest(out, value);  // io/trajectory_output.h: to_chars' shortest round trip
+  return out;
 }
 
 SweepAxis ParseVary(std::string_view text, std::string_view origin) {

@@ -381,9 +381,12 @@ TEST(PortraitJson, PolylinesOnlyWithPointsAndPolesAsReIm) {
 namespace gyrophase::testing {
 namespace {
 
-// portrait --csv: the orbits long-format; each orbit starts at s = t = 0 and closes at its
-// period (the JSON's), its points on the unit sphere with h = n·d.
-TEST(PortraitCsv, OrbitsLongFormatCloseAtTheirPeriods) {
+// portrait --csv: the orbits long-format; each orbit's points on the unit sphere, s and t
+// increasing from 0, and the time average of h over the CSV's own t (trapezoids) equal to the
+// tracer's ⟨h⟩ of the JSON (its Taylor dense output: an independent integral). Tolerance 2e-4:
+// the trapezoid rule over points at most 0.03 rad apart errs by O(spacing²) of h's range
+// (≤ 2); measured at most 8e-5 on the default scene's 20 orbits.
+TEST(PortraitCsv, OrbitsLongFormatTimeAveragesAgreeWithTheTracer) {
   const auto csv = RunGyrophase("portrait --csv - -q");
   ASSERT_EQ(csv.status, 0);
   const nlohmann::json j = nlohmann::json::parse(RunGyrophase("portrait --json - -q").output);
@@ -391,8 +394,10 @@ TEST(PortraitCsv, OrbitsLongFormatCloseAtTheirPeriods) {
   std::string line;
   std::getline(in, line);
   EXPECT_EQ(line, "orbit,family,class,s,t,nx,ny,nz,h");
-  std::map<int, double> last_t;
-  std::size_t rows = 0;
+  struct Sample {
+    double s, t, h;
+  };
+  std::map<int, std::vector<Sample>> orbits;
   while (std::getline(in, line)) {
     std::vector<std::string> c;
     std::stringstream cells(line);
@@ -400,13 +405,21 @@ TEST(PortraitCsv, OrbitsLongFormatCloseAtTheirPeriods) {
     ASSERT_EQ(c.size(), 9u) << line;
     const double nx = std::stod(c[5]), ny = std::stod(c[6]), nz = std::stod(c[7]);
     EXPECT_NEAR(nx * nx + ny * ny + nz * nz, 1.0, 1e-12);  // on the sphere (the tracer's 1e-15)
-    last_t[std::stoi(c[0])] = std::stod(c[4]);
-    ++rows;
+    orbits[std::stoi(c[0])].push_back({std::stod(c[3]), std::stod(c[4]), std::stod(c[8])});
   }
-  EXPECT_GT(rows, 100u);
-  ASSERT_EQ(last_t.size(), j["orbits"].size());
-  for (const auto& [k, t] : last_t)  // scaled to end at the period, so equal to rounding
-    EXPECT_NEAR(t, j["orbits"][static_cast<std::size_t>(k)]["period"].get<double>(), 1e-9 * t);
+  ASSERT_EQ(orbits.size(), j["orbits"].size());
+  for (const auto& [k, v] : orbits) {
+    ASSERT_GT(v.size(), 10u);
+    EXPECT_EQ(v.front().t, 0.0);
+    double integral = 0.0;
+    for (std::size_t i = 1; i < v.size(); ++i) {
+      EXPECT_GT(v[i].t, v[i - 1].t) << "orbit " << k;
+      EXPECT_GT(v[i].s, v[i - 1].s) << "orbit " << k;
+      integral += 0.5 * (v[i].h + v[i - 1].h) * (v[i].t - v[i - 1].t);
+    }
+    const nlohmann::json& o = j["orbits"][static_cast<std::size_t>(k)];
+    EXPECT_NEAR(integral / v.back().t, o["mean_h"].get<double>(), 2e-4) << "orbit " << k;
+  }
 }
 
 }  // namespace
