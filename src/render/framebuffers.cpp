@@ -49,10 +49,15 @@ void RequireComplete(const GlApi& gl, const GlName& framebuffer, const char* wha
   }
 }
 
-Framebuffers MakeFramebuffers(const GlApi& gl, PixelSize page, int samples, int factor) {
-  const int width = page.width * factor, height = page.height * factor;
-  const GLint max_size =
-      std::min(gl.Integer(GL_MAX_RENDERBUFFER_SIZE), gl.Integer(GL_MAX_TEXTURE_SIZE));
+Framebuffers MakeFramebuffers(const GlApi& gl, const FramebufferLayout& layout) {
+  const PixelSize page = layout.page;
+  const int factor = layout.factor, samples = layout.samples;
+  const int width = layout.target_width(), height = layout.target_height();
+  const int rows = layout.band_rows;
+  GLint viewport[2] = {0, 0};
+  gl.GetIntegerv(GL_MAX_VIEWPORT_DIMS, viewport);
+  const GLint max_size = std::min({gl.Integer(GL_MAX_RENDERBUFFER_SIZE),
+                                   gl.Integer(GL_MAX_TEXTURE_SIZE), viewport[0], viewport[1]});
   if (width > max_size || height > max_size) {
     std::ostringstream message;
     message << "a render target of " << width << " x " << height << " px (page " << page.width
@@ -61,14 +66,16 @@ Framebuffers MakeFramebuffers(const GlApi& gl, PixelSize page, int samples, int 
     throw InputError(message.str());
   }
   Framebuffers buffers;
-  buffers.samples = samples;
-  buffers.msaa = MakeMultisampled(gl, samples, width, height);
+  buffers.layout = layout;
+  buffers.layout.static_layer = false;
+  buffers.msaa = MakeMultisampled(gl, samples, width, rows);
   RequireComplete(gl, buffers.msaa.framebuffer, "multisampled");
 
   buffers.occluder = MakeFramebuffer(gl);
   buffers.occluder_depth = MakeTexture(gl);
   AttachTexture(gl, buffers.occluder, buffers.occluder_depth, GL_DEPTH_COMPONENT32F,
-                GL_DEPTH_COMPONENT, GL_FLOAT, GL_DEPTH_ATTACHMENT, width, height);
+                GL_DEPTH_COMPONENT, GL_FLOAT, GL_DEPTH_ATTACHMENT, layout.occluder ? width : 1,
+                layout.occluder ? height : 1);
   gl.DrawBuffer(GL_NONE);
   gl.ReadBuffer(GL_NONE);
   RequireComplete(gl, buffers.occluder, "occluder depth");
@@ -76,18 +83,16 @@ Framebuffers MakeFramebuffers(const GlApi& gl, PixelSize page, int samples, int 
   buffers.resolved = MakeFramebuffer(gl);
   buffers.resolved_color = MakeTexture(gl);
   AttachTexture(gl, buffers.resolved, buffers.resolved_color, GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE,
-                GL_COLOR_ATTACHMENT0, width, height);
+                GL_COLOR_ATTACHMENT0, width, rows);
   RequireComplete(gl, buffers.resolved, "resolve");
   if (factor > 1) {
     buffers.reduced = MakeFramebuffer(gl);
     buffers.reduced_color = MakeTexture(gl);
     AttachTexture(gl, buffers.reduced, buffers.reduced_color, GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE,
-                  GL_COLOR_ATTACHMENT0, page.width, page.height);
+                  GL_COLOR_ATTACHMENT0, page.width, rows / factor);
     RequireComplete(gl, buffers.reduced, "down-sampling");
   }
   gl.Check("creating the framebuffers");
-  buffers.page = page;
-  buffers.factor = factor;
   return buffers;
 }
 

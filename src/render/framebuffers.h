@@ -1,8 +1,9 @@
 #pragma once
-// The framebuffers of one render-target size: the multisampled colour and depth-stencil the
-// items are drawn into, the occluder depth texture (the opaque surfaces' depth, read by the
-// line and marker shaders), the resolved colour and, when supersampling, the down-sampled
-// page-size colour. FramebufferBytes (render_budget.h) counts what they take.
+// The framebuffers of one FramebufferLayout (render_budget.h): the multisampled colour and
+// depth-stencil of one band that the items are drawn into, the occluder depth texture of the
+// whole target (the opaque surfaces' depth, read by the line and marker shaders; one texel
+// when the figure has no mesh), the band's resolved colour and, when supersampling, its
+// down-sampled colour at the page's resolution. FramebufferBytes counts what they take.
 
 #include "render/gl_resources.h"
 #include "render/render_budget.h"
@@ -29,26 +30,28 @@ MultisampledTarget MakeMultisampled(const GlApi& gl, int samples, int width, int
 void RequireComplete(const GlApi& gl, const GlName& framebuffer, const char* what);
 
 struct Framebuffers {
-  PixelSize page;   // the page (read-back) size
-  int samples = 0;  // MSAA samples per pixel
-  int factor = 0;   // supersampling factor: the target is page · factor
-  MultisampledTarget msaa;
+  FramebufferLayout layout;         // its static_layer is not used: the cache keeps that pair
+  MultisampledTarget msaa;          // target width × band rows
   GlName occluder, occluder_depth;  // GL_DEPTH_COMPONENT32F texture, no colour
-  GlName resolved, resolved_color;  // RGBA8 texture of the target size
-  GlName reduced, reduced_color;    // RGBA8 texture of the page size (factor > 1 only)
+  GlName resolved, resolved_color;  // RGBA8 texture, target width × band rows
+  GlName reduced, reduced_color;    // RGBA8 texture, page width × band rows / factor (factor > 1)
 
-  int target_width() const { return page.width * factor; }
-  int target_height() const { return page.height * factor; }
-  bool Fit(PixelSize size, int samples_per_pixel, int supersample) const {
-    return page.width == size.width && page.height == size.height && samples == samples_per_pixel &&
-           factor == supersample;
+  int factor() const { return layout.factor; }
+  int target_width() const { return layout.target_width(); }
+  int target_height() const { return layout.target_height(); }
+  int band_rows() const { return layout.band_rows; }
+  bool Fit(const FramebufferLayout& l) const {
+    return layout.page.width == l.page.width && layout.page.height == l.page.height &&
+           layout.samples == l.samples && layout.factor == l.factor &&
+           layout.band_rows == l.band_rows && layout.occluder == l.occluder;
   }
 };
 
-// Every framebuffer for a page of `page` px at `samples` MSAA samples and supersampling factor
-// `factor`, each complete. Throws InputError where the target (page · factor) exceeds the GL's
-// GL_MAX_RENDERBUFFER_SIZE or GL_MAX_TEXTURE_SIZE, std::runtime_error where a framebuffer is
-// incomplete or GL reports an error. Release the previous set first: both would be in memory.
-Framebuffers MakeFramebuffers(const GlApi& gl, PixelSize page, int samples, int factor);
+// Every framebuffer of `layout`, each complete. Throws InputError where the target
+// (page · factor) exceeds the GL's GL_MAX_RENDERBUFFER_SIZE, GL_MAX_TEXTURE_SIZE or
+// GL_MAX_VIEWPORT_DIMS (a band's viewport spans the whole target), std::runtime_error where a
+// framebuffer is incomplete or GL reports an error. Release the previous set first: both would
+// be in memory.
+Framebuffers MakeFramebuffers(const GlApi& gl, const FramebufferLayout& layout);
 
 }  // namespace gyrophase::render

@@ -1,6 +1,7 @@
 #include "render/item_painter.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <set>
@@ -44,28 +45,19 @@ ItemPainter::ItemPainter(const GlApi& gl, const figure::FontSet& fonts)
       marker_(gl, "marker_vertex.glsl", "marker_geometry.glsl", "marker_fragment.glsl"),
       mesh_(gl, "mesh_vertex.glsl", "", "mesh_fragment.glsl"),
       text_(gl, "text_vertex.glsl", "", "text_fragment.glsl"),
-      vertex_array_(MakeVertexArray(gl)),
-      vertex_buffer_(MakeBuffer(gl)),
-      index_buffer_(MakeBuffer(gl)) {}
+      vertex_array_(MakeVertexArray(gl)) {}
 
-void ItemPainter::Upload(const std::vector<float>& vertices,
-                         std::initializer_list<int> attribute_sizes) {
-  gl_.BindVertexArray(vertex_array_.get());
-  gl_.BindBuffer(GL_ARRAY_BUFFER, vertex_buffer_.get());
+DrawList::Command& ItemPainter::Add(DrawList& list, const std::vector<float>& vertices,
+                                    std::initializer_list<int> attribute_sizes) const {
+  GlName buffer = MakeBuffer(gl_);
+  gl_.BindBuffer(GL_ARRAY_BUFFER, buffer.get());
   gl_.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(float)),
-                 vertices.data(), GL_STREAM_DRAW);
-  int stride = 0;
-  for (int size : attribute_sizes) stride += size;
-  int offset = 0;
-  GLuint location = 0;
-  for (int size : attribute_sizes) {
-    gl_.EnableVertexAttribArray(location);
-    gl_.VertexAttribPointer(location, size, GL_FLOAT, GL_FALSE,
-                            static_cast<GLsizei>(stride * sizeof(float)),
-                            reinterpret_cast<const void*>(offset * sizeof(float)));
-    offset += size;
-    ++location;
-  }
+                 vertices.data(), GL_STATIC_DRAW);
+  list.buffers_.push_back(std::move(buffer));
+  DrawList::Command& command = list.commands_.emplace_back();
+  command.buffer = list.buffers_.size() - 1;
+  command.attributes = attribute_sizes;
+  return command;
 }
 
 void ItemPainter::SetColor(const Program& program, const char* name, const Rgba& c) const {
@@ -73,16 +65,22 @@ void ItemPainter::SetColor(const Program& program, const char* name, const Rgba&
                 static_cast<float>(c.b), static_cast<float>(c.a));
 }
 
-void ItemPainter::SetCommon(const Program& program, bool occluder_depth, Part part) const {
+void ItemPainter::SetCommon(const Program& program, bool occluder_depth, Part part,
+                            const Band& band) const {
   program.Use();
   gl_.Uniform2f(program.Uniform("u_target_px"), static_cast<float>(target_width_),
                 static_cast<float>(target_height_));
+  gl_.Uniform2f(program.Uniform("u_band_origin_px"), 0.0f, static_cast<float>(band.y0));
+  gl_.Uniform2f(program.Uniform("u_band_px"), static_cast<float>(target_width_),
+                static_cast<float>(band.rows));
   gl_.Uniform1i(program.Uniform("u_occluder_depth"), 0);
   gl_.Uniform1i(program.Uniform("u_occlusion"), occluder_depth ? 1 : 0);
   gl_.Uniform1i(program.Uniform("u_part"), static_cast<GLint>(part));
 }
 
-void ItemPainter::Scissor(const std::optional<figure::Rect>& clip, double px_per_pt) const {
+// The clip in target pixels, rounded to whole pixels, then moved into the band.
+void ItemPainter::Scissor(const std::optional<figure::Rect>& clip, double px_per_pt,
+                          const Band& band) const {
   if (!clip) {
     gl_.Disable(GL_SCISSOR_TEST);
     return;
@@ -91,131 +89,170 @@ void ItemPainter::Scissor(const std::optional<figure::Rect>& clip, double px_per
   const auto x1 = std::lround((clip->x + clip->width) * px_per_pt);
   const auto y1 = std::lround((clip->y + clip->height) * px_per_pt);
   gl_.Enable(GL_SCISSOR_TEST);
-  gl_.Scissor(static_cast<GLint>(x0), static_cast<GLint>(y0),
+  gl_.Scissor(static_cast<GLint>(x0), static_cast<GLint>(y0 - band.y0),
               static_cast<GLsizei>(std::max(0L, x1 - x0)),
               static_cast<GLsizei>(std::max(0L, y1 - y0)));
 }
 
-void ItemPainter::DrawTriangles(const TriangleMesh& triangles, const Rgba& fill,
-                                const figure::Shading& shading) {
+void ItemPainter::AddTriangles(DrawList& list, const TriangleMesh& triangles, const Rgba& fill,
+                               const figure::Shading& shading) const {
   if (triangles.indices.empty()) return;
-  SetCommon(mesh_, false, Part::kAll);
-  SetColor(mesh_, "u_fill", fill);
-  const Eigen::Vector3d light = shading.light_camera.normalized();
-  gl_.Uniform3f(mesh_.Uniform("u_light"), static_cast<float>(light.x()),
-                static_cast<float>(light.y()), static_cast<float>(light.z()));
-  gl_.Uniform1f(mesh_.Uniform("u_ambient"), static_cast<float>(shading.ambient));
-  gl_.Uniform1f(mesh_.Uniform("u_diffuse"), static_cast<float>(shading.diffuse));
-  Upload(triangles.vertices, {3, 3});
-  gl_.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, index_buffer_.get());
+  GlName indices = MakeBuffer(gl_);
+  gl_.BindVertexArray(vertex_array_.get());  // the element array binding is the array's state
+  gl_.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, indices.get());
   gl_.BufferData(GL_ELEMENT_ARRAY_BUFFER,
                  static_cast<GLsizeiptr>(triangles.indices.size() * sizeof(std::uint32_t)),
-                 triangles.indices.data(), GL_STREAM_DRAW);
-  gl_.Enable(GL_DEPTH_TEST);
-  gl_.DepthFunc(GL_LESS);
-  gl_.DrawElements(GL_TRIANGLES, static_cast<GLsizei>(triangles.indices.size()), GL_UNSIGNED_INT,
-                   nullptr);
-  gl_.Disable(GL_DEPTH_TEST);
+                 triangles.indices.data(), GL_STATIC_DRAW);
+  list.buffers_.push_back(std::move(indices));
+  const std::size_t index_buffer = list.buffers_.size() - 1;
+  DrawList::Command& c = Add(list, triangles.vertices, {3, 3});
+  c.program = &mesh_;
+  c.indices = index_buffer;
+  c.mode = GL_TRIANGLES;
+  c.count = static_cast<GLsizei>(triangles.indices.size());
+  const Eigen::Vector3d light = shading.light_camera.normalized();
+  c.state = [this, fill, light, shading] {
+    SetColor(mesh_, "u_fill", fill);
+    gl_.Uniform3f(mesh_.Uniform("u_light"), static_cast<float>(light.x()),
+                  static_cast<float>(light.y()), static_cast<float>(light.z()));
+    gl_.Uniform1f(mesh_.Uniform("u_ambient"), static_cast<float>(shading.ambient));
+    gl_.Uniform1f(mesh_.Uniform("u_diffuse"), static_cast<float>(shading.diffuse));
+    gl_.Enable(GL_DEPTH_TEST);
+    gl_.DepthFunc(GL_LESS);
+  };
+  c.after = [this] { gl_.Disable(GL_DEPTH_TEST); };
 }
 
-void ItemPainter::DrawOccluders(const figure::Figure& figure, const TargetFrame& frame,
-                                const GlName& occluder) {
-  gl_.BindFramebuffer(GL_FRAMEBUFFER, occluder.get());
-  gl_.ClearDepth(1.0);
-  gl_.Clear(GL_DEPTH_BUFFER_BIT);
+DrawList ItemPainter::RecordOccluders(const figure::Figure& figure, const TargetFrame& frame) {
+  DrawList list;
+  list.px_per_pt_ = frame.px_per_pt();
   for (const figure::Item& item : figure.items) {
     if (const auto* m = std::get_if<figure::Mesh>(&item)) {
-      DrawTriangles(MeshTriangles(frame, *m), m->fill, m->shading);
+      AddTriangles(list, MeshTriangles(frame, *m), m->fill, m->shading);
     }
   }
+  return list;
 }
 
 // A line strip or marker stream (`stride` floats a vertex, laid out as (4, 1)) of `view`,
 // inside `clip`: in one pass where the view has no opaque surface, else the part in front in
-// `style` and the part behind in `behind` (not drawn where empty).
+// `style` and the part behind in `behind` (not drawn where empty); both passes draw the one
+// uploaded stream.
 template <class Style>
-void ItemPainter::DrawInParts(const std::vector<float>& stream, int stride, int view,
-                              const Style& style, const std::optional<Style>& behind,
-                              const std::optional<figure::Rect>& clip, const figure::Figure& figure,
-                              double px_per_pt) {
+void ItemPainter::AddInParts(DrawList& list, const std::vector<float>& stream, int stride, int view,
+                             const Style& style, const std::optional<Style>& behind,
+                             const std::optional<figure::Rect>& clip, const figure::Figure& figure,
+                             double px_per_pt) {
   if (stream.empty()) return;
-  Upload(stream, {4, 1});
-  Scissor(clip, px_per_pt);
+  GlName buffer = MakeBuffer(gl_);
+  gl_.BindBuffer(GL_ARRAY_BUFFER, buffer.get());
+  gl_.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(stream.size() * sizeof(float)),
+                 stream.data(), GL_STATIC_DRAW);
+  list.buffers_.push_back(std::move(buffer));
+  const std::size_t index = list.buffers_.size() - 1;
   const auto count = static_cast<GLsizei>(stream.size() / static_cast<std::size_t>(stride));
   const Occlusion occlusion = OcclusionIn(figure, view);
   if (!occlusion.any) {
-    DrawPass(style, count, false, Part::kAll, px_per_pt);
+    AddPass(list, style, index, count, false, Part::kAll, clip, px_per_pt);
   } else {
-    DrawPass(style, count, occlusion.meshes, Part::kInFront, px_per_pt);
-    if (behind) DrawPass(*behind, count, occlusion.meshes, Part::kBehind, px_per_pt);
+    AddPass(list, style, index, count, occlusion.meshes, Part::kInFront, clip, px_per_pt);
+    if (behind)
+      AddPass(list, *behind, index, count, occlusion.meshes, Part::kBehind, clip, px_per_pt);
   }
-  Scissor(std::nullopt, px_per_pt);
 }
 
-void ItemPainter::DrawPass(const figure::Stroke& stroke, GLsizei count, bool occluder_depth,
-                           Part part, double scale) {
+void ItemPainter::AddPass(DrawList& list, const figure::Stroke& stroke, std::size_t buffer,
+                          GLsizei count, bool occluder_depth, Part part,
+                          const std::optional<figure::Rect>& clip, double scale) {
   const double width_px = stroke.width_pt * scale;
   if (width_px <= 0.0 || stroke.color.a <= 0.0) return;
-  SetCommon(line_, occluder_depth, part);
+  DrawList::Command& c = list.commands_.emplace_back();
+  c.program = &line_;
+  c.occluder_depth = occluder_depth;
+  c.part = part;
+  c.buffer = buffer;
+  c.attributes = {4, 1};
+  c.mode = GL_LINE_STRIP_ADJACENCY;
+  c.count = count;
+  c.clip = clip;
   // Lines thinner than a pixel are drawn one pixel wide with proportionally less alpha.
   const double half = std::max(0.5, 0.5 * width_px);
-  gl_.Uniform1f(line_.Uniform("u_line_half_width_px"), static_cast<float>(half));
-  gl_.Uniform1f(line_.Uniform("u_quad_half_width_px"), static_cast<float>(half) + kAaFringePx);
-  gl_.Uniform1f(line_.Uniform("u_alpha_scale"), static_cast<float>(std::min(1.0, width_px)));
-  SetColor(line_, "u_color", stroke.color);
-  float dash[figure::kMaxDashEntries] = {};
+  std::array<float, figure::kMaxDashEntries> dash{};
   const std::size_t dashes = std::min(stroke.dash_pt.size(), figure::kMaxDashEntries);
   for (std::size_t i = 0; i < dashes; ++i) dash[i] = static_cast<float>(stroke.dash_pt[i] * scale);
-  gl_.Uniform1i(line_.Uniform("u_dash_count"), static_cast<GLint>(dashes));
-  gl_.Uniform1fv(line_.Uniform("u_dash"), static_cast<GLsizei>(figure::kMaxDashEntries), dash);
-  gl_.Uniform1f(line_.Uniform("u_dash_offset"), static_cast<float>(stroke.dash_offset_pt * scale));
   // A translucent stroke covers each sample at most once (no darker joins): the stencil
-  // marks what this stroke has drawn.
+  // marks what this stroke has drawn, with the next reference (the whole stencil cleared,
+  // outside any clip, when the references would pass 255).
   const bool translucent = stroke.color.a < 1.0;
+  bool clear_stencil = false;
+  int reference = 0;
   if (translucent) {
     if (stencil_ref_ == 255) {
-      gl_.ClearStencil(0);
-      gl_.Clear(GL_STENCIL_BUFFER_BIT);
+      clear_stencil = true;
       stencil_ref_ = 0;
     }
-    gl_.Enable(GL_STENCIL_TEST);
-    gl_.StencilFunc(GL_NOTEQUAL, ++stencil_ref_, 0xFF);
-    gl_.StencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
+    reference = ++stencil_ref_;
   }
-  gl_.DrawArrays(GL_LINE_STRIP_ADJACENCY, 0, count);
-  if (translucent) gl_.Disable(GL_STENCIL_TEST);
+  const Rgba color = stroke.color;
+  const double dash_offset = stroke.dash_offset_pt * scale;
+  c.clear_stencil = clear_stencil;
+  c.state = [this, half, width_px, color, dash, dashes, dash_offset, translucent, reference] {
+    gl_.Uniform1f(line_.Uniform("u_line_half_width_px"), static_cast<float>(half));
+    gl_.Uniform1f(line_.Uniform("u_quad_half_width_px"), static_cast<float>(half) + kAaFringePx);
+    gl_.Uniform1f(line_.Uniform("u_alpha_scale"), static_cast<float>(std::min(1.0, width_px)));
+    SetColor(line_, "u_color", color);
+    gl_.Uniform1i(line_.Uniform("u_dash_count"), static_cast<GLint>(dashes));
+    gl_.Uniform1fv(line_.Uniform("u_dash"), static_cast<GLsizei>(figure::kMaxDashEntries),
+                   dash.data());
+    gl_.Uniform1f(line_.Uniform("u_dash_offset"), static_cast<float>(dash_offset));
+    if (!translucent) return;
+    gl_.Enable(GL_STENCIL_TEST);
+    gl_.StencilFunc(GL_NOTEQUAL, reference, 0xFF);
+    gl_.StencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
+  };
+  if (translucent) c.after = [this] { gl_.Disable(GL_STENCIL_TEST); };
 }
 
-void ItemPainter::DrawPass(const figure::MarkerStyle& style, GLsizei count, bool occluder_depth,
-                           Part part, double scale) {
+void ItemPainter::AddPass(DrawList& list, const figure::MarkerStyle& style, std::size_t buffer,
+                          GLsizei count, bool occluder_depth, Part part,
+                          const std::optional<figure::Rect>& clip, double scale) const {
   const double radius = 0.5 * style.size_pt * scale;
   const double edge_half = 0.5 * style.edge_width_pt * scale;
   if (radius <= 0.0) return;
-  SetCommon(marker_, occluder_depth, part);
-  gl_.Uniform1i(marker_.Uniform("u_shape"), static_cast<GLint>(style.shape));
-  gl_.Uniform1f(marker_.Uniform("u_radius_px"), static_cast<float>(radius));
-  gl_.Uniform1f(marker_.Uniform("u_edge_half_px"), static_cast<float>(edge_half));
-  gl_.Uniform1f(marker_.Uniform("u_quad_half_px"),
-                static_cast<float>(radius + edge_half) + kAaFringePx);
-  SetColor(marker_, "u_fill", style.fill);
-  SetColor(marker_, "u_edge", style.edge);
-  gl_.DrawArrays(GL_POINTS, 0, count);
+  DrawList::Command& c = list.commands_.emplace_back();
+  c.program = &marker_;
+  c.occluder_depth = occluder_depth;
+  c.part = part;
+  c.buffer = buffer;
+  c.attributes = {4, 1};
+  c.mode = GL_POINTS;
+  c.count = count;
+  c.clip = clip;
+  c.state = [this, style, radius, edge_half] {
+    gl_.Uniform1i(marker_.Uniform("u_shape"), static_cast<GLint>(style.shape));
+    gl_.Uniform1f(marker_.Uniform("u_radius_px"), static_cast<float>(radius));
+    gl_.Uniform1f(marker_.Uniform("u_edge_half_px"), static_cast<float>(edge_half));
+    gl_.Uniform1f(marker_.Uniform("u_quad_half_px"),
+                  static_cast<float>(radius + edge_half) + kAaFringePx);
+    SetColor(marker_, "u_fill", style.fill);
+    SetColor(marker_, "u_edge", style.edge);
+  };
 }
 
-void ItemPainter::Draw(const figure::Polyline& polyline, const figure::Figure& figure,
-                       const TargetFrame& frame) {
-  DrawInParts(LineStrip(frame, polyline), kLineStride, polyline.view, polyline.stroke,
-              polyline.behind, polyline.clip, figure, frame.px_per_pt());
+void ItemPainter::Add(DrawList& list, const figure::Polyline& polyline,
+                      const figure::Figure& figure, const TargetFrame& frame) {
+  AddInParts(list, LineStrip(frame, polyline), kLineStride, polyline.view, polyline.stroke,
+             polyline.behind, polyline.clip, figure, frame.px_per_pt());
 }
 
-void ItemPainter::Draw(const figure::MarkerSet& markers, const figure::Figure& figure,
-                       const TargetFrame& frame) {
-  DrawInParts(MarkerPoints(frame, markers), kMarkerStride, markers.view, markers.style,
-              markers.behind, markers.clip, figure, frame.px_per_pt());
+void ItemPainter::Add(DrawList& list, const figure::MarkerSet& markers,
+                      const figure::Figure& figure, const TargetFrame& frame) {
+  AddInParts(list, MarkerPoints(frame, markers), kMarkerStride, markers.view, markers.style,
+             markers.behind, markers.clip, figure, frame.px_per_pt());
 }
 
-GlyphAtlas ItemPainter::BuildAtlas(const figure::Figure& figure, std::size_t first,
-                                   std::size_t last, double scale) {
+GlyphAtlas ItemPainter::BuildAtlas(DrawList& list, const figure::Figure& figure, std::size_t first,
+                                   std::size_t last, double scale) const {
   std::set<GlyphKey> keys;
   for (std::size_t i = first; i < last; ++i) {
     if (const auto* t = std::get_if<figure::Text>(&figure.items[i])) {
@@ -226,9 +263,9 @@ GlyphAtlas ItemPainter::BuildAtlas(const figure::Figure& figure, std::size_t fir
     }
   }
   GlyphAtlas atlas(fonts_, keys);
-  atlas_texture_ = MakeTexture(gl_);
+  list.atlas_ = MakeTexture(gl_);
   gl_.ActiveTexture(GL_TEXTURE1);
-  gl_.BindTexture(GL_TEXTURE_2D, atlas_texture_.get());
+  gl_.BindTexture(GL_TEXTURE_2D, list.atlas_.get());
   gl_.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
   gl_.TexImage2D(GL_TEXTURE_2D, 0, GL_R8, atlas.width(), atlas.height(), 0, GL_RED,
                  GL_UNSIGNED_BYTE, atlas.coverage().data());
@@ -240,8 +277,8 @@ GlyphAtlas ItemPainter::BuildAtlas(const figure::Figure& figure, std::size_t fir
   return atlas;
 }
 
-void ItemPainter::Draw(const figure::Text& label, const TargetFrame& frame,
-                       const GlyphAtlas& atlas) {
+void ItemPainter::Add(DrawList& list, const figure::Text& label, const TargetFrame& frame,
+                      const GlyphAtlas& atlas) const {
   const double scale = frame.px_per_pt();
   const double size_px = label.size_pt * scale;
   const long size_26_6 = std::lround(size_px * 64.0);
@@ -270,42 +307,89 @@ void ItemPainter::Draw(const figure::Text& label, const TargetFrame& frame,
     for (auto [cx, cy] : {std::pair{0, 0}, {1, 0}, {0, 1}, {1, 0}, {1, 1}, {0, 1}}) corner(cx, cy);
   }
   if (quads.empty()) return;
-  SetCommon(text_, false, Part::kAll);
-  gl_.Uniform1i(text_.Uniform("u_atlas"), 1);
-  SetColor(text_, "u_color", label.color);
-  Upload(quads, {4});
-  gl_.DrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(quads.size() / 4));
+  DrawList::Command& c = Add(list, quads, {4});
+  c.program = &text_;
+  c.mode = GL_TRIANGLES;
+  c.count = static_cast<GLsizei>(quads.size() / 4);
+  const Rgba color = label.color;
+  c.state = [this, color] {
+    gl_.Uniform1i(text_.Uniform("u_atlas"), 1);
+    SetColor(text_, "u_color", color);
+  };
 }
 
-void ItemPainter::Draw(const figure::Sphere& sphere, const figure::Figure& figure,
-                       const TargetFrame& frame) {
-  DrawTriangles(SphereTriangles(frame, sphere), sphere.fill, sphere.shading);
-  if (sphere.outline) Draw(SphereOutline(figure, frame, sphere), figure, frame);
+void ItemPainter::Add(DrawList& list, const figure::Sphere& sphere, const figure::Figure& figure,
+                      const TargetFrame& frame) {
+  AddTriangles(list, SphereTriangles(frame, sphere), sphere.fill, sphere.shading);
+  if (sphere.outline) Add(list, SphereOutline(figure, frame, sphere), figure, frame);
 }
 
-void ItemPainter::Draw(const figure::Mesh& m, const TargetFrame& frame) {
-  DrawTriangles(MeshTriangles(frame, m), m.fill, m.shading);
+void ItemPainter::Add(DrawList& list, const figure::Mesh& m, const TargetFrame& frame) const {
+  AddTriangles(list, MeshTriangles(frame, m), m.fill, m.shading);
 }
 
-void ItemPainter::DrawItems(const figure::Figure& figure, const TargetFrame& frame,
-                            std::size_t first, std::size_t last) {
-  const GlyphAtlas atlas = BuildAtlas(figure, first, last, frame.px_per_pt());
-  gl_.Enable(GL_BLEND);
-  gl_.BlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);  // premultiplied colour
+DrawList ItemPainter::Record(const figure::Figure& figure, const TargetFrame& frame,
+                             std::size_t first, std::size_t last) {
+  DrawList list;
+  list.px_per_pt_ = frame.px_per_pt();
+  const GlyphAtlas atlas = BuildAtlas(list, figure, first, last, frame.px_per_pt());
   for (std::size_t i = first; i < last; ++i) {
     std::visit(
         [&](const auto& it) {
           using T = std::decay_t<decltype(it)>;
           if constexpr (std::is_same_v<T, figure::Text>) {
-            Draw(it, frame, atlas);
+            Add(list, it, frame, atlas);
           } else if constexpr (std::is_same_v<T, figure::Mesh>) {
-            Draw(it, frame);
+            Add(list, it, frame);
           } else {
-            Draw(it, figure, frame);
+            Add(list, it, figure, frame);
           }
         },
         figure.items[i]);
   }
+  return list;
+}
+
+void ItemPainter::Replay(const DrawList& list, const Band& band) const {
+  if (list.atlas_.get() != 0) {
+    gl_.ActiveTexture(GL_TEXTURE1);
+    gl_.BindTexture(GL_TEXTURE_2D, list.atlas_.get());
+    gl_.ActiveTexture(GL_TEXTURE0);
+  }
+  gl_.Enable(GL_BLEND);
+  gl_.BlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);  // premultiplied colour
+  gl_.BindVertexArray(vertex_array_.get());
+  for (const DrawList::Command& c : list.commands_) {
+    gl_.BindBuffer(GL_ARRAY_BUFFER, list.buffers_[c.buffer].get());
+    int stride = 0;
+    for (int size : c.attributes) stride += size;
+    int offset = 0;
+    GLuint location = 0;
+    for (int size : c.attributes) {
+      gl_.EnableVertexAttribArray(location);
+      gl_.VertexAttribPointer(location, size, GL_FLOAT, GL_FALSE,
+                              static_cast<GLsizei>(stride * sizeof(float)),
+                              reinterpret_cast<const void*>(offset * sizeof(float)));
+      offset += size;
+      ++location;
+    }
+    if (c.clear_stencil) {
+      gl_.Disable(GL_SCISSOR_TEST);
+      gl_.ClearStencil(0);
+      gl_.Clear(GL_STENCIL_BUFFER_BIT);
+    }
+    Scissor(c.clip, list.px_per_pt_, band);
+    SetCommon(*c.program, c.occluder_depth, c.part, band);
+    if (c.state) c.state();
+    if (c.indices) {
+      gl_.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, list.buffers_[*c.indices].get());
+      gl_.DrawElements(c.mode, c.count, GL_UNSIGNED_INT, nullptr);
+    } else {
+      gl_.DrawArrays(c.mode, 0, c.count);
+    }
+    if (c.after) c.after();
+  }
+  gl_.Disable(GL_SCISSOR_TEST);
   gl_.Disable(GL_BLEND);
 }
 

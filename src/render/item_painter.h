@@ -11,10 +11,16 @@
 // Lines and markers of a view with opaque surfaces are drawn in two passes: the part in front
 // of them in the item's style, then the part behind in its `behind` style (if any); spheres are
 // decided analytically per vertex, meshes through the occluder depth texture on unit 0.
-// Coordinates are render-target pixels (TargetFrame); no vertex stream or glyph atlas is kept
-// from one DrawItems to the next.
+// Coordinates are render-target pixels (TargetFrame).
+//
+// Drawing is recorded, then replayed: Record turns items into a DrawList (the vertex streams
+// uploaded once, each draw's program, uniforms and state), and Replay issues it into the bound
+// framebuffer for one band of the target (renderer.h draws a large target band by band, the
+// same list each time). A DrawList owns its buffers and glyph atlas; it is valid while the
+// painter that recorded it is.
 
 #include <cstddef>
+#include <functional>
 #include <initializer_list>
 #include <optional>
 #include <vector>
@@ -34,66 +40,113 @@ enum class Part : GLint {
   kBehind = 2,   // what an opaque surface hides
 };
 
+// Rows [y0, y0 + rows) of the render target, over its whole width (target pixels, bottom up).
+struct Band {
+  int y0 = 0;
+  int rows = 0;
+};
+
+class ItemPainter;
+
+// Recorded draws of items (ItemPainter::Record).
+class DrawList {
+ public:
+  DrawList() = default;
+  DrawList(DrawList&&) = default;
+  DrawList& operator=(DrawList&&) = default;
+
+ private:
+  friend class ItemPainter;
+  struct Command {
+    const Program* program = nullptr;
+    bool occluder_depth = false;  // u_occlusion
+    Part part = Part::kAll;
+    std::size_t buffer = 0;  // into buffers
+    std::vector<int> attributes;
+    std::optional<std::size_t> indices;  // into buffers: an element array (GL_UNSIGNED_INT)
+    GLenum mode = GL_TRIANGLES;
+    GLsizei count = 0;
+    std::optional<figure::Rect> clip;  // page points, as the item gives it
+    bool clear_stencil = false;        // clear the whole stencil to 0 first
+    std::function<void()> state;       // the kind's own uniforms and GL state
+    std::function<void()> after;       // undoes `state`
+  };
+  std::vector<Command> commands_;
+  std::vector<GlName> buffers_;
+  GlName atlas_;  // glyph coverage (texture unit 1 while replaying); none without text
+  double px_per_pt_ = 1.0;
+};
+
 class ItemPainter {
  public:
   // Compiles the line, marker, mesh and text programs in `gl`'s context (which must stay alive
   // and current); `fonts` lays out the text and must outlive the painter.
   ItemPainter(const GlApi& gl, const figure::FontSet& fonts);
 
-  // The render target's size in pixels (the shaders' u_target_px) for the draws that follow.
+  // The render target's size in pixels (the shaders' u_target_px) for the replays that follow.
   void SetTarget(int width_px, int height_px) {
     target_width_ = width_px;
     target_height_ = height_px;
   }
 
-  // The stencil reference of the last translucent stroke: each one draws with the next (the
-  // stencil is cleared when it would pass 255). Set it to 0 after clearing the stencil, or to
-  // the reference kept with stencil contents restored (StaticLayerCache).
+  // The stencil reference of the last translucent stroke recorded: each one draws with the
+  // next (the list clears the stencil when it would pass 255). Set it to 0 when the replay
+  // starts on a cleared stencil, or to the reference kept with stencil contents restored
+  // (StaticLayerCache), before recording.
   int stencil_ref() const { return stencil_ref_; }
   void set_stencil_ref(int ref) { stencil_ref_ = ref; }
 
-  // Clears `occluder`'s depth to 1 and draws the depth of the figure's meshes into it (the
-  // opaque surfaces that lines and markers look up); leaves it bound as GL_FRAMEBUFFER.
-  void DrawOccluders(const figure::Figure& figure, const TargetFrame& frame,
-                     const GlName& occluder);
+  // The depth of the figure's meshes (the opaque surfaces that lines and markers look up), to
+  // be replayed over the whole target into the occluder framebuffer, its depth cleared to 1.
+  DrawList RecordOccluders(const figure::Figure& figure, const TargetFrame& frame);
 
-  // Items [first, last) in order into the bound framebuffer, premultiplied-alpha blending,
-  // with an atlas of their glyphs (on texture unit 1); the occluder depth texture is expected
-  // on texture unit 0.
-  void DrawItems(const figure::Figure& figure, const TargetFrame& frame, std::size_t first,
-                 std::size_t last);
+  // Items [first, last) in order, with an atlas of their glyphs.
+  DrawList Record(const figure::Figure& figure, const TargetFrame& frame, std::size_t first,
+                  std::size_t last);
+
+  // Issues `list` into the bound framebuffer, whose viewport must be `band` (0, 0, target
+  // width, band.rows), with premultiplied-alpha blending; the occluder depth texture is
+  // expected on texture unit 0. Leaves blending, depth test, stencil test and scissor off.
+  void Replay(const DrawList& list, const Band& band) const;
 
  private:
-  void Upload(const std::vector<float>& vertices, std::initializer_list<int> attribute_sizes);
+  // A new command of `list` drawing `vertices` (uploaded now) of the given attribute sizes.
+  DrawList::Command& Add(DrawList& list, const std::vector<float>& vertices,
+                         std::initializer_list<int> attribute_sizes) const;
   void SetColor(const Program& program, const char* name, const figure::Rgba& color) const;
-  void SetCommon(const Program& program, bool occluder_depth, Part part) const;
-  void Scissor(const std::optional<figure::Rect>& clip, double px_per_pt) const;
-  GlyphAtlas BuildAtlas(const figure::Figure& figure, std::size_t first, std::size_t last,
-                        double px_per_pt);
+  void SetCommon(const Program& program, bool occluder_depth, Part part, const Band& band) const;
+  void Scissor(const std::optional<figure::Rect>& clip, double px_per_pt, const Band& band) const;
+  GlyphAtlas BuildAtlas(DrawList& list, const figure::Figure& figure, std::size_t first,
+                        std::size_t last, double px_per_pt) const;
 
-  void DrawTriangles(const TriangleMesh& triangles, const figure::Rgba& fill,
-                     const figure::Shading& shading);
+  void AddTriangles(DrawList& list, const TriangleMesh& triangles, const figure::Rgba& fill,
+                    const figure::Shading& shading) const;
   template <class Style>
-  void DrawInParts(const std::vector<float>& stream, int stride, int view, const Style& style,
-                   const std::optional<Style>& behind, const std::optional<figure::Rect>& clip,
-                   const figure::Figure& figure, double px_per_pt);
-  void DrawPass(const figure::Stroke& stroke, GLsizei count, bool occluder_depth, Part part,
-                double px_per_pt);
-  void DrawPass(const figure::MarkerStyle& style, GLsizei count, bool occluder_depth, Part part,
-                double px_per_pt);
+  void AddInParts(DrawList& list, const std::vector<float>& stream, int stride, int view,
+                  const Style& style, const std::optional<Style>& behind,
+                  const std::optional<figure::Rect>& clip, const figure::Figure& figure,
+                  double px_per_pt);
+  void AddPass(DrawList& list, const figure::Stroke& stroke, std::size_t buffer, GLsizei count,
+               bool occluder_depth, Part part, const std::optional<figure::Rect>& clip,
+               double px_per_pt);
+  void AddPass(DrawList& list, const figure::MarkerStyle& style, std::size_t buffer, GLsizei count,
+               bool occluder_depth, Part part, const std::optional<figure::Rect>& clip,
+               double px_per_pt) const;
 
-  void Draw(const figure::Polyline& line, const figure::Figure& figure, const TargetFrame& frame);
-  void Draw(const figure::MarkerSet& markers, const figure::Figure& figure,
-            const TargetFrame& frame);
-  void Draw(const figure::Text& text, const TargetFrame& frame, const GlyphAtlas& atlas);
-  void Draw(const figure::Sphere& sphere, const figure::Figure& figure, const TargetFrame& frame);
-  void Draw(const figure::Mesh& mesh, const TargetFrame& frame);
+  void Add(DrawList& list, const figure::Polyline& line, const figure::Figure& figure,
+           const TargetFrame& frame);
+  void Add(DrawList& list, const figure::MarkerSet& markers, const figure::Figure& figure,
+           const TargetFrame& frame);
+  void Add(DrawList& list, const figure::Text& text, const TargetFrame& frame,
+           const GlyphAtlas& atlas) const;
+  void Add(DrawList& list, const figure::Sphere& sphere, const figure::Figure& figure,
+           const TargetFrame& frame);
+  void Add(DrawList& list, const figure::Mesh& mesh, const TargetFrame& frame) const;
 
   const GlApi& gl_;
   const figure::FontSet& fonts_;
   Program line_, marker_, mesh_, text_;
-  GlName vertex_array_, vertex_buffer_, index_buffer_;
-  GlName atlas_texture_;
+  GlName vertex_array_;
   int target_width_ = 0;
   int target_height_ = 0;
   int stencil_ref_ = 0;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <vector>
 
 namespace gyrophase::render {
 
@@ -12,7 +13,7 @@ SampleResolver::SampleResolver(const GlApi& gl)
       vertex_array_(MakeVertexArray(gl)) {}
 
 void SampleResolver::Resolve(const Framebuffers& buffers) const {
-  Resolve(buffers, {0, 0, buffers.target_width(), buffers.target_height()});
+  Resolve(buffers, {0, 0, buffers.target_width(), buffers.band_rows()});
 }
 
 void SampleResolver::Resolve(const Framebuffers& buffers, const PixelRect& r) const {
@@ -22,45 +23,42 @@ void SampleResolver::Resolve(const Framebuffers& buffers, const PixelRect& r) co
   if (!r.Empty())
     gl_.BlitFramebuffer(r.x0, r.y0, r.x1, r.y1, r.x0, r.y0, r.x1, r.y1, GL_COLOR_BUFFER_BIT,
                         GL_NEAREST);
-  if (buffers.factor > 1) {
+  if (buffers.factor() > 1) {
     gl_.BindFramebuffer(GL_FRAMEBUFFER, buffers.reduced.get());
-    gl_.Viewport(0, 0, buffers.page.width, buffers.page.height);
+    gl_.Viewport(0, 0, buffers.layout.page.width, buffers.band_rows() / buffers.factor());
     downsample_.Use();
     gl_.BindTexture(GL_TEXTURE_2D, buffers.resolved_color.get());
     gl_.Uniform1i(downsample_.Uniform("u_source"), 0);
-    gl_.Uniform1i(downsample_.Uniform("u_factor"), buffers.factor);
+    gl_.Uniform1i(downsample_.Uniform("u_factor"), buffers.factor());
     gl_.BindVertexArray(vertex_array_.get());
     gl_.DrawArrays(GL_TRIANGLES, 0, 3);
   }
 }
 
-figure::Image ReadBack(const GlApi& gl, const Framebuffers& buffers) {
-  figure::Image image;
-  image.width = buffers.page.width;
-  image.height = buffers.page.height;
+void ReadBack(const GlApi& gl, const Framebuffers& buffers, int row0, int rows,
+              figure::Image& image) {
   const std::size_t row = 4 * static_cast<std::size_t>(image.width);
-  image.rgba.resize(row * static_cast<std::size_t>(image.height));
+  std::vector<std::uint8_t> band(row * static_cast<std::size_t>(rows));
   gl.BindFramebuffer(GL_READ_FRAMEBUFFER,
-                     buffers.factor > 1 ? buffers.reduced.get() : buffers.resolved.get());
+                     buffers.factor() > 1 ? buffers.reduced.get() : buffers.resolved.get());
   gl.ReadBuffer(GL_COLOR_ATTACHMENT0);
   gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
-  gl.ReadPixels(0, 0, image.width, image.height, GL_RGBA, GL_UNSIGNED_BYTE, image.rgba.data());
+  gl.ReadPixels(0, 0, image.width, rows, GL_RGBA, GL_UNSIGNED_BYTE, band.data());
   gl.Check("reading the pixels back");
-  // GL rows run bottom-up; images top-down: flip in place (no second frame-sized buffer).
-  for (int y = 0, z = image.height - 1; y < z; ++y, --z)
-    std::swap_ranges(image.rgba.data() + row * static_cast<std::size_t>(y),
-                     image.rgba.data() + row * static_cast<std::size_t>(y + 1),
-                     image.rgba.data() + row * static_cast<std::size_t>(z));
   // The framebuffer holds premultiplied colour; images hold straight alpha.
-  for (std::size_t i = 0; i < image.rgba.size(); i += 4) {
-    const unsigned alpha = image.rgba[i + 3];
+  for (std::size_t i = 0; i < band.size(); i += 4) {
+    const unsigned alpha = band[i + 3];
     if (alpha == 255 || alpha == 0) continue;
     for (std::size_t c = 0; c < 3; ++c) {
-      image.rgba[i + c] =
-          static_cast<std::uint8_t>(std::min(255u, (image.rgba[i + c] * 255u + alpha / 2) / alpha));
+      band[i + c] =
+          static_cast<std::uint8_t>(std::min(255u, (band[i + c] * 255u + alpha / 2) / alpha));
     }
   }
-  return image;
+  // GL rows run bottom-up; images top-down.
+  for (int y = 0; y < rows; ++y) {
+    const auto to = static_cast<std::size_t>(image.height - 1 - (row0 + y));
+    std::copy_n(band.data() + row * static_cast<std::size_t>(y), row, image.rgba.data() + row * to);
+  }
 }
 
 }  // namespace gyrophase::render

@@ -15,12 +15,13 @@ class SampleResolver {
   // Compiles the program in `gl`'s context (which must stay alive and current).
   explicit SampleResolver(const GlApi& gl);
 
-  // Resolves buffers.msaa into buffers.resolved (the GL's multisample resolve); when
-  // buffers.factor > 1, then averages each factor × factor block of it into buffers.reduced,
-  // leaving the viewport at the page size and the resolved colour bound to the active texture
-  // unit.
+  // Resolves the band in buffers.msaa into buffers.resolved (the GL's multisample resolve);
+  // when the factor is above 1, then averages each factor × factor block of it into
+  // buffers.reduced, leaving the viewport at the band's page size and the resolved colour
+  // bound to the active texture unit.
   void Resolve(const Framebuffers& buffers) const;
-  // The same for the pixels inside `region` alone (the rest of buffers.resolved is kept).
+  // The same for the pixels inside `region` (band pixels) alone (the rest of buffers.resolved
+  // is kept).
   void Resolve(const Framebuffers& buffers, const PixelRect& region) const;
 
  private:
@@ -29,10 +30,12 @@ class SampleResolver {
   GlName vertex_array_;
 };
 
-// The page-size colour (buffers.reduced when supersampling, else buffers.resolved) as an RGBA8
-// Image, top row first, in straight alpha: the framebuffer holds premultiplied colour, so a
-// pixel of alpha a (0 < a < 255) has each channel c turned into min(255, round(255 · c / a)).
-// Throws std::runtime_error if GL reports an error.
-figure::Image ReadBack(const GlApi& gl, const Framebuffers& buffers);
+// The band's page-resolution colour (buffers.reduced when supersampling, else
+// buffers.resolved), its first `rows` rows, into page rows [row0, row0 + rows) (bottom up) of
+// `image` (page-sized, RGBA8, top row first), in straight alpha: the framebuffer holds
+// premultiplied colour, so a pixel of alpha a (0 < a < 255) has each channel c turned into
+// min(255, round(255 · c / a)). Throws std::runtime_error if GL reports an error.
+void ReadBack(const GlApi& gl, const Framebuffers& buffers, int row0, int rows,
+              figure::Image& image);
 
 }  // namespace gyrophase::render

@@ -21,6 +21,8 @@ void ValidateOptions(const RenderOptions& options) {
             << kMaxSupersample;
   } else if (options.max_framebuffer_mib == 0) {
     message << "render option max_framebuffer_mib is 0; it must be positive";
+  } else if (options.band_mib == 0) {
+    message << "render option band_mib is 0; it must be positive";
   } else {
     return;
   }
@@ -40,8 +42,26 @@ std::size_t LimitBytes(const RenderOptions& options) {
   return options.max_framebuffer_mib * static_cast<std::size_t>(kMiB);
 }
 
-int ChooseSupersample(const figure::Figure& figure, const RenderOptions& options, PixelSize size) {
+bool HasMeshes(const figure::Figure& figure) {
+  return std::any_of(figure.items.begin(), figure.items.end(), [](const figure::Item& item) {
+    return std::holds_alternative<figure::Mesh>(item);
+  });
+}
+
+// One layer, in bands.
+FramebufferLayout BandedLayout(PixelSize size, const RenderOptions& options, int factor,
+                               bool occluder) {
+  return {size,   options.msaa_samples,
+          factor, BandRows(size, options.msaa_samples, factor, options.band_mib),
+          false,  occluder};
+}
+
+int ChooseSupersample(const figure::Figure& figure, const RenderOptions& options, PixelSize size,
+                      bool occluder) {
   const std::size_t limit = LimitBytes(options);
+  const auto bytes = [&](int f) {
+    return FramebufferBytes(BandedLayout(size, options, f, occluder));
+  };
   int factor = options.supersample;
   if (factor == 0) {
     const double thinnest = ThinnestStrokePx(figure);
@@ -49,9 +69,9 @@ int ChooseSupersample(const figure::Figure& figure, const RenderOptions& options
                  ? std::clamp(static_cast<int>(std::ceil(kAutoSupersampleStrokePx / thinnest)), 1,
                               kMaxSupersample)
                  : 1;
-    while (factor > 1 && FramebufferBytes(size, options.msaa_samples, factor) > limit) --factor;
+    while (factor > 1 && bytes(factor) > limit) --factor;
   }
-  const std::size_t needed = FramebufferBytes(size, options.msaa_samples, factor);
+  const std::size_t needed = bytes(factor);
   if (needed > limit) {
     std::ostringstream message;
     message << "a figure of " << size.width << " x " << size.height << " px ("
@@ -72,7 +92,7 @@ std::string RenderOptions::Describe() const {
   std::ostringstream out;
   out << "msaa=" << msaa_samples
       << " supersample=" << (supersample == 0 ? std::string("auto") : std::to_string(supersample))
-      << " max_framebuffer_mib=" << max_framebuffer_mib;
+      << " max_framebuffer_mib=" << max_framebuffer_mib << " band_mib=" << band_mib;
   return out.str();
 }
 
@@ -81,12 +101,26 @@ PixelSize PagePixels(const figure::Page& page) {
           static_cast<int>(std::lround(page.height_in * page.dpi))};
 }
 
-std::size_t FramebufferBytes(PixelSize size, int msaa_samples, int supersample, bool static_layer) {
-  const auto page = static_cast<std::size_t>(size.width) * static_cast<std::size_t>(size.height);
-  const std::size_t target = page * static_cast<std::size_t>(supersample * supersample);
-  const std::size_t msaa_pairs = static_layer ? 2 : 1;
-  return target * (8 * msaa_pairs * static_cast<std::size_t>(msaa_samples) + 8) +
-         page * (supersample > 1 ? 12 : 8);
+int BandRows(PixelSize page, int samples, int factor, std::size_t band_mib) {
+  const auto row = static_cast<std::size_t>(page.width) * static_cast<std::size_t>(factor) *
+                   static_cast<std::size_t>(samples) * 8;
+  const int height = page.height * factor;
+  const std::size_t budget = band_mib * static_cast<std::size_t>(kMiB);
+  if (row * static_cast<std::size_t>(height) <= budget) return height;
+  const std::size_t rows =
+      budget / row / static_cast<std::size_t>(factor) * static_cast<std::size_t>(factor);
+  return static_cast<int>(std::max(rows, static_cast<std::size_t>(factor)));
+}
+
+std::size_t FramebufferBytes(const FramebufferLayout& layout) {
+  const auto z = [](int v) { return static_cast<std::size_t>(v); };
+  const std::size_t f = z(layout.factor);
+  const std::size_t band = z(layout.target_width()) * z(layout.band_rows);
+  const std::size_t target = z(layout.target_width()) * z(layout.target_height());
+  const std::size_t page = z(layout.page.width) * z(layout.page.height);
+  const std::size_t pairs = layout.static_layer ? 2 : 1;
+  return band * (8 * z(layout.samples) * pairs + 4) + 4 * (layout.occluder ? target : 1) +
+         4 * band / (f * f) * (f > 1 ? 2 : 1) + 4 * page;
 }
 
 double ThinnestStrokePx(const figure::Figure& figure) {
@@ -112,10 +146,15 @@ RenderPlan PlanRender(const figure::Figure& figure, const RenderOptions& options
   RenderPlan plan;
   plan.page = PagePixels(figure.page);
   ValidatePage(figure.page, plan.page);
-  plan.supersample = ChooseSupersample(figure, options, plan.page);
-  plan.static_layer = figure.static_layer.key != 0 &&
-                      FramebufferBytes(plan.page, options.msaa_samples, plan.supersample, true) <=
-                          LimitBytes(options);
+  plan.occluder = HasMeshes(figure);
+  plan.supersample = ChooseSupersample(figure, options, plan.page, plan.occluder);
+  plan.band_rows = plan.page.height * plan.supersample;  // one band
+  FramebufferLayout layered = plan.Layout(options.msaa_samples);
+  layered.static_layer = true;
+  plan.static_layer =
+      figure.static_layer.key != 0 && FramebufferBytes(layered) <= LimitBytes(options);
+  if (!plan.static_layer)
+    plan.band_rows = BandRows(plan.page, options.msaa_samples, plan.supersample, options.band_mib);
   return plan;
 }
 

@@ -89,11 +89,21 @@ struct Renderer::Impl {
   }
 
   // Makes the framebuffers anew (and drops the kept static layer) unless they fit.
-  void EnsureFramebuffers(PixelSize page, int samples, int factor) {
-    if (buffers.Fit(page, samples, factor)) return;
+  void EnsureFramebuffers(const FramebufferLayout& layout) {
+    if (buffers.Fit(layout)) return;
     buffers = {};  // before the new set: both would be in memory
     layer_cache.Release();
-    buffers = MakeFramebuffers(gl, page, samples, factor);
+    buffers = MakeFramebuffers(gl, layout);
+  }
+
+  // Clears the bound band framebuffer to the page's background, depth 1 and stencil 0.
+  void ClearBand(const figure::Figure& figure) {
+    const figure::Rgba& bg = figure.page.background;
+    gl.ClearColor(static_cast<float>(bg.r * bg.a), static_cast<float>(bg.g * bg.a),
+                  static_cast<float>(bg.b * bg.a), static_cast<float>(bg.a));
+    gl.ClearDepth(1.0);
+    gl.ClearStencil(0);
+    gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
   }
 
   RenderContext& context;
@@ -124,16 +134,17 @@ figure::Image Renderer::Render(const figure::Figure& figure, const RenderOptions
   Impl& r = *impl_;
   r.context.MakeCurrent();
   const Clock::time_point start = Clock::now();
-  r.EnsureFramebuffers(page, options.msaa_samples, factor);
+  r.EnsureFramebuffers(plan.Layout(options.msaa_samples));
   const TargetFrame frame(figure, figure.page.PixelsPerPoint() * factor);
-  r.painter.SetTarget(r.buffers.target_width(), r.buffers.target_height());
+  const int width = r.buffers.target_width(), height = r.buffers.target_height();
+  r.painter.SetTarget(width, height);
   GlApi& gl = r.gl;
-  gl.Viewport(0, 0, page.width * factor, page.height * factor);
   gl.Disable(GL_BLEND);
   gl.Disable(GL_SCISSOR_TEST);
   gl.Disable(GL_STENCIL_TEST);
   gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   gl.DepthMask(GL_TRUE);
+  const Band whole{0, height};
   const figure::StaticLayer& layer = figure.static_layer;
   const bool reuse_layer = layered && r.layer_cache.Holds(layer);
   if (!layered) r.layer_cache.Release();  // its memory is not counted for this render
@@ -141,61 +152,84 @@ figure::Image Renderer::Render(const figure::Figure& figure, const RenderOptions
     r.layer_cache.Forget();
     // The items after a static layer add no occluders (ValidateFigure): a kept layer's
     // occluder depth is this figure's.
-    r.painter.DrawOccluders(figure, frame, r.buffers.occluder);
+    const DrawList occluders = r.painter.RecordOccluders(figure, frame);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, r.buffers.occluder.get());
+    gl.Viewport(0, 0, plan.occluder ? width : 1, plan.occluder ? height : 1);
+    gl.ClearDepth(1.0);
+    gl.Clear(GL_DEPTH_BUFFER_BIT);
+    r.painter.Replay(occluders, whole);
     gl.Check("drawing the occluders");
   }
+  gl.Viewport(0, 0, width, r.buffers.band_rows());
+  gl.ActiveTexture(GL_TEXTURE0);
+  gl.BindTexture(GL_TEXTURE_2D, r.buffers.occluder_depth.get());
 
-  // A reused layer: only the samples under this figure's and the last one's moving items
-  // differ from it (static_layer_cache.h), in the multisampled target and the resolved colour.
-  std::vector<PixelRect> dirty;
-  if (layered) {
-    std::vector<PixelRect> moving = MovingItemRects(
-        figure, r.fonts, frame.px_per_pt(), r.buffers.target_width(), r.buffers.target_height());
-    dirty = moving;
+  figure::Image image;
+  image.width = page.width;
+  image.height = page.height;
+  image.rgba.resize(4 * static_cast<std::size_t>(page.width) *
+                    static_cast<std::size_t>(page.height));
+  double draw_s = 0.0, readback_s = 0.0;
+  Clock::time_point mark = start;
+  const auto lap = [&mark](double& into) {
+    const Clock::time_point now = Clock::now();
+    into += Seconds(mark, now);
+    mark = now;
+  };
+
+  if (!layered) {
+    // Band by band: every item into the band's samples, resolved and read back.
+    r.painter.set_stencil_ref(0);
+    const DrawList items = r.painter.Record(figure, frame, 0, figure.items.size());
+    for (int y0 = 0; y0 < height; y0 += r.buffers.band_rows()) {
+      const Band band{y0, r.buffers.band_rows()};
+      gl.BindFramebuffer(GL_FRAMEBUFFER, r.buffers.msaa.framebuffer.get());
+      gl.Viewport(0, 0, width, band.rows);
+      r.ClearBand(figure);
+      r.painter.Replay(items, band);
+      gl.Check("drawing the figure");
+      r.resolver.Resolve(r.buffers);
+      gl.Finish();
+      gl.Check("resolving the samples");
+      lap(draw_s);
+      ReadBack(gl, r.buffers, y0 / factor, (std::min(height, y0 + band.rows) - y0) / factor, image);
+      lap(readback_s);
+    }
+  } else {
+    // One band with the static layer: its samples kept, or copied back under the moving
+    // items of this figure and the last (static_layer_cache.h).
+    std::vector<PixelRect> moving =
+        MovingItemRects(figure, r.fonts, frame.px_per_pt(), width, height);
+    std::vector<PixelRect> dirty = moving;
     dirty.insert(dirty.end(), r.moving.begin(), r.moving.end());
     dirty = Disjoint(std::move(dirty));
     r.moving = std::move(moving);
-  }
-  gl.BindFramebuffer(GL_FRAMEBUFFER, r.buffers.msaa.framebuffer.get());
-  if (reuse_layer) {
-    int stencil_ref = 0;
-    for (const PixelRect& rect : dirty) stencil_ref = r.layer_cache.Restore(gl, r.buffers, rect);
-    if (dirty.empty()) stencil_ref = r.layer_cache.Restore(gl, r.buffers, PixelRect{});
-    r.painter.set_stencil_ref(stencil_ref);
-  } else {
-    const figure::Rgba& bg = figure.page.background;
-    gl.ClearColor(static_cast<float>(bg.r * bg.a), static_cast<float>(bg.g * bg.a),
-                  static_cast<float>(bg.b * bg.a), static_cast<float>(bg.a));
-    gl.ClearDepth(1.0);
-    gl.ClearStencil(0);
-    gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
-    r.painter.set_stencil_ref(0);
-  }
-  gl.ActiveTexture(GL_TEXTURE0);
-  gl.BindTexture(GL_TEXTURE_2D, r.buffers.occluder_depth.get());
-  if (!layered) {
-    r.painter.DrawItems(figure, frame, 0, figure.items.size());
-  } else {
-    if (!reuse_layer) {
-      r.painter.DrawItems(figure, frame, 0, layer.items);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, r.buffers.msaa.framebuffer.get());
+    if (reuse_layer) {
+      int stencil_ref = 0;
+      for (const PixelRect& rect : dirty) stencil_ref = r.layer_cache.Restore(gl, r.buffers, rect);
+      if (dirty.empty()) stencil_ref = r.layer_cache.Restore(gl, r.buffers, PixelRect{});
+      r.painter.set_stencil_ref(stencil_ref);
+    } else {
+      r.ClearBand(figure);
+      r.painter.set_stencil_ref(0);
+      r.painter.Replay(r.painter.Record(figure, frame, 0, layer.items), whole);
       r.layer_cache.Keep(gl, r.buffers, layer, r.painter.stencil_ref());
     }
-    r.painter.DrawItems(figure, frame, layer.items, figure.items.size());
+    r.painter.Replay(r.painter.Record(figure, frame, layer.items, figure.items.size()), whole);
+    gl.Check("drawing the figure");
+    if (reuse_layer)
+      for (const PixelRect& rect : dirty) r.resolver.Resolve(r.buffers, rect);
+    else
+      r.resolver.Resolve(r.buffers);
+    gl.Finish();
+    gl.Check("resolving the samples");
+    lap(draw_s);
+    ReadBack(gl, r.buffers, 0, page.height, image);
+    lap(readback_s);
   }
-  gl.Check("drawing the figure");
-
-  if (reuse_layer)
-    for (const PixelRect& rect : dirty) r.resolver.Resolve(r.buffers, rect);
-  else
-    r.resolver.Resolve(r.buffers);
-  gl.Finish();
-  gl.Check("resolving the samples");
-  const Clock::time_point drawn = Clock::now();
-  figure::Image image = ReadBack(gl, r.buffers);
-  const Clock::time_point read = Clock::now();
   if (timings != nullptr) {
-    *timings = {Seconds(start, drawn), Seconds(drawn, read), factor,
-                reuse_layer,           page.width,           page.height};
+    *timings = {draw_s, readback_s, factor, reuse_layer, page.width, page.height};
   }
   return image;
 }

@@ -3,24 +3,29 @@
 // it projects, tessellates and rasterises what the figure says.
 //
 // Pipeline (OpenGL 3.3 core, all off-screen):
-//   1. opaque surfaces of the views -> a depth texture (which parts of lines and markers are
-//      behind them is decided per vertex from it, so a curve passes behind a silhouette with a
-//      clean cut across its width);
+//   1. opaque surfaces of the views -> a depth texture over the whole target (which parts of
+//      lines and markers are behind them is decided per vertex from it, so a curve passes
+//      behind a silhouette with a clean cut across its width);
 //   2. every item in order into a framebuffer with 4x MSAA (lines: screen-space quads with
 //      mitred joins and analytic edge coverage; markers: signed-distance shapes; surfaces:
 //      Lambert shading; text: FreeType glyph atlas), optionally at `supersample` times the
 //      resolution;
 //   3. MSAA resolve, box-filter down-sampling, read-back to an RGBA8 Image (top row first).
+// Steps 2 and 3 run once per band of the target (render_budget.h, Bands): the items are
+// recorded once (vertex streams uploaded, item_painter.h DrawList) and replayed into each
+// band's multisampled buffers, which are then resolved and read back into the band's rows of
+// the image. A small target is one band.
 //
-// A figure with a static layer (figure.h StaticLayer) is drawn in two layers, each with its own
-// glyph atlas: the layer's items, whose samples (colour, depth, stencil) are kept, then the
-// rest. When the next figure has the same layer key and the same framebuffers, its layer's
-// samples are copied back instead of drawn (an animation draws its background once), and only
-// under the moving items of this figure and the last (their layout-audit boxes, padded): the
-// copy and the resolve then cost the moving items' area, not the target's; the pixels are the
-// same either way, since the copy is exact. The kept samples take a second
-// multisampled colour and depth-stencil pair; where that would exceed max_framebuffer_mib the
-// figure is drawn in one layer, as without a key (the same choice for every figure of a size).
+// A figure with a static layer (figure.h StaticLayer) is drawn in one band, in two layers,
+// each with its own glyph atlas: the layer's items, whose samples (colour, depth, stencil) are
+// kept, then the rest. When the next figure has the same layer key and the same framebuffers,
+// its layer's samples are copied back instead of drawn (an animation draws its background
+// once), and only under the moving items of this figure and the last (their layout-audit
+// boxes, padded): the copy and the resolve then cost the moving items' area, not the target's;
+// the pixels are those of the figure drawn in one band without a layer, since the copy is
+// exact. The kept samples take a second multisampled colour and depth-stencil pair; where that
+// would exceed max_framebuffer_mib the figure is drawn in one layer, in bands, as without a key
+// (the same choice for every figure of a size).
 //
 // Render() conducts; each concept has its file: the options, the supersampling factor and the
 // framebuffer memory budget (and whether a static layer fits it), decided before any GL call

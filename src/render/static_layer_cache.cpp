@@ -25,12 +25,12 @@ void StaticLayerCache::Keep(const GlApi& gl, const Framebuffers& buffers,
   Forget();
   if (samples_.framebuffer.get() == 0) {
     MultisampledTarget made =
-        MakeMultisampled(gl, buffers.samples, buffers.target_width(), buffers.target_height());
+        MakeMultisampled(gl, buffers.layout.samples, buffers.target_width(), buffers.band_rows());
     RequireComplete(gl, made.framebuffer, "static-layer");
     samples_ = std::move(made);
   }
   CopySamples(gl, buffers.msaa.framebuffer, samples_.framebuffer,
-              {0, 0, buffers.target_width(), buffers.target_height()});
+              {0, 0, buffers.target_width(), buffers.band_rows()});
   gl.BindFramebuffer(GL_FRAMEBUFFER, buffers.msaa.framebuffer.get());
   gl.Check("keeping the static layer");
   key_ = layer.key;

@@ -108,7 +108,8 @@ TEST(FigureRequest, AbsurdPagesAreRefusedWithoutOverflow) {
   EXPECT_NE(e.find("it would be 3500000000 x 3500000000 px; allowed: 1 to 16384 px each way"),
             std::string::npos)
       << e;
-  const std::string m = ErrorOf(FigureCommand::kPortrait, {{"size", "7in"}, {"dpi", "1200"}});
+  // 14 400 px square: the image and the occluder depth alone take 2 · 4 · 14 400² bytes, 1582 MiB.
+  const std::string m = ErrorOf(FigureCommand::kPortrait, {{"size", "12in"}, {"dpi", "1200"}});
   EXPECT_NE(m.find("or a higher limit: --max-framebuffer-mib"), std::string::npos) << m;
 }
 

@@ -52,22 +52,54 @@ TEST(RenderBudget, PagePixelsRoundsEachSideToTheNearestPixel) {
   EXPECT_EQ(b.height, 1);
 }
 
-// T · (8 · samples · pairs + 8) + P · (supersample > 1 ? 12 : 8), P page and T target pixels.
+// B · (8 · samples · p + 4) + 4 · (occluder ? T : 1) + 4 · B / f² · (f > 1 ? 2 : 1) + 4 · P,
+// with B the band's target pixels, T the target's, P the page's, p = 2 with a static layer.
 TEST(RenderBudget, FramebufferBytesCountsEachBufferPerPixel) {
-  // P = T = 40000: 40000 · (8·4 + 8) + 40000 · 8 = 1 600 000 + 320 000.
-  EXPECT_EQ(FramebufferBytes({200, 200}, 4, 1), 1'920'000u);
-  // With the layer's pair: 40000 · (8·4·2 + 8) + 320 000 = 2 880 000 + 320 000.
-  EXPECT_EQ(FramebufferBytes({200, 200}, 4, 1, true), 3'200'000u);
-  // P = 5000, T = 45000: 45000 · (8·2 + 8) + 5000 · 12 = 1 080 000 + 60 000.
-  EXPECT_EQ(FramebufferBytes({100, 50}, 2, 3), 1'140'000u);
-  // 45000 · (8·2·2 + 8) + 60 000 = 1 800 000 + 60 000.
-  EXPECT_EQ(FramebufferBytes({100, 50}, 2, 3, true), 1'860'000u);
-  // One pixel, no MSAA, no supersampling: 1 · (8 + 8) + 1 · 8.
-  EXPECT_EQ(FramebufferBytes({1, 1}, 1, 1), 24u);
-  // The default options' example (RenderOptions): 7 in × 600 dpi = 4200 px square at
-  // supersample 1, 17 640 000 · 48 bytes ≈ 807.5 MiB, under the default 1024 MiB.
-  EXPECT_EQ(FramebufferBytes({4200, 4200}, 4, 1), 846'720'000u);
-  EXPECT_LE(FramebufferBytes({4200, 4200}, 4, 1), RenderOptions{}.max_framebuffer_mib * kMiB);
+  // One band, P = T = B = 40000, occluder: 40000 · 36 + 160 000 + 160 000 + 160 000.
+  EXPECT_EQ(FramebufferBytes({{200, 200}, 4, 1, 200, false, true}), 1'920'000u);
+  // With the layer's pair: 40000 · 68 + 480 000.
+  EXPECT_EQ(FramebufferBytes({{200, 200}, 4, 1, 200, true, true}), 3'200'000u);
+  // No mesh: the occluder is one texel, 4 bytes instead of 160 000.
+  EXPECT_EQ(FramebufferBytes({{200, 200}, 4, 1, 200, false, false}), 1'760'004u);
+  // P = 5000, T = B = 45000 (f = 3): 45000 · (8·2 + 4) + 180 000 + 4 · 5000 · 2 + 20 000.
+  EXPECT_EQ(FramebufferBytes({{100, 50}, 2, 3, 150, false, true}), 1'140'000u);
+  // 45000 · (8·2·2 + 4) + 240 000.
+  EXPECT_EQ(FramebufferBytes({{100, 50}, 2, 3, 150, true, true}), 1'860'000u);
+  // Bands of 30 target rows (10 page rows): B = 9000, 9000 · 20 + 180 000 + 4 · 1000 · 2 +
+  // 20 000.
+  EXPECT_EQ(FramebufferBytes({{100, 50}, 2, 3, 30, false, true}), 388'000u);
+  // One pixel, no MSAA, no supersampling: 1 · (8 + 4) + 4 + 4 + 4.
+  EXPECT_EQ(FramebufferBytes({{1, 1}, 1, 1, 1, false, true}), 24u);
+}
+
+// The whole target while its multisampled bytes W_t · H_t · samples · 8 fit band_mib; else the
+// rows that fit, rounded down to a multiple of f, at least f.
+TEST(RenderBudget, BandRowsFillTheBandBudgetInWholeRowsOfPagePixels) {
+  EXPECT_EQ(BandRows({200, 200}, 4, 1, 16), 200);  // 1.28 MB: one band
+  // 2048 · 4 · 8 = 65 536 bytes a row: exactly 256 rows in 16 MiB, and the whole 512 rows
+  // (32 MiB) in 32 MiB.
+  EXPECT_EQ(BandRows({2048, 2048}, 4, 1, 16), 256);
+  EXPECT_EQ(BandRows({2048, 512}, 4, 1, 32), 512);
+  EXPECT_EQ(BandRows({2048, 513}, 4, 1, 32), 512);
+  // f = 3: 3000 · 32 = 96 000 bytes a row, 174.76 rows -> 174 (58 page rows).
+  EXPECT_EQ(BandRows({1000, 1000}, 4, 3, 16), 174);
+  // f = 4: 4000 · 32 = 128 000 bytes a row, 131.07 rows -> 128 (32 page rows).
+  EXPECT_EQ(BandRows({1000, 1000}, 4, 4, 16), 128);
+  // 80 000 · 32 = 2 560 000 bytes a row: not one row in 1 MiB, still f rows.
+  EXPECT_EQ(BandRows({20000, 10}, 4, 4, 1), 4);
+  // No MSAA: 8 bytes a sample, 2048 · 8 a row: 1024 rows in 16 MiB.
+  EXPECT_EQ(BandRows({2048, 4096}, 1, 1, 16), 1024);
+}
+
+// The default options' example (RenderOptions): 7 in × 600 dpi = 4200 px square at supersample
+// 1, 4200 · 32 = 134 400 bytes a row, 124 rows a band (16 665 600 bytes), 34 bands; with an
+// occluder 520 800 · 36 + 70 560 000 + 2 083 200 + 70 560 000 = 161 952 000 bytes (154.5 MiB).
+TEST(RenderBudget, TheDefaultExampleFitsTheDefaultLimit) {
+  const FramebufferLayout layout{{4200, 4200}, 4, 1, BandRows({4200, 4200}, 4, 1, 16), false, true};
+  EXPECT_EQ(layout.band_rows, 124);
+  EXPECT_EQ(layout.bands(), 34);
+  EXPECT_EQ(FramebufferBytes(layout), 161'952'000u);
+  EXPECT_LE(FramebufferBytes(layout), RenderOptions{}.max_framebuffer_mib * kMiB);
 }
 
 TEST(RenderBudget, ThinnestStrokeIsTheNarrowestPositiveWidthInPagePixels) {
@@ -151,25 +183,53 @@ TEST(RenderBudget, AutoSupersampleIsTheSmallestFactorThatDrawsTheThinnestStrokeT
 }
 
 // 100 × 100 px (1 in at 100 dpi); a 0.25 pt line is 0.35 px, so auto asks for ceil(5.8) -> 4.
-// Bytes at 4× MSAA: supersample 4: 160 000 · 40 + 10 000 · 12 = 6 520 000;
-// 3: 90 000 · 40 + 120 000 = 3 720 000; 2: 40 000 · 40 + 120 000 = 1 720 000;
-// 1: 10 000 · 40 + 10 000 · 8 = 480 000.
+// One band each (at most 400² · 32 = 5.12 MB), no mesh (a 4-byte occluder). Bytes at 4× MSAA:
+// supersample 4: 160 000 · 36 + 4 + 80 000 + 40 000 = 5 880 004;
+// 3: 90 000 · 36 + 4 + 80 000 + 40 000 = 3 360 004; 2: 40 000 · 36 + 4 + 120 000 = 1 560 004;
+// 1: 10 000 · 36 + 4 + 40 000 + 40 000 = 440 004.
 TEST(RenderBudget, AutoSupersampleIsLoweredUntilTheFramebuffersFit) {
   Figure figure = Page(1.0, 1.0, 100.0);
   AddLine(figure, 0.25);
-  EXPECT_EQ(PlanRender(figure, Options(0, 7)).supersample, 4);  // 7 MiB = 7 340 032
-  EXPECT_EQ(PlanRender(figure, Options(0, 6)).supersample, 3);  // 6 MiB = 6 291 456
+  EXPECT_EQ(PlanRender(figure, Options(0, 6)).supersample, 4);  // 6 MiB = 6 291 456
+  EXPECT_EQ(PlanRender(figure, Options(0, 5)).supersample, 3);  // 5 MiB = 5 242 880
   EXPECT_EQ(PlanRender(figure, Options(0, 3)).supersample, 2);  // 3 MiB = 3 145 728
   EXPECT_EQ(PlanRender(figure, Options(0, 1)).supersample, 1);  // 1 MiB = 1 048 576
+}
+
+// A mesh makes the occluder cover the target: 4 bytes per target pixel more.
+TEST(RenderBudget, AMeshCountsTheOccluderOverTheTarget) {
+  Figure figure = Page(1.0, 1.0, 100.0);
+  AddLine(figure, 4.0);  // supersample 1
+  EXPECT_FALSE(PlanRender(figure, {}).occluder);
+  figure.items.emplace_back(figure::Mesh{});
+  const RenderPlan plan = PlanRender(figure, {});
+  EXPECT_TRUE(plan.occluder);
+  EXPECT_EQ(FramebufferBytes(plan.Layout(4)), 10'000u * 36 + 40'000 + 40'000 + 40'000);
+}
+
+// Figures larger than one band are planned in bands; a static layer keeps one band.
+TEST(RenderBudget, LargeTargetsArePlannedInBandsExceptWithAStaticLayer) {
+  Figure figure = Page(2048.0 / 72.0, 2048.0 / 72.0, 72.0);  // 2048 px square, 1 px per pt
+  AddLine(figure, 4.0);                                      // supersample 1
+  const RenderPlan plan = PlanRender(figure, {});
+  EXPECT_EQ(plan.band_rows, 256);
+  EXPECT_EQ(plan.Layout(4).bands(), 8);
+  RenderOptions wide;
+  wide.band_mib = 128;  // 2048² · 32 bytes = 128 MiB: one band
+  EXPECT_EQ(PlanRender(figure, wide).band_rows, 2048);
+  figure.static_layer = {figure::NewStaticLayerKey(), 1};
+  const RenderPlan layered = PlanRender(figure, {});
+  ASSERT_TRUE(layered.static_layer);
+  EXPECT_EQ(layered.band_rows, 2048);
 }
 
 TEST(RenderBudget, ExplicitSupersampleIsUsedAsGivenOrIsAnError) {
   Figure figure = Page(1.0, 1.0, 100.0);  // the page and bytes of the test above
   AddLine(figure, 4.0);                   // auto would choose 1
-  EXPECT_EQ(PlanRender(figure, Options(4, 7)).supersample, 4);
-  EXPECT_EQ(PlanRender(figure, Options(3, 6)).supersample, 3);
+  EXPECT_EQ(PlanRender(figure, Options(4, 6)).supersample, 4);
+  EXPECT_EQ(PlanRender(figure, Options(3, 4)).supersample, 3);
   try {
-    PlanRender(figure, Options(4, 6));  // 6 520 000 > 6 291 456: not lowered, an error
+    PlanRender(figure, Options(4, 5));  // 5 880 004 > 5 242 880: not lowered, an error
     ADD_FAILURE() << "no error for supersample 4 over the limit";
   } catch (const InputError& error) {
     EXPECT_NE(std::string(error.what()).find("max_framebuffer_mib"), std::string::npos)
@@ -177,31 +237,40 @@ TEST(RenderBudget, ExplicitSupersampleIsUsedAsGivenOrIsAnError) {
   }
 }
 
-// 1000 × 1000 px (10 in at 100 dpi) at supersample 1: 10⁶ · 40 + 10⁶ · 8 = 48 000 000 bytes,
-// between 45 MiB (47 185 920) and 46 MiB (48 234 496).
-TEST(RenderBudget, AFigureThatDoesNotFitAtFactorOneIsAnError) {
+// 1000 × 1000 px (10 in at 100 dpi), in bands of 16 MiB, no mesh. Supersample 1: 524 rows
+// (32 000 bytes a row), 524 000 · 36 + 4 + 2 096 000 + 4 000 000 = 24 960 004 bytes;
+// 2: 262 rows of 64 000 bytes, 524 000 · 36 + 4 + 1 048 000 + 4 000 000 = 23 912 004;
+// 3: 174 rows of 96 000, 522 000 · 36 + 4 + 464 000 + 4 000 000 = 23 256 004;
+// 4: 128 rows of 128 000, 512 000 · 36 + 4 + 256 000 + 4 000 000 = 22 688 004.
+// In bands the factor hardly changes the bytes: the band's samples stay within 16 MiB.
+TEST(RenderBudget, AFigureThatFitsAtNoFactorIsAnError) {
   Figure figure = Page(10.0, 10.0, 100.0);
-  AddLine(figure, 0.25);  // auto asks for 4 and lowers it to 1
-  EXPECT_EQ(PlanRender(figure, Options(0, 46)).supersample, 1);
-  EXPECT_THROW(PlanRender(figure, Options(0, 45)), InputError);
+  AddLine(figure, 0.25);                                       // auto asks for 4
+  const RenderPlan plan = PlanRender(figure, Options(0, 22));  // 22 MiB = 23 068 672
+  EXPECT_EQ(plan.supersample, 4);
+  EXPECT_EQ(plan.band_rows, 128);
+  EXPECT_THROW(PlanRender(figure, Options(0, 21)), InputError);  // 22 020 096: none fits
+  EXPECT_EQ(PlanRender(figure, Options(1, 24)).band_rows, 524);  // 25 165 824
+  EXPECT_THROW(PlanRender(figure, Options(1, 23)), InputError);  // 24 117 248
 }
 
-// 200 × 200 px (2 in at 100 dpi), supersample 1, 4× MSAA: 1 920 000 bytes in one layer,
-// 3 200 000 with the layer's pair (FramebufferBytes above).
+// 200 × 200 px (2 in at 100 dpi), supersample 1, 4× MSAA, no mesh: 1 760 004 bytes in one
+// layer, 40 000 · 68 + 4 + 320 000 = 3 040 004 with the layer's pair.
 TEST(RenderBudget, StaticLayerIsKeptOnlyWhereItsExtraPairFits) {
   Figure figure = Page(2.0, 2.0, 100.0);
   AddLine(figure, 4.0);
   figure.static_layer = {figure::NewStaticLayerKey(), 1};
-  EXPECT_TRUE(PlanRender(figure, Options(1, 4)).static_layer);   // 4 MiB = 4 194 304
-  EXPECT_FALSE(PlanRender(figure, Options(1, 3)).static_layer);  // 3 MiB = 3 145 728
-  EXPECT_EQ(PlanRender(figure, Options(1, 3)).supersample, 1);   // one layer, no error
+  EXPECT_TRUE(PlanRender(figure, Options(1, 3)).static_layer);   // 3 MiB = 3 145 728
+  EXPECT_FALSE(PlanRender(figure, Options(1, 2)).static_layer);  // 2 MiB = 2 097 152
+  EXPECT_EQ(PlanRender(figure, Options(1, 2)).supersample, 1);   // one layer, no error
   figure.static_layer = {};
-  EXPECT_FALSE(PlanRender(figure, Options(1, 4)).static_layer);  // no key: one layer
+  EXPECT_FALSE(PlanRender(figure, Options(1, 3)).static_layer);  // no key: one layer
 }
 
 // 100 × 100 px (100/144 in at 144 dpi: 2 px per pt) with a 0.5 pt line, 1 px, so auto asks
-// for 2. At 4× MSAA, supersample 2: 1 720 000 bytes in one layer, 40 000 · 72 + 120 000 =
-// 3 000 000 with the layer's pair; supersample 1 with the pair: 10 000 · 72 + 80 000 = 800 000.
+// for 2. At 4× MSAA, no mesh, supersample 2: 1 560 004 bytes in one layer, 40 000 · 68 + 4 +
+// 120 000 = 2 840 004 with the layer's pair; supersample 1 with the pair: 10 000 · 68 + 4 +
+// 80 000 = 760 004.
 TEST(RenderBudget, SupersampleDoesNotDependOnTheStaticLayer) {
   Figure figure = Page(100.0 / 144.0, 100.0 / 144.0, 144.0);
   ASSERT_EQ(PagePixels(figure.page).width, 100);
@@ -220,6 +289,9 @@ TEST(RenderBudget, OptionsOutsideTheirRangesAreInputErrors) {
   const Figure figure = Page(1.0, 1.0, 72.0);
   for (int msaa : {1, 2, 4}) EXPECT_NO_THROW(PlanRender(figure, Options(0, 64, msaa)));
   for (int msaa : {0, 3, 8}) EXPECT_THROW(PlanRender(figure, Options(0, 64, msaa)), InputError);
+  RenderOptions no_bands = Options(0, 64);
+  no_bands.band_mib = 0;
+  EXPECT_THROW(PlanRender(figure, no_bands), InputError);
   for (int factor = 0; factor <= kMaxSupersample; ++factor) {
     EXPECT_NO_THROW(PlanRender(figure, Options(factor, 64)));
   }
@@ -236,8 +308,10 @@ TEST(RenderBudget, PagesUnderOnePixelAreInputErrors) {
 }
 
 TEST(RenderBudget, DescribeNamesEachOption) {
-  EXPECT_EQ(RenderOptions{}.Describe(), "msaa=4 supersample=auto max_framebuffer_mib=1024");
-  EXPECT_EQ(Options(3, 64, 2).Describe(), "msaa=2 supersample=3 max_framebuffer_mib=64");
+  EXPECT_EQ(RenderOptions{}.Describe(),
+            "msaa=4 supersample=auto max_framebuffer_mib=1024 band_mib=16");
+  EXPECT_EQ(Options(3, 64, 2).Describe(),
+            "msaa=2 supersample=3 max_framebuffer_mib=64 band_mib=16");
 }
 
 }  // namespace

@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <numbers>
 
@@ -239,8 +241,10 @@ Figure LayeredFrame(double t, std::uint64_t key) {
 
 // The renderer keeps a static layer's samples and copies them into the next frame with the
 // same key instead of drawing them: the frames have exactly the pixels of the same figures
-// drawn from scratch (no layer), the layer is reused from the second frame on, and a render
-// of anything else in between (or another key, or another item count) draws it anew.
+// drawn from scratch (no layer, in one band like a layered figure: bands move vertices by
+// rounding, BandsGiveThePixelsOfOneBandWithinRounding), the layer is reused from the second
+// frame on, and a render of anything else in between (or another key, or another item count)
+// draws it anew.
 TEST(Render, StaticLayerIsReusedWithExactlyThePixelsOfAFullDraw) {
   Renderer& renderer = RendererFor(Backend::kOsmesa);
   const std::uint64_t key = figure::NewStaticLayerKey();
@@ -252,11 +256,13 @@ TEST(Render, StaticLayerIsReusedWithExactlyThePixelsOfAFullDraw) {
     reused.push_back(timings.static_layer_reused);
   }
   EXPECT_EQ(reused, (std::vector<bool>{false, true, true}));
+  RenderOptions one_band;
+  one_band.band_mib = 1024;
   for (int k = 0; k < 3; ++k) {
     Figure plain = LayeredFrame(0.7 * k, key);
     plain.static_layer = {};
     RenderTimings timings;
-    EXPECT_TRUE(renderer.Render(plain, {}, &timings) == frames[static_cast<std::size_t>(k)])
+    EXPECT_TRUE(renderer.Render(plain, one_band, &timings) == frames[static_cast<std::size_t>(k)])
         << "frame " << k;
     EXPECT_FALSE(timings.static_layer_reused);
   }
@@ -274,15 +280,17 @@ TEST(Render, StaticLayerIsReusedWithExactlyThePixelsOfAFullDraw) {
 }
 
 // Where the kept samples would not fit max_framebuffer_mib, the figure is drawn in one layer
-// (nothing kept, nothing reused) instead of failing: 200 × 200 px at 4× MSAA needs 1.92 MB of
-// framebuffers, 3.2 MB with the layer's pair (FramebufferBytes), and the limit is 2 MiB.
+// (nothing kept, nothing reused) instead of failing: 200 × 200 px at 4× MSAA needs about
+// 1.9 MB of framebuffers, 3.2 MB with the layer's pair (FramebufferBytes), and the limit is
+// 2 MiB.
 TEST(Render, StaticLayerThatDoesNotFitTheMemoryLimitIsDrawnInOneLayer) {
   Renderer& renderer = RendererFor(Backend::kOsmesa);
   RenderOptions options;
   options.supersample = 1;
   options.max_framebuffer_mib = 2;
-  ASSERT_LE(FramebufferBytes({200, 200}, 4, 1), 2u << 20);
-  ASSERT_GT(FramebufferBytes({200, 200}, 4, 1, true), 2u << 20);
+  const bool meshes = PlanRender(LayeredFrame(0.0, 1), options).occluder;
+  ASSERT_LE(FramebufferBytes({{200, 200}, 4, 1, 200, false, meshes}), 2u << 20);
+  ASSERT_GT(FramebufferBytes({{200, 200}, 4, 1, 200, true, meshes}), 2u << 20);
   const std::uint64_t key = figure::NewStaticLayerKey();
   RenderTimings timings;
   renderer.Render(LayeredFrame(0.0, key), options, &timings);
@@ -291,6 +299,69 @@ TEST(Render, StaticLayerThatDoesNotFitTheMemoryLimitIsDrawnInOneLayer) {
   Figure plain = LayeredFrame(0.7, key);
   plain.static_layer = {};
   EXPECT_TRUE(renderer.Render(plain, options) == second);
+}
+
+// Largest difference of any channel between two images of one size, and how many pixels differ.
+struct ImageDifference {
+  int largest = 0;
+  std::size_t pixels = 0;
+};
+ImageDifference Difference(const Image& a, const Image& b) {
+  ImageDifference d;
+  for (std::size_t i = 0; i < a.rgba.size(); i += 4) {
+    int pixel = 0;
+    for (std::size_t c = 0; c < 4; ++c)
+      pixel = std::max(pixel, std::abs(a.rgba[i + c] - b.rgba[i + c]));
+    d.largest = std::max(d.largest, pixel);
+    d.pixels += pixel > 0 ? 1 : 0;
+  }
+  return d;
+}
+
+// A target drawn in bands (render_budget.h) has the pixels of the same target in one band,
+// within rounding: each band draws the same vertices through a viewport moved by the band, and
+// only a position's rounding to the rasteriser's 1/256 px grid can differ. A vertex that rounds
+// differently moves an edge by one grid step, so a sample near the edge may change sides: its
+// pixel changes by at most that sample's weight, 1/(msaa · f²), of the largest contrast (255
+// levels): kOneSampleLevels. Anti-aliased strokes, whose coverage falls to 0 at their fringe,
+// change far less (1 level here). Such vertices are few, so few pixels change:
+// kRoundingShare, 0.1 % (0.02 % measured at both factors). A seam at a band's edge would
+// change a whole row. The bands here are 1 MiB: many bands, a last band shorter than the
+// others (the target's rows are no multiple of the band's), with supersampling (the band's
+// rows a multiple of the factor) and without.
+TEST(Render, BandsGiveThePixelsOfOneBandWithinRounding) {
+  constexpr double kRoundingShare = 0.001;
+  Renderer& renderer = RendererFor(Backend::kOsmesa);
+  Figure figure = figure::DemoFigure(2.0, 1.7, 150.0);  // 300 × 255 px
+  // A thick line across the page, clipped to a box over several bands: the clip moves with
+  // each band.
+  figure::Polyline clipped;
+  clipped.points = {Point(10.0, 10.0, 0.0), Point(134.0, 112.0, 0.0)};
+  clipped.stroke = {kInk, 6.0, {}, 0.0};
+  clipped.clip = figure::Rect{30.0, 25.0, 80.0, 60.0};
+  figure.items.emplace_back(clipped);
+  for (int supersample : {1, 3}) {
+    RenderOptions bands, one;
+    bands.supersample = one.supersample = supersample;
+    bands.band_mib = 1;
+    one.band_mib = 1024;
+    const int kOneSampleLevels =
+        static_cast<int>(std::ceil(255.0 / (bands.msaa_samples * supersample * supersample)));
+    const RenderPlan plan = PlanRender(figure, bands);
+    ASSERT_GT(plan.Layout(bands.msaa_samples).bands(), 2) << supersample;
+    ASSERT_NE(plan.page.height * supersample % plan.band_rows, 0) << supersample;
+    ASSERT_EQ(PlanRender(figure, one).Layout(one.msaa_samples).bands(), 1);
+    const Image banded = renderer.Render(figure, bands);
+    const Image whole = renderer.Render(figure, one);
+    ASSERT_EQ(banded.width, whole.width);
+    ASSERT_EQ(banded.height, whole.height);
+    const ImageDifference d = Difference(banded, whole);
+    EXPECT_LE(d.largest, kOneSampleLevels) << supersample;
+    EXPECT_LE(static_cast<double>(d.pixels),
+              kRoundingShare * static_cast<double>(whole.width * whole.height))
+        << supersample;
+    EXPECT_TRUE(renderer.Render(figure, bands) == banded) << supersample;  // deterministic
+  }
 }
 
 TEST(Render, StaticLayerPromisesAreChecked) {
