@@ -47,15 +47,30 @@ ItemPainter::ItemPainter(const GlApi& gl, const figure::FontSet& fonts)
       text_(gl, "text_vertex.glsl", "", "text_fragment.glsl"),
       vertex_array_(MakeVertexArray(gl)) {}
 
+std::size_t ItemPainter::Upload(DrawList& list, GLenum target, const void* data,
+                                std::size_t bytes) const {
+  list.pool_ = &pool_;
+  GlName buffer;
+  if (pool_.empty()) {
+    buffer = MakeBuffer(gl_);
+  } else {
+    buffer = std::move(pool_.back());
+    pool_.pop_back();
+  }
+  // The element array binding is the vertex array's state.
+  if (target == GL_ELEMENT_ARRAY_BUFFER) gl_.BindVertexArray(vertex_array_.get());
+  gl_.BindBuffer(target, buffer.get());
+  gl_.BufferData(target, static_cast<GLsizeiptr>(bytes), data, GL_STREAM_DRAW);
+  list.buffers_.push_back(std::move(buffer));
+  return list.buffers_.size() - 1;
+}
+
 DrawList::Command& ItemPainter::Add(DrawList& list, const std::vector<float>& vertices,
                                     std::initializer_list<int> attribute_sizes) const {
-  GlName buffer = MakeBuffer(gl_);
-  gl_.BindBuffer(GL_ARRAY_BUFFER, buffer.get());
-  gl_.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(float)),
-                 vertices.data(), GL_STATIC_DRAW);
-  list.buffers_.push_back(std::move(buffer));
+  const std::size_t buffer =
+      Upload(list, GL_ARRAY_BUFFER, vertices.data(), vertices.size() * sizeof(float));
   DrawList::Command& command = list.commands_.emplace_back();
-  command.buffer = list.buffers_.size() - 1;
+  command.buffer = buffer;
   command.attributes = attribute_sizes;
   return command;
 }
@@ -97,14 +112,8 @@ void ItemPainter::Scissor(const std::optional<figure::Rect>& clip, double px_per
 void ItemPainter::AddTriangles(DrawList& list, const TriangleMesh& triangles, const Rgba& fill,
                                const figure::Shading& shading) const {
   if (triangles.indices.empty()) return;
-  GlName indices = MakeBuffer(gl_);
-  gl_.BindVertexArray(vertex_array_.get());  // the element array binding is the array's state
-  gl_.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, indices.get());
-  gl_.BufferData(GL_ELEMENT_ARRAY_BUFFER,
-                 static_cast<GLsizeiptr>(triangles.indices.size() * sizeof(std::uint32_t)),
-                 triangles.indices.data(), GL_STATIC_DRAW);
-  list.buffers_.push_back(std::move(indices));
-  const std::size_t index_buffer = list.buffers_.size() - 1;
+  const std::size_t index_buffer = Upload(list, GL_ELEMENT_ARRAY_BUFFER, triangles.indices.data(),
+                                          triangles.indices.size() * sizeof(std::uint32_t));
   DrawList::Command& c = Add(list, triangles.vertices, {3, 3});
   c.program = &mesh_;
   c.indices = index_buffer;
@@ -144,12 +153,8 @@ void ItemPainter::AddInParts(DrawList& list, const std::vector<float>& stream, i
                              const std::optional<figure::Rect>& clip, const figure::Figure& figure,
                              double px_per_pt) {
   if (stream.empty()) return;
-  GlName buffer = MakeBuffer(gl_);
-  gl_.BindBuffer(GL_ARRAY_BUFFER, buffer.get());
-  gl_.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(stream.size() * sizeof(float)),
-                 stream.data(), GL_STATIC_DRAW);
-  list.buffers_.push_back(std::move(buffer));
-  const std::size_t index = list.buffers_.size() - 1;
+  const std::size_t index =
+      Upload(list, GL_ARRAY_BUFFER, stream.data(), stream.size() * sizeof(float));
   const auto count = static_cast<GLsizei>(stream.size() / static_cast<std::size_t>(stride));
   const Occlusion occlusion = OcclusionIn(figure, view);
   if (!occlusion.any) {

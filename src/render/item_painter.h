@@ -23,6 +23,7 @@
 #include <functional>
 #include <initializer_list>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "figure/figure.h"
@@ -48,12 +49,24 @@ struct Band {
 
 class ItemPainter;
 
-// Recorded draws of items (ItemPainter::Record).
+// Recorded draws of items (ItemPainter::Record). Its buffers go back to the painter's pool
+// when it is destroyed (an animation's next frame uploads into them again).
 class DrawList {
  public:
   DrawList() = default;
-  DrawList(DrawList&&) = default;
-  DrawList& operator=(DrawList&&) = default;
+  DrawList(DrawList&& other) noexcept { *this = std::move(other); }
+  DrawList& operator=(DrawList&& other) noexcept {
+    std::swap(commands_, other.commands_);
+    std::swap(buffers_, other.buffers_);
+    std::swap(atlas_, other.atlas_);
+    std::swap(px_per_pt_, other.px_per_pt_);
+    std::swap(pool_, other.pool_);
+    return *this;
+  }
+  ~DrawList() {
+    if (pool_ != nullptr)
+      for (GlName& buffer : buffers_) pool_->push_back(std::move(buffer));
+  }
 
  private:
   friend class ItemPainter;
@@ -75,6 +88,7 @@ class DrawList {
   std::vector<GlName> buffers_;
   GlName atlas_;  // glyph coverage (texture unit 1 while replaying); none without text
   double px_per_pt_ = 1.0;
+  std::vector<GlName>* pool_ = nullptr;  // the recording painter's
 };
 
 class ItemPainter {
@@ -110,6 +124,8 @@ class ItemPainter {
   void Replay(const DrawList& list, const Band& band) const;
 
  private:
+  // A buffer of `list` (from the pool, else new) holding `data` as `target`; its index.
+  std::size_t Upload(DrawList& list, GLenum target, const void* data, std::size_t bytes) const;
   // A new command of `list` drawing `vertices` (uploaded now) of the given attribute sizes.
   DrawList::Command& Add(DrawList& list, const std::vector<float>& vertices,
                          std::initializer_list<int> attribute_sizes) const;
@@ -147,6 +163,7 @@ class ItemPainter {
   const figure::FontSet& fonts_;
   Program line_, marker_, mesh_, text_;
   GlName vertex_array_;
+  mutable std::vector<GlName> pool_;  // buffers of destroyed lists
   int target_width_ = 0;
   int target_height_ = 0;
   int stencil_ref_ = 0;

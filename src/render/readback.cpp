@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
-#include <vector>
 
 namespace gyrophase::render {
 
@@ -38,26 +37,29 @@ void SampleResolver::Resolve(const Framebuffers& buffers, const PixelRect& r) co
 void ReadBack(const GlApi& gl, const Framebuffers& buffers, int row0, int rows,
               figure::Image& image) {
   const std::size_t row = 4 * static_cast<std::size_t>(image.width);
-  std::vector<std::uint8_t> band(row * static_cast<std::size_t>(rows));
+  // The band's rows of the image, read in GL order (bottom-up), then flipped in place (no
+  // second band-sized buffer).
+  std::uint8_t* band =
+      image.rgba.data() + row * static_cast<std::size_t>(image.height - row0 - rows);
   gl.BindFramebuffer(GL_READ_FRAMEBUFFER,
                      buffers.factor() > 1 ? buffers.reduced.get() : buffers.resolved.get());
   gl.ReadBuffer(GL_COLOR_ATTACHMENT0);
   gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
-  gl.ReadPixels(0, 0, image.width, rows, GL_RGBA, GL_UNSIGNED_BYTE, band.data());
+  gl.ReadPixels(0, 0, image.width, rows, GL_RGBA, GL_UNSIGNED_BYTE, band);
   gl.Check("reading the pixels back");
+  for (int y = 0, z = rows - 1; y < z; ++y, --z)
+    std::swap_ranges(band + row * static_cast<std::size_t>(y),
+                     band + row * static_cast<std::size_t>(y + 1),
+                     band + row * static_cast<std::size_t>(z));
   // The framebuffer holds premultiplied colour; images hold straight alpha.
-  for (std::size_t i = 0; i < band.size(); i += 4) {
+  const std::size_t size = row * static_cast<std::size_t>(rows);
+  for (std::size_t i = 0; i < size; i += 4) {
     const unsigned alpha = band[i + 3];
     if (alpha == 255 || alpha == 0) continue;
     for (std::size_t c = 0; c < 3; ++c) {
       band[i + c] =
           static_cast<std::uint8_t>(std::min(255u, (band[i + c] * 255u + alpha / 2) / alpha));
     }
-  }
-  // GL rows run bottom-up; images top-down.
-  for (int y = 0; y < rows; ++y) {
-    const auto to = static_cast<std::size_t>(image.height - 1 - (row0 + y));
-    std::copy_n(band.data() + row * static_cast<std::size_t>(y), row, image.rgba.data() + row * to);
   }
 }
 

@@ -97,7 +97,7 @@ int BandRows(PixelSize page, int samples, int factor, std::size_t band_mib);
 //   B · (8 · samples · p + 4) + 4 · (occluder ? T : 1) + 4 · B / f² · (f > 1 ? 2 : 1) + 4 · P
 // (per band pixel: 4 + 4 bytes of colour and depth-stencil per sample and pair, the resolved
 // colour; the occluder depth; per band page pixel the down-sampled colour when supersampling
-// and the read-back rows; the image).
+// and the GL's read-back staging; the image).
 std::size_t FramebufferBytes(const FramebufferLayout& layout);
 
 // Thinnest stroke of the figure in page pixels (width_pt · dpi / 72), over the strokes that
