@@ -99,6 +99,8 @@ FigureOutput::FigureOutput(const std::string& target, const FigureRequest& reque
     overlay_.emplace(target + "_tex");
   }
   if (layout_report_) RequireDistinctOutputs({{"-o", target}, {"--layout-report", layout_report_}});
+  if (!vector::VectorFormatOfFile(target))
+    renderer_ = std::make_unique<render::RendererInBackground>(request.backend);
 }
 
 std::string FigureOutput::Written() const {
@@ -134,9 +136,7 @@ void FigureOutput::Write(const figure::Figure& figure, const std::vector<io::Png
           figure, fonts, std::filesystem::path(file_.Target()).filename().string(),
           metadata.creator));
   } else {
-    const auto context = render::MakeContext(request_.backend);
-    render::Renderer renderer(*context);
-    const figure::Image image = renderer.Render(figure, RenderOptionsOf(request_));
+    const figure::Image image = renderer_->Get().Render(figure, RenderOptionsOf(request_));
     const std::vector<std::uint8_t> png = io::EncodePng(image, text, request_.dpi);
     bytes.assign(reinterpret_cast<const char*>(png.data()), png.size());
   }

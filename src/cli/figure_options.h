@@ -18,6 +18,7 @@
 
 #include <CLI/CLI.hpp>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -27,6 +28,7 @@
 #include "io/png.h"
 #include "model/scene.h"
 #include "pipeline/figure_request.h"
+#include "render/renderer_in_background.h"
 
 namespace gyrophase::cli {
 
@@ -77,6 +79,8 @@ class FigureOutput {
  private:
   const FigureRequest& request_;
   AtomicFile file_;
+  // A raster target's renderer, made while the command computes the figure.
+  std::unique_ptr<render::RendererInBackground> renderer_;
   std::optional<AtomicFile> overlay_;  // FILE.pdf_tex with --text latex
   std::optional<std::string> layout_report_;
 };

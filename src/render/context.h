@@ -48,6 +48,9 @@ class RenderContext {
   virtual void* GetProcAddress(const char* name) const = 0;
   // Makes this context current on the calling thread (contexts are current once made).
   virtual void MakeCurrent() = 0;
+  // Makes no context current on the calling thread, so that another thread may make this one
+  // current (render/renderer_in_background.h).
+  virtual void ReleaseCurrent() = 0;
 };
 
 // Sets LP_NATIVE_VECTOR_WIDTH=128 unless the environment already has it; returns its value.

@@ -87,6 +87,9 @@ class EglContext final : public RenderContext {
       Fail("eglMakeCurrent without a surface failed");
     }
   }
+  void ReleaseCurrent() override {
+    make_current_(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+  }
 
  private:
   template <typename Function>

@@ -54,6 +54,7 @@ class OsmesaContext final : public RenderContext {
       throw BackendUnavailable("OSMesaMakeCurrent failed");
     }
   }
+  void ReleaseCurrent() override { make_current_(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0); }
 
  private:
   template <typename Function>

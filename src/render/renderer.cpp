@@ -1,8 +1,11 @@
 #include "render/renderer.h"
 
+#include <sys/mman.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 
 #include "figure/layout_audit.h"
 #include "render/framebuffers.h"
@@ -18,6 +21,18 @@ using Clock = std::chrono::steady_clock;
 
 double Seconds(Clock::time_point from, Clock::time_point to) {
   return std::chrono::duration<double>(to - from).count();
+}
+
+// Asks the kernel to back the 2 MiB-aligned part of a buffer not yet touched with transparent
+// huge pages (where it allows them on request, "madvise" mode): one page fault per 2 MiB
+// instead of per 4 kB, the cost of a large image's first touch (a 2048² image: 4096 faults,
+// about 40 ms on a virtual machine). Advice only: elsewhere it changes nothing.
+void AdviseHugePages(void* data, std::size_t bytes) {
+  constexpr std::uintptr_t kHuge = std::uintptr_t{2} << 20;
+  const auto start = reinterpret_cast<std::uintptr_t>(data);
+  const std::uintptr_t begin = (start + kHuge - 1) & ~(kHuge - 1);
+  const std::uintptr_t end = (start + bytes) & ~(kHuge - 1);
+  if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
 }
 
 // Where the items after the static layer draw, in target pixels: per item, the union of its
@@ -167,8 +182,11 @@ figure::Image Renderer::Render(const figure::Figure& figure, const RenderOptions
   figure::Image image;
   image.width = page.width;
   image.height = page.height;
-  image.rgba.resize(4 * static_cast<std::size_t>(page.width) *
-                    static_cast<std::size_t>(page.height));
+  const std::size_t image_bytes =
+      4 * static_cast<std::size_t>(page.width) * static_cast<std::size_t>(page.height);
+  image.rgba.reserve(image_bytes);
+  AdviseHugePages(image.rgba.data(), image_bytes);
+  image.rgba.resize(image_bytes);
   double draw_s = 0.0, readback_s = 0.0;
   Clock::time_point mark = start;
   const auto lap = [&mark](double& into) {

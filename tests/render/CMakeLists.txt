@@ -2,3 +2,5 @@ gyrophase_add_test(test_render SOURCES render_test.cpp
   LIBS gyrophase_render gyrophase_io)
 gyrophase_add_test(test_render_budget SOURCES render_budget_test.cpp
   LIBS gyrophase_render)
+gyrophase_add_test(test_renderer_in_background SOURCES renderer_in_background_test.cpp
+  LIBS gyrophase_render)

@@ -1,0 +1,34 @@
+#include "render/renderer_in_background.h"
+
+#include <utility>
+
+namespace gyrophase::render {
+
+RendererInBackground::RendererInBackground(Backend backend) {
+  PinLlvmpipeCodePath();  // setenv here, not beside this thread's other work
+  future_ = std::async(std::launch::async, [backend] {
+    Made made;
+    made.context = MakeContext(backend);
+    made.renderer = std::make_unique<Renderer>(*made.context);
+    made.context->ReleaseCurrent();
+    return made;
+  });
+}
+
+RendererInBackground::~RendererInBackground() {
+  try {
+    if (future_.valid()) made_ = future_.get();
+    if (made_.context) made_.context->MakeCurrent();
+  } catch (...) {  // the worker's failure was the caller's to see through Get()
+  }
+  made_.renderer.reset();  // its GL objects, with its context current
+  made_.context.reset();
+}
+
+Renderer& RendererInBackground::Get() {
+  if (future_.valid()) made_ = future_.get();
+  made_.context->MakeCurrent();
+  return *made_.renderer;
+}
+
+}  // namespace gyrophase::render
