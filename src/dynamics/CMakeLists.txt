@@ -1,8 +1,10 @@
 # Dynamics: the averaged equations (docs/model.md §3) in vector form, a RAII wrapper of SUNDIALS
-# CVODE, time histories with events. Only cvode_integrator.cpp includes SUNDIALS headers.
+# CVODE, time histories with events. Only cvode_integrator.cpp and serial_vector_ops.cpp include
+# SUNDIALS headers.
 add_library(gyrophase_dynamics STATIC
   averaged_equations.cpp
   cvode_integrator.cpp
+  serial_vector_ops.cpp
   simulation.cpp
   stationary_regime.cpp
   full_rotor.cpp

@@ -15,6 +15,8 @@
 #include <sstream>
 #include <type_traits>
 
+#include "dynamics/serial_vector_ops.h"
+
 namespace gyrophase {
 
 static_assert(std::is_same_v<sunrealtype, double>, "gyrophase needs double-precision SUNDIALS");
@@ -160,6 +162,7 @@ CvodeIntegrator::CvodeIntegrator(OdeRightHandSide f, double t0, const std::vecto
   m.dky.reset(N_VNew_Serial(n, context));
   if (!m.y || !m.atol || !m.dky) throw CvodeError("SUNDIALS N_VNew_Serial failed", CV_MEM_FAIL);
   std::copy(y0.begin(), y0.end(), N_VGetArrayPointer(m.y.get()));
+  InstallDirectSerialOps(m.y.get());  // before CVodeInit: its clones copy the table
   std::copy(options.atol.begin(), options.atol.end(), N_VGetArrayPointer(m.atol.get()));
 
   const bool bdf = options.method == MultistepMethod::kBdf;

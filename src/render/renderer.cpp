@@ -203,6 +203,9 @@ figure::Image Renderer::Render(const figure::Figure& figure, const RenderOptions
       const Band band{y0, r.buffers.band_rows()};
       gl.BindFramebuffer(GL_FRAMEBUFFER, r.buffers.msaa.framebuffer.get());
       gl.Viewport(0, 0, width, band.rows);
+      // The down-sampling of the band before left its source on unit 0.
+      gl.ActiveTexture(GL_TEXTURE0);
+      gl.BindTexture(GL_TEXTURE_2D, r.buffers.occluder_depth.get());
       r.ClearBand(figure);
       r.painter.Replay(items, band);
       gl.Check("drawing the figure");

@@ -1,5 +1,6 @@
 #include "render/renderer_in_background.h"
 
+#include <exception>
 #include <utility>
 
 namespace gyrophase::render {
@@ -26,7 +27,14 @@ RendererInBackground::~RendererInBackground() {
 }
 
 Renderer& RendererInBackground::Get() {
-  if (future_.valid()) made_ = future_.get();
+  if (future_.valid()) {
+    try {
+      made_ = future_.get();
+    } catch (...) {
+      failure_ = std::current_exception();
+    }
+  }
+  if (failure_) std::rethrow_exception(failure_);  // on every call, not just the first
   made_.context->MakeCurrent();
   return *made_.renderer;
 }

@@ -8,6 +8,7 @@
 // context; Get() waits for it and makes the context current on the calling thread, where the
 // Renderer is then used and destroyed.
 
+#include <exception>
 #include <future>
 #include <memory>
 
@@ -27,7 +28,8 @@ class RendererInBackground {
   RendererInBackground& operator=(const RendererInBackground&) = delete;
 
   // Waits for the worker and makes the context current on the calling thread; rethrows what
-  // the worker threw (BackendUnavailable, std::runtime_error with a shader log).
+  // the worker threw (BackendUnavailable, std::runtime_error with a shader log), at every
+  // call.
   Renderer& Get();
 
  private:
@@ -37,6 +39,7 @@ class RendererInBackground {
   };
   std::future<Made> future_;
   Made made_;
+  std::exception_ptr failure_;  // what the worker threw
 };
 
 }  // namespace gyrophase::render

@@ -340,6 +340,24 @@ TEST(Render, BandsGiveThePixelsOfOneBandWithinRounding) {
   clipped.stroke = {kInk, 6.0, {}, 0.0};
   clipped.clip = figure::Rect{30.0, 25.0, 80.0, 60.0};
   figure.items.emplace_back(clipped);
+  // An opaque plane through the view (a mesh: the occluder depth) and a line through it, drawn
+  // in front and behind in two styles: the occluder is looked up in every band.
+  figure::Mesh plane;
+  plane.positions = {Point(-2.0, -2.0, 0.0), Point(2.0, -2.0, 0.0), Point(2.0, 2.0, 0.0),
+                     Point(-2.0, 2.0, 0.0)};
+  plane.normals.assign(4, Point(0.0, 0.0, 1.0));
+  plane.triangles = {{0, 1, 2}, {0, 2, 3}};
+  plane.fill = figure::Rgb8(200, 210, 230);
+  figure.items.emplace_back(plane);
+  figure::Polyline through;
+  for (int k = 0; k <= 40; ++k) {
+    const double s = -1.5 + 3.0 * k / 40.0;
+    through.points.push_back(Point(s, 0.3 * s, 0.8 * s));
+  }
+  through.view = 0;
+  through.stroke = {kInk, 2.0, {}, 0.0};
+  through.behind = figure::Stroke{figure::Rgb8(200, 30, 30), 2.0, {3.0, 2.0}, 0.0};
+  figure.items.emplace_back(through);
   for (int supersample : {1, 3}) {
     RenderOptions bands, one;
     bands.supersample = one.supersample = supersample;
@@ -348,6 +366,7 @@ TEST(Render, BandsGiveThePixelsOfOneBandWithinRounding) {
     const int kOneSampleLevels =
         static_cast<int>(std::ceil(255.0 / (bands.msaa_samples * supersample * supersample)));
     const RenderPlan plan = PlanRender(figure, bands);
+    ASSERT_TRUE(plan.occluder);
     ASSERT_GT(plan.Layout(bands.msaa_samples).bands(), 2) << supersample;
     ASSERT_NE(plan.page.height * supersample % plan.band_rows, 0) << supersample;
     ASSERT_EQ(PlanRender(figure, one).Layout(one.msaa_samples).bands(), 1);

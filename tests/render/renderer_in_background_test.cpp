@@ -35,6 +35,7 @@ TEST(RendererInBackground, AFailureToStartIsThrownByGet) {
   {
     RendererInBackground failing(Backend::kOsmesa);
     EXPECT_THROW(failing.Get(), BackendUnavailable);
+    EXPECT_THROW(failing.Get(), BackendUnavailable);  // again, not a crash
   }
   {
     EXPECT_NO_THROW({ RendererInBackground failing_unused(Backend::kOsmesa); });

@@ -1,0 +1,25 @@
+#pragma once
+// Direct replacements for two of SUNDIALS' serial N_Vector operations, the ones CVODE's Adams
+// steps spend most of their vector time in on this project's 6-component systems: the linear
+// sum z = a·x + b·y (the predictor's q(q+1)/2 sums of the Nordsieck history) and the
+// weighted RMS norm (every error test and iteration). N_Vector_Serial reaches each through a
+// dispatch on the coefficients into small helpers; for 6 components the calls cost more than
+// the arithmetic. These do the same arithmetic in the same order with the same case analysis
+// (a = b = 1, a = 1 and b = -1, a = ±1, b = ±1, a = b, a = -b, else), so every result is
+// bit-identical to the serial library's (tests/dynamics/serial_vector_ops_test.cpp): the
+// solver takes exactly the same steps, faster (10⁴ nutation periods: 2.9 s -> 1.9 s).
+
+#include <sundials/sundials_nvector.h>
+
+namespace gyrophase {
+
+// Installs the two operations in a serial vector's operation table. CVODE clones its
+// vectors from the one given to CVodeInit, and a clone copies the table, so installing them
+// in that vector before CVodeInit covers all of CVODE's vectors.
+void InstallDirectSerialOps(N_Vector serial);
+
+// The operations themselves (for tests).
+void DirectLinearSum(sunrealtype a, N_Vector x, sunrealtype b, N_Vector y, N_Vector z);
+sunrealtype DirectWrmsNorm(N_Vector x, N_Vector w);
+
+}  // namespace gyrophase

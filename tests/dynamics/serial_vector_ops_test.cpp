@@ -1,0 +1,88 @@
+// The direct serial vector operations (dynamics/serial_vector_ops.h) against SUNDIALS' own
+// serial ones, the oracle: every result bit for bit the same, for every case of the
+// coefficients the serial library tells apart (±1, a = b, a = -b, else), with z a third vector
+// or an alias of x or y, and for 6 components (this project's systems) and 13.
+#include "dynamics/serial_vector_ops.h"
+
+#include <gtest/gtest.h>
+#include <nvector/nvector_serial.h>
+
+#include <cstring>
+#include <random>
+#include <vector>
+
+namespace gyrophase {
+namespace {
+
+class SerialVectors : public testing::TestWithParam<int> {
+ protected:
+  void SetUp() override { ASSERT_EQ(SUNContext_Create(nullptr, &context_), 0); }
+  void TearDown() override {
+    for (N_Vector v : vectors_) N_VDestroy(v);
+    SUNContext_Free(&context_);
+  }
+  N_Vector Random(std::mt19937_64& rng) {
+    N_Vector v = N_VNew_Serial(GetParam(), context_);
+    vectors_.push_back(v);
+    std::uniform_real_distribution<double> u(-3.0, 3.0);
+    for (int i = 0; i < GetParam(); ++i) NV_Ith_S(v, i) = u(rng);
+    return v;
+  }
+  N_Vector CopyOf(N_Vector from) {
+    N_Vector v = N_VClone(from);
+    vectors_.push_back(v);
+    N_VScale_Serial(1.0, from, v);
+    return v;
+  }
+  bool SameBits(N_Vector a, N_Vector b) const {
+    return std::memcmp(NV_DATA_S(a), NV_DATA_S(b), sizeof(double) * GetParam()) == 0;
+  }
+  SUNContext context_ = nullptr;
+  std::vector<N_Vector> vectors_;
+};
+
+TEST_P(SerialVectors, LinearSumIsTheSerialLibrarysBitForBit) {
+  std::mt19937_64 rng(20261224);
+  const double r = 0.7390851332151607;
+  const std::vector<double> coefficients = {1.0, -1.0, 0.0, 0.5, -0.5, r, -r, 2.75, 1e-300};
+  for (double a : coefficients)
+    for (double b : coefficients)
+      for (int alias = 0; alias < 3; ++alias) {  // z separate, z = x, z = y
+        N_Vector x = Random(rng), y = Random(rng);
+        N_Vector x2 = CopyOf(x), y2 = CopyOf(y);
+        N_Vector z = alias == 1 ? x : alias == 2 ? y : Random(rng);
+        N_Vector z2 = alias == 1 ? x2 : alias == 2 ? y2 : CopyOf(z);
+        N_VLinearSum_Serial(a, x, b, y, z);
+        DirectLinearSum(a, x2, b, y2, z2);
+        EXPECT_TRUE(SameBits(z, z2)) << "a " << a << " b " << b << " alias " << alias;
+      }
+}
+
+TEST_P(SerialVectors, WrmsNormIsTheSerialLibrarysBitForBit) {
+  std::mt19937_64 rng(7);
+  for (int trial = 0; trial < 200; ++trial) {
+    N_Vector x = Random(rng), w = Random(rng);
+    const double serial = N_VWrmsNorm_Serial(x, w), direct = DirectWrmsNorm(x, w);
+    EXPECT_EQ(std::memcmp(&serial, &direct, sizeof serial), 0) << serial << " " << direct;
+  }
+  N_Vector zero = Random(rng), w = Random(rng);
+  N_VConst_Serial(0.0, zero);
+  EXPECT_EQ(DirectWrmsNorm(zero, w), 0.0);
+  EXPECT_EQ(N_VWrmsNorm_Serial(zero, w), 0.0);
+}
+
+// CVODE makes its vectors by cloning the one it is given: the clones carry the operations.
+TEST_P(SerialVectors, ClonesCarryTheInstalledOperations) {
+  std::mt19937_64 rng(1);
+  N_Vector v = Random(rng);
+  InstallDirectSerialOps(v);
+  N_Vector clone = N_VClone(v);
+  vectors_.push_back(clone);
+  EXPECT_EQ(clone->ops->nvlinearsum, &DirectLinearSum);
+  EXPECT_EQ(clone->ops->nvwrmsnorm, &DirectWrmsNorm);
+}
+
+INSTANTIATE_TEST_SUITE_P(Lengths, SerialVectors, testing::Values(6, 13));
+
+}  // namespace
+}  // namespace gyrophase
