@@ -157,11 +157,9 @@ void CheckPage(const Parser& p, const FigureRequest& r) {
   const render::RenderOptions render = RenderOptionsOf(r);
   // At supersample 1, in bands, with an occluder over the whole target (the most a figure of
   // the page needs before its content is known).
-  const render::FramebufferLayout layout{
-      px,    render.msaa_samples,
-      1,     render::BandRows(px, render.msaa_samples, 1, render.band_mib),
-      false, true};
-  const double needed = static_cast<double>(render::FramebufferBytes(layout)) / kMiB;
+  const double needed =
+      static_cast<double>(render::FramebufferBytes(render::BandedLayout(px, render, 1, true))) /
+      kMiB;
   if (needed > static_cast<double>(r.max_framebuffer_mib)) {
     std::ostringstream problem, allowed;
     problem << "a figure of " << px.width << " x " << px.height << " px needs " << std::ceil(needed)

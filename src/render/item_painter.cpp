@@ -65,13 +65,20 @@ std::size_t ItemPainter::Upload(DrawList& list, GLenum target, const void* data,
   return list.buffers_.size() - 1;
 }
 
-DrawList::Command& ItemPainter::Add(DrawList& list, const std::vector<float>& vertices,
-                                    std::initializer_list<int> attribute_sizes) const {
-  const std::size_t buffer =
-      Upload(list, GL_ARRAY_BUFFER, vertices.data(), vertices.size() * sizeof(float));
+std::size_t ItemPainter::Upload(DrawList& list, const std::vector<float>& vertices) const {
+  return Upload(list, GL_ARRAY_BUFFER, vertices.data(), vertices.size() * sizeof(float));
+}
+
+DrawList::Command& ItemPainter::NewCommand(DrawList& list, const Program& program, GLenum mode,
+                                           std::size_t buffer,
+                                           std::initializer_list<int> attribute_sizes,
+                                           GLsizei count) const {
   DrawList::Command& command = list.commands_.emplace_back();
+  command.program = &program;
+  command.mode = mode;
   command.buffer = buffer;
   command.attributes = attribute_sizes;
+  command.count = count;
   return command;
 }
 
@@ -114,11 +121,9 @@ void ItemPainter::AddTriangles(DrawList& list, const TriangleMesh& triangles, co
   if (triangles.indices.empty()) return;
   const std::size_t index_buffer = Upload(list, GL_ELEMENT_ARRAY_BUFFER, triangles.indices.data(),
                                           triangles.indices.size() * sizeof(std::uint32_t));
-  DrawList::Command& c = Add(list, triangles.vertices, {3, 3});
-  c.program = &mesh_;
+  DrawList::Command& c = NewCommand(list, mesh_, GL_TRIANGLES, Upload(list, triangles.vertices),
+                                    {3, 3}, static_cast<GLsizei>(triangles.indices.size()));
   c.indices = index_buffer;
-  c.mode = GL_TRIANGLES;
-  c.count = static_cast<GLsizei>(triangles.indices.size());
   const Eigen::Vector3d light = shading.light_camera.normalized();
   c.state = [this, fill, light, shading] {
     SetColor(mesh_, "u_fill", fill);
@@ -153,8 +158,7 @@ void ItemPainter::AddInParts(DrawList& list, const std::vector<float>& stream, i
                              const std::optional<figure::Rect>& clip, const figure::Figure& figure,
                              double px_per_pt) {
   if (stream.empty()) return;
-  const std::size_t index =
-      Upload(list, GL_ARRAY_BUFFER, stream.data(), stream.size() * sizeof(float));
+  const std::size_t index = Upload(list, stream);
   const auto count = static_cast<GLsizei>(stream.size() / static_cast<std::size_t>(stride));
   const Occlusion occlusion = OcclusionIn(figure, view);
   if (!occlusion.any) {
@@ -171,14 +175,9 @@ void ItemPainter::AddPass(DrawList& list, const figure::Stroke& stroke, std::siz
                           const std::optional<figure::Rect>& clip, double scale) {
   const double width_px = stroke.width_pt * scale;
   if (width_px <= 0.0 || stroke.color.a <= 0.0) return;
-  DrawList::Command& c = list.commands_.emplace_back();
-  c.program = &line_;
+  DrawList::Command& c = NewCommand(list, line_, GL_LINE_STRIP_ADJACENCY, buffer, {4, 1}, count);
   c.occluder_depth = occluder_depth;
   c.part = part;
-  c.buffer = buffer;
-  c.attributes = {4, 1};
-  c.mode = GL_LINE_STRIP_ADJACENCY;
-  c.count = count;
   c.clip = clip;
   // Lines thinner than a pixel are drawn one pixel wide with proportionally less alpha.
   const double half = std::max(0.5, 0.5 * width_px);
@@ -189,18 +188,14 @@ void ItemPainter::AddPass(DrawList& list, const figure::Stroke& stroke, std::siz
   // marks what this stroke has drawn, with the next reference (the whole stencil cleared,
   // outside any clip, when the references would pass 255).
   const bool translucent = stroke.color.a < 1.0;
-  bool clear_stencil = false;
   int reference = 0;
   if (translucent) {
-    if (stencil_ref_ == 255) {
-      clear_stencil = true;
-      stencil_ref_ = 0;
-    }
+    c.clear_stencil = stencil_ref_ == 255;
+    if (c.clear_stencil) stencil_ref_ = 0;
     reference = ++stencil_ref_;
   }
   const Rgba color = stroke.color;
   const double dash_offset = stroke.dash_offset_pt * scale;
-  c.clear_stencil = clear_stencil;
   c.state = [this, half, width_px, color, dash, dashes, dash_offset, translucent, reference] {
     gl_.Uniform1f(line_.Uniform("u_line_half_width_px"), static_cast<float>(half));
     gl_.Uniform1f(line_.Uniform("u_quad_half_width_px"), static_cast<float>(half) + kAaFringePx);
@@ -224,14 +219,9 @@ void ItemPainter::AddPass(DrawList& list, const figure::MarkerStyle& style, std:
   const double radius = 0.5 * style.size_pt * scale;
   const double edge_half = 0.5 * style.edge_width_pt * scale;
   if (radius <= 0.0) return;
-  DrawList::Command& c = list.commands_.emplace_back();
-  c.program = &marker_;
+  DrawList::Command& c = NewCommand(list, marker_, GL_POINTS, buffer, {4, 1}, count);
   c.occluder_depth = occluder_depth;
   c.part = part;
-  c.buffer = buffer;
-  c.attributes = {4, 1};
-  c.mode = GL_POINTS;
-  c.count = count;
   c.clip = clip;
   c.state = [this, style, radius, edge_half] {
     gl_.Uniform1i(marker_.Uniform("u_shape"), static_cast<GLint>(style.shape));
@@ -312,10 +302,8 @@ void ItemPainter::Add(DrawList& list, const figure::Text& label, const TargetFra
     for (auto [cx, cy] : {std::pair{0, 0}, {1, 0}, {0, 1}, {1, 0}, {1, 1}, {0, 1}}) corner(cx, cy);
   }
   if (quads.empty()) return;
-  DrawList::Command& c = Add(list, quads, {4});
-  c.program = &text_;
-  c.mode = GL_TRIANGLES;
-  c.count = static_cast<GLsizei>(quads.size() / 4);
+  DrawList::Command& c = NewCommand(list, text_, GL_TRIANGLES, Upload(list, quads), {4},
+                                    static_cast<GLsizei>(quads.size() / 4));
   const Rgba color = label.color;
   c.state = [this, color] {
     gl_.Uniform1i(text_.Uniform("u_atlas"), 1);

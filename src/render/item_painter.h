@@ -126,9 +126,12 @@ class ItemPainter {
  private:
   // A buffer of `list` (from the pool, else new) holding `data` as `target`; its index.
   std::size_t Upload(DrawList& list, GLenum target, const void* data, std::size_t bytes) const;
-  // A new command of `list` drawing `vertices` (uploaded now) of the given attribute sizes.
-  DrawList::Command& Add(DrawList& list, const std::vector<float>& vertices,
-                         std::initializer_list<int> attribute_sizes) const;
+  std::size_t Upload(DrawList& list, const std::vector<float>& vertices) const;  // vertex array
+  // A new command of `list`: `count` vertices of `buffer` (its attributes of the given sizes,
+  // interleaved) drawn as `mode` by `program`; the rest of the command at its defaults.
+  DrawList::Command& NewCommand(DrawList& list, const Program& program, GLenum mode,
+                                std::size_t buffer, std::initializer_list<int> attribute_sizes,
+                                GLsizei count) const;
   void SetColor(const Program& program, const char* name, const figure::Rgba& color) const;
   void SetCommon(const Program& program, bool occluder_depth, Part part, const Band& band) const;
   void Scissor(const std::optional<figure::Rect>& clip, double px_per_pt, const Band& band) const;

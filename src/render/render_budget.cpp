@@ -48,14 +48,6 @@ bool HasMeshes(const figure::Figure& figure) {
   });
 }
 
-// One layer, in bands.
-FramebufferLayout BandedLayout(PixelSize size, const RenderOptions& options, int factor,
-                               bool occluder) {
-  return {size,   options.msaa_samples,
-          factor, BandRows(size, options.msaa_samples, factor, options.band_mib),
-          false,  occluder};
-}
-
 int ChooseSupersample(const figure::Figure& figure, const RenderOptions& options, PixelSize size,
                       bool occluder) {
   const std::size_t limit = LimitBytes(options);
@@ -99,6 +91,13 @@ std::string RenderOptions::Describe() const {
 PixelSize PagePixels(const figure::Page& page) {
   return {static_cast<int>(std::lround(page.width_in * page.dpi)),
           static_cast<int>(std::lround(page.height_in * page.dpi))};
+}
+
+FramebufferLayout BandedLayout(PixelSize page, const RenderOptions& options, int factor,
+                               bool occluder) {
+  return {page,   options.msaa_samples,
+          factor, BandRows(page, options.msaa_samples, factor, options.band_mib),
+          false,  occluder};
 }
 
 int BandRows(PixelSize page, int samples, int factor, std::size_t band_mib) {

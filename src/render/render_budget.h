@@ -92,6 +92,10 @@ struct FramebufferLayout {
 // each that fit, rounded down to a multiple of f, at least f.
 int BandRows(PixelSize page, int samples, int factor, std::size_t band_mib);
 
+// The layout of a render in one layer, in bands (BandRows), at `options`' samples and band size.
+FramebufferLayout BandedLayout(PixelSize page, const RenderOptions& options, int factor,
+                               bool occluder);
+
 // Framebuffer bytes of a layout. With W_t the target width, R the band rows, B = W_t · R the
 // band's target pixels, T the target's, P the page's, p = 2 with a static layer else 1:
 //   B · (8 · samples · p + 4) + 4 · (occluder ? T : 1) + 4 · B / f² · (f > 1 ? 2 : 1) + 4 · P

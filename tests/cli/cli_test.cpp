@@ -267,12 +267,6 @@ TEST(Provenance, EveryJsonOutputCarriesItsProvenance) {
   }
 }
 
-}  // namespace
-}  // namespace gyrophase::testing
-
-namespace gyrophase::testing {
-namespace {
-
 // A CSV output stays a plain table; FILE.csv.json beside it names its columns (in the CSV's
 // order, with units) and carries the provenance.
 TEST(CsvSidecar, SimulateAndSweepDescribeTheirColumns) {
@@ -306,12 +300,6 @@ TEST(CsvSidecar, SimulateAndSweepDescribeTheirColumns) {
   fs::remove_all(dir);
 }
 
-}  // namespace
-}  // namespace gyrophase::testing
-
-namespace gyrophase::testing {
-namespace {
-
 TEST(Verbosity, QuietSaysNothingButWritesTheOutputsVerboseAddsResources) {
   auto r = RunGyrophase("spinup -q");  // the default scene warns (bandwidth) without -q
   EXPECT_EQ(r.status, 0);
@@ -326,12 +314,6 @@ TEST(Verbosity, QuietSaysNothingButWritesTheOutputsVerboseAddsResources) {
   EXPECT_EQ(RunGyrophase("spinup -q --verbose").status, 2);
   EXPECT_EQ(RunGyrophase("spinup -q --strict").status, 3);  // the status still tells
 }
-
-}  // namespace
-}  // namespace gyrophase::testing
-
-namespace gyrophase::testing {
-namespace {
 
 // The text report names the units and says when [portrait] replaces the scene's physics (the
 // default scene's portrait is of its [portrait] coefficients: U ≈ 45 J, where simulate's U2 of
@@ -352,12 +334,6 @@ TEST(PortraitReport, SaysWhenPortraitOverridesReplaceThePhysicsAndGivesUnits) {
   EXPECT_EQ(r.output.find("Note: the scene's [portrait]"), std::string::npos) << r.output;
 }
 
-}  // namespace
-}  // namespace gyrophase::testing
-
-namespace gyrophase::testing {
-namespace {
-
 TEST(PortraitJson, PolylinesOnlyWithPointsAndPolesAsReIm) {
   auto r = RunGyrophase("portrait --json - 2>/dev/null");
   ASSERT_EQ(r.status, 0);
@@ -374,12 +350,6 @@ TEST(PortraitJson, PolylinesOnlyWithPointsAndPolesAsReIm) {
   const nlohmann::json& pole = j["closed_loop"]["x"]["poles"][0];
   EXPECT_TRUE(pole.contains("re") && pole.contains("im")) << pole;
 }
-
-}  // namespace
-}  // namespace gyrophase::testing
-
-namespace gyrophase::testing {
-namespace {
 
 // portrait --csv: the orbits long-format; each orbit's points on the unit sphere, s and t
 // increasing from 0, and the time average of h over the CSV's own t (trapezoids) equal to the

@@ -43,13 +43,6 @@ kind = "spinup"
 scene = "scenes/x.toml"
 )";
 
-std::string Slurp(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 class CheckTest : public ::testing::Test {
  protected:
   void SetUp() override {

@@ -102,10 +102,7 @@ TEST_F(CliTest, CheckExitStatusesWithTheRealRenderer) {
   EXPECT_EQ(update.status, 0) << update.output;
   EXPECT_EQ(RunGyrophase("check '" + manifest + "'").status, 0);
   // Another accepted hash only: the same render is now a mismatch, with a report.
-  std::ifstream in(manifest);
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string edited = text.str();
+  std::string edited = Slurp(manifest);
   const std::size_t at = edited.find("pixel_hashes = [\n  \"") + 20;
   edited.replace(at, 64, std::string(64, '0'));
   std::ofstream(manifest) << edited;
@@ -135,11 +132,7 @@ TEST_F(CliTest, CheckFailsWhenAFigureOptionChanges) {
   ASSERT_EQ(update.status, 0) << update.output;
   EXPECT_EQ(RunGyrophase("check '" + manifest + "'").status, 0);
   // Rewriting the manifest keeps its baselines; change the options in the rewritten text.
-  std::ifstream in(manifest);
-  std::stringstream text;
-  text << in.rdbuf();
-  in.close();
-  std::string edited = text.str();
+  std::string edited = Slurp(manifest);
   for (const auto& [from, to] : {std::pair<std::string, std::string>{"\"paper\"", "\"color\""},
                                  {"still = 2", "still = 3"}}) {
     const std::size_t at = edited.find(from);
@@ -195,12 +188,6 @@ TEST_F(CliTest, CompareOfCrossedSizesReportsDifferentSizes) {
   EXPECT_FALSE(std::filesystem::exists(dir_ / "diff.png"));
 }
 
-}  // namespace
-}  // namespace gyrophase::regress
-
-namespace gyrophase::regress {
-namespace {
-
 // --junit and --summary: the result as JUnit XML (well-formed, checked by xmllint; a testcase
 // per case) and as JSON, from a real check of the renderer golden set; a case that fails (its
 // accepted hash replaced in a copy of the manifest) is a <failure> with its metrics.
@@ -214,24 +201,21 @@ TEST(CheckReports, JUnitAndSummaryOfARealCheck) {
   if (std::system("command -v xmllint >/dev/null") == 0) {
     EXPECT_EQ(std::system(("xmllint --noout '" + junit + "'").c_str()), 0);
   }
-  std::ifstream x(junit);
-  const std::string xml((std::istreambuf_iterator<char>(x)), {});
+  const std::string xml = Slurp(junit);
   EXPECT_NE(xml.find("<testsuites name=\"gyrophase check\" tests=\"1\" failures=\"0\""),
             std::string::npos)
       << xml;
   EXPECT_NE(xml.find("<testcase classname=\"gyrophase.check.renderer\" name=\"demo\"/>"),
             std::string::npos)
       << xml;
-  std::ifstream j(summary);
-  const nlohmann::json s = nlohmann::json::parse(j);
+  const nlohmann::json s = nlohmann::json::parse(Slurp(summary));
   EXPECT_EQ(s["passed"], true);
   ASSERT_EQ(s["cases"].size(), 1u);
   EXPECT_EQ(s["cases"][0]["name"], "demo");
   EXPECT_EQ(s["cases"][0]["pixel_hash"].get<std::string>().size(), 64u);
 
   // A copy whose accepted hash is wrong: the case fails, and both files say so.
-  std::ifstream in(manifest);
-  std::string text((std::istreambuf_iterator<char>(in)), {});
+  const std::string text = Slurp(manifest);
   std::string bad = text;
   const std::string marker = "pixel_hashes = [\n  \"";
   for (std::size_t at = 0; (at = bad.find(marker, at)) != std::string::npos; ++at)
@@ -243,19 +227,11 @@ TEST(CheckReports, JUnitAndSummaryOfARealCheck) {
   r = RunGyrophase("check '" + (dir / "renderer.toml").string() + "' --junit '" + junit +
                    "' --summary '" + summary + "'");
   EXPECT_EQ(r.status, 1) << r.output;
-  std::ifstream x2(junit);
-  const std::string failed((std::istreambuf_iterator<char>(x2)), {});
+  const std::string failed = Slurp(junit);
   EXPECT_NE(failed.find("failures=\"1\""), std::string::npos) << failed;
   EXPECT_NE(failed.find("<failure type=\"mismatch\""), std::string::npos) << failed;
-  std::ifstream j2(summary);
-  EXPECT_EQ(nlohmann::json::parse(j2)["passed"], false);
+  EXPECT_EQ(nlohmann::json::parse(Slurp(summary))["passed"], false);
 }
-
-}  // namespace
-}  // namespace gyrophase::regress
-
-namespace gyrophase::regress {
-namespace {
 
 // The tolerance rule: an environment without a baseline passes a case whose image is within
 // the manifest's bounds of the nearest environment's golden image, and says so; outside them
@@ -263,8 +239,7 @@ namespace {
 TEST(CheckTolerance, ANewEnvironmentPassesWithinTheToleranceOfTheNearestGolden) {
   const std::filesystem::path dir = FreshDirectory("check-tolerance");
   const std::filesystem::path source = GYROPHASE_SOURCE_DIR "/tests/regress/golden";
-  std::ifstream in(source / "renderer.toml");
-  std::string text((std::istreambuf_iterator<char>(in)), {});
+  std::string text = Slurp(source / "renderer.toml");
   // The recorded environment becomes another one ("-elsewhere" in its key and its renderer):
   // this machine then has no baseline, and that environment is the nearest.
   const std::string key_marker = "[environments.\"";
@@ -283,8 +258,7 @@ TEST(CheckTolerance, ANewEnvironmentPassesWithinTheToleranceOfTheNearestGolden) 
   auto r = RunGyrophase("check '" + (dir / "set.toml").string() + "' --summary '" + summary + "'");
   EXPECT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("TOL   demo"), std::string::npos) << r.output;
-  std::ifstream s(summary);
-  const nlohmann::json j = nlohmann::json::parse(s);
+  const nlohmann::json j = nlohmann::json::parse(Slurp(summary));
   EXPECT_EQ(j["cases"][0]["status"], "within tolerance");
   EXPECT_EQ(j["cases"][0]["rule"], "tolerance");
 
@@ -295,12 +269,6 @@ TEST(CheckTolerance, ANewEnvironmentPassesWithinTheToleranceOfTheNearestGolden) 
   EXPECT_EQ(r.status, 1) << r.output;
   EXPECT_NE(r.output.find("NEW   demo"), std::string::npos) << r.output;
 }
-
-}  // namespace
-}  // namespace gyrophase::regress
-
-namespace gyrophase::regress {
-namespace {
 
 TEST(HashJson, HashesAndTheComparisonAsJson) {
   const std::filesystem::path dir = FreshDirectory("hash-json");

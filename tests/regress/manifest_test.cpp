@@ -154,12 +154,6 @@ TEST(Manifest, ReadingAMissingFileIsAnInputError) {
   EXPECT_THROW(ReadManifest("/nonexistent/set.toml"), InputError);
 }
 
-}  // namespace
-}  // namespace gyrophase::regress
-
-namespace gyrophase::regress {
-namespace {
-
 TEST(Manifest, ToleranceRulesParseAndRoundTrip) {
   const std::string text =
       "version = 1\n"
@@ -185,12 +179,6 @@ TEST(Manifest, ToleranceRulesParseAndRoundTrip) {
     EXPECT_THROW(ParseManifest(std::string("version = 1\n") + bad + "\n", "s.toml"), InputError)
         << bad;
 }
-
-}  // namespace
-}  // namespace gyrophase::regress
-
-namespace gyrophase::regress {
-namespace {
 
 // --update edits the manifest's text: its comments, blank lines and order stay; only the
 // environment's table and baselines change, and the result reads back as the update.

@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -55,6 +56,14 @@ inline std::filesystem::path FreshDirectory(const std::string& name) {
   std::filesystem::create_directories(dir);
   RemoveTestDirectories::List().push_back(dir);
   return dir;
+}
+
+// The bytes of a file ("" when it cannot be read).
+inline std::string Slurp(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
 }
 
 }  // namespace gyrophase::regress::testing
