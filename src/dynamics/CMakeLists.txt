@@ -5,6 +5,7 @@ add_library(gyrophase_dynamics STATIC
   averaged_equations.cpp
   cvode_integrator.cpp
   serial_vector_ops.cpp
+  verner_9_8.cpp
   simulation.cpp
   stationary_regime.cpp
   full_rotor.cpp

@@ -21,5 +21,9 @@ void InstallDirectSerialOps(N_Vector serial);
 // The operations themselves (for tests).
 void DirectLinearSum(sunrealtype a, N_Vector x, sunrealtype b, N_Vector y, N_Vector z);
 sunrealtype DirectWrmsNorm(N_Vector x, N_Vector w);
+// z = Σ c_i X_i, bit-identical to N_VLinearCombination_Serial (ARKODE's stages and solutions,
+// CVODE's interpolation): 6 components summed in registers, the library's own routine where
+// z is one of X_1, X_2, ... (its loops then read partial sums).
+int DirectLinearCombination(int nvec, sunrealtype* c, N_Vector* X, N_Vector z);
 
 }  // namespace gyrophase

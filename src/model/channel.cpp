@@ -28,6 +28,23 @@ std::complex<double> Channel::W(std::complex<double> p) const {
   return parameters_.gain * numerator_(p) / characteristic_(p);
 }
 
+std::complex<double> Channel::W(double omega) const {
+  const std::complex<double> n = numerator_.AtImaginary(omega);
+  const std::complex<double> d = characteristic_.AtImaginary(omega);
+  // Smith's division n / d: no overflow of |d|² for large Ω.
+  double re = 0.0, im = 0.0;
+  if (std::abs(d.real()) >= std::abs(d.imag())) {
+    const double r = d.imag() / d.real(), den = d.real() + d.imag() * r;
+    re = (n.real() + n.imag() * r) / den;
+    im = (n.imag() - n.real() * r) / den;
+  } else {
+    const double r = d.real() / d.imag(), den = d.real() * r + d.imag();
+    re = (n.real() * r + n.imag()) / den;
+    im = (n.imag() * r - n.real()) / den;
+  }
+  return {parameters_.gain * re, parameters_.gain * im};
+}
+
 bool Channel::SameDynamics(const Channel& other) const {
   return numerator_ == other.numerator_ && characteristic_ == other.characteristic_;
 }

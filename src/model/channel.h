@@ -38,7 +38,9 @@ class Channel {
 
   std::complex<double> V(std::complex<double> p) const;
   std::complex<double> W(std::complex<double> p) const;
-  std::complex<double> W(double omega) const { return W(std::complex<double>(0.0, omega)); }
+  // W(jΩ) on the imaginary axis: the same value as W(p) at p = jΩ to rounding, with real
+  // arithmetic only (Polynomial::AtImaginary and Smith's division).
+  std::complex<double> W(double omega) const;
 
   // Same closed-loop dynamics (numerator and characteristic polynomials), gains aside.
   bool SameDynamics(const Channel& other) const;

@@ -5,5 +5,5 @@ gyrophase_add_test(test_dynamics
           trajectory_output_test.cpp portrait_cross_test.cpp portrait_motion_test.cpp
           bounded_work_test.cpp full_rotor_test.cpp validation_test.cpp
   LIBS gyrophase_dynamics gyrophase_pipeline gyrophase_io)
-gyrophase_add_test(test_serial_vector_ops SOURCES serial_vector_ops_test.cpp
+gyrophase_add_test(test_serial_vector_ops SOURCES serial_vector_ops_test.cpp verner_9_8_test.cpp
   LIBS gyrophase_dynamics SUNDIALS::nvecserial)

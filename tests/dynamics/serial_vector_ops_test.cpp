@@ -1,5 +1,6 @@
 // The direct serial vector operations (dynamics/serial_vector_ops.h) against SUNDIALS' own
-// serial ones, the oracle: every result bit for bit the same, for every case of the
+// serial ones, the oracle: every result bit for bit the same (linear sum, WRMS norm, linear
+// combination), for every case of the
 // coefficients the serial library tells apart (±1, a = b, a = -b, else), with z a third vector
 // or an alias of x or y, and for 6 components (this project's systems) and 13.
 #include "dynamics/serial_vector_ops.h"
@@ -71,6 +72,33 @@ TEST_P(SerialVectors, WrmsNormIsTheSerialLibrarysBitForBit) {
   EXPECT_EQ(N_VWrmsNorm_Serial(zero, w), 0.0);
 }
 
+TEST_P(SerialVectors, LinearCombinationIsTheSerialLibrarysBitForBit) {
+  // 1 to 17 terms (Verner's 16 stages and the solution), c_0 = 1 or not, and z a separate
+  // vector, X_0 (the library's in-place cases) or a later term (its loops then read partial
+  // sums); nvec = 2 goes through the linear sum's cases.
+  std::mt19937_64 rng(41);
+  std::uniform_real_distribution<double> u(-2.0, 2.0);
+  for (int nvec = 1; nvec <= 17; ++nvec)
+    for (int first = 0; first < 3; ++first)      // c_0 = 1, c_0 = -1, c_0 random
+      for (int alias = 0; alias < 3; ++alias) {  // z separate, z = X_0, z = X_last
+        if (alias == 2 && nvec < 2) continue;
+        std::vector<double> c(static_cast<size_t>(nvec));
+        for (double& ci : c) ci = u(rng);
+        c[0] = first == 0 ? 1.0 : first == 1 ? -1.0 : c[0];
+        std::vector<N_Vector> X, X2;
+        for (int i = 0; i < nvec; ++i) {
+          X.push_back(Random(rng));
+          X2.push_back(CopyOf(X.back()));
+        }
+        const size_t k = alias == 2 ? X.size() - 1 : 0;
+        N_Vector z = alias == 0 ? Random(rng) : X[k];
+        N_Vector z2 = alias == 0 ? CopyOf(z) : X2[k];
+        ASSERT_EQ(N_VLinearCombination_Serial(nvec, c.data(), X.data(), z), 0);
+        ASSERT_EQ(DirectLinearCombination(nvec, c.data(), X2.data(), z2), 0);
+        EXPECT_TRUE(SameBits(z, z2)) << "nvec " << nvec << " c0 " << c[0] << " alias " << alias;
+      }
+}
+
 // CVODE makes its vectors by cloning the one it is given: the clones carry the operations.
 TEST_P(SerialVectors, ClonesCarryTheInstalledOperations) {
   std::mt19937_64 rng(1);
@@ -80,6 +108,7 @@ TEST_P(SerialVectors, ClonesCarryTheInstalledOperations) {
   vectors_.push_back(clone);
   EXPECT_EQ(clone->ops->nvlinearsum, &DirectLinearSum);
   EXPECT_EQ(clone->ops->nvwrmsnorm, &DirectWrmsNorm);
+  EXPECT_EQ(clone->ops->nvlinearcombination, &DirectLinearCombination);
 }
 
 INSTANTIATE_TEST_SUITE_P(Lengths, SerialVectors, testing::Values(6, 13));

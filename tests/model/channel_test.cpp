@@ -61,6 +61,29 @@ TEST(Channel, ClosedLoopIsP2VOverP2PlusVOverM) {
   }
 }
 
+TEST(Channel, WOnTheImaginaryAxisIsWAtJOmega) {
+  // W(Ω) (real arithmetic, Smith's division) against the complex evaluation W(p) at p = jΩ,
+  // for the passive, static and astatic regulators and one with the selective filter, a gain and speeds from near zero to far above the filter, where
+  // |characteristic(jΩ)|² overflows at Ω = 1e30 (degree 8: 1e480). Tolerance 1e-14 relative: both are
+  // ratios of Horner sums of a few terms (degree ≤ 8), each good to a few ulp of its largest
+  // term, and the polynomials here are well conditioned on the axis.
+  for (int variant = 0; variant < 4; ++variant) {
+    ChannelParameters c;
+    c.regulator.kind = variant == 0   ? RegulatorKind::kPassive
+                       : variant == 1 ? RegulatorKind::kStatic
+                                      : RegulatorKind::kAstatic;
+    if (variant == 3) c.regulator.filter = SelectiveFilter{};  // degree 8 with the filter
+    c.gain = 1.3;
+    const Channel ch(c, 0.7);
+    for (double w : {1e-3, 0.5, 7.0, 50.0, 333.0, 1e4}) {
+      const cd expected = ch.W(cd(0.0, w));
+      EXPECT_LT(std::abs(ch.W(w) - expected), 1e-14 * std::abs(expected)) << w;
+    }
+    const cd far = ch.W(1e30);
+    EXPECT_TRUE(std::isfinite(far.real()) && std::isfinite(far.imag()));
+  }
+}
+
 bool RouthHurwitzStable(const Polynomial& p) {
   return testing::RouthHurwitzStable(p.Coefficients());
 }
