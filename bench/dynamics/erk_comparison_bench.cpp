@@ -1,11 +1,17 @@
 // Which SUNDIALS integrator wins on the 10⁴-period long run of BM_LongRun (the default scene at
-// its stable stationary speed, 33 678 s): CVODE's Adams (the product's method) against
-// ARKODE's explicit Runge–Kutta tables of order 5 (Dormand–Prince 7_4_5), 6 (Verner 8_5_6) and
-// 8 (Fehlberg 13_7_8), each at rtol = atol (scaled as in dynamics/simulation.cpp) 1e-10 and
-// 1e-9. Counters: steps, right-hand sides, and n_error, the distance of the final n from a
-// reference run (CVODE Adams at rtol 1e-13): the phase error accumulated over 10⁴ periods, the
-// accuracy that a long run actually delivers. The right-hand side is the averaged equations'
-// Rates (no radial relaxation: |n| drifts by at most the counters' norm_error).
+// its stable stationary speed, 33 678 s).
+//
+// BM_Simulate: the product's methods through Simulate (with its radial relaxation of |n|),
+// CVODE Adams and Verner 9(8) in ARKODE's ERKStep, at rtol = atol = 10^(−arg/10). Counters:
+// steps, right-hand sides, and the accuracy a long run actually delivers against a reference
+// run (Adams at rtol 1e-13; BM_Simulate/2/130 is Verner at 1e-13, the reference's check):
+// n_error, the distance of the final n (the phase error accumulated over 10⁴ periods);
+// Lcosrho_error, the relative error of the final K_z = L cosρ; period_error, the relative
+// error of the mean nutation period from the section crossings n_x = 0.
+//
+// BM_ArkodeErk: ARKODE's built-in explicit tables of order 5 (Dormand–Prince 7_4_5), 6 (Verner
+// 8_5_6) and 8 (Fehlberg 13_7_8) on the bare Rates (no radial relaxation: |n| drifts by the
+// counters' norm_error, which alone shifts the phase), at rtol 1e-10 and 1e-9.
 
 #include <arkode/arkode_erkstep.h>
 #include <benchmark/benchmark.h>
@@ -32,21 +38,37 @@ const SceneProblem& Problem() {
   return problem;
 }
 
-Eigen::Vector3d CvodeFinal(double rtol, long* steps = nullptr) {
+struct LongRun {
+  Eigen::Vector3d n = Eigen::Vector3d::Zero();  // final n
+  double Kz = 0.0;                              // final L cosρ, N·m·s
+  double period = 0.0;                          // mean time between crossings of n_x = 0, s
+  CvodeStatistics statistics;
+};
+
+LongRun Run(IntegrationMethod method, double rtol) {
   SimulationOptions options;
   options.t_end = kTEnd;
   options.dt = kTEnd;
   options.rtol = rtol;
   options.atol = rtol;
+  options.method = method;
+  options.section_normal = Eigen::Vector3d::UnitX();
   const Trajectory t = Simulate(Problem().equations, Problem().initial, options);
-  if (steps) *steps = t.statistics.steps;
-  return t.samples.back().state.n;
+  LongRun r;
+  r.n = t.samples.back().state.n;
+  r.Kz = t.samples.back().state.K.z();
+  const auto& c = t.section_crossings;
+  r.period = (c.back().t - c.front().t) / static_cast<double>(c.size() - 1);
+  r.statistics = t.statistics;
+  return r;
 }
 
-const Eigen::Vector3d& Reference() {
-  static const Eigen::Vector3d n = CvodeFinal(1e-13);
-  return n;
+const LongRun& Reference() {
+  static const LongRun r = Run(IntegrationMethod::kAdams, 1e-13);
+  return r;
 }
+
+const Eigen::Vector3d& ReferenceN() { return Reference().n; }
 
 struct RhsData {
   const AveragedEquations* equations;
@@ -72,7 +94,7 @@ int Rhs(sunrealtype, N_Vector y, N_Vector ydot, void* user) {
 void BM_ArkodeErk(benchmark::State& state) {
   const auto table = static_cast<ARKODE_ERKTableID>(state.range(0));
   const double rtol = std::pow(10.0, -static_cast<double>(state.range(1)));
-  const Eigen::Vector3d reference = Reference();
+  const Eigen::Vector3d reference = ReferenceN();
   const AveragedState& s0 = Problem().initial;
   long steps = 0, calls = 0;
   Eigen::Vector3d n = Eigen::Vector3d::Zero();
@@ -111,17 +133,31 @@ void BM_ArkodeErk(benchmark::State& state) {
   state.counters["norm_error"] = std::abs(n.norm() - 1.0);
 }
 
-void BM_CvodeAdams(benchmark::State& state) {
-  const double rtol = std::pow(10.0, -static_cast<double>(state.range(0)));
-  const Eigen::Vector3d reference = Reference();
-  long steps = 0;
-  Eigen::Vector3d n = Eigen::Vector3d::Zero();
-  for (auto _ : state) n = CvodeFinal(rtol, &steps);
-  state.counters["steps"] = static_cast<double>(steps);
-  state.counters["n_error"] = (n - reference).norm();
+void BM_Simulate(benchmark::State& state) {
+  const auto method = static_cast<IntegrationMethod>(state.range(0));
+  const double rtol = std::pow(10.0, -static_cast<double>(state.range(1)) / 10.0);
+  const LongRun& reference = Reference();
+  LongRun r;
+  for (auto _ : state) r = Run(method, rtol);
+  state.counters["steps"] = static_cast<double>(r.statistics.steps);
+  state.counters["rhs"] = static_cast<double>(r.statistics.rhs_evaluations);
+  state.counters["n_error"] = (r.n - reference.n).norm();
+  state.counters["Lcosrho_error"] = std::abs(r.Kz / reference.Kz - 1.0);
+  state.counters["period_error"] = std::abs(r.period / reference.period - 1.0);
+  state.SetLabel(std::string(ToString(method)));
 }
 
-BENCHMARK(BM_CvodeAdams)->Arg(10)->Arg(11)->Unit(benchmark::kSecond)->Iterations(1);
+constexpr auto kAdams = static_cast<int64_t>(IntegrationMethod::kAdams);
+constexpr auto kVerner = static_cast<int64_t>(IntegrationMethod::kVerner98);
+BENCHMARK(BM_Simulate)
+    ->Args({kAdams, 100})
+    ->Args({kAdams, 110})
+    ->Args({kVerner, 100})
+    ->Args({kVerner, 105})
+    ->Args({kVerner, 110})
+    ->Args({kVerner, 130})
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1);
 BENCHMARK(BM_ArkodeErk)
     ->Args({ARKODE_DORMAND_PRINCE_7_4_5, 10})
     ->Args({ARKODE_VERNER_8_5_6, 10})

@@ -22,7 +22,7 @@ void BM_LongRun(benchmark::State& state) {
   SimulationOptions options;
   options.t_end = kPeriods * kNutationPeriod;
   options.dt = 10.0;
-  options.method = state.range(0) == 0 ? MultistepMethod::kAdams : MultistepMethod::kBdf;
+  options.method = state.range(0) == 0 ? IntegrationMethod::kAdams : IntegrationMethod::kBdf;
   options.rtol = std::pow(10.0, -static_cast<double>(state.range(1)));
   options.atol = options.rtol;
   options.section_normal = Eigen::Vector3d::UnitX();

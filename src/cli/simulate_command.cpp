@@ -84,8 +84,11 @@ void RegisterSimulateCommand(CLI::App& app) {
   cmd->add_option("--atol", args->atol,
                   "Absolute tolerance (> 0) of n; scaled by the initial L for K")
       ->capture_default_str();
-  cmd->add_option("--method", args->method, "Multistep method: adams (non-stiff, default) or bdf")
-      ->check(CLI::IsMember({"adams", "bdf"}))
+  cmd->add_option("--method", args->method,
+                  "Integrator: adams (CVODE Adams–Moulton, non-stiff, default), bdf (CVODE BDF, "
+                  "stiff) or verner98 (ARKODE explicit Runge–Kutta, Verner 9(8): non-stiff, "
+                  "fastest at tight tolerances)")
+      ->check(CLI::IsMember({"adams", "bdf", "verner98"}))
       ->capture_default_str();
   cmd->add_option("--stationary-tol", args->stationary_tolerance,
                   "Stop when Ω comes within this relative distance of a stationary speed "
@@ -107,7 +110,7 @@ void RegisterSimulateCommand(CLI::App& app) {
     options.dt = args->dt;
     options.rtol = args->rtol;
     options.atol = args->atol;
-    options.method = args->method == "bdf" ? MultistepMethod::kBdf : MultistepMethod::kAdams;
+    options.method = ParseIntegrationMethod(args->method).value();  // checked by IsMember
     options.stationary_tolerance = args->stationary_tolerance;
     options.stationary_speeds = StationarySpeedValues(problem.analysis);
     ValidateSimulationOptions(options);

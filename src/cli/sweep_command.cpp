@@ -162,7 +162,7 @@ SweepRequest BuildRequest(const SweepArguments& args) {
   request.validate = args.validate;
   if (args.method != "auto")
     request.validate.method =
-        args.method == "bdf" ? MultistepMethod::kBdf : MultistepMethod::kAdams;
+        args.method == "bdf" ? IntegrationMethod::kBdf : IntegrationMethod::kAdams;
   if (request.Computes(SweepQuantity::kValidate) && !(request.validate.t_end > 0.0))
     throw InputError(
         "--compute validate: no --t-end; allowed: --t-end T (s, after the settle "

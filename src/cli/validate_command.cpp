@@ -45,7 +45,7 @@ std::string Report(const Scene& scene, const ValidationRun& run, const Validity&
   out << ValidityHeader(validity) << std::setprecision(6);
   out << "Validation of scene '" << scene.name
       << "': the averaged equations against the un-averaged rotor (CVODE, "
-      << (r.method == MultistepMethod::kAdams ? "Adams" : "BDF") << ")\n"
+      << (r.method == IntegrationMethod::kAdams ? "Adams" : "BDF") << ")\n"
       << "  spin period " << r.spin_period << " s; settle " << r.settle << " s; rows "
       << r.rows.size() << " from t = " << r.settle << " to " << run.options.t_end
       << " s; windows of " << run.options.window << " spin periods\n"
@@ -114,7 +114,7 @@ void RegisterValidateCommand(CLI::App& app) {
     RequireDistinctOutputs({{"--csv", args->csv}, {"--json", args->json}});
     ValidationOptions options = args->options;
     if (args->method != "auto")
-      options.method = args->method == "bdf" ? MultistepMethod::kBdf : MultistepMethod::kAdams;
+      options.method = args->method == "bdf" ? IntegrationMethod::kBdf : IntegrationMethod::kAdams;
     ValidateValidationOptions(options);
     Scene scene = args->scene->Load();
     if (!args->from.empty()) {

@@ -37,6 +37,7 @@ AveragedEquations::AveragedEquations(const RotorParameters& rotor, Suspension su
   rotor_.unbalance_direction.normalize();
   isotropic_ = suspension_.IsIsotropic();
   inverse_inertia_ = rotor_.inertia.cwiseInverse();
+  inverse_mean_inertia_ = 1.0 / rotor_.mean_inertia;
   gravity_moment_ = rotor_.mass * rotor_.gravity * rotor_.unbalance;
 }
 
@@ -65,11 +66,14 @@ EnergyCoefficients AveragedEquations::FrozenEnergy(const AveragedState& state) c
 }
 
 AveragedRates AveragedEquations::Rates(const AveragedState& state) const {
-  const double L = state.K.norm();
-  const Eigen::Vector3d l = state.K / L;
-  const Eigen::Vector3d n = state.n.normalized();
+  // One division each for 1/L and 1/|n|, products after (the right-hand side is the inner
+  // loop of every integration).
+  const double L = state.K.norm(), inverse_L = 1.0 / L;
+  const Eigen::Vector3d l = state.K * inverse_L;
+  const double n_norm = state.n.norm();
+  const Eigen::Vector3d n = state.n * (1.0 / n_norm);
   const Eigen::Vector3d& d = rotor_.unbalance_direction;
-  const auto w = W(L / rotor_.mean_inertia);
+  const auto w = W(L * inverse_mean_inertia_);
   const Eigen::Vector3d re(w[0].real(), w[1].real(), w[2].real());
   const Eigen::Vector3d im(w[0].imag(), w[1].imag(), w[2].imag());
   // N1 = ½ Σ W_i (1 − l_i²), the weights of (1.10).
@@ -86,8 +90,10 @@ AveragedRates AveragedEquations::Rates(const AveragedState& state) const {
   // ∇U2 = L² J⁻¹ n − Mge cosρ d − e² Re N1 h d.
   const Eigen::Vector3d grad_u2 =
       L * L * inverse_inertia_.cwiseProduct(n) - (gravity_moment_ * l.z() + e2 * re_n1 * h) * d;
-  rates.n_dot = n.cross(grad_u2) / L + (e2 * im_n1 / L) * h * (d - h * n);
+  rates.n_dot = inverse_L * (n.cross(grad_u2) + (e2 * im_n1 * h) * (d - h * n));
   rates.N1 = {re_n1, im_n1};
+  rates.L = L;
+  rates.n_norm = n_norm;
   return rates;
 }
 

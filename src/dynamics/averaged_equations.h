@@ -54,6 +54,8 @@ struct AveragedRates {
   Eigen::Vector3d K_dot = Eigen::Vector3d::Zero();  // N·m
   Eigen::Vector3d n_dot = Eigen::Vector3d::Zero();  // 1/s
   std::complex<double> N1;                          // the N1(jΩ) used, N/m
+  double L = 0.0;                                   // |K| at the state, N·m·s
+  double n_norm = 0.0;                              // |n| at the state (1 on the sphere)
 };
 
 // Quantities of the paper at one state, evaluated at n/|n|.
@@ -93,6 +95,7 @@ class AveragedEquations {
   Suspension suspension_;
   bool isotropic_;
   Eigen::Vector3d inverse_inertia_;
+  double inverse_mean_inertia_;
   double gravity_moment_;
 };
 

@@ -16,6 +16,7 @@
 #include <type_traits>
 
 #include "dynamics/serial_vector_ops.h"
+#include "dynamics/sundials_handles.h"
 
 namespace gyrophase {
 
@@ -23,33 +24,15 @@ static_assert(std::is_same_v<sunrealtype, double>, "gyrophase needs double-preci
 
 namespace {
 
-// Owning handles of the SUNDIALS objects, each freed by its own destructor function.
-struct ContextDeleter {
-  void operator()(SUNContext c) const { SUNContext_Free(&c); }
-};
-struct VectorDeleter {
-  void operator()(N_Vector v) const { N_VDestroy(v); }
-};
-struct MatrixDeleter {
-  void operator()(SUNMatrix m) const { SUNMatDestroy(m); }
-};
-struct LinearSolverDeleter {
-  void operator()(SUNLinearSolver s) const { SUNLinSolFree(s); }
-};
-struct NonlinearSolverDeleter {
-  void operator()(SUNNonlinearSolver s) const { SUNNonlinSolFree(s); }
-};
+using sundials_handles::ContextHandle;
+using sundials_handles::LinearSolverHandle;
+using sundials_handles::MatrixHandle;
+using sundials_handles::NonlinearSolverHandle;
+using sundials_handles::VectorHandle;
+
 struct CvodeMemoryDeleter {
   void operator()(void* mem) const { CVodeFree(&mem); }
 };
-
-using ContextHandle = std::unique_ptr<std::remove_pointer_t<SUNContext>, ContextDeleter>;
-using VectorHandle = std::unique_ptr<std::remove_pointer_t<N_Vector>, VectorDeleter>;
-using MatrixHandle = std::unique_ptr<std::remove_pointer_t<SUNMatrix>, MatrixDeleter>;
-using LinearSolverHandle =
-    std::unique_ptr<std::remove_pointer_t<SUNLinearSolver>, LinearSolverDeleter>;
-using NonlinearSolverHandle =
-    std::unique_ptr<std::remove_pointer_t<SUNNonlinearSolver>, NonlinearSolverDeleter>;
 using CvodeMemoryHandle = std::unique_ptr<void, CvodeMemoryDeleter>;
 
 std::string FlagName(int flag) {
@@ -68,7 +51,7 @@ struct CvodeIntegrator::Impl {
   int size = 0;
   int root_count = 0;
   std::vector<double> state;
-  std::exception_ptr callback_error;
+  sundials_handles::CallbackGuard callbacks;
   std::string last_message;  // from CVODE's error handler
   double horizon = 0.0;      // a time ahead, for CVODE's first-step estimate
   long max_steps = kDefaultMaxSteps;
@@ -86,11 +69,7 @@ struct CvodeIntegrator::Impl {
   CvodeMemoryHandle memory;
 
   void Check(int flag, const char* function) {
-    if (callback_error) {
-      std::exception_ptr error = callback_error;
-      callback_error = nullptr;
-      std::rethrow_exception(error);
-    }
+    callbacks.RethrowIfAny();
     if (flag >= 0) return;
     double t = 0.0;
     if (memory) CVodeGetCurrentTime(memory.get(), &t);
@@ -102,31 +81,20 @@ struct CvodeIntegrator::Impl {
     throw CvodeError(msg.str(), flag);
   }
 
-  template <typename Callback>
-  int Guard(Callback&& callback) {
-    try {
-      callback();
-      return 0;
-    } catch (...) {
-      callback_error = std::current_exception();
-      return -1;  // unrecoverable
-    }
-  }
-
   static Impl& Of(void* user_data) { return *static_cast<Impl*>(user_data); }
 
   static int Rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* user_data) {
     Impl& self = Of(user_data);
-    return self.Guard([&] { self.f(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot)); });
+    return self.callbacks.Run([&] { self.f(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot)); });
   }
   static int Roots(sunrealtype t, N_Vector y, sunrealtype* gout, void* user_data) {
     Impl& self = Of(user_data);
-    return self.Guard([&] { self.g(t, N_VGetArrayPointer(y), gout); });
+    return self.callbacks.Run([&] { self.g(t, N_VGetArrayPointer(y), gout); });
   }
   static int Project(sunrealtype t, N_Vector y, N_Vector correction, sunrealtype /*eps*/,
                      N_Vector err, void* user_data) {
     Impl& self = Of(user_data);
-    return self.Guard([&] {
+    return self.callbacks.Run([&] {
       self.projection(t, N_VGetArrayPointer(y), N_VGetArrayPointer(correction),
                       err ? N_VGetArrayPointer(err) : nullptr);
     });
@@ -137,6 +105,25 @@ struct CvodeIntegrator::Impl {
     self.last_message = std::string(module) + "::" + function + ": " + msg;
   }
 };
+
+std::string_view ToString(IntegrationMethod method) {
+  switch (method) {
+    case IntegrationMethod::kAdams:
+      return "adams";
+    case IntegrationMethod::kBdf:
+      return "bdf";
+    case IntegrationMethod::kVerner98:
+      return "verner98";
+  }
+  return "?";
+}
+
+std::optional<IntegrationMethod> ParseIntegrationMethod(std::string_view name) {
+  for (IntegrationMethod m :
+       {IntegrationMethod::kAdams, IntegrationMethod::kBdf, IntegrationMethod::kVerner98})
+    if (name == ToString(m)) return m;
+  return std::nullopt;
+}
 
 CvodeIntegrator::CvodeIntegrator(OdeRightHandSide f, double t0, const std::vector<double>& y0,
                                  const CvodeOptions& options)
@@ -151,6 +138,8 @@ CvodeIntegrator::CvodeIntegrator(OdeRightHandSide f, double t0, const std::vecto
     throw std::invalid_argument(
         "CvodeIntegrator: max_steps, max_steps_per_call > 0 and min_step >= 0 needed");
   m.max_steps = options.max_steps;
+  if (options.method == IntegrationMethod::kVerner98)
+    throw std::invalid_argument("CvodeIntegrator: Verner 9(8) is ErkIntegrator's method");
 
   SUNContext context = nullptr;
   if (SUNContext_Create(nullptr, &context) != 0 || !context)
@@ -165,7 +154,7 @@ CvodeIntegrator::CvodeIntegrator(OdeRightHandSide f, double t0, const std::vecto
   InstallDirectSerialOps(m.y.get());  // before CVodeInit: its clones copy the table
   std::copy(options.atol.begin(), options.atol.end(), N_VGetArrayPointer(m.atol.get()));
 
-  const bool bdf = options.method == MultistepMethod::kBdf;
+  const bool bdf = options.method == IntegrationMethod::kBdf;
   m.memory.reset(CVodeCreate(bdf ? CV_BDF : CV_ADAMS, context));
   if (!m.memory) throw CvodeError("CVODE CVodeCreate failed", CV_MEM_FAIL);
   void* mem = m.memory.get();
@@ -231,11 +220,7 @@ CvodeIntegrator::StepResult CvodeIntegrator::Step() {
     double t = 0.0, h = 0.0;
     CVodeGetCurrentTime(m.memory.get(), &t);
     CVodeGetLastStep(m.memory.get(), &h);
-    std::ostringstream msg;
-    msg.precision(6);
-    msg << "the step budget of " << m.max_steps << " CVODE steps is spent at t = " << t
-        << " s (last step " << h << " s)";
-    throw StepBudgetError(msg.str(), m.steps, t);
+    sundials_handles::ThrowStepBudgetSpent(m.max_steps, m.steps, t, h);
   }
   // In CV_ONE_STEP mode tout only gives the direction and scale of the first step.
   const int flag = CVode(m.memory.get(), m.horizon, m.y.get(), &result.t, CV_ONE_STEP);

@@ -26,8 +26,10 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace gyrophase {
@@ -54,14 +56,22 @@ class StepBudgetError : public CvodeError {
   double t_;
 };
 
-enum class MultistepMethod { kAdams, kBdf };
+// The time integrators of the averaged equations: CVODE's Adams–Moulton (non-stiff, the
+// default) and BDF (stiff), and Verner's 9(8) explicit Runge–Kutta pair in ARKODE's ERKStep
+// (dynamics/erk_integrator.h; non-stiff, fewer and cheaper steps at tight tolerances).
+enum class IntegrationMethod { kAdams, kBdf, kVerner98 };
+
+// "adams", "bdf", "verner98": the names of the command line and the outputs.
+std::string_view ToString(IntegrationMethod method);
+// The method of one of those names; none for any other text.
+std::optional<IntegrationMethod> ParseIntegrationMethod(std::string_view name);
 
 // Default total step budget of one integration: 10^7 internal steps (some tens of seconds of
 // work for the averaged equations). A long run of gyrophase's scenes takes 10^4..10^5.
 inline constexpr long kDefaultMaxSteps = 10'000'000;
 
 struct CvodeOptions {
-  MultistepMethod method = MultistepMethod::kAdams;
+  IntegrationMethod method = IntegrationMethod::kAdams;
   double rtol = 1e-10;
   std::vector<double> atol;           // one per component, > 0
   long max_steps = kDefaultMaxSteps;  // total internal steps, > 0
@@ -89,8 +99,18 @@ struct CvodeStatistics {
   double last_step = 0.0;
 };
 
+// What one Step() of an integrator returned (CvodeIntegrator, ErkIntegrator).
+enum class StepKind { kStep, kRoot, kStopTime };
+struct StepResult {
+  StepKind kind = StepKind::kStep;
+  double t = 0.0;          // the time returned (the root's time for kRoot)
+  std::vector<int> roots;  // for kRoot: which g[i] vanished (±1: direction), else 0
+};
+
 class CvodeIntegrator {
  public:
+  using StepKind = gyrophase::StepKind;
+  using StepResult = gyrophase::StepResult;
   CvodeIntegrator(OdeRightHandSide f, double t0, const std::vector<double>& y0,
                   const CvodeOptions& options);
   ~CvodeIntegrator();
@@ -104,12 +124,6 @@ class CvodeIntegrator {
   // BDF only (CvodeError otherwise).
   void SetProjection(OdeProjection projection);
 
-  enum class StepKind { kStep, kRoot, kStopTime };
-  struct StepResult {
-    StepKind kind = StepKind::kStep;
-    double t = 0.0;          // the time returned (the root's time for kRoot)
-    std::vector<int> roots;  // for kRoot: which g[i] vanished (±1: direction), else 0
-  };
   // One internal step (or the return of a root found in the last step). State() then holds
   // y(t) at the returned time. Throws StepBudgetError once max_steps calls are spent.
   StepResult Step();

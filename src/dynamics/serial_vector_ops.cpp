@@ -60,8 +60,9 @@ void Combine(int nvec, const sunrealtype* c, const N_Vector* X, sunindextype n, 
     const sunrealtype* x0 = NV_DATA_S(X[0]);
     for (sunindextype j = 0; j < kN; ++j) acc[j] = c[0] * x0[j];
     for (int i = 1; i < nvec; ++i) {
-      const sunrealtype* xi = NV_DATA_S(X[i]);
       const sunrealtype ci = c[i];
+      if (ci == 0.0) continue;  // + 0·x changes no finite sum (see the header)
+      const sunrealtype* xi = NV_DATA_S(X[i]);
       for (sunindextype j = 0; j < kN; ++j) acc[j] += ci * xi[j];
     }
     for (sunindextype j = 0; j < kN; ++j) zd[j] = acc[j];
@@ -69,6 +70,7 @@ void Combine(int nvec, const sunrealtype* c, const N_Vector* X, sunindextype n, 
     const sunrealtype* x0 = NV_DATA_S(X[0]);
     for (sunindextype j = 0; j < n; ++j) zd[j] = c[0] * x0[j];
     for (int i = 1; i < nvec; ++i) {
+      if (c[i] == 0.0) continue;
       const sunrealtype* xi = NV_DATA_S(X[i]);
       for (sunindextype j = 0; j < n; ++j) zd[j] += c[i] * xi[j];
     }

@@ -22,8 +22,12 @@ void InstallDirectSerialOps(N_Vector serial);
 void DirectLinearSum(sunrealtype a, N_Vector x, sunrealtype b, N_Vector y, N_Vector z);
 sunrealtype DirectWrmsNorm(N_Vector x, N_Vector w);
 // z = Σ c_i X_i, bit-identical to N_VLinearCombination_Serial (ARKODE's stages and solutions,
-// CVODE's interpolation): 6 components summed in registers, the library's own routine where
-// z is one of X_1, X_2, ... (its loops then read partial sums).
+// CVODE's interpolation) for finite vectors: 6 components summed in registers, the library's
+// own routine where z is one of X_1, X_2, ... (its loops then read partial sums). A term with
+// c_i = 0 (i ≥ 1) is skipped — Verner's tableau has 50 of its 135 stage terms zero, and
+// ARKODE passes them all; the library adds 0·x_i, which changes no finite sum other than
+// −0 + 0 = +0, and turns the sum into NaN where x_i is infinite or NaN (here the result stays
+// the other terms', which ARKODE's error test then judges).
 int DirectLinearCombination(int nvec, sunrealtype* c, N_Vector* X, N_Vector z);
 
 }  // namespace gyrophase

@@ -5,6 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "dynamics/erk_integrator.h"
 #include "model/error.h"
 
 namespace gyrophase {
@@ -40,7 +41,8 @@ void ValidateInitialState(const AveragedState& s) {
   msg.precision(6);
   const double mean_step = t / static_cast<double>(steps);
   msg << "the averaged equations are too stiff for t_end = " << o.t_end << " s: " << steps
-      << " CVODE steps reached only t = " << t << " s (mean step " << mean_step << " s), ";
+      << (o.method == IntegrationMethod::kVerner98 ? " ARKODE" : " CVODE")
+      << " steps reached only t = " << t << " s (mean step " << mean_step << " s), ";
   if (projected)
     msg << "so the span needs about " << o.t_end / mean_step << " steps";
   else
@@ -72,11 +74,11 @@ class Problem {
   void Rhs(const double* y, double* ydot) const {
     const AveragedState s = Unpack(y);
     const AveragedRates r = eq_.Rates(s);
-    const double norm = s.n.norm(), L = s.K.norm();
+    const double norm = r.n_norm, L = r.L;
     const double e2 = eq_.Rotor().unbalance * eq_.Rotor().unbalance;
     const double gamma = L * inverse_inertia_spread_ +
                          (std::abs(eq_.GravityMoment()) + e2 * std::abs(r.N1.real())) / L;
-    const Eigen::Vector3d n_dot = r.n_dot - gamma * (norm - 1.0) * (s.n / norm);
+    const Eigen::Vector3d n_dot = r.n_dot - (gamma * (norm - 1.0) / norm) * s.n;
     for (int i = 0; i < 3; ++i) {
       ydot[i] = r.K_dot[i];
       ydot[3 + i] = n_dot[i];
@@ -197,37 +199,15 @@ Trajectory Simulate(const AveragedEquations& eq, const AveragedState& initial,
   return trajectory;
 }
 
-Trajectory Simulate(const AveragedEquations& eq, const AveragedState& initial,
-                    const SimulationOptions& options, const TrajectorySink& sink) {
-  ValidateSimulationOptions(options);
-  ValidateInitialState(initial);
-  const Problem problem(eq, options);
-  const OutputTimes times(options);
+namespace {
 
-  AveragedState start = initial;
-  start.n.normalize();
-  const std::vector<double> y0{start.K.x(), start.K.y(), start.K.z(),
-                               start.n.x(), start.n.y(), start.n.z()};
-  const double k_scale = start.K.norm();
-  CvodeOptions cvode;
-  cvode.method = options.method;
-  cvode.rtol = options.rtol;
-  cvode.atol = {options.atol * k_scale, options.atol * k_scale, options.atol * k_scale,
-                options.atol,           options.atol,           options.atol};
-  cvode.max_steps = options.max_steps;
-  CvodeIntegrator integrator(
-      [&problem](double, const double* y, double* ydot) { problem.Rhs(y, ydot); }, 0.0, y0, cvode);
-  integrator.SetStopTime(options.t_end);
-  const int root_count = problem.RootCount();
-  if (root_count > 0)
-    integrator.SetRootFunctions(
-        root_count, [&problem](double, const double* y, double* g) { problem.Roots(y, g); },
-        problem.RootDirections());
-  if (options.method == MultistepMethod::kBdf)
-    integrator.SetProjection([](double, const double* y, double* correction, double* err) {
-      Problem::Project(y, correction, err);
-    });
-
+// The stepping loop, for either integrator (CvodeIntegrator, ErkIntegrator). With
+// stop_at_outputs the integrator stops at every output time (ErkIntegrator: its interpolant
+// is of lower order than its steps), else only at t_end and outputs are interpolated.
+template <typename Integrator>
+Trajectory Run(Integrator& integrator, bool stop_at_outputs, const AveragedEquations& eq,
+               const Problem& problem, const OutputTimes& times, const SimulationOptions& options,
+               const std::vector<double>& y0, const TrajectorySink& sink) {
   Trajectory trajectory;
   // The first row, the last row so far; every row goes to the sink.
   auto emit = [&](const TrajectorySample& row) {
@@ -238,17 +218,24 @@ Trajectory Simulate(const AveragedEquations& eq, const AveragedState& initial,
     ++trajectory.row_count;
     sink(row);
   };
-  double sigma = std::atan2(start.K.y(), start.K.x());  // unwrapped azimuth at the last return
+  double sigma = std::atan2(y0[1], y0[0]);  // unwrapped azimuth at the last return
   emit(MakeSample(eq, 0.0, y0.data(), sigma));
   size_t next = 1;
+  double stop = options.t_end;
+  integrator.SetStopTime(stop);
   const size_t stationary_roots = problem.StationaryRootCount();
   while (true) {
-    CvodeIntegrator::StepResult step;
+    if (stop_at_outputs) {
+      const double wanted = next < times.Size() ? times[next] : options.t_end;
+      if (wanted != stop) integrator.SetStopTime(stop = wanted);
+    }
+    StepResult step;
     try {
       step = integrator.Step();
     } catch (const StepBudgetError& e) {
       RejectStepBudget(options, e.Steps(), e.T(), false);
     }
+    if (step.kind == StepKind::kStopTime) stop = -1.0;  // reached: cleared (ARKODE)
     const long steps = integrator.StepsTaken();
     if (steps >= kStepProjectionStart && steps % 1024 == 0 && step.t > 0.0 &&
         options.t_end / step.t * static_cast<double>(steps) >
@@ -261,7 +248,7 @@ Trajectory Simulate(const AveragedEquations& eq, const AveragedState& initial,
     }
     const double* y = integrator.State().data();
     sigma = ContinuedAngle(std::atan2(y[1], y[0]), sigma);
-    if (step.kind == CvodeIntegrator::StepKind::kRoot) {
+    if (step.kind == StepKind::kRoot) {
       if (options.section_normal && step.roots[stationary_roots] != 0)
         trajectory.section_crossings.push_back({step.t, Unpack(y).n});
       for (size_t i = 0; i < stationary_roots; ++i)
@@ -275,7 +262,7 @@ Trajectory Simulate(const AveragedEquations& eq, const AveragedState& initial,
         break;
       }
     }
-    if (step.kind == CvodeIntegrator::StepKind::kStopTime || step.t >= options.t_end) {
+    if (step.t >= options.t_end) {
       trajectory.end_time = step.t;
       break;
     }
@@ -283,6 +270,50 @@ Trajectory Simulate(const AveragedEquations& eq, const AveragedState& initial,
   trajectory.statistics = integrator.Statistics();
   if (trajectory.row_count == 1) trajectory.samples.pop_back();
   return trajectory;
+}
+
+}  // namespace
+
+Trajectory Simulate(const AveragedEquations& eq, const AveragedState& initial,
+                    const SimulationOptions& options, const TrajectorySink& sink) {
+  ValidateSimulationOptions(options);
+  ValidateInitialState(initial);
+  const Problem problem(eq, options);
+  const OutputTimes times(options);
+
+  AveragedState start = initial;
+  start.n.normalize();
+  const std::vector<double> y0{start.K.x(), start.K.y(), start.K.z(),
+                               start.n.x(), start.n.y(), start.n.z()};
+  const double k_scale = start.K.norm();
+  const std::vector<double> atol{options.atol * k_scale, options.atol * k_scale,
+                                 options.atol * k_scale, options.atol,
+                                 options.atol,           options.atol};
+  auto rhs = [&problem](double, const double* y, double* ydot) { problem.Rhs(y, ydot); };
+  auto roots = [&problem](double, const double* y, double* g) { problem.Roots(y, g); };
+  const int root_count = problem.RootCount();
+
+  if (options.method == IntegrationMethod::kVerner98) {
+    ErkOptions erk;
+    erk.rtol = options.rtol;
+    erk.atol = atol;
+    erk.max_steps = options.max_steps;
+    ErkIntegrator integrator(rhs, 0.0, y0, erk);
+    if (root_count > 0) integrator.SetRootFunctions(root_count, roots, problem.RootDirections());
+    return Run(integrator, true, eq, problem, times, options, y0, sink);
+  }
+  CvodeOptions cvode;
+  cvode.method = options.method;
+  cvode.rtol = options.rtol;
+  cvode.atol = atol;
+  cvode.max_steps = options.max_steps;
+  CvodeIntegrator integrator(rhs, 0.0, y0, cvode);
+  if (root_count > 0) integrator.SetRootFunctions(root_count, roots, problem.RootDirections());
+  if (options.method == IntegrationMethod::kBdf)
+    integrator.SetProjection([](double, const double* y, double* correction, double* err) {
+      Problem::Project(y, correction, err);
+    });
+  return Run(integrator, false, eq, problem, times, options, y0, sink);
 }
 
 }  // namespace gyrophase

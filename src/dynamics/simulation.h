@@ -58,7 +58,7 @@ inline constexpr long kStepProjectionStart = 10'000;
 struct SimulationOptions {
   double t_end = 0.0;        // s, in (0, kMaxSimulationTime]
   std::optional<double> dt;  // output interval, s, > 0; default t_end / 1000
-  MultistepMethod method = MultistepMethod::kAdams;
+  IntegrationMethod method = IntegrationMethod::kAdams;
   double rtol = 1e-10;  // relative tolerance, in [1e-14, 1e-2]
   double atol = 1e-10;  // absolute tolerance of n (a unit vector: ≈ rtol); ×L0 for K; > 0
   std::vector<double> stationary_speeds;          // rad/s; stop targets

@@ -34,7 +34,7 @@ std::vector<StationarySample> SimulateStationaryRegime(const Energy& energy,
     ydot[3] = drift * n.dot(d);
   };
   const Eigen::Vector3d start = n0.normalized();
-  CvodeOptions cvode_options{MultistepMethod::kAdams, options.rtol,
+  CvodeOptions cvode_options{IntegrationMethod::kAdams, options.rtol,
                              std::vector<double>(4, options.atol)};
   cvode_options.max_steps = options.max_steps;
   CvodeIntegrator cvode(f, 0.0, {start.x(), start.y(), start.z(), sigma0}, cvode_options);

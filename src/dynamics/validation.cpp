@@ -108,8 +108,8 @@ ValidationResult Validate(const FullRotorEquations& full, const AveragedEquation
   const std::vector<double> times = RowTimes(r.settle, o.t_end, dt);
 
   r.method =
-      o.method.value_or(full.FastestPole() <= kAdamsPoleRatio * omega0 ? MultistepMethod::kAdams
-                                                                       : MultistepMethod::kBdf);
+      o.method.value_or(full.FastestPole() <= kAdamsPoleRatio * omega0 ? IntegrationMethod::kAdams
+                                                                       : IntegrationMethod::kBdf);
   const std::vector<double> y0 = full.InitialState(initial, o.spin_phase);
   CvodeOptions co;
   co.method = r.method;

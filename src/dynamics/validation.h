@@ -46,9 +46,9 @@ struct ValidationOptions {
   std::optional<double> dt;      // s, row interval; default (t_end − settle) / 200
   double spin_phase = 0.0;       // rad
   double rtol = 1e-10;           // of the un-averaged run, in [1e-13, 1e-4]
-  std::optional<MultistepMethod> method;  // default: by stiffness (above)
-  long max_steps = kDefaultMaxSteps;      // of the un-averaged run
-  int samples_per_period = 32;            // of the spin, for the estimator, ≥ 8
+  std::optional<IntegrationMethod> method;  // default: by stiffness (above)
+  long max_steps = kDefaultMaxSteps;        // of the un-averaged run
+  int samples_per_period = 32;              // of the spin, for the estimator, ≥ 8
   SlowEstimateOptions estimator;
 };
 
@@ -77,13 +77,13 @@ struct ModelChanges {
 struct ValidationResult {
   std::vector<ValidationRow> rows;  // at settle, settle + dt, …, t_end
   ModelChanges full, averaged;
-  double max_rel_error_L = 0.0;                      // max |L_full − L_avg| / L_avg over the rows
-  double max_error_rho = 0.0;                        // rad
-  double max_error_sigma = 0.0;                      // rad
-  double max_error_n = 0.0;                          // rad, the angle between the two n
-  double settle = 0.0;                               // s, as used
-  double spin_period = 0.0;                          // s, 2π/Ω at the start
-  MultistepMethod method = MultistepMethod::kAdams;  // of the un-averaged run
+  double max_rel_error_L = 0.0;  // max |L_full − L_avg| / L_avg over the rows
+  double max_error_rho = 0.0;    // rad
+  double max_error_sigma = 0.0;  // rad
+  double max_error_n = 0.0;      // rad, the angle between the two n
+  double settle = 0.0;           // s, as used
+  double spin_period = 0.0;      // s, 2π/Ω at the start
+  IntegrationMethod method = IntegrationMethod::kAdams;  // of the un-averaged run
   CvodeStatistics full_statistics, averaged_statistics;
 };
 

@@ -122,7 +122,7 @@ nlohmann::json TrajectoryJson(const Trajectory& trajectory, const SimulationOpti
   nlohmann::json j;
   j["scene"] = scene_name;
   j["integrator"] = {{"library", "SUNDIALS CVODE"},
-                     {"method", options.method == MultistepMethod::kAdams ? "adams" : "bdf"},
+                     {"method", std::string(ToString(options.method))},
                      {"rtol", options.rtol},
                      {"atol", options.atol}};
   nlohmann::json termination = {{"reason", ToString(trajectory.termination)},

@@ -31,18 +31,18 @@ std::complex<double> Channel::W(std::complex<double> p) const {
 std::complex<double> Channel::W(double omega) const {
   const std::complex<double> n = numerator_.AtImaginary(omega);
   const std::complex<double> d = characteristic_.AtImaginary(omega);
-  // Smith's division n / d: no overflow of |d|² for large Ω.
+  // Smith's division n / d (no overflow of |d|² for large Ω), with one reciprocal.
   double re = 0.0, im = 0.0;
   if (std::abs(d.real()) >= std::abs(d.imag())) {
-    const double r = d.imag() / d.real(), den = d.real() + d.imag() * r;
-    re = (n.real() + n.imag() * r) / den;
-    im = (n.imag() - n.real() * r) / den;
+    const double r = d.imag() / d.real(), scale = parameters_.gain / (d.real() + d.imag() * r);
+    re = (n.real() + n.imag() * r) * scale;
+    im = (n.imag() - n.real() * r) * scale;
   } else {
-    const double r = d.real() / d.imag(), den = d.real() * r + d.imag();
-    re = (n.real() * r + n.imag()) / den;
-    im = (n.imag() * r - n.real()) / den;
+    const double r = d.real() / d.imag(), scale = parameters_.gain / (d.real() * r + d.imag());
+    re = (n.real() * r + n.imag()) * scale;
+    im = (n.imag() * r - n.real()) * scale;
   }
-  return {parameters_.gain * re, parameters_.gain * im};
+  return {re, im};
 }
 
 bool Channel::SameDynamics(const Channel& other) const {

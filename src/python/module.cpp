@@ -186,9 +186,15 @@ py::dict OrbitOf(const PyScene& s, const std::array<double, 3>& start) {
                                 Eigen::Vector3d(start[0], start[1], start[2])));
 }
 
-py::dict Simulate(const PyScene& s, double t_end, std::optional<double> dt, double rtol) {
-  const SceneProblem problem = MakeSceneProblem(s.scene());
+py::dict Simulate(const PyScene& s, double t_end, std::optional<double> dt, double rtol,
+                  const std::string& method) {
   SimulationOptions options;
+  if (const auto m = ParseIntegrationMethod(method))
+    options.method = *m;
+  else
+    throw py::value_error("simulate: method = '" + method +
+                          "'; allowed: 'adams', 'bdf' or 'verner98'");
+  const SceneProblem problem = MakeSceneProblem(s.scene());
   options.t_end = t_end;
   options.dt = dt;
   options.rtol = rtol;
@@ -311,8 +317,9 @@ PYBIND11_MODULE(gyrophase, m) {
   m.def("orbit", &OrbitOf, py::arg("scene"), py::arg("start"),
         "The closed orbit through start (x, y, z): period (s), mean sigma rate, points (m, 3)");
   m.def("simulate", &Simulate, py::arg("scene"), py::arg("t_end"), py::arg("dt") = py::none(),
-        py::arg("rtol") = 1e-10,
-        "The averaged equations from the scene's state: columns t (s), L (N m s), omega (rad/s), "
+        py::arg("rtol") = 1e-10, py::arg("method") = "adams",
+        "The averaged equations from the scene's state (method 'adams', 'bdf' or 'verner98', as "
+        "gyrophase simulate --method): columns t (s), L (N m s), omega (rad/s), "
         "rho, sigma (rad), nx, ny, nz, h, U2 (J) as numpy arrays (pandas.DataFrame(result))");
   m.def("drift", &Drift, py::arg("scene"), py::arg("start") = py::none(),
         "The long-run sigma drift along the orbit of start (default [spin] n)");

@@ -16,7 +16,7 @@ void Oscillator(double, const double* y, double* ydot) {
   ydot[1] = -y[0];
 }
 
-CvodeOptions Tight(MultistepMethod method) {
+CvodeOptions Tight(IntegrationMethod method) {
   CvodeOptions o;
   o.method = method;
   o.rtol = 1e-11;
@@ -24,7 +24,7 @@ CvodeOptions Tight(MultistepMethod method) {
   return o;
 }
 
-class CvodeMethods : public ::testing::TestWithParam<MultistepMethod> {};
+class CvodeMethods : public ::testing::TestWithParam<IntegrationMethod> {};
 
 TEST_P(CvodeMethods, DenseOutputMatchesTheExactSolution) {
   CvodeIntegrator integrator(Oscillator, 0.0, {1.0, 0.0}, Tight(GetParam()));
@@ -72,10 +72,10 @@ TEST_P(CvodeMethods, RootsAreFoundInTheirDirection) {
 }
 
 INSTANTIATE_TEST_SUITE_P(AdamsAndBdf, CvodeMethods,
-                         ::testing::Values(MultistepMethod::kAdams, MultistepMethod::kBdf));
+                         ::testing::Values(IntegrationMethod::kAdams, IntegrationMethod::kBdf));
 
 TEST(CvodeIntegrator, BdfProjectionKeepsTheCircle) {
-  CvodeOptions options = Tight(MultistepMethod::kBdf);
+  CvodeOptions options = Tight(IntegrationMethod::kBdf);
   options.rtol = 1e-6;  // loose: without projection |y| would drift by ~1e-5 here
   options.atol = {1e-8, 1e-8};
   CvodeIntegrator integrator(Oscillator, 0.0, {1.0, 0.0}, options);
@@ -102,7 +102,7 @@ TEST(CvodeIntegrator, BdfProjectionKeepsTheCircle) {
 }
 
 TEST(CvodeIntegrator, ProjectionNeedsBdf) {
-  CvodeIntegrator integrator(Oscillator, 0.0, {1.0, 0.0}, Tight(MultistepMethod::kAdams));
+  CvodeIntegrator integrator(Oscillator, 0.0, {1.0, 0.0}, Tight(IntegrationMethod::kAdams));
   try {
     integrator.SetProjection([](double, const double*, double*, double*) {});
     FAIL() << "expected CvodeError";
@@ -116,7 +116,7 @@ TEST(CvodeIntegrator, ProjectionNeedsBdf) {
 }
 
 TEST(CvodeIntegrator, FailuresBecomeReadableErrors) {
-  CvodeIntegrator integrator(Oscillator, 0.0, {1.0, 0.0}, Tight(MultistepMethod::kAdams));
+  CvodeIntegrator integrator(Oscillator, 0.0, {1.0, 0.0}, Tight(IntegrationMethod::kAdams));
   integrator.SetStopTime(2.0);
   integrator.Step();
   try {
@@ -136,7 +136,7 @@ TEST(CvodeIntegrator, CallbackExceptionsPassThroughUnchanged) {
         if (t > 0.5) throw std::domain_error("rhs outside its domain");
         Oscillator(t, y, ydot);
       },
-      0.0, {1.0, 0.0}, Tight(MultistepMethod::kBdf));
+      0.0, {1.0, 0.0}, Tight(IntegrationMethod::kBdf));
   integrator.SetStopTime(2.0);
   EXPECT_THROW(while (integrator.Step().kind != CvodeIntegrator::StepKind::kStopTime){},
                std::domain_error);

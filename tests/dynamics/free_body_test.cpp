@@ -28,7 +28,7 @@ struct FreeBodyCase {
   double period;  // s, the oracle
 };
 
-std::vector<double> MeasuredPeriods(const FreeBodyCase& c, double L) {
+std::vector<double> MeasuredPeriods(const FreeBodyCase& c, double L, IntegrationMethod method) {
   Scene scene = testing::DefaultScene();
   scene.rotor.unbalance = 0.0;
   scene.rotor.inertia = c.inertia;
@@ -39,6 +39,7 @@ std::vector<double> MeasuredPeriods(const FreeBodyCase& c, double L) {
   options.t_end = 10.5 * c.period;
   options.rtol = 1e-12;
   options.atol = 1e-14;
+  options.method = method;
   options.section_normal = Eigen::Vector3d::UnitY();  // n_y = 0 upwards, once per period
   const Trajectory trajectory =
       Simulate(problem.equations, testing::StateAt(scene, L / scene.rotor.mean_inertia), options);
@@ -51,16 +52,19 @@ std::vector<double> MeasuredPeriods(const FreeBodyCase& c, double L) {
   return periods;
 }
 
-// Root location plus a global error of 1e-12-tolerance runs over ten periods.
+// Root location plus a global error of 1e-12-tolerance runs over ten periods (for Verner
+// 9(8) the crossings are located on ARKODE's degree-5 interpolant: the same bound holds).
 constexpr double kPeriodTolerance = 1e-9;  // relative
 
-TEST(FreeBody, OraclesAreTheClassicalValues) {
+TEST(FreeBodyOracle, OraclesAreTheClassicalValues) {
   // docs/model.md §4's example, given to 12 digits.
   const Eigen::Vector3d n0(std::sin(0.5), 0.0, std::cos(0.5));
   EXPECT_NEAR(LandauLifshitzPeriod({1.0, 1.05, 1.1}, 10.0, n0), 12.57550716502, 1e-11);
 }
 
-TEST(FreeBody, NutationPeriodIsLandauLifshitz) {
+class FreeBody : public ::testing::TestWithParam<IntegrationMethod> {};
+
+TEST_P(FreeBody, NutationPeriodIsLandauLifshitz) {
   const double L = 10.0;  // N·m·s
   const std::vector<FreeBodyCase> cases = {
       // L² > 2EB: n circles the axis of greatest inertia.
@@ -75,15 +79,20 @@ TEST(FreeBody, NutationPeriodIsLandauLifshitz) {
        2.0 * std::numbers::pi * 1.1 / (L * 0.1 * std::cos(0.5))},
   };
   for (const FreeBodyCase& c : cases) {
-    const std::vector<double> periods = MeasuredPeriods(c, L);
+    const std::vector<double> periods = MeasuredPeriods(c, L, GetParam());
     ASSERT_EQ(periods.size(), 10u) << "inertia " << c.inertia.transpose();
     double worst = 0.0;
     for (double p : periods) worst = std::max(worst, testing::RelativeError(p, c.period));
-    std::cout << "[ measured ] inertia " << c.inertia.transpose() << ": period " << periods.back()
-              << " s vs " << c.period << " s, worst relative error " << worst << "\n";
+    std::cout << "[ measured ] " << ToString(GetParam()) << ", inertia " << c.inertia.transpose()
+              << ": period " << periods.back() << " s vs " << c.period
+              << " s, worst relative error " << worst << "\n";
     EXPECT_LT(worst, kPeriodTolerance);
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(Methods, FreeBody,
+                         ::testing::Values(IntegrationMethod::kAdams, IntegrationMethod::kVerner98),
+                         [](const auto& method) { return std::string(ToString(method.param)); });
 
 }  // namespace
 }  // namespace gyrophase

@@ -48,8 +48,13 @@ CrossCheck SimulateAlong(const Orbit& orbit, const SceneProblem& problem) {
   options.dt = orbit.period / 8.0;
   options.rtol = 1e-12;
   options.atol = 1e-12;
-  // The plane n · v0 = 0 contains n0 and is crossed upwards there, once per period.
-  options.section_normal = problem.equations.Rates(initial).n_dot.normalized();
+  // The plane n · v0 = 0 contains n0 and is crossed upwards there, once per period. Tilted by
+  // 1e-12 towards n0, so that n0 lies just past it (g(0) = 1e-12 > 0) rather than on it to
+  // rounding, where the sign of g(0) — and with it a spurious crossing at t ≈ 0, which CVODE
+  // refuses — would depend on the last bit of v0; the first period is then short by about
+  // 1e-12 s, far below the tolerance.
+  options.section_normal =
+      problem.equations.Rates(initial).n_dot.normalized() + 1e-12 * initial.n.normalized();
   c.trajectory = Simulate(problem.equations, initial, options);
   double previous = 0.0;
   for (const SectionCrossing& x : c.trajectory.section_crossings)

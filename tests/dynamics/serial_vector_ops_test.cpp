@@ -73,7 +73,8 @@ TEST_P(SerialVectors, WrmsNormIsTheSerialLibrarysBitForBit) {
 }
 
 TEST_P(SerialVectors, LinearCombinationIsTheSerialLibrarysBitForBit) {
-  // 1 to 17 terms (Verner's 16 stages and the solution), c_0 = 1 or not, and z a separate
+  // 1 to 17 terms (Verner's 16 stages and the solution), some coefficients exactly 0 (skipped
+  // by the direct sum: the same bits for these finite vectors), c_0 = 1 or not, and z a separate
   // vector, X_0 (the library's in-place cases) or a later term (its loops then read partial
   // sums); nvec = 2 goes through the linear sum's cases.
   std::mt19937_64 rng(41);
@@ -83,7 +84,7 @@ TEST_P(SerialVectors, LinearCombinationIsTheSerialLibrarysBitForBit) {
       for (int alias = 0; alias < 3; ++alias) {  // z separate, z = X_0, z = X_last
         if (alias == 2 && nvec < 2) continue;
         std::vector<double> c(static_cast<size_t>(nvec));
-        for (double& ci : c) ci = u(rng);
+        for (double& ci : c) ci = u(rng) < -1.0 ? 0.0 : u(rng);  // a quarter exactly 0
         c[0] = first == 0 ? 1.0 : first == 1 ? -1.0 : c[0];
         std::vector<N_Vector> X, X2;
         for (int i = 0; i < nvec; ++i) {

@@ -17,7 +17,7 @@ struct StationaryRun {
   Trajectory trajectory;
 };
 
-StationaryRun RunAtStationarySpeed(MultistepMethod method, double rtol, double t_end) {
+StationaryRun RunAtStationarySpeed(IntegrationMethod method, double rtol, double t_end) {
   Scene scene = testing::DefaultScene();
   scene.spin.omega.reset();  // "stationary"
   StationaryRun run{MakeSceneProblem(scene), {}};
@@ -32,7 +32,7 @@ StationaryRun RunAtStationarySpeed(MultistepMethod method, double rtol, double t
   return run;
 }
 
-class StationaryRegime : public ::testing::TestWithParam<std::pair<MultistepMethod, double>> {};
+class StationaryRegime : public ::testing::TestWithParam<std::pair<IntegrationMethod, double>> {};
 
 TEST_P(StationaryRegime, ConservesU2AndTheUnitSphereOverAThousandNutationPeriods) {
   const auto [method, rtol] = GetParam();
@@ -48,9 +48,9 @@ TEST_P(StationaryRegime, ConservesU2AndTheUnitSphereOverAThousandNutationPeriods
     norm_error = std::max(norm_error, std::abs(s.state.n.norm() - 1.0));
     L_drift = std::max(L_drift, testing::RelativeError(s.observed.L, samples.front().observed.L));
   }
-  std::cout << "[ measured ] " << (method == MultistepMethod::kAdams ? "Adams" : "BDF") << " rtol "
-            << rtol << ": U2 drift " << u2_drift << ", max ||n| − 1| " << norm_error << ", L drift "
-            << L_drift << ", " << run.trajectory.statistics.steps << " steps\n";
+  std::cout << "[ measured ] " << (method == IntegrationMethod::kAdams ? "Adams" : "BDF")
+            << " rtol " << rtol << ": U2 drift " << u2_drift << ", max ||n| − 1| " << norm_error
+            << ", L drift " << L_drift << ", " << run.trajectory.statistics.steps << " steps\n";
   const double kConservation = 1e-9;  // the requirement, relative for U2
   EXPECT_LT(u2_drift, kConservation);
   EXPECT_LT(norm_error, kConservation);
@@ -59,8 +59,8 @@ TEST_P(StationaryRegime, ConservesU2AndTheUnitSphereOverAThousandNutationPeriods
 
 // Adams at the tolerance a user would pick for this; BDF (orders <= 5) needs a tighter one.
 INSTANTIATE_TEST_SUITE_P(Methods, StationaryRegime,
-                         ::testing::Values(std::make_pair(MultistepMethod::kAdams, 1e-12),
-                                           std::make_pair(MultistepMethod::kBdf, 1e-13)));
+                         ::testing::Values(std::make_pair(IntegrationMethod::kAdams, 1e-12),
+                                           std::make_pair(IntegrationMethod::kBdf, 1e-13)));
 
 }  // namespace
 }  // namespace gyrophase

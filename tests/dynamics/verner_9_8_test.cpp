@@ -68,8 +68,7 @@ void ExpectOrder(const Vector& b, int order, const char* name) {
     EXPECT_NEAR(Dot(b, TimesC(TimesA(Powers(k)))), 1.0 / ((k + 1) * (k + 3)), kTolerance)
         << name << " C A c^" << k;
   for (int k = 0; k + 3 <= order; ++k)  // b A A c^k: k + 3 nodes
-    EXPECT_NEAR(Dot(b, TimesA(TimesA(Powers(k)))), 1.0 / ((k + 1) * (k + 2) * (k + 3)),
-                kTolerance)
+    EXPECT_NEAR(Dot(b, TimesA(TimesA(Powers(k)))), 1.0 / ((k + 1) * (k + 2) * (k + 3)), kTolerance)
         << name << " A A c^" << k;
 }
 
