@@ -87,8 +87,7 @@ struct ErkIntegrator::Impl {
 
   static int Rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* user_data) {
     Impl& self = Of(user_data);
-    return self.callbacks.Run(
-        [&] { self.f(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot)); });
+    return self.callbacks.Run([&] { self.f(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot)); });
   }
   static int Roots(sunrealtype t, N_Vector y, sunrealtype* gout, void* user_data) {
     Impl& self = Of(user_data);

@@ -71,8 +71,8 @@ struct CallbackGuard {
 [[noreturn]] inline void ThrowStepBudgetSpent(long max_steps, long steps, double t, double h) {
   std::ostringstream msg;
   msg.precision(6);
-  msg << "the step budget of " << max_steps << " steps is spent at t = " << t
-      << " s (last step " << h << " s)";
+  msg << "the step budget of " << max_steps << " steps is spent at t = " << t << " s (last step "
+      << h << " s)";
   throw StepBudgetError(msg.str(), steps, t);
 }
 

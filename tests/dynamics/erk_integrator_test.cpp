@@ -110,8 +110,7 @@ TEST(ErkIntegrator, StepBudgetIsBounded) {
   } catch (const StepBudgetError& e) {
     EXPECT_EQ(e.Steps(), 5);
     EXPECT_GT(e.T(), 0.0);
-    EXPECT_NE(std::string(e.what()).find("step budget of 5 steps"), std::string::npos)
-        << e.what();
+    EXPECT_NE(std::string(e.what()).find("step budget of 5 steps"), std::string::npos) << e.what();
   }
 }
 
@@ -124,8 +123,7 @@ TEST(ErkIntegrator, FailuresBecomeReadableErrors) {
     FAIL() << "expected CvodeError";
   } catch (const CvodeError& e) {
     const std::string what = e.what();
-    EXPECT_NE(what.find("ARKODE ERKStepGetDky failed with ARK_BAD_T"), std::string::npos)
-        << what;
+    EXPECT_NE(what.find("ARKODE ERKStepGetDky failed with ARK_BAD_T"), std::string::npos) << what;
     EXPECT_NE(what.find("at t = "), std::string::npos) << what;
   }
   EXPECT_THROW(ErkIntegrator(Oscillator, 0.0, {1.0, 0.0}, ErkOptions{}), std::invalid_argument);
