@@ -58,13 +58,20 @@ kill "$busy"
 fps=$(awk "BEGIN{printf \"%.0f\", 300/$wall}")
 row "animation 720p, one core busy" "$fps" "frames/s" ">= 60" "$(met "$fps" '>=' 60)"
 
-# 10^4 nutation periods of the averaged equations (CVODE Adams, rtol 1e-10).
-"$build/bench/dynamics/bench_dynamics" --benchmark_filter='BM_LongRun/0/10' \
-  --benchmark_format=json >"$out/long.json" 2>/dev/null
-long=$(python3 -c "
+# 10^4 nutation periods of the averaged equations: CVODE Adams at rtol 1e-10, and Verner 9(8)
+# (ARKODE) at rtol 10^-10.9, where it is as accurate as Adams at 1e-10 (bench_dynamics
+# BM_Simulate gives the errors).
+long_run() {
+  "$build/bench/dynamics/bench_dynamics" --benchmark_filter="BM_LongRun/$1/" \
+    --benchmark_format=json >"$out/long.json" 2>/dev/null
+  python3 -c "
 import json; d=json.load(open('$out/long.json'))
-print('%.2f' % [b['real_time'] for b in d['benchmarks'] if b.get('aggregate_name')=='median'][0])")
+print('%.2f' % [b['real_time'] for b in d['benchmarks'] if b.get('aggregate_name')=='median'][0])"
+}
+long=$(long_run 0/100)
 row "10^4 nutation periods (Adams, rtol 1e-10)" "$long" s "<= 1" "$(met "$long" '<=' 1)"
+long=$(long_run 2/109)
+row "10^4 periods (Verner 9(8), Adams' accuracy)" "$long" s "<= 1" "$(met "$long" '<=' 1)"
 
 # Start-up.
 v=$(ms_median "$g" --version)

@@ -1,7 +1,10 @@
 // A long run of the averaged equations: the default scene at its stable stationary speed
 // (50.138 rad/s, nutation period 3.3678 s) for 10⁴ nutation periods (33 678 s of motion),
-// with the output every 10 s. Counters: internal steps, right-hand side evaluations, and
-// the nutation periods actually traced (section crossings of n_x = 0).
+// with the output every 10 s. Arguments: the method (IntegrationMethod: 0 Adams, 1 BDF,
+// 2 Verner 9(8)) and rtol = atol = 10^(−arg/10). Counters: internal steps, right-hand side
+// evaluations, and the nutation periods actually traced (section crossings of n_x = 0).
+// Verner at rtol 10^−10.9 delivers the accuracy of Adams at 1e-10 (n and period errors no
+// larger; erk_comparison_bench.cpp's BM_Simulate measures them).
 
 #include <benchmark/benchmark.h>
 
@@ -22,8 +25,8 @@ void BM_LongRun(benchmark::State& state) {
   SimulationOptions options;
   options.t_end = kPeriods * kNutationPeriod;
   options.dt = 10.0;
-  options.method = state.range(0) == 0 ? IntegrationMethod::kAdams : IntegrationMethod::kBdf;
-  options.rtol = std::pow(10.0, -static_cast<double>(state.range(1)));
+  options.method = static_cast<IntegrationMethod>(state.range(0));
+  options.rtol = std::pow(10.0, -static_cast<double>(state.range(1)) / 10.0);
   options.atol = options.rtol;
   options.section_normal = Eigen::Vector3d::UnitX();
   Trajectory trajectory;
@@ -34,15 +37,18 @@ void BM_LongRun(benchmark::State& state) {
   state.counters["steps"] = static_cast<double>(trajectory.statistics.steps);
   state.counters["rhs"] = static_cast<double>(trajectory.statistics.rhs_evaluations);
   state.counters["periods"] = static_cast<double>(trajectory.section_crossings.size());
-  state.SetLabel((state.range(0) == 0 ? "adams rtol 1e-" : "bdf rtol 1e-") +
-                 std::to_string(state.range(1)));
+  state.SetLabel(std::string(ToString(options.method)) + " rtol 10^-" +
+                 std::to_string(state.range(1) / 10) + "." + std::to_string(state.range(1) % 10));
 }
 
-// Adams at the default and a tight tolerance; BDF at the default.
+// Adams at the default and a tight tolerance; BDF at the default; Verner at the default and
+// at Adams' accuracy.
 BENCHMARK(BM_LongRun)
-    ->Args({0, 10})
-    ->Args({0, 12})
-    ->Args({1, 10})
+    ->Args({0, 100})
+    ->Args({0, 120})
+    ->Args({1, 100})
+    ->Args({2, 100})
+    ->Args({2, 109})
     ->Unit(benchmark::kSecond)
     ->Iterations(1)
     ->Repetitions(3)

@@ -52,6 +52,18 @@ def test_arrays_have_the_documented_shapes_and_dtypes():
     assert orbit["mean_sigma_rate"] == pytest.approx(-0.2 * orbit["mean_h"], rel=1e-12)
 
 
+def test_simulate_methods_agree_and_a_bad_method_is_a_value_error():
+    # 10 s of the default scene at rtol 1e-12: Adams and Verner 9(8) each reach about 1e-10
+    # (global error over three nutation periods); 1e-8 leaves room for both.
+    scene = gyrophase.Scene.default().with_values({"spin.omega": "stationary"})
+    adams = gyrophase.simulate(scene, t_end=10.0, dt=1.0, rtol=1e-12)
+    verner = gyrophase.simulate(scene, t_end=10.0, dt=1.0, rtol=1e-12, method="verner98")
+    for column in ("nx", "ny", "nz", "L", "sigma"):
+        assert np.allclose(verner[column], adams[column], rtol=1e-8, atol=1e-8), column
+    with pytest.raises(ValueError, match="allowed: 'adams', 'bdf' or 'verner98'"):
+        gyrophase.simulate(scene, t_end=1.0, method="rk4")
+
+
 def test_input_errors_are_value_errors_with_the_clis_message():
     with pytest.raises(ValueError, match="unknown key"):
         gyrophase.Scene.from_toml("[rotor]\nmas = 1\n")
