@@ -8,7 +8,9 @@
 // (F = −Mg − W(p)e). An optional gain factor g multiplies W (gain-only anisotropy of §4:
 // W_i = (1 + δ_i) W_1 with g = 1 + δ_i). Units: k0 in N/m, M in kg, W in N/m.
 
+#include <array>
 #include <complex>
+#include <vector>
 
 #include "model/polynomial.h"
 #include "model/regulator.h"
@@ -39,7 +41,11 @@ class Channel {
   std::complex<double> V(std::complex<double> p) const;
   std::complex<double> W(std::complex<double> p) const;
   // W(jΩ) on the imaginary axis: the same value as W(p) at p = jΩ to rounding, with real
-  // arithmetic only (Polynomial::AtImaginary and Smith's division).
+  // arithmetic only. With y = −Ω², P(jΩ) = Σ c_2m y^m + jΩ Σ c_2m+1 y^m: the even and odd
+  // parts of the numerator and of the characteristic polynomial are four Horner chains in y,
+  // run side by side; then one reciprocal of |D|² (Smith's division where |D| is outside
+  // [1e-150, 1e150], so that |D|² cannot overflow or underflow). This is the inner loop of the
+  // averaged equations' right-hand side.
   std::complex<double> W(double omega) const;
 
   // Same closed-loop dynamics (numerator and characteristic polynomials), gains aside.
@@ -51,6 +57,9 @@ class Channel {
   double t0_;
   Polynomial numerator_;
   Polynomial characteristic_;
+  // Rows from the highest power of y down: {numerator even, numerator odd, characteristic even,
+  // characteristic odd} coefficients, zero where a part is shorter.
+  std::vector<std::array<double, 4>> axis_terms_;
 };
 
 }  // namespace gyrophase

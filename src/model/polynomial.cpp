@@ -35,17 +35,6 @@ std::complex<double> Polynomial::operator()(std::complex<double> z) const {
   return r;
 }
 
-std::complex<double> Polynomial::AtImaginary(double omega) const {
-  const double y = -omega * omega;
-  const auto n = static_cast<std::ptrdiff_t>(coefficients_.size());
-  double even = 0.0, odd = 0.0;
-  const std::ptrdiff_t top_even = (n - 1) & ~std::ptrdiff_t{1};
-  for (std::ptrdiff_t k = top_even; k >= 0; k -= 2) even = even * y + coefficients_[k];
-  for (std::ptrdiff_t k = top_even + 1; k >= 1; k -= 2)
-    if (k < n) odd = odd * y + coefficients_[k];
-  return {even, omega * odd};
-}
-
 Polynomial Polynomial::Derivative() const {
   std::vector<double> d;
   for (size_t k = 1; k < coefficients_.size(); ++k)

@@ -23,10 +23,6 @@ class Polynomial {
 
   double operator()(double x) const;
   std::complex<double> operator()(std::complex<double> z) const;
-  // P(jΩ) from the even and odd coefficients: with y = −Ω², P(jΩ) = Σ c_2m y^m + jΩ Σ c_2m+1 y^m
-  // (two real Horner chains, no complex arithmetic; the right-hand sides of the averaged
-  // equations evaluate W(jΩ) this way).
-  std::complex<double> AtImaginary(double omega) const;
   Polynomial Derivative() const;
 
   // P(jΩ) = Re(Ω) + j Im(Ω): the two real polynomials in Ω on the imaginary axis.

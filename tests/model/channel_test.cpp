@@ -62,25 +62,27 @@ TEST(Channel, ClosedLoopIsP2VOverP2PlusVOverM) {
 }
 
 TEST(Channel, WOnTheImaginaryAxisIsWAtJOmega) {
-  // W(Ω) (real arithmetic, Smith's division) against the complex evaluation W(p) at p = jΩ,
-  // for the passive, static and astatic regulators and one with the selective filter, a gain and speeds from near zero to far above the filter, where
-  // |characteristic(jΩ)|² overflows at Ω = 1e30 (degree 8: 1e480). Tolerance 1e-14 relative: both are
-  // ratios of Horner sums of a few terms (degree ≤ 8), each good to a few ulp of its largest
-  // term, and the polynomials here are well conditioned on the axis.
+  // W(Ω) (four real Horner chains, one reciprocal of |D|², Smith's division for huge |D|)
+  // against the complex evaluation W(p) at p = jΩ (complex Horner and the library's complex
+  // division), for the passive, static and astatic regulators and one with the selective
+  // filter (degree 8), a gain, and speeds from near zero to far above the filter, up to
+  // Ω = 1e30 where |D(jΩ)|² would be 1e480 (Smith's branch; from about Ω = 1e19 on).
+  // Tolerance 1e-14 relative: both are ratios of Horner sums of at most 9 terms, each good to a
+  // few ulp of its largest term, and these polynomials are well conditioned on the axis.
   for (int variant = 0; variant < 4; ++variant) {
     ChannelParameters c;
     c.regulator.kind = variant == 0   ? RegulatorKind::kPassive
                        : variant == 1 ? RegulatorKind::kStatic
                                       : RegulatorKind::kAstatic;
-    if (variant == 3) c.regulator.filter = SelectiveFilter{};  // degree 8 with the filter
+    if (variant == 3) c.regulator.filter = SelectiveFilter{};
     c.gain = 1.3;
     const Channel ch(c, 0.7);
-    for (double w : {1e-3, 0.5, 7.0, 50.0, 333.0, 1e4}) {
+    for (double w : {1e-3, 0.5, 7.0, 50.0, 333.0, 1e4, 1e19, 1e30}) {
       const cd expected = ch.W(cd(0.0, w));
-      EXPECT_LT(std::abs(ch.W(w) - expected), 1e-14 * std::abs(expected)) << w;
+      const cd value = ch.W(w);
+      EXPECT_TRUE(std::isfinite(value.real()) && std::isfinite(value.imag())) << w;
+      EXPECT_LT(std::abs(value - expected), 1e-14 * std::abs(expected)) << variant << " " << w;
     }
-    const cd far = ch.W(1e30);
-    EXPECT_TRUE(std::isfinite(far.real()) && std::isfinite(far.imag()));
   }
 }
 

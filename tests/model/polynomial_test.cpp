@@ -36,23 +36,6 @@ TEST(Polynomial, OnImaginaryAxisSplitsRealAndImaginaryParts) {
   }
 }
 
-TEST(Polynomial, AtImaginaryIsTheHandExpansionOnTheImaginaryAxis) {
-  // P(jΩ) of 1 + 2p + 3p² + 4p³ + 5p⁴ is (1 − 3Ω² + 5Ω⁴) + j(2Ω − 4Ω³); odd and even degrees,
-  // a constant and the zero polynomial. Tolerance: 4 ulp of the largest term (a few roundings
-  // in each Horner chain).
-  const Polynomial p({1.0, 2.0, 3.0, 4.0, 5.0});
-  for (double w : {0.0, 0.3, 1.7, -2.5, 1e3}) {
-    const std::complex<double> v = p.AtImaginary(w);
-    const double w2 = w * w, scale = 5.0 * w2 * w2 + 1.0;
-    EXPECT_NEAR(v.real(), 1.0 - 3.0 * w2 + 5.0 * w2 * w2, 4 * 2.2e-16 * scale) << w;
-    EXPECT_NEAR(v.imag(), 2.0 * w - 4.0 * w * w2, 4 * 2.2e-16 * scale) << w;
-  }
-  const Polynomial cubic({0.5, -1.0, 0.0, 2.0});  // 0.5 − jΩ − 2jΩ³
-  EXPECT_EQ(cubic.AtImaginary(2.0), std::complex<double>(0.5, -2.0 - 16.0));
-  EXPECT_EQ(Polynomial({3.0}).AtImaginary(7.0), std::complex<double>(3.0, 0.0));
-  EXPECT_EQ(Polynomial().AtImaginary(7.0), std::complex<double>(0.0, 0.0));
-}
-
 TEST(Polynomial, RootsOfAPolynomialBuiltFromKnownRoots) {
   // (p + 1)(p + 2)(p² + 2p + 5) p²: roots −1, −2, −1 ± 2j and a double root at 0.
   const Polynomial p = Polynomial({1.0, 1.0}) * Polynomial({2.0, 1.0}) *
