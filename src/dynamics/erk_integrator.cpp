@@ -62,6 +62,10 @@ struct ErkIntegrator::Impl {
   double horizon = 0.0;      // a time ahead, for ARKODE's direction and first-step estimate
   long max_steps = kDefaultMaxSteps;
   long steps = 0;
+  double t_previous = 0.0;             // the start of the last step
+  std::vector<double> state_previous;  // y there
+  double t_now = 0.0;                  // its end (the time of State())
+  long output_rhs = 0;                 // right-hand sides of the output steps
 
   ContextHandle context;
   VectorHandle y;
@@ -69,6 +73,8 @@ struct ErkIntegrator::Impl {
   VectorHandle dky;
   TableHandle table;
   ErkMemoryHandle memory;
+  VectorHandle output_y;        // the output stepper's state
+  ErkMemoryHandle output_step;  // one fixed step of the same pair, for values between steps
 
   void Check(int flag, const char* function) {
     callbacks.RethrowIfAny();
@@ -107,6 +113,8 @@ ErkIntegrator::ErkIntegrator(OdeRightHandSide f, double t0, const std::vector<do
   m.f = std::move(f);
   m.size = static_cast<int>(y0.size());
   m.state = y0;
+  m.state_previous = y0;
+  m.t_previous = m.t_now = t0;
   if (options.atol.size() != y0.size())
     throw std::invalid_argument("ErkIntegrator: atol needs one value per component");
   if (options.max_steps <= 0 || options.max_steps_per_call <= 0 || !(options.min_step >= 0.0))
@@ -178,8 +186,11 @@ ErkIntegrator::StepResult ErkIntegrator::Step() {
   const int flag = ERKStepEvolve(m.memory.get(), m.horizon, m.y.get(), &result.t, ARK_ONE_STEP);
   ++m.steps;
   m.Check(flag, "ERKStepEvolve");
+  m.t_previous = m.t_now;
+  m.state_previous.swap(m.state);
+  m.t_now = result.t;
   const double* y = N_VGetArrayPointer(m.y.get());
-  std::copy(y, y + m.size, m.state.begin());
+  m.state.assign(y, y + m.size);
   if (flag == ARK_ROOT_RETURN) {
     result.kind = StepKind::kRoot;
     result.roots.assign(static_cast<size_t>(m.root_count), 0);
@@ -197,8 +208,42 @@ const std::vector<double>& ErkIntegrator::State() const { return impl_->state; }
 std::vector<double> ErkIntegrator::Interpolate(double t) const {
   Impl& m = *impl_;
   m.last_message.clear();
-  m.Check(ERKStepGetDky(m.memory.get(), t, 0, m.dky.get()), "ERKStepGetDky");
-  const double* y = N_VGetArrayPointer(m.dky.get());
+  if (t == m.t_now) return m.state;
+  if (t == m.t_previous) return m.state_previous;
+  if (!((t - m.t_previous) * (m.t_now - t) > 0.0)) {
+    // Outside the last step: ARKODE's own check and message.
+    m.Check(ERKStepGetDky(m.memory.get(), t, 0, m.dky.get()), "ERKStepGetDky");
+    const double* y = N_VGetArrayPointer(m.dky.get());
+    return std::vector<double>(y, y + m.size);
+  }
+  // One fixed step of the pair from the start of the last step to t: a value of the method's
+  // order 9, where ARKODE's interpolant has degree 5.
+  if (!m.output_step) {
+    m.output_y.reset(N_VClone(m.y.get()));
+    if (!m.output_y) throw CvodeError("SUNDIALS N_VClone failed", -1);
+    std::copy(m.state_previous.begin(), m.state_previous.end(),
+              N_VGetArrayPointer(m.output_y.get()));
+    m.output_step.reset(ERKStepCreate(&Impl::Rhs, m.t_previous, m.output_y.get(), m.context.get()));
+    if (!m.output_step) throw CvodeError("ARKODE ERKStepCreate failed", -1);
+    void* out = m.output_step.get();
+    m.Check(ERKStepSetErrHandlerFn(out, &Impl::ErrorHandler, &m), "ERKStepSetErrHandlerFn");
+    m.Check(ERKStepSetUserData(out, &m), "ERKStepSetUserData");
+    m.Check(ERKStepSetTable(out, m.table.get()), "ERKStepSetTable");
+  } else {
+    std::copy(m.state_previous.begin(), m.state_previous.end(),
+              N_VGetArrayPointer(m.output_y.get()));
+    m.Check(ERKStepReInit(m.output_step.get(), &Impl::Rhs, m.t_previous, m.output_y.get()),
+            "ERKStepReInit");
+  }
+  void* out = m.output_step.get();
+  m.Check(ERKStepSetFixedStep(out, t - m.t_previous), "ERKStepSetFixedStep");
+  m.Check(ERKStepSetStopTime(out, t), "ERKStepSetStopTime");
+  double reached = 0.0;
+  m.Check(ERKStepEvolve(out, t, m.output_y.get(), &reached, ARK_ONE_STEP), "ERKStepEvolve");
+  long rhs = 0;
+  m.Check(ERKStepGetNumRhsEvals(out, &rhs), "ERKStepGetNumRhsEvals");
+  m.output_rhs += rhs;
+  const double* y = N_VGetArrayPointer(m.output_y.get());
   return std::vector<double>(y, y + m.size);
 }
 
@@ -209,7 +254,7 @@ CvodeStatistics ErkIntegrator::Statistics() const {
   long explicit_rhs = 0;
   m.Check(ERKStepGetNumSteps(mem, &s.steps), "ERKStepGetNumSteps");
   m.Check(ERKStepGetNumRhsEvals(mem, &explicit_rhs), "ERKStepGetNumRhsEvals");
-  s.rhs_evaluations = explicit_rhs;
+  s.rhs_evaluations = explicit_rhs + m.output_rhs;
   m.Check(ERKStepGetNumErrTestFails(mem, &s.error_test_failures), "ERKStepGetNumErrTestFails");
   if (m.root_count > 0)
     m.Check(ERKStepGetNumGEvals(mem, &s.root_evaluations), "ERKStepGetNumGEvals");

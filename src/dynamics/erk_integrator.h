@@ -11,11 +11,12 @@
 //
 // It owns the SUNContext, the N_Vectors (with the direct serial operations,
 // dynamics/serial_vector_ops.h), the Butcher table and the ARKODE memory. It steps in
-// ARK_ONE_STEP mode. Values between steps come from ARKODE's Hermite interpolant, of degree 5
-// — lower than the method's order 9 — so a caller that wants values at given times to the
-// method's accuracy sets a stop time at each of them (dynamics/simulation.cpp does); roots of
-// g are located on that interpolant (their times are good to its error, about 1e-9 of a step
-// on this project's problems; tests/dynamics).
+// ARK_ONE_STEP mode. A value between steps (Interpolate) is one fixed step of the same pair
+// from the start of the last step to t, on a second ERKStep: of the method's order, where
+// ARKODE's Hermite interpolant has degree 5 (a stop time at every output instead would cut
+// the steps short there, and the step size would then take many steps to recover). Roots of
+// g are located by ARKODE on its interpolant: their times are good to the interpolant's
+// error (about 1e-10 of a period on this project's problems; tests/dynamics).
 //
 // Options, bounded work and failure behaviour as for CvodeIntegrator: rtol and per-component
 // atol (ERKStepSVtolerances), a total step budget (StepBudgetError), ARKODE's per-call limit
@@ -61,10 +62,11 @@ class ErkIntegrator {
   long StepsTaken() const;
 
   const std::vector<double>& State() const;
-  // y(t) from the interpolant, for t in the last step.
+  // y(t) for t in the last step: one fixed step of the pair from its start (see above).
   std::vector<double> Interpolate(double t) const;
 
-  // steps, right-hand sides, error-test failures, root evaluations; last_order is 9.
+  // steps, right-hand sides (those of Interpolate included), error-test failures, root
+  // evaluations; last_order is 9.
   CvodeStatistics Statistics() const;
 
  private:

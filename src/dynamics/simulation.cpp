@@ -54,6 +54,19 @@ void ValidateInitialState(const AveragedState& s) {
   throw InputError(msg.str());
 }
 
+// The integrator gave up: repeated error-test or corrector-convergence failures down to the
+// smallest step (CVODE's and ARKODE's flag -3, ERR_FAILURE, and -4, CONV_FAILURE). That is
+// the scene's regime, not a bug: the motion is stiff where the method cannot follow it.
+[[noreturn]] void RejectStiffRegime(const SimulationOptions& o, const CvodeError& e) {
+  std::ostringstream msg;
+  msg << "the averaged equations are too stiff for --method " << ToString(o.method)
+      << " at this scene: " << e.what() << "; allowed: a scene the method can integrate ("
+      << (o.method == IntegrationMethod::kBdf ? "time scales not far below the suspension's"
+                                              : "try --method bdf, which is made for stiff motion")
+      << ", or looser --rtol/--atol)";
+  throw InputError(msg.str());
+}
+
 // The packed state y = (K, n).
 AveragedState Unpack(const double* y) {
   AveragedState s;
@@ -201,12 +214,11 @@ Trajectory Simulate(const AveragedEquations& eq, const AveragedState& initial,
 
 namespace {
 
-// The stepping loop, for either integrator (CvodeIntegrator, ErkIntegrator). With
-// stop_at_outputs the integrator stops at every output time (ErkIntegrator: its interpolant
-// is of lower order than its steps), else only at t_end and outputs are interpolated.
+// The stepping loop, for either integrator (CvodeIntegrator, ErkIntegrator): it stops at t_end,
+// rows between steps come from the integrator's Interpolate.
 template <typename Integrator>
-Trajectory Run(Integrator& integrator, bool stop_at_outputs, const AveragedEquations& eq,
-               const Problem& problem, const OutputTimes& times, const SimulationOptions& options,
+Trajectory Run(Integrator& integrator, const AveragedEquations& eq, const Problem& problem,
+               const OutputTimes& times, const SimulationOptions& options,
                const std::vector<double>& y0, const TrajectorySink& sink) {
   Trajectory trajectory;
   // The first row, the last row so far; every row goes to the sink.
@@ -221,21 +233,18 @@ Trajectory Run(Integrator& integrator, bool stop_at_outputs, const AveragedEquat
   double sigma = std::atan2(y0[1], y0[0]);  // unwrapped azimuth at the last return
   emit(MakeSample(eq, 0.0, y0.data(), sigma));
   size_t next = 1;
-  double stop = options.t_end;
-  integrator.SetStopTime(stop);
+  integrator.SetStopTime(options.t_end);
   const size_t stationary_roots = problem.StationaryRootCount();
   while (true) {
-    if (stop_at_outputs) {
-      const double wanted = next < times.Size() ? times[next] : options.t_end;
-      if (wanted != stop) integrator.SetStopTime(stop = wanted);
-    }
     StepResult step;
     try {
       step = integrator.Step();
     } catch (const StepBudgetError& e) {
       RejectStepBudget(options, e.Steps(), e.T(), false);
+    } catch (const CvodeError& e) {
+      if (e.Flag() == -3 || e.Flag() == -4) RejectStiffRegime(options, e);
+      throw;
     }
-    if (step.kind == StepKind::kStopTime) stop = -1.0;  // reached: cleared (ARKODE)
     const long steps = integrator.StepsTaken();
     if (steps >= kStepProjectionStart && steps % 1024 == 0 && step.t > 0.0 &&
         options.t_end / step.t * static_cast<double>(steps) >
@@ -300,7 +309,7 @@ Trajectory Simulate(const AveragedEquations& eq, const AveragedState& initial,
     erk.max_steps = options.max_steps;
     ErkIntegrator integrator(rhs, 0.0, y0, erk);
     if (root_count > 0) integrator.SetRootFunctions(root_count, roots, problem.RootDirections());
-    return Run(integrator, true, eq, problem, times, options, y0, sink);
+    return Run(integrator, eq, problem, times, options, y0, sink);
   }
   CvodeOptions cvode;
   cvode.method = options.method;
@@ -313,7 +322,7 @@ Trajectory Simulate(const AveragedEquations& eq, const AveragedState& initial,
     integrator.SetProjection([](double, const double* y, double* correction, double* err) {
       Problem::Project(y, correction, err);
     });
-  return Run(integrator, false, eq, problem, times, options, y0, sink);
+  return Run(integrator, eq, problem, times, options, y0, sink);
 }
 
 }  // namespace gyrophase

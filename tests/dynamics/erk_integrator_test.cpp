@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 #include <numbers>
 #include <stdexcept>
 
@@ -53,27 +54,43 @@ TEST(ErkIntegrator, StepsAndStopTimesFollowTheExactSolution) {
   EXPECT_GE(s.rhs_evaluations, 15 * s.steps);  // 16 stages, the first shared with the last step
 }
 
-TEST(ErkIntegrator, InterpolantIsGoodToItsDegree) {
-  // The degree-5 Hermite interpolant inside a step of length h has an error of order h⁶/720
-  // (|y⁽⁶⁾| = 1): with steps below 0.6 s here, under 1e-6 (checked: the steps are not
-  // tiny, so this is a real test of the interpolant, not of the steps).
-  ErkIntegrator integrator(Oscillator, 0.0, {1.0, 0.0}, Tight());
+TEST(ErkIntegrator, ValuesBetweenStepsHaveTheMethodsAccuracy) {
+  // Interpolate(t) is one fixed step of the pair from the start of the last step: as accurate
+  // as the steps themselves. At rtol 1e-8 the steps here are long (about 0.3 s, checked), so
+  // that ARKODE's degree-5 interpolant, with an error of about h⁶/720 · |y⁽⁶⁾| ≈ 1e-6, would
+  // fail the bound: the worst error at the step ends, twice over (the shorter step to t has
+  // its own, smaller local error). Each value costs the pair's 16 stages and ARKODE's
+  // own evaluations at the start and the end of the step (5 here), counted in the statistics.
+  ErkOptions options;
+  options.rtol = 1e-8;
+  options.atol = {1e-10, 1e-10};
+  ErkIntegrator integrator(Oscillator, 0.0, {1.0, 0.0}, options);
   integrator.SetStopTime(20.0);
-  double t_previous = 0.0, longest = 0.0;
+  double t_previous = 0.0, longest = 0.0, worst_step = 0.0, worst_value = 0.0;
+  long values = 0;
   while (true) {
     const StepResult step = integrator.Step();
     longest = std::max(longest, step.t - t_previous);
+    const std::vector<double>& y_end = integrator.State();
+    worst_step =
+        std::max(worst_step, std::hypot(y_end[0] - std::cos(step.t), y_end[1] + std::sin(step.t)));
     for (double f : {0.25, 0.5, 0.75}) {
       const double t = t_previous + f * (step.t - t_previous);
       const std::vector<double> y = integrator.Interpolate(t);
-      EXPECT_NEAR(y[0], std::cos(t), 1e-6) << t;
-      EXPECT_NEAR(y[1], -std::sin(t), 1e-6) << t;
+      ++values;
+      worst_value = std::max(worst_value, std::hypot(y[0] - std::cos(t), y[1] + std::sin(t)));
     }
+    EXPECT_EQ(integrator.Interpolate(step.t), integrator.State());
     t_previous = step.t;
     if (step.kind == StepKind::kStopTime) break;
   }
-  EXPECT_GT(longest, 0.1);
-  EXPECT_LT(longest, 0.6);
+  std::cout << "[ measured ] longest step " << longest << " s, worst error at step ends "
+            << worst_step << ", between steps " << worst_value << "\n";
+  EXPECT_GT(longest, 0.25);
+  EXPECT_LE(worst_value, 2.0 * worst_step);
+  const CvodeStatistics s = integrator.Statistics();
+  EXPECT_GE(s.rhs_evaluations, 15 * s.steps + 16 * values);
+  EXPECT_LE(s.rhs_evaluations, 16 * s.steps + 22 * values + 2);
 }
 
 TEST(ErkIntegrator, RootsAreFoundInTheirDirection) {
