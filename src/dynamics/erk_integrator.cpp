@@ -62,10 +62,14 @@ struct ErkIntegrator::Impl {
   double horizon = 0.0;      // a time ahead, for ARKODE's direction and first-step estimate
   long max_steps = kDefaultMaxSteps;
   long steps = 0;
-  double t_previous = 0.0;             // the start of the last step
-  std::vector<double> state_previous;  // y there
-  double t_now = 0.0;                  // its end (the time of State())
-  long output_rhs = 0;                 // right-hand sides of the output steps
+  // The start of the last internal step and y there (exact: a step end or the start), and the
+  // time of State(). A root return lies inside a step: the start stays that of the step, so
+  // that values after the root still come from an exact state, not from the interpolant.
+  double t_previous = 0.0;
+  std::vector<double> state_previous;
+  double t_now = 0.0;
+  bool inside_step = false;  // the last return was a root
+  long output_rhs = 0;       // right-hand sides of the output steps
 
   ContextHandle context;
   VectorHandle y;
@@ -87,6 +91,40 @@ struct ErkIntegrator::Impl {
         << ") at t = " << t << " s";
     if (!last_message.empty()) msg << ": " << last_message;
     throw CvodeError(msg.str(), flag);
+  }
+
+  // One fixed step of the pair from the start of the last step to t: a value of the method's
+  // order 9, where ARKODE's interpolant has degree 5.
+  std::vector<double> StepFromStart(double t) {
+    Impl& m = *this;
+    if (!m.output_step) {
+      m.output_y.reset(N_VClone(m.y.get()));
+      if (!m.output_y) throw CvodeError("SUNDIALS N_VClone failed", -1);
+      std::copy(m.state_previous.begin(), m.state_previous.end(),
+                N_VGetArrayPointer(m.output_y.get()));
+      m.output_step.reset(
+          ERKStepCreate(&Impl::Rhs, m.t_previous, m.output_y.get(), m.context.get()));
+      if (!m.output_step) throw CvodeError("ARKODE ERKStepCreate failed", -1);
+      void* out = m.output_step.get();
+      m.Check(ERKStepSetErrHandlerFn(out, &Impl::ErrorHandler, &m), "ERKStepSetErrHandlerFn");
+      m.Check(ERKStepSetUserData(out, &m), "ERKStepSetUserData");
+      m.Check(ERKStepSetTable(out, m.table.get()), "ERKStepSetTable");
+    } else {
+      std::copy(m.state_previous.begin(), m.state_previous.end(),
+                N_VGetArrayPointer(m.output_y.get()));
+      m.Check(ERKStepReInit(m.output_step.get(), &Impl::Rhs, m.t_previous, m.output_y.get()),
+              "ERKStepReInit");
+    }
+    void* out = m.output_step.get();
+    m.Check(ERKStepSetFixedStep(out, t - m.t_previous), "ERKStepSetFixedStep");
+    m.Check(ERKStepSetStopTime(out, t), "ERKStepSetStopTime");
+    double reached = 0.0;
+    m.Check(ERKStepEvolve(out, t, m.output_y.get(), &reached, ARK_ONE_STEP), "ERKStepEvolve");
+    long rhs = 0;
+    m.Check(ERKStepGetNumRhsEvals(out, &rhs), "ERKStepGetNumRhsEvals");
+    m.output_rhs += rhs;
+    const double* values = N_VGetArrayPointer(m.output_y.get());
+    return std::vector<double>(values, values + m.size);
   }
 
   static Impl& Of(void* user_data) { return *static_cast<Impl*>(user_data); }
@@ -186,12 +224,17 @@ ErkIntegrator::StepResult ErkIntegrator::Step() {
   const int flag = ERKStepEvolve(m.memory.get(), m.horizon, m.y.get(), &result.t, ARK_ONE_STEP);
   ++m.steps;
   m.Check(flag, "ERKStepEvolve");
-  m.t_previous = m.t_now;
-  m.state_previous.swap(m.state);
+  if (!m.inside_step) {
+    m.t_previous = m.t_now;
+    m.state_previous.swap(m.state);
+  }
   m.t_now = result.t;
+  m.inside_step = flag == ARK_ROOT_RETURN;
   const double* y = N_VGetArrayPointer(m.y.get());
   m.state.assign(y, y + m.size);
   if (flag == ARK_ROOT_RETURN) {
+    // ARKODE gives y at the root from its interpolant: the fixed step is of order 9.
+    if (result.t != m.t_previous) m.state = m.StepFromStart(result.t);
     result.kind = StepKind::kRoot;
     result.roots.assign(static_cast<size_t>(m.root_count), 0);
     m.Check(ERKStepGetRootInfo(m.memory.get(), result.roots.data()), "ERKStepGetRootInfo");
@@ -216,35 +259,7 @@ std::vector<double> ErkIntegrator::Interpolate(double t) const {
     const double* y = N_VGetArrayPointer(m.dky.get());
     return std::vector<double>(y, y + m.size);
   }
-  // One fixed step of the pair from the start of the last step to t: a value of the method's
-  // order 9, where ARKODE's interpolant has degree 5.
-  if (!m.output_step) {
-    m.output_y.reset(N_VClone(m.y.get()));
-    if (!m.output_y) throw CvodeError("SUNDIALS N_VClone failed", -1);
-    std::copy(m.state_previous.begin(), m.state_previous.end(),
-              N_VGetArrayPointer(m.output_y.get()));
-    m.output_step.reset(ERKStepCreate(&Impl::Rhs, m.t_previous, m.output_y.get(), m.context.get()));
-    if (!m.output_step) throw CvodeError("ARKODE ERKStepCreate failed", -1);
-    void* out = m.output_step.get();
-    m.Check(ERKStepSetErrHandlerFn(out, &Impl::ErrorHandler, &m), "ERKStepSetErrHandlerFn");
-    m.Check(ERKStepSetUserData(out, &m), "ERKStepSetUserData");
-    m.Check(ERKStepSetTable(out, m.table.get()), "ERKStepSetTable");
-  } else {
-    std::copy(m.state_previous.begin(), m.state_previous.end(),
-              N_VGetArrayPointer(m.output_y.get()));
-    m.Check(ERKStepReInit(m.output_step.get(), &Impl::Rhs, m.t_previous, m.output_y.get()),
-            "ERKStepReInit");
-  }
-  void* out = m.output_step.get();
-  m.Check(ERKStepSetFixedStep(out, t - m.t_previous), "ERKStepSetFixedStep");
-  m.Check(ERKStepSetStopTime(out, t), "ERKStepSetStopTime");
-  double reached = 0.0;
-  m.Check(ERKStepEvolve(out, t, m.output_y.get(), &reached, ARK_ONE_STEP), "ERKStepEvolve");
-  long rhs = 0;
-  m.Check(ERKStepGetNumRhsEvals(out, &rhs), "ERKStepGetNumRhsEvals");
-  m.output_rhs += rhs;
-  const double* y = N_VGetArrayPointer(m.output_y.get());
-  return std::vector<double>(y, y + m.size);
+  return m.StepFromStart(t);
 }
 
 CvodeStatistics ErkIntegrator::Statistics() const {

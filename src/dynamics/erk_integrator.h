@@ -16,7 +16,8 @@
 // ARKODE's Hermite interpolant has degree 5 (a stop time at every output instead would cut
 // the steps short there, and the step size would then take many steps to recover). Roots of
 // g are located by ARKODE on its interpolant: their times are good to the interpolant's
-// error (about 1e-10 of a period on this project's problems; tests/dynamics).
+// error (about 1e-10 of a period on this project's problems; tests/dynamics); the state
+// returned at a root is again that fixed step's.
 //
 // Options, bounded work and failure behaviour as for CvodeIntegrator: rtol and per-component
 // atol (ERKStepSVtolerances), a total step budget (StepBudgetError), ARKODE's per-call limit
