@@ -82,5 +82,21 @@ TEST(SceneProperties, ABranchLostNearABifurcationIsTheTracersLimit) {
   }
 }
 
+// Seed 2128: a scene on which CVODE's Adams iteration fails to converge down to the smallest
+// step (CV_CONV_FAILURE, exit 1 before): the scene's stiffness, not a bug. simulate ends with
+// exit 2, naming the method and suggesting BDF. The scene reaches the failure since a
+// rounding-level change of W(jΩ): should another such change move it off, the seeds whose
+// message has "too stiff for --method" are the candidates for this test.
+TEST(SceneProperties, AnAdamsConvergenceFailureIsTheScenesStiffness) {
+  const WorkloadResult result = RunSceneWorkload(GenerateScene(2128));
+  ASSERT_TRUE(result.parsed);
+  const std::size_t simulate = 3;
+  ASSERT_EQ(kCommands[simulate], std::string_view("simulate"));
+  const std::string& message = result.commands[simulate].message;
+  EXPECT_EQ(result.commands[simulate].status, 2) << message;
+  EXPECT_NE(message.find("too stiff for --method adams"), std::string::npos) << message;
+  EXPECT_NE(message.find("--method bdf"), std::string::npos) << message;
+}
+
 }  // namespace
 }  // namespace gyrophase::fuzz
