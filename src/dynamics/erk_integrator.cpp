@@ -5,7 +5,9 @@
 #include <nvector/nvector_serial.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -234,7 +236,9 @@ ErkIntegrator::StepResult ErkIntegrator::Step() {
   m.state.assign(y, y + m.size);
   if (flag == ARK_ROOT_RETURN) {
     // ARKODE gives y at the root from its interpolant: the fixed step is of order 9.
-    if (result.t != m.t_previous) m.state = m.StepFromStart(result.t);
+    const double close = 16.0 * std::numeric_limits<double>::epsilon() *
+                         std::max(std::abs(result.t), std::abs(m.t_previous));
+    if (std::abs(result.t - m.t_previous) > close) m.state = m.StepFromStart(result.t);
     result.kind = StepKind::kRoot;
     result.roots.assign(static_cast<size_t>(m.root_count), 0);
     m.Check(ERKStepGetRootInfo(m.memory.get(), result.roots.data()), "ERKStepGetRootInfo");
@@ -251,8 +255,12 @@ const std::vector<double>& ErkIntegrator::State() const { return impl_->state; }
 std::vector<double> ErkIntegrator::Interpolate(double t) const {
   Impl& m = *impl_;
   m.last_message.clear();
-  if (t == m.t_now) return m.state;
-  if (t == m.t_previous) return m.state_previous;
+  // Times within rounding of a step end are that end (ARKODE refuses a step from t0 to a tout
+  // closer than 2 ulp; the state would differ by f·Δt, at rounding level).
+  const double close = 16.0 * std::numeric_limits<double>::epsilon() *
+                       std::max({std::abs(t), std::abs(m.t_now), std::abs(m.t_previous)});
+  if (std::abs(t - m.t_now) <= close) return m.state;
+  if (std::abs(t - m.t_previous) <= close) return m.state_previous;
   if (!((t - m.t_previous) * (m.t_now - t) > 0.0)) {
     // Outside the last step: ARKODE's own check and message.
     m.Check(ERKStepGetDky(m.memory.get(), t, 0, m.dky.get()), "ERKStepGetDky");

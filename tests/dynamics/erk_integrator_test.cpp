@@ -81,6 +81,9 @@ TEST(ErkIntegrator, ValuesBetweenStepsHaveTheMethodsAccuracy) {
       worst_value = std::max(worst_value, std::hypot(y[0] - std::cos(t), y[1] + std::sin(t)));
     }
     EXPECT_EQ(integrator.Interpolate(step.t), integrator.State());
+    // A time within rounding of the step's start is the start (ARKODE refuses so short a step).
+    const std::vector<double> y_start = integrator.Interpolate(std::nextafter(t_previous, 1e9));
+    EXPECT_NEAR(y_start[0], std::cos(t_previous), 2.0 * worst_step + 1e-15);
     t_previous = step.t;
     if (step.kind == StepKind::kStopTime) break;
   }
