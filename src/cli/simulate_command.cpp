@@ -43,12 +43,13 @@ struct SimulateArguments {
 };
 
 std::string Summary(const Scene& scene, const SceneProblem& problem, const Trajectory& t,
-                    const Validity& validity) {
+                    const SimulationOptions& options, const Validity& validity) {
   const AveragedObservables& first = t.samples.front().observed;
   const AveragedObservables& last = t.samples.back().observed;
   std::ostringstream out;
   out << std::setprecision(10) << ValidityHeader(validity);
-  out << "Simulation of scene '" << scene.name << "' (averaged equations, CVODE)\n"
+  out << "Simulation of scene '" << scene.name << "' (averaged equations, "
+      << IntegratorLibrary(options.method) << " " << ToString(options.method) << ")\n"
       << "  start: Ω = " << problem.omega << " rad/s, L = " << first.L
       << " N·m·s, rho = " << first.rho << " rad, sigma = " << first.sigma << " rad\n"
       << "  end:   t = " << t.end_time << " s (" << ToString(t.termination);
@@ -69,7 +70,8 @@ void RegisterSimulateCommand(CLI::App& app) {
       "simulate",
       "Time history of the averaged equations (docs/model.md §3; kinetic moment in suspension "
       "axes, direction n "
-      "of L in body axes) with SUNDIALS CVODE. Rows: t, L, omega, rho, sigma, nx, ny, nz, h, "
+      "of L in body axes) with SUNDIALS (CVODE or ARKODE). Rows: t, L, omega, rho, sigma, nx, "
+      "ny, nz, h, "
       "U2; angles in radians.");
   args->scene = std::make_unique<SceneCliOptions>(*cmd);
   cmd->add_option("--t-end", args->t_end, "End time T, s (> 0, at most 1e9)")->required();
@@ -147,7 +149,7 @@ void RegisterSimulateCommand(CLI::App& app) {
       trajectory.row_count = row_count;
     }
     if (args->csv != "-" && args->json != "-")
-      std::cout << Summary(scene, problem, trajectory, validity);
+      std::cout << Summary(scene, problem, trajectory, options, validity);
     args->validity->Finish(validity);
   });
 }

@@ -161,8 +161,7 @@ SweepRequest BuildRequest(const SweepArguments& args) {
   }
   request.validate = args.validate;
   if (args.method != "auto")
-    request.validate.method =
-        args.method == "bdf" ? IntegrationMethod::kBdf : IntegrationMethod::kAdams;
+    request.validate.method = ParseIntegrationMethod(args.method).value();  // by IsMember
   if (request.Computes(SweepQuantity::kValidate) && !(request.validate.t_end > 0.0))
     throw InputError(
         "--compute validate: no --t-end; allowed: --t-end T (s, after the settle "

@@ -114,7 +114,7 @@ void RegisterValidateCommand(CLI::App& app) {
     RequireDistinctOutputs({{"--csv", args->csv}, {"--json", args->json}});
     ValidationOptions options = args->options;
     if (args->method != "auto")
-      options.method = args->method == "bdf" ? IntegrationMethod::kBdf : IntegrationMethod::kAdams;
+      options.method = ParseIntegrationMethod(args->method).value();  // checked by IsMember
     ValidateValidationOptions(options);
     Scene scene = args->scene->Load();
     if (!args->from.empty()) {

@@ -78,6 +78,7 @@ struct CvodeIntegrator::Impl {
     msg << "CVODE " << function << " failed with " << FlagName(flag) << " (flag " << flag
         << ") at t = " << t << " s";
     if (!last_message.empty()) msg << ": " << last_message;
+    if (flag == CV_ERR_FAILURE || flag == CV_CONV_FAILURE) throw StepFailureError(msg.str(), flag);
     throw CvodeError(msg.str(), flag);
   }
 
@@ -116,6 +117,10 @@ std::string_view ToString(IntegrationMethod method) {
       return "verner98";
   }
   return "?";
+}
+
+std::string_view IntegratorLibrary(IntegrationMethod method) {
+  return method == IntegrationMethod::kVerner98 ? "SUNDIALS ARKODE (ERKStep)" : "SUNDIALS CVODE";
 }
 
 std::optional<IntegrationMethod> ParseIntegrationMethod(std::string_view name) {

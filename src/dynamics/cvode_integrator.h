@@ -18,7 +18,8 @@
 // step size (CVodeSetMinStep, options.min_step, s; 0: none). The callers (dynamics/simulation.h,
 // dynamics/stationary_regime.h) turn a spent budget into an InputError about the scene.
 //
-// Failure behaviour: every CVODE flag other than success becomes a CvodeError whose message
+// Failure behaviour: every CVODE flag other than success becomes a CvodeError (StepFailureError
+// for CV_ERR_FAILURE and CV_CONV_FAILURE) whose message
 // names the CVODE function, the flag (CVodeGetReturnFlagName), the time reached and the text
 // CVODE reported through its error handler (nothing is printed to stderr). An exception
 // thrown by a user callback stops the step (the callback returns an unrecoverable failure to
@@ -43,6 +44,14 @@ class CvodeError : public std::runtime_error {
   int flag_;
 };
 
+// The integrator gave up on a step: repeated error-test or corrector-convergence failures
+// down to the smallest step it can take (CVODE's and ARKODE's ERR_FAILURE and CONV_FAILURE).
+// On a correct right-hand side this is the problem's stiffness, not a bug.
+class StepFailureError : public CvodeError {
+ public:
+  using CvodeError::CvodeError;
+};
+
 // The total step budget exceeded: steps() internal steps reached t() (s), short of the goal.
 class StepBudgetError : public CvodeError {
  public:
@@ -65,6 +74,8 @@ enum class IntegrationMethod { kAdams, kBdf, kVerner98 };
 std::string_view ToString(IntegrationMethod method);
 // The method of one of those names; none for any other text.
 std::optional<IntegrationMethod> ParseIntegrationMethod(std::string_view name);
+// The library that integrates with it: "SUNDIALS CVODE" or "SUNDIALS ARKODE (ERKStep)".
+std::string_view IntegratorLibrary(IntegrationMethod method);
 
 // Default total step budget of one integration: 10^7 internal steps (some tens of seconds of
 // work for the averaged equations). A long run of gyrophase's scenes takes 10^4..10^5.

@@ -76,7 +76,6 @@ struct ErkIntegrator::Impl {
   ContextHandle context;
   VectorHandle y;
   VectorHandle atol;
-  VectorHandle dky;
   TableHandle table;
   ErkMemoryHandle memory;
   VectorHandle output_y;        // the output stepper's state
@@ -92,6 +91,8 @@ struct ErkIntegrator::Impl {
     msg << "ARKODE " << function << " failed with " << FlagName(flag) << " (flag " << flag
         << ") at t = " << t << " s";
     if (!last_message.empty()) msg << ": " << last_message;
+    if (flag == ARK_ERR_FAILURE || flag == ARK_CONV_FAILURE)
+      throw StepFailureError(msg.str(), flag);
     throw CvodeError(msg.str(), flag);
   }
 
@@ -127,6 +128,14 @@ struct ErkIntegrator::Impl {
     m.output_rhs += rhs;
     const double* values = N_VGetArrayPointer(m.output_y.get());
     return std::vector<double>(values, values + m.size);
+  }
+
+  // t within rounding of the step end `end`, on the scale of the last step's times, taken as
+  // that end: ARKODE refuses a step from t0 to a tout closer than 2 ulp, and the states would
+  // differ by f·Δt, at rounding level.
+  bool Close(double t, double end) const {
+    const double scale = std::max({std::abs(t), std::abs(t_previous), std::abs(t_now)});
+    return std::abs(t - end) <= 16.0 * std::numeric_limits<double>::epsilon() * scale;
   }
 
   static Impl& Of(void* user_data) { return *static_cast<Impl*>(user_data); }
@@ -169,8 +178,7 @@ ErkIntegrator::ErkIntegrator(OdeRightHandSide f, double t0, const std::vector<do
   const sunindextype n = m.size;
   m.y.reset(N_VNew_Serial(n, context));
   m.atol.reset(N_VNew_Serial(n, context));
-  m.dky.reset(N_VNew_Serial(n, context));
-  if (!m.y || !m.atol || !m.dky) throw CvodeError("SUNDIALS N_VNew_Serial failed", -1);
+  if (!m.y || !m.atol) throw CvodeError("SUNDIALS N_VNew_Serial failed", -1);
   std::copy(y0.begin(), y0.end(), N_VGetArrayPointer(m.y.get()));
   InstallDirectSerialOps(m.y.get());  // before ERKStepCreate: its clones copy the table
   std::copy(options.atol.begin(), options.atol.end(), N_VGetArrayPointer(m.atol.get()));
@@ -236,9 +244,7 @@ ErkIntegrator::StepResult ErkIntegrator::Step() {
   m.state.assign(y, y + m.size);
   if (flag == ARK_ROOT_RETURN) {
     // ARKODE gives y at the root from its interpolant: the fixed step is of order 9.
-    const double close = 16.0 * std::numeric_limits<double>::epsilon() *
-                         std::max(std::abs(result.t), std::abs(m.t_previous));
-    if (std::abs(result.t - m.t_previous) > close) m.state = m.StepFromStart(result.t);
+    if (!m.Close(result.t, m.t_previous)) m.state = m.StepFromStart(result.t);
     result.kind = StepKind::kRoot;
     result.roots.assign(static_cast<size_t>(m.root_count), 0);
     m.Check(ERKStepGetRootInfo(m.memory.get(), result.roots.data()), "ERKStepGetRootInfo");
@@ -255,17 +261,14 @@ const std::vector<double>& ErkIntegrator::State() const { return impl_->state; }
 std::vector<double> ErkIntegrator::Interpolate(double t) const {
   Impl& m = *impl_;
   m.last_message.clear();
-  // Times within rounding of a step end are that end (ARKODE refuses a step from t0 to a tout
-  // closer than 2 ulp; the state would differ by f·Δt, at rounding level).
-  const double close = 16.0 * std::numeric_limits<double>::epsilon() *
-                       std::max({std::abs(t), std::abs(m.t_now), std::abs(m.t_previous)});
-  if (std::abs(t - m.t_now) <= close) return m.state;
-  if (std::abs(t - m.t_previous) <= close) return m.state_previous;
-  if (!((t - m.t_previous) * (m.t_now - t) > 0.0)) {
-    // Outside the last step: ARKODE's own check and message.
-    m.Check(ERKStepGetDky(m.memory.get(), t, 0, m.dky.get()), "ERKStepGetDky");
-    const double* y = N_VGetArrayPointer(m.dky.get());
-    return std::vector<double>(y, y + m.size);
+  if (m.Close(t, m.t_now)) return m.state;
+  if (m.Close(t, m.t_previous)) return m.state_previous;
+  if (!(t > std::min(m.t_previous, m.t_now) && t < std::max(m.t_previous, m.t_now))) {
+    std::ostringstream msg;
+    msg.precision(17);
+    msg << "ErkIntegrator::Interpolate: t = " << t << " s lies outside the last step ["
+        << m.t_previous << ", " << m.t_now << "] s";
+    throw CvodeError(msg.str(), ARK_BAD_T);
   }
   return m.StepFromStart(t);
 }

@@ -22,7 +22,8 @@
 // Options, bounded work and failure behaviour as for CvodeIntegrator: rtol and per-component
 // atol (ERKStepSVtolerances), a total step budget (StepBudgetError), ARKODE's per-call limit
 // and minimum step, stop time, root functions with directions. Every ARKODE flag other than
-// success becomes a CvodeError (the project's SUNDIALS error) naming the ARKODE function, the
+// success becomes a CvodeError (the project's SUNDIALS error; StepFailureError for
+// ARK_ERR_FAILURE and ARK_CONV_FAILURE) naming the ARKODE function, the
 // flag, the time reached and ARKODE's message; a callback's exception is rethrown unchanged.
 // A stop time, once reached, is cleared (ARKODE's rule): set the next one after it.
 

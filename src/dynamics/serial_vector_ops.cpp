@@ -48,53 +48,31 @@ sunrealtype DirectWrmsNorm(N_Vector x, N_Vector w) {
   return mean <= 0.0 ? 0.0 : std::sqrt(mean);  // SUNRsqrt
 }
 
-namespace {
-
-// z = Σ c_i X_i for nvec >= 3 and z none of X_1.., element by element with the sum in the
-// library's order (c_0 X_0, then + c_i X_i for i = 1, 2, ...). kN > 0: that many components,
-// held in registers; kN = 0: any length.
-template <sunindextype kN>
-void Combine(int nvec, const sunrealtype* c, const N_Vector* X, sunindextype n, sunrealtype* zd) {
-  if constexpr (kN > 0) {
-    sunrealtype acc[kN];
-    const sunrealtype* x0 = NV_DATA_S(X[0]);
-    for (sunindextype j = 0; j < kN; ++j) acc[j] = c[0] * x0[j];
-    for (int i = 1; i < nvec; ++i) {
-      const sunrealtype ci = c[i];
-      if (ci == 0.0) continue;  // + 0·x changes no finite sum (see the header)
-      const sunrealtype* xi = NV_DATA_S(X[i]);
-      for (sunindextype j = 0; j < kN; ++j) acc[j] += ci * xi[j];
-    }
-    for (sunindextype j = 0; j < kN; ++j) zd[j] = acc[j];
-  } else {
-    const sunrealtype* x0 = NV_DATA_S(X[0]);
-    for (sunindextype j = 0; j < n; ++j) zd[j] = c[0] * x0[j];
-    for (int i = 1; i < nvec; ++i) {
-      if (c[i] == 0.0) continue;
-      const sunrealtype* xi = NV_DATA_S(X[i]);
-      for (sunindextype j = 0; j < n; ++j) zd[j] += c[i] * xi[j];
-    }
-  }
-}
-
-}  // namespace
-
 int DirectLinearCombination(int nvec, sunrealtype* c, N_Vector* X, N_Vector z) {
-  // The library's dispatch: a scale for one vector, a linear sum for two.
+  // The library's own routine for one term, for lengths other than 6 and where z is one of
+  // X_1, X_2, ... (its loops then read partial sums); a linear sum for two terms, as there.
+  bool z_is_a_later_term = false;
+  for (int i = 1; i < nvec; ++i) z_is_a_later_term = z_is_a_later_term || X[i] == z;
+  if (nvec < 2 || NV_LENGTH_S(z) != 6 || z_is_a_later_term)
+    return N_VLinearCombination_Serial(nvec, c, X, z);
   if (nvec == 2) {
     DirectLinearSum(c[0], X[0], c[1], X[1], z);
     return 0;
   }
-  bool z_is_a_later_term = false;
-  for (int i = 1; i < nvec; ++i) z_is_a_later_term = z_is_a_later_term || X[i] == z;
-  if (nvec < 3 || z_is_a_later_term) return N_VLinearCombination_Serial(nvec, c, X, z);
-  // With z = X_0 the library scales z in place by c_0 (or skips that when c_0 = 1: the same
-  // bits, 1·x = x) and adds the other terms in order: the sums below.
-  const sunindextype n = NV_LENGTH_S(z);
-  if (n == 6)
-    Combine<6>(nvec, c, X, n, NV_DATA_S(z));
-  else
-    Combine<0>(nvec, c, X, n, NV_DATA_S(z));
+  // z = c_0 X_0 + c_1 X_1 + ... in the library's order, held in registers. With z = X_0 the
+  // library scales z in place by c_0 (or skips that when c_0 = 1: the same bits, 1·x = x).
+  constexpr int kN = 6;
+  sunrealtype acc[kN];
+  const sunrealtype* x0 = NV_DATA_S(X[0]);
+  for (int j = 0; j < kN; ++j) acc[j] = c[0] * x0[j];
+  for (int i = 1; i < nvec; ++i) {
+    const sunrealtype ci = c[i];
+    if (ci == 0.0) continue;  // + 0·x changes no finite sum (see the header)
+    const sunrealtype* xi = NV_DATA_S(X[i]);
+    for (int j = 0; j < kN; ++j) acc[j] += ci * xi[j];
+  }
+  sunrealtype* zd = NV_DATA_S(z);
+  for (int j = 0; j < kN; ++j) zd[j] = acc[j];
   return 0;
 }
 

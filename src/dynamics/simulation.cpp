@@ -41,8 +41,8 @@ void ValidateInitialState(const AveragedState& s) {
   msg.precision(6);
   const double mean_step = t / static_cast<double>(steps);
   msg << "the averaged equations are too stiff for t_end = " << o.t_end << " s: " << steps
-      << (o.method == IntegrationMethod::kVerner98 ? " ARKODE" : " CVODE")
-      << " steps reached only t = " << t << " s (mean step " << mean_step << " s), ";
+      << " steps of " << IntegratorLibrary(o.method) << " reached only t = " << t
+      << " s (mean step " << mean_step << " s), ";
   if (projected)
     msg << "so the span needs about " << o.t_end / mean_step << " steps";
   else
@@ -54,10 +54,9 @@ void ValidateInitialState(const AveragedState& s) {
   throw InputError(msg.str());
 }
 
-// The integrator gave up: repeated error-test or corrector-convergence failures down to the
-// smallest step (CVODE's and ARKODE's flag -3, ERR_FAILURE, and -4, CONV_FAILURE). That is
-// the scene's regime, not a bug: the motion is stiff where the method cannot follow it.
-[[noreturn]] void RejectStiffRegime(const SimulationOptions& o, const CvodeError& e) {
+// The integrator gave up on a step (StepFailureError): the scene's regime, not a bug, the
+// motion is stiff where the method cannot follow it.
+[[noreturn]] void RejectStiffRegime(const SimulationOptions& o, const StepFailureError& e) {
   std::ostringstream msg;
   msg << "the averaged equations are too stiff for --method " << ToString(o.method)
       << " at this scene: " << e.what() << "; allowed: a scene the method can integrate ("
@@ -241,9 +240,8 @@ Trajectory Run(Integrator& integrator, const AveragedEquations& eq, const Proble
       step = integrator.Step();
     } catch (const StepBudgetError& e) {
       RejectStepBudget(options, e.Steps(), e.T(), false);
-    } catch (const CvodeError& e) {
-      if (e.Flag() == -3 || e.Flag() == -4) RejectStiffRegime(options, e);
-      throw;
+    } catch (const StepFailureError& e) {
+      RejectStiffRegime(options, e);
     }
     const long steps = integrator.StepsTaken();
     if (steps >= kStepProjectionStart && steps % 1024 == 0 && step.t > 0.0 &&

@@ -1,12 +1,14 @@
 #pragma once
-// Time histories of the averaged equations (dynamics/averaged_equations.h) with CVODE.
+// Time histories of the averaged equations (dynamics/averaged_equations.h) with SUNDIALS.
 //
 //   Simulate(equations, initial, options) -> Trajectory
 //
 // Integration: CVODE (dynamics/cvode_integrator.h), Adams (default; the averaged equations
-// are not stiff) or BDF, rtol and atol as given, where atol is absolute for n and is scaled by
-// the initial L for the components of K. Rows are written at t = 0, dt, 2dt, ... and t_end,
-// from CVODE's dense output (no restarts).
+// are not stiff) or BDF, or Verner 9(8) in ARKODE's ERKStep (dynamics/erk_integrator.h), rtol
+// and atol as given, where atol is absolute for n and is scaled by the initial L for the
+// components of K. Rows are written at t = 0, dt, 2dt, ... and t_end, from the integrator's
+// values between steps (CVODE's dense output; for Verner one fixed step of the pair), with no
+// restarts.
 //
 // The unit sphere |n| = 1: the right-hand side is evaluated at n/|n| (both exact terms of n'
 // are tangent to the sphere), plus the radial relaxation −γ(|n| − 1) n/|n| with γ the bound
@@ -15,7 +17,7 @@
 // not touch the motion on it. With BDF, CVODE's projection (CVodeSetProjFn) also puts n back
 // on the sphere after every step. The rows report n as integrated (|n| − 1 is the error).
 //
-// Events (CVODE root finding):
+// Events (the integrator's root finding):
 //   - stationary speed: with stationary_tolerance > 0, the run stops when Ω enters
 //     |Ω − Ωs| < stationary_tolerance · Ωs for one of stationary_speeds (a start inside the
 //     band does not stop); the stop time gets its own final row;
@@ -27,7 +29,7 @@
 // azimuth is ill-defined and may turn fast.
 //
 // Bounded work (documented limits): t_end ≤ kMaxSimulationTime (10^9 s, about 32 years);
-// at most kMaxRows (10^7) output rows; at most max_steps CVODE steps (default 10^7). A run
+// at most kMaxRows (10^7) output rows; at most max_steps integrator steps (default 10^7). A run
 // whose mean step after kStepProjectionStart steps projects to more than 4 × max_steps steps
 // for the whole span stops at once rather than spending the budget. Either case is the scene's
 // physics out of the model's reach (time scales far below t_end: the averaged equations too
@@ -35,8 +37,10 @@
 // Rows can be streamed (the `sink` overload): memory then stays flat whatever the row count.
 //
 // Failure behaviour: options or an initial state out of range throw InputError naming the
-// option, its value and what is allowed; so does a spent step budget (above); any other CVODE
-// failure throws CvodeError (an internal error).
+// option, its value and what is allowed; so do a spent step budget (above) and a step the
+// integrator gives up on (StepFailureError: the scene is too stiff for the method, an
+// InputError naming the method and suggesting BDF); any other SUNDIALS failure throws
+// CvodeError (an internal error).
 
 #include <Eigen/Core>
 #include <cmath>
@@ -64,7 +68,7 @@ struct SimulationOptions {
   std::vector<double> stationary_speeds;          // rad/s; stop targets
   double stationary_tolerance = 0.0;              // relative; 0: no stationary-speed stop
   std::optional<Eigen::Vector3d> section_normal;  // body axes; non-zero
-  long max_steps = kDefaultMaxSteps;  // CVODE steps of the run (cvode_integrator.h), > 0
+  long max_steps = kDefaultMaxSteps;  // integrator steps of the run (cvode_integrator.h), > 0
 };
 
 // `angle` (rad) plus the multiple of 2π that puts it within π of `reference`: an azimuth such

@@ -121,7 +121,7 @@ nlohmann::json TrajectoryJson(const Trajectory& trajectory, const SimulationOpti
                               const std::string& scene_name) {
   nlohmann::json j;
   j["scene"] = scene_name;
-  j["integrator"] = {{"library", "SUNDIALS CVODE"},
+  j["integrator"] = {{"library", std::string(IntegratorLibrary(options.method))},
                      {"method", std::string(ToString(options.method))},
                      {"rtol", options.rtol},
                      {"atol", options.atol}};

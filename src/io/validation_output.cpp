@@ -70,7 +70,7 @@ nlohmann::ordered_json ValidationJson(const ValidationRun& run) {
                    {"spin_period", r.spin_period},
                    {"spin_phase", run.options.spin_phase},
                    {"rtol", run.options.rtol},
-                   {"method", r.method == IntegrationMethod::kAdams ? "adams" : "bdf"},
+                   {"method", std::string(ToString(r.method))},
                    {"estimator",
                     {{"degree", run.options.estimator.degree},
                      {"harmonics", run.options.estimator.harmonics},

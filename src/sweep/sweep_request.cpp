@@ -160,7 +160,7 @@ std::string CanonicalRequest(const SweepRequest& request, std::string_view versi
     v["dt"] = o.dt ? nlohmann::json(*o.dt) : nlohmann::json();
     v["spin_phase"] = o.spin_phase;
     v["rtol"] = o.rtol;
-    v["method"] = !o.method ? "auto" : *o.method == IntegrationMethod::kBdf ? "bdf" : "adams";
+    v["method"] = !o.method ? std::string("auto") : std::string(ToString(*o.method));
     v["max_steps"] = o.max_steps;
     v["samples_per_period"] = o.samples_per_period;
     j["validate"] = v;

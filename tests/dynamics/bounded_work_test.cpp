@@ -46,7 +46,8 @@ TEST(BoundedWork, TheStepBudgetIsTheCallers) {
   o.max_steps = 50;
   const std::string message =
       InputErrorOf([&] { Simulate(problem.equations, problem.initial, o); });
-  EXPECT_NE(message.find("50 CVODE steps reached only t = "), std::string::npos) << message;
+  EXPECT_NE(message.find("50 steps of SUNDIALS CVODE reached only t = "), std::string::npos)
+      << message;
   EXPECT_NE(message.find("allowed: at most 50 steps"), std::string::npos) << message;
 }
 

@@ -137,14 +137,23 @@ TEST(ErkIntegrator, StepBudgetIsBounded) {
 TEST(ErkIntegrator, FailuresBecomeReadableErrors) {
   ErkIntegrator integrator(Oscillator, 0.0, {1.0, 0.0}, Tight());
   integrator.SetStopTime(2.0);
-  integrator.Step();
+  const StepResult step = integrator.Step();
+  try {
+    integrator.SetStopTime(-1.0);  // behind the current time
+    FAIL() << "expected CvodeError";
+  } catch (const CvodeError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("ARKODE ERKStepSetStopTime failed with ARK_ILL_INPUT"), std::string::npos)
+        << what;
+    EXPECT_NE(what.find("at t = "), std::string::npos) << what;
+  }
   try {
     integrator.Interpolate(50.0);  // far outside the last step
     FAIL() << "expected CvodeError";
   } catch (const CvodeError& e) {
     const std::string what = e.what();
-    EXPECT_NE(what.find("ARKODE ERKStepGetDky failed with ARK_BAD_T"), std::string::npos) << what;
-    EXPECT_NE(what.find("at t = "), std::string::npos) << what;
+    EXPECT_NE(what.find("t = 50 s lies outside the last step [0, "), std::string::npos) << what;
+    EXPECT_GT(step.t, 0.0);
   }
   EXPECT_THROW(ErkIntegrator(Oscillator, 0.0, {1.0, 0.0}, ErkOptions{}), std::invalid_argument);
 }

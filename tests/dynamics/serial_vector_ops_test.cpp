@@ -76,7 +76,8 @@ TEST_P(SerialVectors, LinearCombinationIsTheSerialLibrarysBitForBit) {
   // 1 to 17 terms (Verner's 16 stages and the solution), some coefficients exactly 0 (skipped
   // by the direct sum: the same bits for these finite vectors), c_0 = 1 or not, and z a separate
   // vector, X_0 (the library's in-place cases) or a later term (its loops then read partial
-  // sums); nvec = 2 goes through the linear sum's cases.
+  // sums); nvec = 2 goes through the linear sum's cases. For 13 components the direct
+  // operation hands every call to the library's routine: that case checks the dispatch only.
   std::mt19937_64 rng(41);
   std::uniform_real_distribution<double> u(-2.0, 2.0);
   for (int nvec = 1; nvec <= 17; ++nvec)
