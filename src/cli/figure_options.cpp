@@ -9,6 +9,7 @@
 #include "figure/layout_audit.h"
 #include "io/layout_json.h"
 #include "model/error.h"
+#include "model/real_roots.h"
 #include "render/context.h"
 #include "render/renderer.h"
 #include "vector/latex_overlay.h"
@@ -99,8 +100,12 @@ FigureOutput::FigureOutput(const std::string& target, const FigureRequest& reque
     overlay_.emplace(target + "_tex");
   }
   if (layout_report_) RequireDistinctOutputs({{"-o", target}, {"--layout-report", layout_report_}});
-  if (!vector::VectorFormatOfFile(target))
+  if (!vector::VectorFormatOfFile(target)) {
+    // Before the background thread holds the dynamic loader's lock through its dlopen: the
+    // scene's exact root isolation on this thread would wait for it (real_roots.h).
+    PrepareRootIsolationOnThisThread();
     renderer_ = std::make_unique<render::RendererInBackground>(request.backend);
+  }
 }
 
 std::string FigureOutput::Written() const {

@@ -242,4 +242,6 @@ RealRootIsolation IsolateRealRoots(const Polynomial& p, double lo, double hi) {
   return Isolate(p, &lo, &hi);
 }
 
+void PrepareRootIsolationOnThisThread() { IsolateRealRoots(Polynomial({-2.0, 0.0, 1.0})); }
+
 }  // namespace gyrophase

@@ -37,4 +37,12 @@ RealRootIsolation IsolateRealRoots(const Polynomial& p);
 // (interval_signs[0] on (lo, r0), the last on (r_k, hi)).
 RealRootIsolation IsolateRealRoots(const Polynomial& p, double lo, double hi);
 
+// Makes this thread's first root isolation now (of x² − 2), so that later ones need no lock.
+// A thread's first isolation registers two CGAL thread_local objects with destructors, and
+// glibc registers those under the dynamic loader's lock (__cxa_thread_atexit_impl), which a
+// dlopen on another thread holds for its whole load. A caller about to load a large library
+// in the background (the renderer's OSMesa and LLVM: about 50 ms) calls this first, so that
+// its own first isolation does not wait for that load.
+void PrepareRootIsolationOnThisThread();
+
 }  // namespace gyrophase

@@ -312,8 +312,11 @@ void ItemPainter::Add(DrawList& list, const figure::Text& label, const TargetFra
 }
 
 void ItemPainter::Add(DrawList& list, const figure::Sphere& sphere, const figure::Figure& figure,
-                      const TargetFrame& frame) {
-  AddTriangles(list, SphereTriangles(frame, sphere), sphere.fill, sphere.shading);
+                      const TargetFrame& frame, bool depth_read_later) {
+  const SphereSurface surface = UniformShading(sphere.shading) && !depth_read_later
+                                    ? SphereSurface::kSilhouette
+                                    : SphereSurface::kHemisphere;
+  AddTriangles(list, SphereTriangles(frame, sphere, surface), sphere.fill, sphere.shading);
   if (sphere.outline) Add(list, SphereOutline(figure, frame, sphere), figure, frame);
 }
 
@@ -326,12 +329,21 @@ DrawList ItemPainter::Record(const figure::Figure& figure, const TargetFrame& fr
   DrawList list;
   list.px_per_pt_ = frame.px_per_pt();
   const GlyphAtlas atlas = BuildAtlas(list, figure, first, last, frame.px_per_pt());
+  // One past the last item that tests depth (a mesh or a sphere), over the whole figure: the
+  // items after `last` (a static layer's moving items) count too.
+  std::size_t depth_tested_end = 0;
+  for (std::size_t i = 0; i < figure.items.size(); ++i)
+    if (std::holds_alternative<figure::Mesh>(figure.items[i]) ||
+        std::holds_alternative<figure::Sphere>(figure.items[i]))
+      depth_tested_end = i + 1;
   for (std::size_t i = first; i < last; ++i) {
     std::visit(
         [&](const auto& it) {
           using T = std::decay_t<decltype(it)>;
           if constexpr (std::is_same_v<T, figure::Text>) {
             Add(list, it, frame, atlas);
+          } else if constexpr (std::is_same_v<T, figure::Sphere>) {
+            Add(list, it, figure, frame, i + 1 < depth_tested_end);
           } else if constexpr (std::is_same_v<T, figure::Mesh>) {
             Add(list, it, frame);
           } else {

@@ -158,8 +158,9 @@ class ItemPainter {
            const TargetFrame& frame);
   void Add(DrawList& list, const figure::Text& text, const TargetFrame& frame,
            const GlyphAtlas& atlas) const;
+  // `depth_read_later`: a mesh or sphere follows in the figure (it tests this one's depth).
   void Add(DrawList& list, const figure::Sphere& sphere, const figure::Figure& figure,
-           const TargetFrame& frame);
+           const TargetFrame& frame, bool depth_read_later);
   void Add(DrawList& list, const figure::Mesh& mesh, const TargetFrame& frame) const;
 
   const GlApi& gl_;

@@ -167,9 +167,15 @@ TriangleMesh MeshTriangles(const TargetFrame& frame, const figure::Mesh& mesh) {
   return out;
 }
 
-TriangleMesh SphereTriangles(const TargetFrame& frame, const figure::Sphere& sphere) {
+bool UniformShading(const figure::Shading& shading) {
+  return shading.diffuse == 0.0 || (shading.ambient >= 1.0 && shading.diffuse >= 0.0);
+}
+
+TriangleMesh SphereTriangles(const TargetFrame& frame, const figure::Sphere& sphere,
+                             SphereSurface surface) {
   // Polar angle t from the viewer direction, azimuth a about it; the rim t = pi/2 is the
-  // silhouette. Only the visible hemisphere is needed: the other lies behind it.
+  // silhouette. Only the visible hemisphere is needed: the other lies behind it. Both surfaces
+  // compute the rim ring with the same expressions, so its vertices are the same floats.
   const figure::View& view = frame.figure().views[static_cast<std::size_t>(sphere.view)];
   const figure::ViewBasis basis = figure::BasisOf(view.camera);
   const double radius_px = sphere.radius * figure::PointsPerWorldUnit(view) * frame.px_per_pt();
@@ -179,7 +185,7 @@ TriangleMesh SphereTriangles(const TargetFrame& frame, const figure::Sphere& sph
   mesh.view = sphere.view;
   mesh.positions.push_back(sphere.center + sphere.radius * basis.toward_viewer);
   mesh.normals.push_back(basis.toward_viewer);
-  for (int i = 1; i <= kStacks; ++i) {
+  const auto add_ring = [&](int i) {
     const double t = 0.5 * std::numbers::pi * i / kStacks;
     for (int k = 0; k < slices; ++k) {
       const double a = 2.0 * std::numbers::pi * k / slices;
@@ -188,7 +194,15 @@ TriangleMesh SphereTriangles(const TargetFrame& frame, const figure::Sphere& sph
       mesh.positions.push_back(sphere.center + sphere.radius * n);
       mesh.normals.push_back(n);
     }
+  };
+  if (surface == SphereSurface::kSilhouette) {
+    add_ring(kStacks);
+    for (int k = 0; k < slices; ++k)
+      mesh.triangles.push_back(
+          {0, static_cast<std::uint32_t>(1 + k), static_cast<std::uint32_t>(1 + (k + 1) % slices)});
+    return MeshTriangles(frame, mesh);
   }
+  for (int i = 1; i <= kStacks; ++i) add_ring(i);
   auto ring = [&](int i, int k) {
     return static_cast<std::uint32_t>(1 + (i - 1) * slices + (k % slices));
   };

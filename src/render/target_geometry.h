@@ -53,9 +53,26 @@ struct TriangleMesh {
 
 TriangleMesh MeshTriangles(const TargetFrame& frame, const figure::Mesh& mesh);
 
-// The visible hemisphere of a sphere, tessellated with its pole toward the viewer so that the
-// silhouette is a ring of vertices on the exact circle (chord error below kSilhouetteTolerancePx).
-TriangleMesh SphereTriangles(const TargetFrame& frame, const figure::Sphere& sphere);
+// How much of a sphere's surface its triangles must carry.
+enum class SphereSurface {
+  // The visible hemisphere in stacks: normals and depth follow the surface (for shading that
+  // varies across it, and for the meshes and spheres drawn after it, which test its depth).
+  kHemisphere,
+  // One fan from the pole to the same silhouette ring: the same covered samples (the union of
+  // the triangles is the same polygon, its boundary the same edges, so the rasteriser's
+  // rules give each sample the same coverage), with a fraction of the triangles. Only for a
+  // sphere of one colour (UniformShading) whose depth nothing reads.
+  kSilhouette,
+};
+
+// Whether the mesh shader's fill · min(ambient + diffuse · lambert, 1) is the same on every
+// fragment: no diffuse term, or an ambient term that saturates it.
+bool UniformShading(const figure::Shading& shading);
+
+// The visible hemisphere of a sphere, its pole toward the viewer, so that the silhouette is a
+// ring of vertices on the exact circle (chord error below kSilhouetteTolerancePx).
+TriangleMesh SphereTriangles(const TargetFrame& frame, const figure::Sphere& sphere,
+                             SphereSurface surface);
 inline constexpr double kSilhouetteTolerancePx = 0.05;
 
 // The sphere's silhouette (page frame, closed) for its outline.
