@@ -24,17 +24,28 @@ void OnPngError(png_structp png, png_const_charp message) {
 }
 void OnPngWarning(png_structp, png_const_charp) {}
 
-bool Opaque(const figure::Image& image) {
-  for (std::size_t i = 3; i < image.rgba.size(); i += 4) {
-    if (image.rgba[i] != 255) return false;
-  }
-  return true;
-}
+// Which of PNG's colour types keep every pixel, from one pass over them.
+struct Channels {
+  bool opaque = true;  // every alpha is 255: no alpha channel
+  bool grey = true;    // R = G = B everywhere: one grey channel
+};
 
-bool Grey(const figure::Image& image) {
-  for (std::size_t i = 0; i < image.rgba.size(); i += 4)
-    if (image.rgba[i] != image.rgba[i + 1] || image.rgba[i] != image.rgba[i + 2]) return false;
-  return true;
+Channels ChannelsOf(const figure::Image& image) {
+  Channels kinds;
+  const std::size_t row = 4 * static_cast<std::size_t>(image.width);
+  for (std::size_t start = 0; start < image.rgba.size() && (kinds.opaque || kinds.grey);
+       start += row) {
+    // Branch-free over a row (the compiler vectorises the OR reductions); decided per row.
+    const std::uint8_t* p = image.rgba.data() + start;
+    unsigned translucent = 0, coloured = 0;
+    for (std::size_t i = 0; i < row; i += 4) {
+      translucent |= p[i + 3] ^ 0xFFu;
+      coloured |= (p[i] ^ p[i + 1]) | (p[i] ^ p[i + 2]);
+    }
+    kinds.opaque = kinds.opaque && translucent == 0;
+    kinds.grey = kinds.grey && coloured == 0;
+  }
+  return kinds;
 }
 
 void CheckKey(const std::string& key) {
@@ -60,12 +71,12 @@ void ReadBytes(png_structp png, png_bytep data, png_size_t length) {
   cursor->offset += length;
 }
 
-// Returns "" on success, libpng's message on failure.
-// `rows`: the RGBA rows of `image`, or for `grey` rows of grey (and, unless opaque, alpha)
-// bytes.
-std::string Encode(const figure::Image& image, const std::vector<png_text>& text, bool opaque,
-                   bool grey, png_uint_32 pixels_per_metre, const std::vector<png_bytep>& rows,
-                   std::vector<std::uint8_t>& out) {
+// Returns "" on success, libpng's message on failure. Rows go to libpng one at a time: a grey
+// image's through `row` (its grey, and unless opaque alpha, bytes), an RGB(A) one straight
+// from the image (libpng drops an opaque image's alpha byte).
+std::string Encode(const figure::Image& image, const std::vector<png_text>& text,
+                   const Channels& kinds, png_uint_32 pixels_per_metre,
+                   std::vector<std::uint8_t>& row, std::vector<std::uint8_t>& out) {
   std::string error;
   png_structp png =
       png_create_write_struct(PNG_LIBPNG_VER_STRING, &error, OnPngError, OnPngWarning);
@@ -74,6 +85,7 @@ std::string Encode(const figure::Image& image, const std::vector<png_text>& text
     png_destroy_write_struct(&png, nullptr);
     return "out of memory";
   }
+  const bool opaque = kinds.opaque, grey = kinds.grey;
   if (setjmp(png_jmpbuf(png)) == 0) {
     png_set_write_fn(png, &out, AppendBytes, nullptr);
     png_set_IHDR(png, info, static_cast<png_uint_32>(image.width),
@@ -93,7 +105,22 @@ std::string Encode(const figure::Image& image, const std::vector<png_text>& text
       png_set_pHYs(png, info, pixels_per_metre, pixels_per_metre, PNG_RESOLUTION_METER);
     png_write_info(png, info);
     if (opaque && !grey) png_set_filler(png, 0, PNG_FILLER_AFTER);  // drop the alpha byte
-    png_write_image(png, const_cast<png_bytepp>(rows.data()));
+    const std::size_t width = static_cast<std::size_t>(image.width);
+    for (int y = 0; y < image.height; ++y) {
+      const std::uint8_t* rgba = image.Pixel(0, y);
+      if (!grey) {
+        png_write_row(png, rgba);
+      } else if (opaque) {
+        for (std::size_t x = 0; x < width; ++x) row[x] = rgba[4 * x];
+        png_write_row(png, row.data());
+      } else {
+        for (std::size_t x = 0; x < width; ++x) {
+          row[2 * x] = rgba[4 * x];
+          row[2 * x + 1] = rgba[4 * x + 3];
+        }
+        png_write_row(png, row.data());
+      }
+    }
     png_write_end(png, nullptr);
   }
   png_destroy_write_struct(&png, &info);
@@ -180,23 +207,11 @@ std::vector<std::uint8_t> EncodePng(const figure::Image& image, const std::vecto
     chunk.text_length = t.value.size();
     chunks.push_back(chunk);
   }
-  const bool opaque = Opaque(image), grey = Grey(image);
-  // Grey: one byte per pixel (two with alpha), converted here (libpng converts only on reading).
-  std::vector<std::uint8_t> grey_pixels;
-  const std::size_t channels = opaque ? 1 : 2;
-  if (grey) {
-    const std::size_t n = static_cast<std::size_t>(image.width) * image.height;
-    grey_pixels.resize(n * channels);
-    for (std::size_t p = 0; p < n; ++p) {
-      grey_pixels[p * channels] = image.rgba[4 * p];
-      if (!opaque) grey_pixels[p * channels + 1] = image.rgba[4 * p + 3];
-    }
-  }
-  std::vector<png_bytep> rows(static_cast<std::size_t>(image.height));
-  for (int y = 0; y < image.height; ++y)
-    rows[static_cast<std::size_t>(y)] =
-        grey ? grey_pixels.data() + static_cast<std::size_t>(y) * image.width * channels
-             : const_cast<png_bytep>(image.Pixel(0, y));
+  const Channels kinds = ChannelsOf(image);
+  // A grey row's bytes (libpng converts colour types only on reading); allocated here, before
+  // Encode's setjmp.
+  std::vector<std::uint8_t> row(
+      kinds.grey ? static_cast<std::size_t>(image.width) * (kinds.opaque ? 1 : 2) : 0);
   std::vector<std::uint8_t> out;
   out.reserve(image.rgba.size() / 8);
   // Inches to metres: 1 in = 0.0254 m exactly; the chunk holds whole pixels per metre.
@@ -204,7 +219,7 @@ std::vector<std::uint8_t> EncodePng(const figure::Image& image, const std::vecto
   if (per_metre > 2147483647.0)
     throw InputError("PNG: " + std::to_string(dpi) + " dpi does not fit a pHYs chunk");
   const std::string error =
-      Encode(image, chunks, opaque, grey, static_cast<png_uint_32>(per_metre), rows, out);
+      Encode(image, chunks, kinds, static_cast<png_uint_32>(per_metre), row, out);
   if (!error.empty()) throw std::runtime_error("PNG encoding failed: " + error);
   return out;
 }
