@@ -7,7 +7,12 @@
 //   png_ms       libpng encoding
 //   write_ms     the atomic write of the file (temporary file beside the target, rename)
 // The page is the default 3.5 in square at 2048/3.5 dpi, so the layout is the default one.
-// Context creation and shader compilation happen once, before the timed loop (context_ms).
+// Context creation and shader compilation happen once, before the timed loop (context_ms);
+// so does a first render of the same figure (first_render_ms), which a one-shot process such
+// as the CLI pays on top of render_ms: llvmpipe compiles its shader variants (about 18 LLVM
+// modules, even when Mesa's disk cache has their machine code) and the framebuffers' pages are
+// touched for the first time. Two styles: paper (the CLI's default: grey, one-byte PNG rows)
+// and color.
 #include <benchmark/benchmark.h>
 
 #include <chrono>
@@ -30,11 +35,29 @@ double Since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-void BM_DefaultPortraitToPng2048(benchmark::State& state, render::Backend backend) {
+plot::PortraitFigureOptions FigureOptions(figure::StyleName style) {
+  plot::PortraitFigureOptions options;
+  options.dpi = 2048.0 / options.width_in;
+  options.style = figure::MakeStyle(style);
+  return options;
+}
+
+void BM_DefaultPortraitToPng2048(benchmark::State& state, render::Backend backend,
+                                 figure::StyleName style) {
   auto start = Clock::now();
   const auto context = render::MakeContext(backend);
   render::Renderer renderer(*context);
   const double context_s = Since(start);
+  {
+    PortraitOptions portrait_options;
+    portrait_options.orbits_per_family = plot::kFigureOrbitsPerFamily;
+    const Portrait portrait =
+        TracePortrait(EnergyFromScene(LoadScene(std::nullopt)), portrait_options);
+    const figure::Figure figure = plot::PortraitFigure(portrait, FigureOptions(style));
+    start = Clock::now();
+    renderer.Render(figure);
+    state.counters["first_render_ms"] = 1e3 * Since(start);
+  }
   const std::string path =
       (std::filesystem::temp_directory_path() / "gyrophase_bench_portrait.png").string();
   double solve = 0.0, build = 0.0, draw = 0.0, readback = 0.0, encode = 0.0, write = 0.0;
@@ -49,10 +72,7 @@ void BM_DefaultPortraitToPng2048(benchmark::State& state, render::Backend backen
     solve += Since(start);
 
     start = Clock::now();
-    plot::PortraitFigureOptions options;
-    options.dpi = 2048.0 / options.width_in;
-    options.style = figure::MakeStyle(figure::StyleName::kColor);
-    const figure::Figure figure = plot::PortraitFigure(portrait, options);
+    const figure::Figure figure = plot::PortraitFigure(portrait, FigureOptions(style));
     build += Since(start);
 
     render::RenderTimings timings;
@@ -86,7 +106,12 @@ void BM_DefaultPortraitToPng2048(benchmark::State& state, render::Backend backen
   state.counters["supersample"] = supersample;
 }
 
-BENCHMARK_CAPTURE(BM_DefaultPortraitToPng2048, osmesa, render::Backend::kOsmesa)
+BENCHMARK_CAPTURE(BM_DefaultPortraitToPng2048, osmesa_paper, render::Backend::kOsmesa,
+                  figure::StyleName::kPaper)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3);
+BENCHMARK_CAPTURE(BM_DefaultPortraitToPng2048, osmesa_color, render::Backend::kOsmesa,
+                  figure::StyleName::kColor)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(3);
 

@@ -35,19 +35,19 @@ int ColourType(const std::vector<std::uint8_t>& png) {
 }
 
 struct Case {
-  int x, y;          // the pixel changed
-  int channel;       // 1: green (a colour), 3: alpha
-  int colour_type;   // expected IHDR colour type
+  int x, y;         // the pixel changed
+  int channel;      // 1: green (a colour), 3: alpha
+  int colour_type;  // expected IHDR colour type
 };
 
 TEST(PngChannels, TheFewestChannelsThatKeepEveryPixelAndAnExactRoundTrip) {
   constexpr int kWidth = 37, kHeight = 23;
   const std::vector<Case> cases = {
-      {-1, -1, 0, 0},                  // grey and opaque everywhere: grey
-      {0, 0, 1, 2},                    // one coloured pixel, first row: RGB
-      {kWidth - 1, kHeight - 1, 1, 2}, // ... last pixel
-      {18, 11, 3, 4},                  // one translucent grey pixel: grey + alpha
-      {kWidth - 1, kHeight - 1, 3, 4}, // ... last pixel
+      {-1, -1, 0, 0},                   // grey and opaque everywhere: grey
+      {0, 0, 1, 2},                     // one coloured pixel, first row: RGB
+      {kWidth - 1, kHeight - 1, 1, 2},  // ... last pixel
+      {18, 11, 3, 4},                   // one translucent grey pixel: grey + alpha
+      {kWidth - 1, kHeight - 1, 3, 4},  // ... last pixel
   };
   for (const Case& c : cases) {
     figure::Image image = GreyRamp(kWidth, kHeight);
