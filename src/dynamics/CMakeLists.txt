@@ -17,4 +17,4 @@ target_link_libraries(gyrophase_dynamics
   PUBLIC gyrophase_model
   PRIVATE SUNDIALS::cvode SUNDIALS::arkode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense
           SUNDIALS::sunlinsoldense SUNDIALS::sunnonlinsolfixedpoint
-          SUNDIALS::sunnonlinsolnewton gyrophase_warnings)
+          SUNDIALS::sunnonlinsolnewton gyrophase_warnings gyrophase_inner_loop)

@@ -20,4 +20,4 @@ add_library(gyrophase_model STATIC
   state_space.cpp)
 target_include_directories(gyrophase_model PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(gyrophase_model PUBLIC Eigen3::Eigen gyrophase_polynomial gyrophase_real_roots
-                                      PRIVATE gyrophase_warnings)
+                                      PRIVATE gyrophase_warnings gyrophase_inner_loop)
