@@ -86,11 +86,11 @@ struct CvodeIntegrator::Impl {
 
   static int Rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* user_data) {
     Impl& self = Of(user_data);
-    return self.callbacks.Run([&] { self.f(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot)); });
+    return self.callbacks.Run([&] { self.f(t, SerialData(y), SerialData(ydot)); });
   }
   static int Roots(sunrealtype t, N_Vector y, sunrealtype* gout, void* user_data) {
     Impl& self = Of(user_data);
-    return self.callbacks.Run([&] { self.g(t, N_VGetArrayPointer(y), gout); });
+    return self.callbacks.Run([&] { self.g(t, SerialData(y), gout); });
   }
   static int Project(sunrealtype t, N_Vector y, N_Vector correction, sunrealtype /*eps*/,
                      N_Vector err, void* user_data) {

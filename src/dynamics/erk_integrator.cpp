@@ -142,11 +142,11 @@ struct ErkIntegrator::Impl {
 
   static int Rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* user_data) {
     Impl& self = Of(user_data);
-    return self.callbacks.Run([&] { self.f(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot)); });
+    return self.callbacks.Run([&] { self.f(t, SerialData(y), SerialData(ydot)); });
   }
   static int Roots(sunrealtype t, N_Vector y, sunrealtype* gout, void* user_data) {
     Impl& self = Of(user_data);
-    return self.callbacks.Run([&] { self.g(t, N_VGetArrayPointer(y), gout); });
+    return self.callbacks.Run([&] { self.g(t, SerialData(y), gout); });
   }
   static void ErrorHandler(int /*code*/, const char* module, const char* function, char* msg,
                            void* user_data) {

@@ -10,6 +10,7 @@
 // bit-identical to the serial library's (tests/dynamics/serial_vector_ops_test.cpp): the
 // solver takes exactly the same steps, faster (10⁴ nutation periods: 2.9 s -> 1.9 s).
 
+#include <nvector/nvector_serial.h>
 #include <sundials/sundials_nvector.h>
 
 namespace gyrophase {
@@ -18,6 +19,11 @@ namespace gyrophase {
 // vectors from the one given to CVodeInit, and a clone copies the table, so installing them
 // in that vector before CVodeInit covers all of CVODE's vectors.
 void InstallDirectSerialOps(N_Vector serial);
+
+// The data of a serial vector (NV_DATA_S): what N_VGetArrayPointer returns for one, without
+// its two calls through the operation table. For the vectors the integrators hand to the
+// right-hand side and root callbacks, all clones of the serial vector they were made with.
+inline sunrealtype* SerialData(N_Vector serial) { return NV_DATA_S(serial); }
 
 // The operations themselves (for tests).
 void DirectLinearSum(sunrealtype a, N_Vector x, sunrealtype b, N_Vector y, N_Vector z);
