@@ -11,6 +11,8 @@
 #include "model/error.h"
 #include "model/real_roots.h"
 #include "render/context.h"
+#include "render/huge_pages.h"
+#include "render/render_budget.h"
 #include "render/renderer.h"
 #include "vector/latex_overlay.h"
 #include "vector/vector_writer.h"
@@ -104,6 +106,11 @@ FigureOutput::FigureOutput(const std::string& target, const FigureRequest& reque
     // Before the background thread holds the dynamic loader's lock through its dlopen: the
     // scene's exact root isolation on this thread would wait for it (real_roots.h).
     PrepareRootIsolationOnThisThread();
+    // The render's buffers (at the requested supersampling, 1 for auto, without meshes: the
+    // usual case) from huge pages, on this thread, which renders (huge_pages.h).
+    const render::RenderOptions options = RenderOptionsOf(request);
+    render::ReserveHugePageHeap(render::FramebufferBytes(render::BandedLayout(
+        RequestPixels(request), options, std::max(1, options.supersample), false)));
     renderer_ = std::make_unique<render::RendererInBackground>(request.backend);
   }
 }

@@ -3,7 +3,7 @@
 add_library(gyrophase_render STATIC
   context.cpp osmesa_context.cpp egl_context.cpp gl_api.cpp gl_resources.cpp glyph_atlas.cpp
   target_geometry.cpp render_budget.cpp framebuffers.cpp static_layer_cache.cpp readback.cpp
-  item_painter.cpp renderer.cpp renderer_in_background.cpp)
+  item_painter.cpp renderer.cpp renderer_in_background.cpp huge_pages.cpp)
 target_include_directories(gyrophase_render PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_include_directories(gyrophase_render SYSTEM PRIVATE
   $<TARGET_PROPERTY:PkgConfig::OSMesa,INTERFACE_INCLUDE_DIRECTORIES>

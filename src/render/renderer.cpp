@@ -1,7 +1,5 @@
 #include "render/renderer.h"
 
-#include <sys/mman.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -9,6 +7,7 @@
 
 #include "figure/layout_audit.h"
 #include "render/framebuffers.h"
+#include "render/huge_pages.h"
 #include "render/item_painter.h"
 #include "render/readback.h"
 #include "render/static_layer_cache.h"
@@ -21,18 +20,6 @@ using Clock = std::chrono::steady_clock;
 
 double Seconds(Clock::time_point from, Clock::time_point to) {
   return std::chrono::duration<double>(to - from).count();
-}
-
-// Asks the kernel to back the 2 MiB-aligned part of a buffer not yet touched with transparent
-// huge pages (where it allows them on request, "madvise" mode): one page fault per 2 MiB
-// instead of per 4 kB, the cost of a large image's first touch (a 2048² image: 4096 faults,
-// about 40 ms on a virtual machine). Advice only: elsewhere it changes nothing.
-void AdviseHugePages(void* data, std::size_t bytes) {
-  constexpr std::uintptr_t kHuge = std::uintptr_t{2} << 20;
-  const auto start = reinterpret_cast<std::uintptr_t>(data);
-  const std::uintptr_t begin = (start + kHuge - 1) & ~(kHuge - 1);
-  const std::uintptr_t end = (start + bytes) & ~(kHuge - 1);
-  if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
 }
 
 // Where the items after the static layer draw, in target pixels: per item, the union of its

@@ -3,12 +3,22 @@
 #include <exception>
 #include <utility>
 
+#include "render/huge_pages.h"
+
 namespace gyrophase::render {
+namespace {
+
+constexpr std::size_t kContextHeapBytes = std::size_t{16} << 20;
+
+}  // namespace
 
 RendererInBackground::RendererInBackground(Backend backend) {
   PinLlvmpipeCodePath();  // setenv here, not beside this thread's other work
   future_ = std::async(std::launch::async, [backend] {
     Made made;
+    // Mesa's and LLVM's own allocations while the context is made (about 10 MiB, in this
+    // thread's heap) from huge pages too.
+    ReserveHugePageHeap(kContextHeapBytes);
     made.context = MakeContext(backend);
     made.renderer = std::make_unique<Renderer>(*made.context);
     made.context->ReleaseCurrent();

@@ -1,12 +1,14 @@
 #pragma once
 // A Renderer made on a worker thread while the caller computes what it will draw: loading
 // Mesa (dlopen and its relocations), creating the context and compiling the shader programs
-// take about 70 ms, which then overlap the physics and the figure's layout instead of adding
+// take about 100 ms on a 2-core machine, which then overlap the physics and the figure's layout instead of adding
 // to them. One context, made once per figure output.
 //
 // The worker makes the context current, builds the Renderer (renderer.h) and releases the
 // context; Get() waits for it and makes the context current on the calling thread, where the
-// Renderer is then used and destroyed.
+// Renderer is then used and destroyed. The worker first reserves its heap for huge pages
+// (huge_pages.h: Mesa's and LLVM's allocations while the context is made), which sets
+// malloc's thresholds for the process: a class for a process that renders and exits (the CLI).
 
 #include <exception>
 #include <future>
