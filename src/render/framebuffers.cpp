@@ -27,18 +27,29 @@ void AttachTexture(const GlApi& gl, const GlName& framebuffer, const GlName& tex
 }  // namespace
 
 MultisampledTarget MakeMultisampled(const GlApi& gl, int samples, int width, int height) {
-  MultisampledTarget target{MakeFramebuffer(gl), MakeRenderbuffer(gl), MakeRenderbuffer(gl)};
+  const bool texture = samples > 1;
+  MultisampledTarget target{MakeFramebuffer(gl), texture ? MakeTexture(gl) : MakeRenderbuffer(gl),
+                            MakeRenderbuffer(gl), texture, 1};
   gl.BindFramebuffer(GL_FRAMEBUFFER, target.framebuffer.get());
   const GLsizei storage_samples = samples > 1 ? samples : 0;
-  gl.BindRenderbuffer(GL_RENDERBUFFER, target.color.get());
-  gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, storage_samples, GL_RGBA8, width, height);
-  gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
-                             target.color.get());
+  if (texture) {
+    gl.BindTexture(GL_TEXTURE_2D_MULTISAMPLE, target.color.get());
+    gl.TexImage2DMultisample(GL_TEXTURE_2D_MULTISAMPLE, samples, GL_RGBA8, width, height, GL_TRUE);
+    gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D_MULTISAMPLE,
+                            target.color.get(), 0);
+  } else {
+    gl.BindRenderbuffer(GL_RENDERBUFFER, target.color.get());
+    gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, 0, GL_RGBA8, width, height);
+    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
+                               target.color.get());
+  }
   gl.BindRenderbuffer(GL_RENDERBUFFER, target.depth_stencil.get());
   gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, storage_samples, GL_DEPTH24_STENCIL8, width,
                                     height);
   gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
                              target.depth_stencil.get());
+  if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE)
+    target.samples = std::max(1, gl.Integer(GL_SAMPLES));
   return target;
 }
 

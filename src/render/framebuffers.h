@@ -16,9 +16,15 @@ struct PixelRect {
   bool Empty() const { return x1 <= x0 || y1 <= y0; }
 };
 
-// A framebuffer with multisampled RGBA8 colour and depth-stencil renderbuffers.
+// A framebuffer with multisampled RGBA8 colour and a depth-stencil renderbuffer. The colour is
+// a multisample texture (GL_TEXTURE_2D_MULTISAMPLE) where there are several samples, so that
+// the resolve reads its samples in a shader (readback.h); with one sample, a renderbuffer.
 struct MultisampledTarget {
   GlName framebuffer, color, depth_stencil;
+  bool color_is_texture = false;
+  // The samples per pixel the GL made (GL_SAMPLES), which the resolve averages: llvmpipe
+  // offers 1 and 4 and makes 4 where 2 are asked for.
+  int samples = 1;
 };
 
 // A MultisampledTarget of width × height px with `samples` samples per pixel (1: not

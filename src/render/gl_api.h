@@ -48,6 +48,7 @@ namespace gyrophase::render {
   X(PFNGLDELETETEXTURESPROC, DeleteTextures)                                 \
   X(PFNGLBINDTEXTUREPROC, BindTexture)                                       \
   X(PFNGLTEXIMAGE2DPROC, TexImage2D)                                         \
+  X(PFNGLTEXIMAGE2DMULTISAMPLEPROC, TexImage2DMultisample)                   \
   X(PFNGLTEXPARAMETERIPROC, TexParameteri)                                   \
   X(PFNGLACTIVETEXTUREPROC, ActiveTexture)                                   \
   X(PFNGLCREATESHADERPROC, CreateShader)                                     \

@@ -8,7 +8,8 @@ namespace gyrophase::render {
 
 SampleResolver::SampleResolver(const GlApi& gl)
     : gl_(gl),
-      downsample_(gl, "downsample_vertex.glsl", "", "downsample_fragment.glsl"),
+      resolve_(gl, "fullscreen_vertex.glsl", "", "resolve_fragment.glsl"),
+      downsample_(gl, "fullscreen_vertex.glsl", "", "downsample_fragment.glsl"),
       vertex_array_(MakeVertexArray(gl)) {}
 
 void SampleResolver::Resolve(const Framebuffers& buffers) const {
@@ -17,11 +18,29 @@ void SampleResolver::Resolve(const Framebuffers& buffers) const {
 
 void SampleResolver::Resolve(const Framebuffers& buffers, const PixelRect& r) const {
   gl_.Disable(GL_SCISSOR_TEST);
-  gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, buffers.msaa.framebuffer.get());
-  gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, buffers.resolved.get());
-  if (!r.Empty())
-    gl_.BlitFramebuffer(r.x0, r.y0, r.x1, r.y1, r.x0, r.y0, r.x1, r.y1, GL_COLOR_BUFFER_BIT,
-                        GL_NEAREST);
+  if (buffers.msaa.color_is_texture) {
+    // One triangle over the band, cut to `r` by the scissor, through the resolve program.
+    gl_.BindFramebuffer(GL_FRAMEBUFFER, buffers.resolved.get());
+    gl_.Viewport(0, 0, buffers.target_width(), buffers.band_rows());
+    gl_.Disable(GL_BLEND);
+    gl_.Disable(GL_DEPTH_TEST);
+    gl_.Disable(GL_STENCIL_TEST);
+    gl_.Enable(GL_SCISSOR_TEST);
+    gl_.Scissor(r.x0, r.y0, std::max(0, r.x1 - r.x0), std::max(0, r.y1 - r.y0));
+    resolve_.Use();
+    gl_.BindTexture(GL_TEXTURE_2D_MULTISAMPLE, buffers.msaa.color.get());
+    gl_.Uniform1i(resolve_.Uniform("u_samples"), 0);
+    gl_.Uniform1i(resolve_.Uniform("u_sample_count"), buffers.msaa.samples);
+    gl_.BindVertexArray(vertex_array_.get());
+    if (!r.Empty()) gl_.DrawArrays(GL_TRIANGLES, 0, 3);
+    gl_.Disable(GL_SCISSOR_TEST);
+  } else {
+    gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, buffers.msaa.framebuffer.get());
+    gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, buffers.resolved.get());
+    if (!r.Empty())
+      gl_.BlitFramebuffer(r.x0, r.y0, r.x1, r.y1, r.x0, r.y0, r.x1, r.y1, GL_COLOR_BUFFER_BIT,
+                          GL_NEAREST);
+  }
   if (buffers.factor() > 1) {
     gl_.BindFramebuffer(GL_FRAMEBUFFER, buffers.reduced.get());
     gl_.Viewport(0, 0, buffers.layout.page.width, buffers.band_rows() / buffers.factor());

@@ -8,14 +8,17 @@
 
 namespace gyrophase::render {
 
-// The resolve pass, with the down-sampling program (shaders/downsample_*.glsl) and an empty
-// vertex array for its one triangle over the whole target.
+// The resolve pass: the resolve program (shaders/resolve_fragment.glsl: the mean of a pixel's
+// samples, with the arithmetic of Mesa's own glBlitFramebuffer resolve, so the same pixels,
+// without the blitter's shaders to compile on a render's first resolve), the down-sampling
+// program (shaders/downsample_fragment.glsl) and an empty vertex array for their one triangle
+// over the whole target (shaders/fullscreen_vertex.glsl).
 class SampleResolver {
  public:
   // Compiles the program in `gl`'s context (which must stay alive and current).
   explicit SampleResolver(const GlApi& gl);
 
-  // Resolves the band in buffers.msaa into buffers.resolved (the GL's multisample resolve);
+  // Resolves the band in buffers.msaa into buffers.resolved (a copy with one sample);
   // when the factor is above 1, then averages each factor × factor block of it into
   // buffers.reduced, leaving the viewport at the band's page size and the resolved colour
   // bound to the active texture unit.
@@ -26,6 +29,7 @@ class SampleResolver {
 
  private:
   const GlApi& gl_;
+  Program resolve_;
   Program downsample_;
   GlName vertex_array_;
 };

@@ -1,4 +1,4 @@
-gyrophase_add_test(test_render SOURCES render_test.cpp
+gyrophase_add_test(test_render SOURCES render_test.cpp sample_resolve_test.cpp
   LIBS gyrophase_render gyrophase_io)
 gyrophase_add_test(test_render_budget SOURCES render_budget_test.cpp
   LIBS gyrophase_render)

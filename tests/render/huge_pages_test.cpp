@@ -39,7 +39,8 @@ bool Advised(std::uintptr_t address) { return VmFlagsAt(address).find(" hg") != 
 
 TEST(HugePages, TheAdviceCoversTheAlignedPartOnly) {
   constexpr std::size_t kMiB = std::size_t{1} << 20;
-  void* region = mmap(nullptr, 9 * kMiB, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+  void* region =
+      mmap(nullptr, 9 * kMiB, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
   ASSERT_NE(region, MAP_FAILED);
   const auto start = reinterpret_cast<std::uintptr_t>(region);
   const std::uintptr_t aligned = (start + 2 * kMiB - 1) & ~(2 * kMiB - 1);
