@@ -197,9 +197,23 @@ TriangleMesh SphereTriangles(const TargetFrame& frame, const figure::Sphere& sph
   };
   if (surface == SphereSurface::kSilhouette) {
     add_ring(kStacks);
-    for (int k = 0; k < slices; ++k)
-      mesh.triangles.push_back(
-          {0, static_cast<std::uint32_t>(1 + k), static_cast<std::uint32_t>(1 + (k + 1) % slices)});
+    // The ring polygon cut into fat triangles: one between three vertices a third of the ring
+    // apart, then each arc's chord and its midpoint, recursively. The large triangles cover
+    // whole tiles of the rasteriser (its fast path); a fan from the pole would cut every tile
+    // into slivers. Only ring vertices: the pole (mesh vertex 0) is not used.
+    const auto ring = [](int k) { return static_cast<std::uint32_t>(1 + k); };
+    const auto split = [&](const auto& self, int a, int b) -> void {
+      if (b - a < 2) return;
+      const int m = (a + b) / 2;
+      mesh.triangles.push_back({ring(a), ring(m), ring(b % slices)});
+      self(self, a, m);
+      self(self, m, b);
+    };
+    const int third = slices / 3, two_thirds = 2 * slices / 3;
+    mesh.triangles.push_back({ring(0), ring(third), ring(two_thirds)});
+    split(split, 0, third);
+    split(split, third, two_thirds);
+    split(split, two_thirds, slices);
     return MeshTriangles(frame, mesh);
   }
   for (int i = 1; i <= kStacks; ++i) add_ring(i);

@@ -58,10 +58,11 @@ enum class SphereSurface {
   // The visible hemisphere in stacks: normals and depth follow the surface (for shading that
   // varies across it, and for the meshes and spheres drawn after it, which test its depth).
   kHemisphere,
-  // One fan from the pole to the same silhouette ring: the same covered samples (the union of
-  // the triangles is the same polygon, its boundary the same edges, so the rasteriser's
-  // rules give each sample the same coverage), with a fraction of the triangles. Only for a
-  // sphere of one colour (UniformShading) whose depth nothing reads.
+  // The same silhouette ring's polygon alone, cut into fat triangles of its vertices: the same
+  // covered samples (the union of the triangles is the same polygon, its boundary the same
+  // edges, so the rasteriser's rules give each sample the same coverage), with 1/95 of the
+  // triangles, the largest of which cover whole tiles. Only for a sphere of one colour
+  // (UniformShading) whose depth nothing reads.
   kSilhouette,
 };
 

@@ -114,16 +114,16 @@ TEST(Render, UniformShadingIsShadingWhoseColourDoesNotDependOnTheNormal) {
   EXPECT_FALSE(UniformShading({1.0, -0.3, Eigen::Vector3d::UnitZ()}));  // darkens toward the light
 }
 
-// A sphere of one colour that no later mesh or sphere depth-tests is drawn as one fan to its
-// silhouette ring (target_geometry.h SphereSurface::kSilhouette). Oracle: the same figure with
+// A sphere of one colour that no later mesh or sphere depth-tests is drawn as its silhouette
+// ring's polygon alone (target_geometry.h SphereSurface::kSilhouette). Oracle: the same figure with
 // a later mesh of zero area (it draws nothing, but makes the sphere's depth matter, so the
 // sphere is drawn as the stacked hemisphere). Both fill the same polygon, so every sample must
 // get the same coverage: the pixels must be identical, not merely close. Checked off-centre
-// (edge samples at every sub-pixel phase), with its outline, in one band and in many (the
-// fan's pole then lies far outside most bands), and at supersampling 2.
-TEST(Render, FlatSphereAsOneFanGivesThePixelsOfTheHemisphere) {
+// (edge samples at every sub-pixel phase), with its outline, in one band and in many (its
+// large triangles then reach far outside most bands), and at supersampling 2.
+TEST(Render, FlatSphereAsItsSilhouettePolygonGivesThePixelsOfTheHemisphere) {
   Renderer& renderer = RendererFor(Backend::kOsmesa);
-  Figure fan = SquarePage(301, 30.0, 20.0, 1.25);
+  const Figure page = SquarePage(301, 30.0, 20.0, 1.25);
   figure::Sphere sphere;
   sphere.center = Point(0.17, -0.05, 0.11);
   sphere.radius = 0.93;
@@ -136,16 +136,16 @@ TEST(Render, FlatSphereAsOneFanGivesThePixelsOfTheHemisphere) {
   nothing.triangles = {{0, 1, 2}};
   for (const bool outline : {false, true}) {
     if (outline) sphere.outline = figure::Stroke{figure::Rgb8(120, 30, 30), 1.3, {}, 0.0};
-    Figure one_fan = fan;
-    one_fan.items.emplace_back(sphere);
-    Figure hemisphere = one_fan;
+    Figure polygon = page;
+    polygon.items.emplace_back(sphere);
+    Figure hemisphere = polygon;
     hemisphere.items.emplace_back(nothing);
     for (const std::size_t band_mib : {std::size_t{1024}, std::size_t{1}}) {
       for (const int supersample : {1, 2}) {
         RenderOptions options;
         options.band_mib = band_mib;
         options.supersample = supersample;
-        EXPECT_TRUE(renderer.Render(one_fan, options) == renderer.Render(hemisphere, options))
+        EXPECT_TRUE(renderer.Render(polygon, options) == renderer.Render(hemisphere, options))
             << "outline " << outline << ", band_mib " << band_mib << ", supersample "
             << supersample;
       }

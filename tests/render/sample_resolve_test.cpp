@@ -25,8 +25,8 @@ using figure::Point;
 figure::Figure EdgeFigure() {
   figure::Figure figure;
   figure.page = {97 / 72.0, 61 / 72.0, 72.0, figure::kWhite};
-  figure.views.push_back({figure::Camera{30.0, 20.0, Point::Zero(), 1.25},
-                          figure::Rect{0.0, 0.0, 97.0, 61.0}});
+  figure.views.push_back(
+      {figure::Camera{30.0, 20.0, Point::Zero(), 1.25}, figure::Rect{0.0, 0.0, 97.0, 61.0}});
   figure::Sphere sphere;
   sphere.radius = 0.7;
   sphere.fill = figure::Rgb8(60, 90, 200);
@@ -97,7 +97,6 @@ TEST(SampleResolve, TheResolveProgramGivesTheGlResolvesPixels) {
       }
     EXPECT_GT(mixed, 100) << samples;
     EXPECT_TRUE(program == blit) << samples << " samples";
-
   }
 }
 
