@@ -148,8 +148,23 @@ void FigureOutput::Write(const figure::Figure& figure, const std::vector<io::Png
           figure, fonts, std::filesystem::path(file_.Target()).filename().string(),
           metadata.creator));
   } else {
-    const figure::Image image = renderer_->Get().Render(figure, RenderOptionsOf(request_));
-    const std::vector<std::uint8_t> png = io::EncodePng(image, text, request_.dpi);
+    // Row by row into the encoder as the bands are read back, its channels foreseen from the
+    // figure's colours (figure.h AllColoursGrey) and page; a row they would not keep (which the
+    // renderer's channel-symmetric operations do not make) sends it back to the whole image.
+    render::Renderer& renderer = renderer_->Get();
+    const render::RenderOptions options = RenderOptionsOf(request_);
+    const render::PixelSize px = render::PagePixels(figure.page);
+    std::vector<std::uint8_t> png;
+    {
+      io::PngRowEncoder encoder(px.width, px.height,
+                                {figure::AllColoursGrey(figure), figure.page.background.a == 1.0},
+                                text, request_.dpi);
+      bool kept = true;
+      renderer.RenderRows(figure, options,
+                          [&](int, const std::uint8_t* row) { kept = kept && encoder.Row(row); });
+      if (kept) png = encoder.Finish();
+    }
+    if (png.empty()) png = io::EncodePng(renderer.Render(figure, options), text, request_.dpi);
     bytes.assign(reinterpret_cast<const char*>(png.data()), png.size());
   }
   if (layout_report_) {

@@ -3,6 +3,8 @@
 #include <atomic>
 #include <cmath>
 #include <sstream>
+#include <type_traits>
+#include <variant>
 
 #include "model/error.h"
 
@@ -154,6 +156,33 @@ void ValidateFigure(const Figure& figure) {
 std::uint64_t NewStaticLayerKey() {
   static std::atomic<std::uint64_t> next{1};
   return next.fetch_add(1);
+}
+
+bool AllColoursGrey(const Figure& figure) {
+  const auto grey = [](const Rgba& c) { return c.r == c.g && c.g == c.b; };
+  const auto grey_stroke = [&](const std::optional<Stroke>& s) { return !s || grey(s->color); };
+  const auto grey_marker = [&](const MarkerStyle& m) { return grey(m.fill) && grey(m.edge); };
+  if (!grey(figure.page.background)) return false;
+  for (const Item& item : figure.items) {
+    const bool ok = std::visit(
+        [&](const auto& it) {
+          using T = std::decay_t<decltype(it)>;
+          if constexpr (std::is_same_v<T, Polyline>) {
+            return grey(it.stroke.color) && grey_stroke(it.behind);
+          } else if constexpr (std::is_same_v<T, MarkerSet>) {
+            return grey_marker(it.style) && (!it.behind || grey_marker(*it.behind));
+          } else if constexpr (std::is_same_v<T, Text>) {
+            return grey(it.color);
+          } else if constexpr (std::is_same_v<T, Sphere>) {
+            return grey(it.fill) && grey_stroke(it.outline);
+          } else {
+            return grey(it.fill);
+          }
+        },
+        item);
+    if (!ok) return false;
+  }
+  return true;
 }
 
 }  // namespace gyrophase::figure

@@ -197,4 +197,10 @@ struct Figure {
 // items than the figure has or followed by a Sphere or Mesh.
 void ValidateFigure(const Figure& figure);
 
+// Whether every colour of the figure (the page's background, every stroke, marker fill and
+// edge, text, sphere and mesh fill, drawn or behind) has R = G = B: the paper style's figures.
+// The renderer's operations treat the three channels alike, so such a figure renders to grey
+// pixels (a PNG of one grey channel).
+bool AllColoursGrey(const Figure& figure);
+
 }  // namespace gyrophase::figure

@@ -24,30 +24,6 @@ void OnPngError(png_structp png, png_const_charp message) {
 }
 void OnPngWarning(png_structp, png_const_charp) {}
 
-// Which of PNG's colour types keep every pixel, from one pass over them.
-struct Channels {
-  bool opaque = true;  // every alpha is 255: no alpha channel
-  bool grey = true;    // R = G = B everywhere: one grey channel
-};
-
-Channels ChannelsOf(const figure::Image& image) {
-  Channels kinds;
-  const std::size_t row = 4 * static_cast<std::size_t>(image.width);
-  for (std::size_t start = 0; start < image.rgba.size() && (kinds.opaque || kinds.grey);
-       start += row) {
-    // Branch-free over a row (the compiler vectorises the OR reductions); decided per row.
-    const std::uint8_t* p = image.rgba.data() + start;
-    unsigned translucent = 0, coloured = 0;
-    for (std::size_t i = 0; i < row; i += 4) {
-      translucent |= p[i + 3] ^ 0xFFu;
-      coloured |= (p[i] ^ p[i + 1]) | (p[i] ^ p[i + 2]);
-    }
-    kinds.opaque = kinds.opaque && translucent == 0;
-    kinds.grey = kinds.grey && coloured == 0;
-  }
-  return kinds;
-}
-
 void CheckKey(const std::string& key) {
   if (key.empty() || key.size() > 79) {
     throw InputError("PNG text key '" + key + "' must have 1 to 79 characters");
@@ -69,62 +45,6 @@ void ReadBytes(png_structp png, png_bytep data, png_size_t length) {
   if (cursor->offset + length > cursor->bytes->size()) png_error(png, "file ends early");
   std::memcpy(data, cursor->bytes->data() + cursor->offset, length);
   cursor->offset += length;
-}
-
-// Returns "" on success, libpng's message on failure. Rows go to libpng one at a time: a grey
-// image's through `row` (its grey, and unless opaque alpha, bytes), an RGB(A) one straight
-// from the image (libpng drops an opaque image's alpha byte).
-std::string Encode(const figure::Image& image, const std::vector<png_text>& text,
-                   const Channels& kinds, png_uint_32 pixels_per_metre,
-                   std::vector<std::uint8_t>& row, std::vector<std::uint8_t>& out) {
-  std::string error;
-  png_structp png =
-      png_create_write_struct(PNG_LIBPNG_VER_STRING, &error, OnPngError, OnPngWarning);
-  png_infop info = png == nullptr ? nullptr : png_create_info_struct(png);
-  if (info == nullptr) {
-    png_destroy_write_struct(&png, nullptr);
-    return "out of memory";
-  }
-  const bool opaque = kinds.opaque, grey = kinds.grey;
-  if (setjmp(png_jmpbuf(png)) == 0) {
-    png_set_write_fn(png, &out, AppendBytes, nullptr);
-    png_set_IHDR(png, info, static_cast<png_uint_32>(image.width),
-                 static_cast<png_uint_32>(image.height), 8,
-                 grey ? (opaque ? PNG_COLOR_TYPE_GRAY : PNG_COLOR_TYPE_GRAY_ALPHA)
-                      : (opaque ? PNG_COLOR_TYPE_RGB : PNG_COLOR_TYPE_RGB_ALPHA),
-                 PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-    png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_NONE);
-    // Grey line art is long runs of one byte: run-length matching finds them 4x faster than
-    // the default search and makes smaller files (2048² default portrait: 261 against 288 kB,
-    // 9 against 35 ms). Interleaved RGB has no such runs: the default strategy.
-    if (grey) png_set_compression_strategy(png, Z_RLE);
-    if (!text.empty()) {
-      png_set_text(png, info, const_cast<png_textp>(text.data()), static_cast<int>(text.size()));
-    }
-    if (pixels_per_metre > 0)
-      png_set_pHYs(png, info, pixels_per_metre, pixels_per_metre, PNG_RESOLUTION_METER);
-    png_write_info(png, info);
-    if (opaque && !grey) png_set_filler(png, 0, PNG_FILLER_AFTER);  // drop the alpha byte
-    const std::size_t width = static_cast<std::size_t>(image.width);
-    for (int y = 0; y < image.height; ++y) {
-      const std::uint8_t* rgba = image.Pixel(0, y);
-      if (!grey) {
-        png_write_row(png, rgba);
-      } else if (opaque) {
-        for (std::size_t x = 0; x < width; ++x) row[x] = rgba[4 * x];
-        png_write_row(png, row.data());
-      } else {
-        for (std::size_t x = 0; x < width; ++x) {
-          row[2 * x] = rgba[4 * x];
-          row[2 * x + 1] = rgba[4 * x + 3];
-        }
-        png_write_row(png, row.data());
-      }
-    }
-    png_write_end(png, nullptr);
-  }
-  png_destroy_write_struct(&png, &info);
-  return error;
 }
 
 // Returns "" on success, libpng's message on failure; `too_large` is set (and nothing is
@@ -190,6 +110,159 @@ std::string Decode(const std::vector<std::uint8_t>& bytes, const PngReadLimits& 
 
 }  // namespace
 
+PngChannels ChannelsOf(const figure::Image& image) {
+  PngChannels kinds{true, true};
+  const std::size_t row = 4 * static_cast<std::size_t>(image.width);
+  for (std::size_t start = 0; start < image.rgba.size() && (kinds.opaque || kinds.grey);
+       start += row) {
+    // Branch-free over a row (the compiler vectorises the OR reductions); decided per row.
+    const std::uint8_t* p = image.rgba.data() + start;
+    unsigned translucent = 0, coloured = 0;
+    for (std::size_t i = 0; i < row; i += 4) {
+      translucent |= p[i + 3] ^ 0xFFu;
+      coloured |= (p[i] ^ p[i + 1]) | (p[i] ^ p[i + 2]);
+    }
+    kinds.opaque = kinds.opaque && translucent == 0;
+    kinds.grey = kinds.grey && coloured == 0;
+  }
+  return kinds;
+}
+
+struct PngRowEncoder::State {
+  ~State() { png_destroy_write_struct(&png, &info); }  // null-safe
+  png_structp png = nullptr;
+  png_infop info = nullptr;
+  std::string error;             // libpng's message, set by OnPngError
+  std::vector<png_text> chunks;  // point into `text`
+  std::vector<PngText> text;
+  std::vector<std::uint8_t> row;  // a grey row's bytes
+  std::vector<std::uint8_t> out;
+};
+
+namespace {
+
+// The libpng calls of each step, each behind its own setjmp (no C++ object lives between it
+// and libpng's longjmp). Return "" on success, libpng's message on failure.
+std::string Start(PngRowEncoder::State& s, int width, int height, PngChannels channels,
+                  png_uint_32 pixels_per_metre) {
+  if (setjmp(png_jmpbuf(s.png)) == 0) {
+    png_set_write_fn(s.png, &s.out, AppendBytes, nullptr);
+    png_set_IHDR(s.png, s.info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height),
+                 8,
+                 channels.grey ? (channels.opaque ? PNG_COLOR_TYPE_GRAY : PNG_COLOR_TYPE_GRAY_ALPHA)
+                               : (channels.opaque ? PNG_COLOR_TYPE_RGB : PNG_COLOR_TYPE_RGB_ALPHA),
+                 PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+    png_set_filter(s.png, PNG_FILTER_TYPE_BASE, PNG_FILTER_NONE);
+    // Grey line art is long runs of one byte: run-length matching finds them 4x faster than
+    // the default search and makes smaller files (2048² default portrait: 261 against 288 kB,
+    // 9 against 35 ms). Interleaved RGB has no such runs: the default strategy.
+    if (channels.grey) png_set_compression_strategy(s.png, Z_RLE);
+    if (!s.chunks.empty())
+      png_set_text(s.png, s.info, s.chunks.data(), static_cast<int>(s.chunks.size()));
+    if (pixels_per_metre > 0)
+      png_set_pHYs(s.png, s.info, pixels_per_metre, pixels_per_metre, PNG_RESOLUTION_METER);
+    png_write_info(s.png, s.info);
+    if (channels.opaque && !channels.grey) png_set_filler(s.png, 0, PNG_FILLER_AFTER);
+    return "";
+  }
+  return s.error;
+}
+
+std::string WriteRow(PngRowEncoder::State& s, const std::uint8_t* bytes) {
+  if (setjmp(png_jmpbuf(s.png)) == 0) {
+    png_write_row(s.png, bytes);
+    return "";
+  }
+  return s.error;
+}
+
+std::string End(PngRowEncoder::State& s) {
+  if (setjmp(png_jmpbuf(s.png)) == 0) {
+    png_write_end(s.png, nullptr);
+    return "";
+  }
+  return s.error;
+}
+
+void Fail(const std::string& error) {
+  throw std::runtime_error("PNG encoding failed: " + (error.empty() ? "out of memory" : error));
+}
+
+}  // namespace
+
+PngRowEncoder::PngRowEncoder(int width, int height, PngChannels channels,
+                             const std::vector<PngText>& text, double dpi)
+    : width_(width), height_(height), channels_(channels), state_(std::make_unique<State>()) {
+  if (width < 1 || height < 1)
+    throw InputError("PNG: the image is empty (" + std::to_string(width) + " x " +
+                     std::to_string(height) + ")");
+  for (const PngText& t : text) CheckKey(t.key);
+  // Inches to metres: 1 in = 0.0254 m exactly; the chunk holds whole pixels per metre.
+  const double per_metre = dpi > 0.0 && std::isfinite(dpi) ? std::round(dpi / 0.0254) : 0.0;
+  if (per_metre > 2147483647.0)
+    throw InputError("PNG: " + std::to_string(dpi) + " dpi does not fit a pHYs chunk");
+  State& s = *state_;
+  s.text = text;
+  for (const PngText& t : s.text) {
+    png_text chunk{};
+    chunk.compression = PNG_TEXT_COMPRESSION_NONE;
+    chunk.key = const_cast<png_charp>(t.key.c_str());
+    chunk.text = const_cast<png_charp>(t.value.c_str());
+    chunk.text_length = t.value.size();
+    s.chunks.push_back(chunk);
+  }
+  if (channels.grey) s.row.resize(static_cast<std::size_t>(width) * (channels.opaque ? 1 : 2));
+  s.out.reserve(static_cast<std::size_t>(width) * height / 2);
+  s.png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &s.error, OnPngError, OnPngWarning);
+  s.info = s.png == nullptr ? nullptr : png_create_info_struct(s.png);
+  if (s.info == nullptr) Fail("");
+  const std::string error = Start(s, width, height, channels, static_cast<png_uint_32>(per_metre));
+  if (!error.empty()) Fail(error);
+}
+
+PngRowEncoder::~PngRowEncoder() = default;
+
+bool PngRowEncoder::Row(const std::uint8_t* rgba) {
+  if (spent_ || rows_ >= height_) return false;
+  const std::size_t width = static_cast<std::size_t>(width_);
+  // The channels the file leaves out must be redundant in this row.
+  unsigned translucent = 0, coloured = 0;
+  for (std::size_t x = 0; x < 4 * width; x += 4) {
+    translucent |= rgba[x + 3] ^ 0xFFu;
+    coloured |= (rgba[x] ^ rgba[x + 1]) | (rgba[x] ^ rgba[x + 2]);
+  }
+  if ((channels_.grey && coloured != 0) || (channels_.opaque && translucent != 0)) {
+    spent_ = true;
+    return false;
+  }
+  State& s = *state_;
+  const std::uint8_t* bytes = rgba;
+  if (channels_.grey && channels_.opaque) {
+    for (std::size_t x = 0; x < width; ++x) s.row[x] = rgba[4 * x];
+    bytes = s.row.data();
+  } else if (channels_.grey) {
+    for (std::size_t x = 0; x < width; ++x) {
+      s.row[2 * x] = rgba[4 * x];
+      s.row[2 * x + 1] = rgba[4 * x + 3];
+    }
+    bytes = s.row.data();
+  }
+  const std::string error = WriteRow(s, bytes);
+  if (!error.empty()) Fail(error);
+  ++rows_;
+  return true;
+}
+
+std::vector<std::uint8_t> PngRowEncoder::Finish() {
+  if (spent_ || rows_ != height_)
+    throw std::logic_error("PngRowEncoder::Finish: " + std::to_string(rows_) + " of " +
+                           std::to_string(height_) + " rows written" +
+                           (spent_ ? ", a row refused" : ""));
+  const std::string error = End(*state_);
+  if (!error.empty()) Fail(error);
+  return std::move(state_->out);
+}
+
 std::vector<std::uint8_t> EncodePng(const figure::Image& image, const std::vector<PngText>& text,
                                     double dpi) {
   if (image.width < 1 || image.height < 1 ||
@@ -197,31 +270,9 @@ std::vector<std::uint8_t> EncodePng(const figure::Image& image, const std::vecto
     throw InputError("PNG: the image is empty or its pixel buffer does not match its size (" +
                      std::to_string(image.width) + " x " + std::to_string(image.height) + ")");
   }
-  std::vector<png_text> chunks;
-  for (const PngText& t : text) {
-    CheckKey(t.key);
-    png_text chunk{};
-    chunk.compression = PNG_TEXT_COMPRESSION_NONE;
-    chunk.key = const_cast<png_charp>(t.key.c_str());
-    chunk.text = const_cast<png_charp>(t.value.c_str());
-    chunk.text_length = t.value.size();
-    chunks.push_back(chunk);
-  }
-  const Channels kinds = ChannelsOf(image);
-  // A grey row's bytes (libpng converts colour types only on reading); allocated here, before
-  // Encode's setjmp.
-  std::vector<std::uint8_t> row(
-      kinds.grey ? static_cast<std::size_t>(image.width) * (kinds.opaque ? 1 : 2) : 0);
-  std::vector<std::uint8_t> out;
-  out.reserve(image.rgba.size() / 8);
-  // Inches to metres: 1 in = 0.0254 m exactly; the chunk holds whole pixels per metre.
-  const double per_metre = dpi > 0.0 && std::isfinite(dpi) ? std::round(dpi / 0.0254) : 0.0;
-  if (per_metre > 2147483647.0)
-    throw InputError("PNG: " + std::to_string(dpi) + " dpi does not fit a pHYs chunk");
-  const std::string error =
-      Encode(image, chunks, kinds, static_cast<png_uint_32>(per_metre), row, out);
-  if (!error.empty()) throw std::runtime_error("PNG encoding failed: " + error);
-  return out;
+  PngRowEncoder encoder(image.width, image.height, ChannelsOf(image), text, dpi);
+  for (int y = 0; y < image.height; ++y) encoder.Row(image.Pixel(0, y));
+  return encoder.Finish();
 }
 
 void WritePng(const std::string& path, const figure::Image& image,

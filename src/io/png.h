@@ -12,6 +12,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,44 @@ struct PngText {
   std::string key;    // 1-79 Latin-1 characters, e.g. "Software"
   std::string value;  // Latin-1
   friend bool operator==(const PngText&, const PngText&) = default;
+};
+
+// Which channels a PNG file keeps: one grey channel (R = G = B everywhere) or RGB; alpha
+// unless every pixel is opaque.
+struct PngChannels {
+  bool grey = false;
+  bool opaque = false;
+};
+// The fewest channels that keep every pixel of `image`.
+PngChannels ChannelsOf(const figure::Image& image);
+
+// A PNG file written a row at a time, top row first, its channels chosen before the first row
+// (for a render that hands over its rows as it reads them back: render/renderer.h
+// RenderRows). EncodePng is this encoder with ChannelsOf(image). Row() takes `width` RGBA8
+// pixels; it refuses a row the channels do not keep (a colour in a grey file, a translucent
+// pixel in an opaque one) by returning false, and the encoder is then spent: the caller encodes
+// the whole image with EncodePng instead. Finish() after `height` rows gives the file's bytes.
+// The constructor throws InputError for an empty size, a bad text key or a dpi that does not
+// fit; libpng's failures are std::runtime_error.
+class PngRowEncoder {
+ public:
+  PngRowEncoder(int width, int height, PngChannels channels, const std::vector<PngText>& text,
+                double dpi = 0.0);
+  ~PngRowEncoder();
+  PngRowEncoder(const PngRowEncoder&) = delete;
+  PngRowEncoder& operator=(const PngRowEncoder&) = delete;
+
+  bool Row(const std::uint8_t* rgba);
+  std::vector<std::uint8_t> Finish();
+
+  struct State;
+
+ private:
+  int width_, height_;
+  PngChannels channels_;
+  int rows_ = 0;
+  bool spent_ = false;
+  std::unique_ptr<State> state_;
 };
 
 // The encoded file. `dpi` > 0 stores the resolution (a pHYs chunk in pixels per metre, so that

@@ -53,18 +53,16 @@ void SampleResolver::Resolve(const Framebuffers& buffers, const PixelRect& r) co
   }
 }
 
-void ReadBack(const GlApi& gl, const Framebuffers& buffers, int row0, int rows,
-              figure::Image& image) {
-  const std::size_t row = 4 * static_cast<std::size_t>(image.width);
-  // The band's rows of the image, read in GL order (bottom-up), then flipped in place (no
-  // second band-sized buffer).
-  std::uint8_t* band =
-      image.rgba.data() + row * static_cast<std::size_t>(image.height - row0 - rows);
+void ReadBack(const GlApi& gl, const Framebuffers& buffers, int width, int rows,
+              std::uint8_t* out) {
+  const std::size_t row = 4 * static_cast<std::size_t>(width);
+  // Read in GL order (bottom-up), then flipped in place (no second band-sized buffer).
+  std::uint8_t* band = out;
   gl.BindFramebuffer(GL_READ_FRAMEBUFFER,
                      buffers.factor() > 1 ? buffers.reduced.get() : buffers.resolved.get());
   gl.ReadBuffer(GL_COLOR_ATTACHMENT0);
   gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
-  gl.ReadPixels(0, 0, image.width, rows, GL_RGBA, GL_UNSIGNED_BYTE, band);
+  gl.ReadPixels(0, 0, width, rows, GL_RGBA, GL_UNSIGNED_BYTE, band);
   gl.Check("reading the pixels back");
   for (int y = 0, z = rows - 1; y < z; ++y, --z)
     std::swap_ranges(band + row * static_cast<std::size_t>(y),

@@ -2,6 +2,8 @@
 // From the drawn samples to an Image: MSAA resolve, box-filter down-sampling to the page size
 // (when supersampling) and read-back.
 
+#include <cstdint>
+
 #include "figure/image.h"
 #include "render/framebuffers.h"
 #include "render/gl_resources.h"
@@ -35,11 +37,10 @@ class SampleResolver {
 };
 
 // The band's page-resolution colour (buffers.reduced when supersampling, else
-// buffers.resolved), its first `rows` rows, into page rows [row0, row0 + rows) (bottom up) of
-// `image` (page-sized, RGBA8, top row first), in straight alpha: the framebuffer holds
-// premultiplied colour, so a pixel of alpha a (0 < a < 255) has each channel c turned into
-// min(255, round(255 · c / a)). Throws std::runtime_error if GL reports an error.
-void ReadBack(const GlApi& gl, const Framebuffers& buffers, int row0, int rows,
-              figure::Image& image);
+// buffers.resolved), its first `rows` rows, into `rows` rows of `width` RGBA8 pixels at `out`,
+// top row first, in straight alpha: the framebuffer holds premultiplied colour, so a pixel of
+// alpha a (0 < a < 255) has each channel c turned into min(255, round(255 · c / a)). Throws
+// std::runtime_error if GL reports an error.
+void ReadBack(const GlApi& gl, const Framebuffers& buffers, int width, int rows, std::uint8_t* out);
 
 }  // namespace gyrophase::render

@@ -126,8 +126,8 @@ Renderer::~Renderer() = default;
 
 const figure::FontSet& Renderer::fonts() const { return impl_->fonts; }
 
-figure::Image Renderer::Render(const figure::Figure& figure, const RenderOptions& options,
-                               RenderTimings* timings) {
+void Renderer::Draw(const figure::Figure& figure, const RenderOptions& options,
+                    RenderTimings* timings, BandOutput& output) {
   figure::ValidateFigure(figure);
   const RenderPlan plan = PlanRender(figure, options);
   const PixelSize page = plan.page;
@@ -166,14 +166,6 @@ figure::Image Renderer::Render(const figure::Figure& figure, const RenderOptions
   gl.ActiveTexture(GL_TEXTURE0);
   gl.BindTexture(GL_TEXTURE_2D, r.buffers.occluder_depth.get());
 
-  figure::Image image;
-  image.width = page.width;
-  image.height = page.height;
-  const std::size_t image_bytes =
-      4 * static_cast<std::size_t>(page.width) * static_cast<std::size_t>(page.height);
-  image.rgba.reserve(image_bytes);
-  AdviseHugePages(image.rgba.data(), image_bytes);
-  image.rgba.resize(image_bytes);
   double draw_s = 0.0, readback_s = 0.0;
   Clock::time_point mark = start;
   const auto lap = [&mark](double& into) {
@@ -186,8 +178,11 @@ figure::Image Renderer::Render(const figure::Figure& figure, const RenderOptions
     // Band by band: every item into the band's samples, resolved and read back.
     r.painter.set_stencil_ref(0);
     const DrawList items = r.painter.Record(figure, frame, 0, figure.items.size());
-    for (int y0 = 0; y0 < height; y0 += r.buffers.band_rows()) {
-      const Band band{y0, r.buffers.band_rows()};
+    // Top band first, so that the page's rows leave in order (the bands are independent:
+    // each is cleared and drawn whole).
+    const int band_rows = r.buffers.band_rows();
+    for (int y0 = (height - 1) / band_rows * band_rows; y0 >= 0; y0 -= band_rows) {
+      const Band band{y0, band_rows};
       gl.BindFramebuffer(GL_FRAMEBUFFER, r.buffers.msaa.framebuffer.get());
       gl.Viewport(0, 0, width, band.rows);
       // The down-sampling of the band before left its source on unit 0.
@@ -200,8 +195,12 @@ figure::Image Renderer::Render(const figure::Figure& figure, const RenderOptions
       gl.Finish();
       gl.Check("resolving the samples");
       lap(draw_s);
-      ReadBack(gl, r.buffers, y0 / factor, (std::min(height, y0 + band.rows) - y0) / factor, image);
+      const int rows = (std::min(height, y0 + band.rows) - y0) / factor;
+      const int top = page.height - y0 / factor - rows;
+      ReadBack(gl, r.buffers, page.width, rows, output.Place(top, rows));
       lap(readback_s);
+      output.Done(top, rows);
+      mark = Clock::now();
     }
   } else {
     // One band with the static layer: its samples kept, or copied back under the moving
@@ -233,13 +232,57 @@ figure::Image Renderer::Render(const figure::Figure& figure, const RenderOptions
     gl.Finish();
     gl.Check("resolving the samples");
     lap(draw_s);
-    ReadBack(gl, r.buffers, 0, page.height, image);
+    ReadBack(gl, r.buffers, page.width, page.height, output.Place(0, page.height));
     lap(readback_s);
+    output.Done(0, page.height);
   }
   if (timings != nullptr) {
     *timings = {draw_s, readback_s, factor, reuse_layer, page.width, page.height};
   }
-  return image;
+}
+
+figure::Image Renderer::Render(const figure::Figure& figure, const RenderOptions& options,
+                               RenderTimings* timings) {
+  // The rows straight into the image (advised huge pages before its first touch).
+  struct IntoImage final : BandOutput {
+    figure::Image image;
+    std::uint8_t* Place(int top, int) override {
+      if (image.rgba.empty()) {
+        const std::size_t bytes =
+            4 * static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height);
+        image.rgba.reserve(bytes);
+        AdviseHugePages(image.rgba.data(), bytes);
+        image.rgba.resize(bytes);
+      }
+      return image.rgba.data() + 4 * static_cast<std::size_t>(image.width) * top;
+    }
+    void Done(int, int) override {}
+  } output;
+  const PixelSize page = PagePixels(figure.page);
+  output.image.width = page.width;
+  output.image.height = page.height;
+  Draw(figure, options, timings, output);
+  return std::move(output.image);
+}
+
+void Renderer::RenderRows(const figure::Figure& figure, const RenderOptions& options,
+                          const RowSink& sink, RenderTimings* timings) {
+  // A band of rows at a time through one staging buffer.
+  struct ThroughBand final : BandOutput {
+    const RowSink* sink = nullptr;
+    std::size_t row_bytes = 0;
+    std::vector<std::uint8_t> rows;
+    std::uint8_t* Place(int, int count) override {
+      rows.resize(row_bytes * static_cast<std::size_t>(count));
+      return rows.data();
+    }
+    void Done(int top, int count) override {
+      for (int i = 0; i < count; ++i) (*sink)(top + i, rows.data() + row_bytes * i);
+    }
+  } output;
+  output.sink = &sink;
+  output.row_bytes = 4 * static_cast<std::size_t>(PagePixels(figure.page).width);
+  Draw(figure, options, timings, output);
 }
 
 }  // namespace gyrophase::render

@@ -37,7 +37,9 @@
 // framebuffer memory than RenderOptions::max_framebuffer_mib or a larger framebuffer than the
 // GL allows; std::runtime_error for GL errors.
 
+#include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <memory>
 
 #include "figure/figure.h"
@@ -70,9 +72,30 @@ class Renderer {
   figure::Image Render(const figure::Figure& figure, const RenderOptions& options = {},
                        RenderTimings* timings = nullptr);
 
+  // The same pixels as Render's, handed to `sink` row by row, top row first, as each band is
+  // read back: only a band of rows is held (a one-shot PNG need not touch a page-sized image
+  // first). sink(y, rgba): page row y, `width` RGBA8 pixels in straight alpha, valid during
+  // the call. What the sink throws ends the render and propagates.
+  using RowSink = std::function<void(int y, const std::uint8_t* rgba)>;
+  void RenderRows(const figure::Figure& figure, const RenderOptions& options, const RowSink& sink,
+                  RenderTimings* timings = nullptr);
+
   const figure::FontSet& fonts() const;
 
  private:
+  // Where a render's rows go, a band at a time: Place(top, rows) gives the memory for page rows
+  // [top, top + rows) (top first, the page's width of RGBA8 pixels each), Done(top, rows) is
+  // called when they are there. Bands come top band first.
+  struct BandOutput {
+    virtual std::uint8_t* Place(int top, int rows) = 0;
+    virtual void Done(int top, int rows) = 0;
+
+   protected:
+    ~BandOutput() = default;
+  };
+  void Draw(const figure::Figure& figure, const RenderOptions& options, RenderTimings* timings,
+            BandOutput& output);
+
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <functional>
+#include <vector>
 
 #include "figure/compose.h"
 #include "figure/demo_figure.h"
@@ -23,6 +25,58 @@ TEST(View, BasisIsRightHandedAndOrthonormal) {
       EXPECT_GE(b.up.z(), -kRounding);  // world z never points down the screen
     }
   }
+}
+
+// AllColoursGrey reads every colour of the description: one figure with a grey value in each
+// colour field, then each field alone made coloured (a blue tint), must turn the answer.
+TEST(AllColoursGrey, EveryColourFieldCounts) {
+  const Rgba grey{0.4, 0.4, 0.4, 1.0}, tint{0.4, 0.4, 0.41, 1.0};
+  Figure base;
+  base.page.background = Rgba{1.0, 1.0, 1.0, 1.0};
+  Polyline line;
+  line.points = {Point::Zero(), Point::UnitX()};
+  line.stroke.color = grey;
+  line.behind = Stroke{grey, 1.0, {}, 0.0};
+  base.items.emplace_back(line);
+  MarkerSet markers;
+  markers.positions = {Point::Zero()};
+  markers.style.fill = markers.style.edge = grey;
+  markers.behind = markers.style;
+  base.items.emplace_back(markers);
+  Text text;
+  text.utf8 = "x";
+  text.color = grey;
+  base.items.emplace_back(text);
+  Sphere sphere;
+  sphere.fill = grey;
+  sphere.outline = Stroke{grey, 1.0, {}, 0.0};
+  base.items.emplace_back(sphere);
+  Mesh mesh;
+  mesh.fill = grey;
+  base.items.emplace_back(mesh);
+  ASSERT_TRUE(AllColoursGrey(base));
+  std::vector<std::function<void(Figure&)>> tints = {
+      [&](Figure& f) { f.page.background = tint; },
+      [&](Figure& f) { std::get<Polyline>(f.items[0]).stroke.color = tint; },
+      [&](Figure& f) { std::get<Polyline>(f.items[0]).behind->color = tint; },
+      [&](Figure& f) { std::get<MarkerSet>(f.items[1]).style.fill = tint; },
+      [&](Figure& f) { std::get<MarkerSet>(f.items[1]).style.edge = tint; },
+      [&](Figure& f) { std::get<MarkerSet>(f.items[1]).behind->fill = tint; },
+      [&](Figure& f) { std::get<MarkerSet>(f.items[1]).behind->edge = tint; },
+      [&](Figure& f) { std::get<Text>(f.items[2]).color = tint; },
+      [&](Figure& f) { std::get<Sphere>(f.items[3]).fill = tint; },
+      [&](Figure& f) { std::get<Sphere>(f.items[3]).outline->color = tint; },
+      [&](Figure& f) { std::get<Mesh>(f.items[4]).fill = tint; },
+  };
+  for (std::size_t i = 0; i < tints.size(); ++i) {
+    Figure f = base;
+    tints[i](f);
+    EXPECT_FALSE(AllColoursGrey(f)) << "field " << i;
+  }
+  // Alpha is not a colour: a translucent grey is grey.
+  Figure translucent = base;
+  std::get<Text>(translucent.items[2]).color.a = 0.3;
+  EXPECT_TRUE(AllColoursGrey(translucent));
 }
 
 TEST(Validate, RejectsWhatCannotBeDrawn) {

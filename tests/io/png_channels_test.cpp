@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <stdexcept>
 #include <vector>
 
 #include "io/png.h"
@@ -67,6 +68,34 @@ TEST(PngChannels, TheFewestChannelsThatKeepEveryPixelAndAnExactRoundTrip) {
   const std::vector<std::uint8_t> png = EncodePng(both, {});
   EXPECT_EQ(ColourType(png), 6);
   EXPECT_TRUE(DecodePng(png, "round trip").image == both);
+}
+
+// The row encoder with its channels chosen first (for a render's rows as they come) writes
+// EncodePng's file when the rows fit them, and refuses, for good, a row they would not keep.
+TEST(PngChannels, ARowEncoderRefusesARowItsChannelsWouldNotKeep) {
+  constexpr int kWidth = 37, kHeight = 23;
+  const figure::Image grey = GreyRamp(kWidth, kHeight);
+  PngRowEncoder encoder(kWidth, kHeight, {true, true}, {{"Software", "test"}});
+  for (int y = 0; y < kHeight; ++y) ASSERT_TRUE(encoder.Row(grey.Pixel(0, y)));
+  EXPECT_EQ(encoder.Finish(), EncodePng(grey, {{"Software", "test"}}));
+
+  figure::Image coloured = grey;
+  coloured.rgba[4 * (kWidth * 7 + 3) + 2] ^= 0x40;  // row 7 has a colour
+  PngRowEncoder refusing(kWidth, kHeight, {true, true}, {});
+  for (int y = 0; y < 7; ++y) EXPECT_TRUE(refusing.Row(coloured.Pixel(0, y)));
+  EXPECT_FALSE(refusing.Row(coloured.Pixel(0, 7)));
+  EXPECT_FALSE(refusing.Row(coloured.Pixel(0, 8)));  // spent
+  EXPECT_THROW(refusing.Finish(), std::logic_error);
+
+  figure::Image translucent = grey;
+  translucent.rgba[4 * (kWidth * 22 + 36) + 3] = 200;  // the last pixel
+  PngRowEncoder opaque(kWidth, kHeight, {true, true}, {});
+  for (int y = 0; y < kHeight - 1; ++y) EXPECT_TRUE(opaque.Row(translucent.Pixel(0, y)));
+  EXPECT_FALSE(opaque.Row(translucent.Pixel(0, kHeight - 1)));
+  // An RGBA encoder keeps every row.
+  PngRowEncoder rgba(kWidth, kHeight, {false, false}, {});
+  for (int y = 0; y < kHeight; ++y) EXPECT_TRUE(rgba.Row(translucent.Pixel(0, y)));
+  EXPECT_TRUE(DecodePng(rgba.Finish(), "rgba").image == translucent);
 }
 
 }  // namespace

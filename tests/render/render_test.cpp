@@ -455,6 +455,39 @@ TEST(Render, TwoRunsGiveIdenticalPixels) {
   EXPECT_TRUE(first == renderer.Render(figure));
 }
 
+// RenderRows hands over Render's pixels: every row once, top first, the same bytes. Oracle:
+// Render's image. Checked in one band and in many (the last band shorter than the others),
+// supersampled, and for a figure with a static layer (one band, the page at once).
+TEST(Render, RowsAreTheImagesRowsTopFirst) {
+  Renderer& renderer = RendererFor(Backend::kOsmesa);
+  const Figure demo = figure::DemoFigure(2.0, 1.7, 150.0);  // 300 × 255 px
+  const Figure layered = LayeredFrame(0.3, figure::NewStaticLayerKey());
+  struct Case {
+    const Figure* figure;
+    std::size_t band_mib;
+    int supersample;
+  };
+  for (const Case& c :
+       {Case{&demo, 1024, 1}, Case{&demo, 1, 1}, Case{&demo, 1, 3}, Case{&layered, 1024, 1}}) {
+    RenderOptions options;
+    options.band_mib = c.band_mib;
+    options.supersample = c.supersample;
+    const Image whole = renderer.Render(*c.figure, options);
+    Image rows;
+    rows.width = whole.width;
+    rows.height = whole.height;
+    int next = 0;
+    bool in_order = true;
+    renderer.RenderRows(*c.figure, options, [&](int y, const std::uint8_t* rgba) {
+      in_order = in_order && y == next++;
+      rows.rgba.insert(rows.rgba.end(), rgba, rgba + 4 * static_cast<std::size_t>(whole.width));
+    });
+    EXPECT_TRUE(in_order) << c.band_mib << " " << c.supersample;
+    EXPECT_EQ(next, whole.height);
+    EXPECT_TRUE(rows == whole) << c.band_mib << " " << c.supersample;
+  }
+}
+
 TEST(Render, PngDecodesToTheRenderedPixels) {
   const Figure figure = figure::DemoFigure(2.0, 1.5, 150.0);
   const RenderOptions options;

@@ -50,7 +50,7 @@ figure::Image Read(const GlApi& gl, const Framebuffers& buffers) {
   image.width = buffers.layout.page.width;
   image.height = buffers.layout.page.height;
   image.rgba.resize(4 * static_cast<std::size_t>(image.width) * image.height);
-  ReadBack(gl, buffers, 0, image.height, image);
+  ReadBack(gl, buffers, image.width, image.height, image.rgba.data());
   return image;
 }
 
