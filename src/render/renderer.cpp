@@ -194,10 +194,11 @@ void Renderer::Draw(const figure::Figure& figure, const RenderOptions& options,
       r.resolver.Resolve(r.buffers);
       gl.Finish();
       gl.Check("resolving the samples");
-      lap(draw_s);
       const int rows = (std::min(height, y0 + band.rows) - y0) / factor;
       const int top = page.height - y0 / factor - rows;
-      ReadBack(gl, r.buffers, page.width, rows, output.Place(top, rows));
+      std::uint8_t* const into = output.Place(top, rows);  // its first touch counts as drawing
+      lap(draw_s);
+      ReadBack(gl, r.buffers, page.width, rows, into);
       lap(readback_s);
       output.Done(top, rows);
       mark = Clock::now();
@@ -231,8 +232,9 @@ void Renderer::Draw(const figure::Figure& figure, const RenderOptions& options,
       r.resolver.Resolve(r.buffers);
     gl.Finish();
     gl.Check("resolving the samples");
+    std::uint8_t* const into = output.Place(0, page.height);
     lap(draw_s);
-    ReadBack(gl, r.buffers, page.width, page.height, output.Place(0, page.height));
+    ReadBack(gl, r.buffers, page.width, page.height, into);
     lap(readback_s);
     output.Done(0, page.height);
   }
