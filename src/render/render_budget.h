@@ -5,7 +5,7 @@
 // memory limit.
 //
 // Bands: a target whose multisampled colour and depth-stencil would take more than
-// band_mib · 2^20 bytes is drawn in horizontal bands, bottom to top, each the whole width and
+// band_mib · 2^20 bytes is drawn in horizontal bands, top to bottom, each the whole width and
 // at most that much (BandRows): every item is drawn into the band's multisampled buffers, which
 // are resolved, down-sampled and read back before the next band. The memory of a render then
 // grows with its page (the image, the occluder depth), not with its samples; what each band
