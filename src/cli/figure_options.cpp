@@ -153,6 +153,7 @@ void FigureOutput::Write(const figure::Figure& figure, const std::vector<io::Png
     // renderer's channel-symmetric operations do not make) sends it back to the whole image.
     render::Renderer& renderer = renderer_->Get();
     const render::RenderOptions options = RenderOptionsOf(request_);
+    figure::ValidateFigure(figure);  // before its page's pixel size is read
     const render::PixelSize px = render::PagePixels(figure.page);
     std::vector<std::uint8_t> png;
     {

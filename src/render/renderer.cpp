@@ -245,11 +245,16 @@ void Renderer::Draw(const figure::Figure& figure, const RenderOptions& options,
 
 figure::Image Renderer::Render(const figure::Figure& figure, const RenderOptions& options,
                                RenderTimings* timings) {
-  // The rows straight into the image (advised huge pages before its first touch).
+  // The rows straight into the image (advised huge pages before its first touch), made at the
+  // first band, once Draw has checked the page.
   struct IntoImage final : BandOutput {
+    const figure::Page* page = nullptr;
     figure::Image image;
     std::uint8_t* Place(int top, int) override {
       if (image.rgba.empty()) {
+        const PixelSize size = PagePixels(*page);
+        image.width = size.width;
+        image.height = size.height;
         const std::size_t bytes =
             4 * static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height);
         image.rgba.reserve(bytes);
@@ -260,9 +265,7 @@ figure::Image Renderer::Render(const figure::Figure& figure, const RenderOptions
     }
     void Done(int, int) override {}
   } output;
-  const PixelSize page = PagePixels(figure.page);
-  output.image.width = page.width;
-  output.image.height = page.height;
+  output.page = &figure.page;
   Draw(figure, options, timings, output);
   return std::move(output.image);
 }
@@ -271,10 +274,12 @@ void Renderer::RenderRows(const figure::Figure& figure, const RenderOptions& opt
                           const RowSink& sink, RenderTimings* timings) {
   // A band of rows at a time through one staging buffer.
   struct ThroughBand final : BandOutput {
+    const figure::Page* page = nullptr;
     const RowSink* sink = nullptr;
     std::size_t row_bytes = 0;
     std::vector<std::uint8_t> rows;
     std::uint8_t* Place(int, int count) override {
+      if (row_bytes == 0) row_bytes = 4 * static_cast<std::size_t>(PagePixels(*page).width);
       rows.resize(row_bytes * static_cast<std::size_t>(count));
       return rows.data();
     }
@@ -282,8 +287,8 @@ void Renderer::RenderRows(const figure::Figure& figure, const RenderOptions& opt
       for (int i = 0; i < count; ++i) (*sink)(top + i, rows.data() + row_bytes * i);
     }
   } output;
+  output.page = &figure.page;
   output.sink = &sink;
-  output.row_bytes = 4 * static_cast<std::size_t>(PagePixels(figure.page).width);
   Draw(figure, options, timings, output);
 }
 
