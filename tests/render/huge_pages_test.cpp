@@ -37,6 +37,20 @@ std::string VmFlagsAt(std::uintptr_t address) {
 
 bool Advised(std::uintptr_t address) { return VmFlagsAt(address).find(" hg") != std::string::npos; }
 
+// Whether this kernel takes the advice at all (it refuses it without transparent huge pages).
+bool KernelTakesHugePageAdvice() {
+  constexpr std::size_t kBytes = std::size_t{4} << 20;
+  void* region = mmap(nullptr, kBytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+  if (region == MAP_FAILED) return false;
+  const auto start = reinterpret_cast<std::uintptr_t>(region);
+  const std::uintptr_t aligned =
+      (start + (std::size_t{2} << 20) - 1) & ~((std::size_t{2} << 20) - 1);
+  const bool taken =
+      madvise(reinterpret_cast<void*>(aligned), std::size_t{2} << 20, MADV_HUGEPAGE) == 0;
+  munmap(region, kBytes);
+  return taken;
+}
+
 TEST(HugePages, TheAdviceCoversTheAlignedPartOnly) {
   constexpr std::size_t kMiB = std::size_t{1} << 20;
   void* region =
@@ -44,8 +58,7 @@ TEST(HugePages, TheAdviceCoversTheAlignedPartOnly) {
   ASSERT_NE(region, MAP_FAILED);
   const auto start = reinterpret_cast<std::uintptr_t>(region);
   const std::uintptr_t aligned = (start + 2 * kMiB - 1) & ~(2 * kMiB - 1);
-  if (madvise(reinterpret_cast<void*>(aligned), 2 * kMiB, MADV_NOHUGEPAGE) != 0)
-    GTEST_SKIP() << "this kernel has no transparent huge pages";
+  if (!KernelTakesHugePageAdvice()) GTEST_SKIP() << "this kernel has no transparent huge pages";
   AdviseHugePages(region, 9 * kMiB);
   EXPECT_TRUE(Advised(aligned));
   EXPECT_TRUE(Advised(aligned + 4 * kMiB));
@@ -57,6 +70,7 @@ TEST(HugePages, TheAdviceCoversTheAlignedPartOnly) {
 
 TEST(HugePages, AReservedHeapServesTheNextLargeAllocations) {
   constexpr std::size_t kMiB = std::size_t{1} << 20;
+  if (!KernelTakesHugePageAdvice()) GTEST_SKIP() << "this kernel has no transparent huge pages";
   const AddressSpan span = ReserveHugePageHeap(40 * kMiB);
   if (span.Empty()) GTEST_SKIP() << "malloc refuses the threshold (a sanitizer's allocator)";
   EXPECT_GE(span.end - span.begin, 40 * kMiB);
