@@ -107,7 +107,11 @@ FigureOutput::FigureOutput(const std::string& target, const FigureRequest& reque
     // scene's exact root isolation on this thread would wait for it (real_roots.h).
     PrepareRootIsolationOnThisThread();
     // The render's buffers (at the requested supersampling, 1 for auto, without meshes: the
-    // usual case) from huge pages, on this thread, which renders (huge_pages.h).
+    // usual case) from huge pages, on this thread, which renders (huge_pages.h). The bytes
+    // FramebufferBytes counts for the image, which Write does not make (it streams the rows),
+    // stay in the reservation as room for this thread's other allocations before the render
+    // (the solve, the figure, the encoder): without them, 2048² page faults rise from 4 700 to
+    // 7 300.
     const render::RenderOptions options = RenderOptionsOf(request);
     render::ReserveHugePageHeap(render::FramebufferBytes(render::BandedLayout(
         RequestPixels(request), options, std::max(1, options.supersample), false)));

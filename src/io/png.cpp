@@ -110,20 +110,28 @@ std::string Decode(const std::vector<std::uint8_t>& bytes, const PngReadLimits& 
 
 }  // namespace
 
+namespace {
+
+// The channels one row of `width` RGBA8 pixels needs: branch-free (the compiler vectorises the
+// OR reductions).
+PngChannels RowChannels(const std::uint8_t* rgba, std::size_t width) {
+  unsigned translucent = 0, coloured = 0;
+  for (std::size_t i = 0; i < 4 * width; i += 4) {
+    translucent |= rgba[i + 3] ^ 0xFFu;
+    coloured |= (rgba[i] ^ rgba[i + 1]) | (rgba[i] ^ rgba[i + 2]);
+  }
+  return {coloured == 0, translucent == 0};
+}
+
+}  // namespace
+
 PngChannels ChannelsOf(const figure::Image& image) {
   PngChannels kinds{true, true};
-  const std::size_t row = 4 * static_cast<std::size_t>(image.width);
-  for (std::size_t start = 0; start < image.rgba.size() && (kinds.opaque || kinds.grey);
-       start += row) {
-    // Branch-free over a row (the compiler vectorises the OR reductions); decided per row.
-    const std::uint8_t* p = image.rgba.data() + start;
-    unsigned translucent = 0, coloured = 0;
-    for (std::size_t i = 0; i < row; i += 4) {
-      translucent |= p[i + 3] ^ 0xFFu;
-      coloured |= (p[i] ^ p[i + 1]) | (p[i] ^ p[i + 2]);
-    }
-    kinds.opaque = kinds.opaque && translucent == 0;
-    kinds.grey = kinds.grey && coloured == 0;
+  const std::size_t width = static_cast<std::size_t>(image.width);
+  for (int y = 0; y < image.height && (kinds.opaque || kinds.grey); ++y) {
+    const PngChannels row = RowChannels(image.Pixel(0, y), width);
+    kinds.opaque = kinds.opaque && row.opaque;
+    kinds.grey = kinds.grey && row.grey;
   }
   return kinds;
 }
@@ -223,17 +231,18 @@ PngRowEncoder::PngRowEncoder(int width, int height, PngChannels channels,
 PngRowEncoder::~PngRowEncoder() = default;
 
 bool PngRowEncoder::Row(const std::uint8_t* rgba) {
-  if (spent_ || rows_ >= height_) return false;
+  if (spent_) return false;
+  if (rows_ >= height_)
+    throw std::logic_error("PngRowEncoder::Row: more than " + std::to_string(height_) + " rows");
   const std::size_t width = static_cast<std::size_t>(width_);
-  // The channels the file leaves out must be redundant in this row.
-  unsigned translucent = 0, coloured = 0;
-  for (std::size_t x = 0; x < 4 * width; x += 4) {
-    translucent |= rgba[x + 3] ^ 0xFFu;
-    coloured |= (rgba[x] ^ rgba[x + 1]) | (rgba[x] ^ rgba[x + 2]);
-  }
-  if ((channels_.grey && coloured != 0) || (channels_.opaque && translucent != 0)) {
-    spent_ = true;
-    return false;
+  // The channels the file leaves out must be redundant in this row (unless the caller measured
+  // them on these very pixels: EncodePng).
+  if (verify_rows_) {
+    const PngChannels needed = RowChannels(rgba, width);
+    if ((channels_.grey && !needed.grey) || (channels_.opaque && !needed.opaque)) {
+      spent_ = true;
+      return false;
+    }
   }
   State& s = *state_;
   const std::uint8_t* bytes = rgba;
@@ -271,6 +280,7 @@ std::vector<std::uint8_t> EncodePng(const figure::Image& image, const std::vecto
                      std::to_string(image.width) + " x " + std::to_string(image.height) + ")");
   }
   PngRowEncoder encoder(image.width, image.height, ChannelsOf(image), text, dpi);
+  encoder.verify_rows_ = false;  // ChannelsOf has just read every row
   for (int y = 0; y < image.height; ++y) encoder.Row(image.Pixel(0, y));
   return encoder.Finish();
 }

@@ -40,7 +40,8 @@ PngChannels ChannelsOf(const figure::Image& image);
 // RenderRows). EncodePng is this encoder with ChannelsOf(image). Row() takes `width` RGBA8
 // pixels; it refuses a row the channels do not keep (a colour in a grey file, a translucent
 // pixel in an opaque one) by returning false, and the encoder is then spent: the caller encodes
-// the whole image with EncodePng instead. Finish() after `height` rows gives the file's bytes.
+// the whole image with EncodePng instead; a row beyond `height` is std::logic_error. Finish()
+// after `height` rows gives the file's bytes.
 // The constructor throws InputError for an empty size, a bad text key or a dpi that does not
 // fit; libpng's failures are std::runtime_error.
 class PngRowEncoder {
@@ -54,13 +55,16 @@ class PngRowEncoder {
   bool Row(const std::uint8_t* rgba);
   std::vector<std::uint8_t> Finish();
 
-  struct State;
+  struct State;  // the implementation's (libpng's structures and buffers)
 
  private:
+  friend std::vector<std::uint8_t> EncodePng(const figure::Image&, const std::vector<PngText>&,
+                                             double);
   int width_, height_;
   PngChannels channels_;
   int rows_ = 0;
   bool spent_ = false;
+  bool verify_rows_ = true;
   std::unique_ptr<State> state_;
 };
 

@@ -183,8 +183,6 @@ TriangleMesh SphereTriangles(const TargetFrame& frame, const figure::Sphere& sph
   constexpr int kStacks = 48;
   figure::Mesh mesh;
   mesh.view = sphere.view;
-  mesh.positions.push_back(sphere.center + sphere.radius * basis.toward_viewer);
-  mesh.normals.push_back(basis.toward_viewer);
   const auto add_ring = [&](int i) {
     const double t = 0.5 * std::numbers::pi * i / kStacks;
     for (int k = 0; k < slices; ++k) {
@@ -200,8 +198,8 @@ TriangleMesh SphereTriangles(const TargetFrame& frame, const figure::Sphere& sph
     // The ring polygon cut into fat triangles: one between three vertices a third of the ring
     // apart, then each arc's chord and its midpoint, recursively. The large triangles cover
     // whole tiles of the rasteriser (its fast path); a fan from the pole would cut every tile
-    // into slivers. Only ring vertices: the pole (mesh vertex 0) is not used.
-    const auto ring = [](int k) { return static_cast<std::uint32_t>(1 + k); };
+    // into slivers. Only ring vertices.
+    const auto ring = [](int k) { return static_cast<std::uint32_t>(k); };
     const auto split = [&](const auto& self, int a, int b) -> void {
       if (b - a < 2) return;
       const int m = (a + b) / 2;
@@ -216,6 +214,8 @@ TriangleMesh SphereTriangles(const TargetFrame& frame, const figure::Sphere& sph
     split(split, two_thirds, slices);
     return MeshTriangles(frame, mesh);
   }
+  mesh.positions.push_back(sphere.center + sphere.radius * basis.toward_viewer);  // the pole
+  mesh.normals.push_back(basis.toward_viewer);
   for (int i = 1; i <= kStacks; ++i) add_ring(i);
   auto ring = [&](int i, int k) {
     return static_cast<std::uint32_t>(1 + (i - 1) * slices + (k % slices));

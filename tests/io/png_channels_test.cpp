@@ -77,6 +77,7 @@ TEST(PngChannels, ARowEncoderRefusesARowItsChannelsWouldNotKeep) {
   const figure::Image grey = GreyRamp(kWidth, kHeight);
   PngRowEncoder encoder(kWidth, kHeight, {true, true}, {{"Software", "test"}});
   for (int y = 0; y < kHeight; ++y) ASSERT_TRUE(encoder.Row(grey.Pixel(0, y)));
+  EXPECT_THROW(encoder.Row(grey.Pixel(0, 0)), std::logic_error);  // a row beyond the height
   EXPECT_EQ(encoder.Finish(), EncodePng(grey, {{"Software", "test"}}));
 
   figure::Image coloured = grey;
